@@ -1,0 +1,79 @@
+#pragma once
+// The Body interface: everything a learner may know about, and do with, its robot.
+//
+// Learners see only this. A MuJoCo robot (sim/) implements it, and so could a real robot: nothing
+// here speaks of physics engines, models or kinematics. Angles are radians, lengths metres,
+// forces newtons, time seconds.
+
+#include <Eigen/Core>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "body/image.h"
+
+namespace ontogeny::body {
+
+// A named set of joints that move together (an arm, the eyes). Limits are per joint, radians.
+struct JointGroupInfo {
+  std::string name;
+  std::vector<std::string> joints;
+  Eigen::VectorXd lower;
+  Eigen::VectorXd upper;
+  int size() const { return static_cast<int>(joints.size()); }
+};
+
+// Thrown when the body can no longer be trusted: a simulator that produced NaN or blew up, a
+// robot that reported a hardware fault. Never silently continued.
+class PhysicsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Thrown for a name (group, camera, sensor) the body does not have; the message lists the names
+// that exist.
+class UnknownNameError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+class Body {
+ public:
+  virtual ~Body() = default;
+
+  // --- joints -----------------------------------------------------------------------------------
+  virtual std::vector<std::string> joint_group_names() const = 0;
+  virtual const JointGroupInfo& joint_group(std::string_view group) const = 0;
+  // Encoder reads.
+  virtual Eigen::VectorXd joint_positions(std::string_view group) const = 0;
+  virtual Eigen::VectorXd joint_velocities(std::string_view group) const = 0;
+  // Position set-points, clamped to the limits. Held until the next command.
+  virtual void command_positions(std::string_view group, const Eigen::VectorXd& q) = 0;
+  // Velocity commands, rad/s; the set-point moves at this rate until the next command and stops
+  // at the limits.
+  virtual void command_velocities(std::string_view group, const Eigen::VectorXd& qdot) = 0;
+
+  // --- cameras ----------------------------------------------------------------------------------
+  virtual std::vector<std::string> camera_names() const = 0;
+  virtual CameraIntrinsics camera_intrinsics(std::string_view camera) const = 0;
+  // The current view. An empty image means the camera delivered no frame (a real camera can
+  // drop frames); callers treat that as an expected outcome.
+  virtual ImageRGB capture_rgb(std::string_view camera) = 0;
+  virtual DepthImage capture_depth(std::string_view camera) = 0;
+
+  // --- touch ------------------------------------------------------------------------------------
+  virtual std::vector<std::string> touch_sensor_names() const = 0;
+  // Normal contact force on the sensor, newtons; 0 when nothing touches it.
+  virtual double touch(std::string_view sensor) const = 0;
+
+  // --- time -------------------------------------------------------------------------------------
+  // Seconds of body time since the last reset.
+  virtual double time() const = 0;
+  // Let `seconds` of body time pass with the current commands. Throws PhysicsError.
+  virtual void advance(double seconds) = 0;
+  // The control period: the smallest step advance() honours exactly.
+  virtual double control_period() const = 0;
+};
+
+}  // namespace ontogeny::body
