@@ -1,0 +1,203 @@
+#include "core/field_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace ontogeny::core {
+
+FieldMap::FieldMap(std::string name, Eigen::VectorXd lower, Eigen::VectorXd unit)
+    : name_(std::move(name)), lower_(std::move(lower)), unit_(std::move(unit)) {}
+
+FieldMap FieldMap::grid(std::string name, const Eigen::VectorXd& lower,
+                        const Eigen::VectorXd& upper, const std::vector<int>& counts,
+                        double radius_cells) {
+  const auto dims = static_cast<std::size_t>(lower.size());
+  if (dims == 0 || static_cast<std::size_t>(upper.size()) != dims || counts.size() != dims) {
+    throw std::invalid_argument("FieldMap::grid(" + name + "): lower, upper and counts need the "
+                                "same non-zero dimension");
+  }
+  if (!(radius_cells > 0.0)) {
+    throw std::invalid_argument("FieldMap::grid(" + name + "): radius must be > 0");
+  }
+  Eigen::VectorXd unit(lower.size());
+  for (std::size_t i = 0; i < dims; ++i) {
+    const auto d = static_cast<Eigen::Index>(i);
+    if (counts[i] < 1 || !(upper[d] > lower[d])) {
+      throw std::invalid_argument("FieldMap::grid(" + name + "): dimension " + std::to_string(i) +
+                                  " needs count >= 1 and upper > lower");
+    }
+    // Eq. 1-2: value in [lower, upper] maps to [0, count-1].
+    unit[d] = counts[i] > 1 ? (upper[d] - lower[d]) / (counts[i] - 1) : (upper[d] - lower[d]);
+  }
+  FieldMap map(std::move(name), lower, unit);
+  // Enumerate the grid with an odometer over the dimensions (dimension 0 fastest).
+  std::vector<int> index(dims, 0);
+  while (true) {
+    Field f;
+    f.centre.resize(lower.size());
+    for (std::size_t i = 0; i < dims; ++i) f.centre[static_cast<Eigen::Index>(i)] = index[i];
+    f.radius = radius_cells;
+    map.fields_.push_back(std::move(f));
+    std::size_t i = 0;
+    while (i < dims && ++index[i] == counts[i]) index[i++] = 0;
+    if (i == dims) break;
+  }
+  return map;
+}
+
+FieldMap FieldMap::polar(std::string name, double max_radius, int rings, int sectors,
+                         double overlap) {
+  if (!(max_radius > 0.0) || rings < 1 || sectors < 1 || !(overlap > 0.0)) {
+    throw std::invalid_argument("FieldMap::polar(" + name +
+                                "): needs max_radius > 0, rings >= 1, sectors >= 1, overlap > 0");
+  }
+  FieldMap map(std::move(name), Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones());
+  // Ring k sits at rho_k = R * ((k + 0.5) / rings)^2: quadratic growth toward the periphery.
+  auto rho = [&](double k) { return max_radius * std::pow((k + 0.5) / rings, 2.0); };
+  for (int k = 0; k < rings; ++k) {
+    const double r = rho(k);
+    const double radial_gap = rho(k + 0.5) - rho(k - 0.5);
+    const double arc_gap = 2.0 * std::numbers::pi * r / sectors;
+    // Half the larger gap reaches the midpoint to the neighbours; `overlap` > 1 closes the holes.
+    const double radius = overlap * 0.5 * std::max(radial_gap, arc_gap) * std::sqrt(2.0);
+    for (int s = 0; s < sectors; ++s) {
+      // Stagger alternate rings by half a sector so the coverage has no radial seams.
+      const double theta = 2.0 * std::numbers::pi * (s + 0.5 * (k % 2)) / sectors;
+      Field f;
+      f.centre = Eigen::Vector2d(r * std::cos(theta), r * std::sin(theta));
+      f.radius = radius;
+      map.fields_.push_back(std::move(f));
+    }
+  }
+  return map;
+}
+
+int FieldMap::learned_count() const {
+  return static_cast<int>(
+      std::count_if(fields_.begin(), fields_.end(), [](const Field& f) { return f.learned; }));
+}
+
+void FieldMap::set_motor(int index, const Eigen::VectorXd& motor) {
+  Field& f = fields_.at(static_cast<std::size_t>(index));
+  f.motor = motor;
+  f.learned = true;
+  ++f.uses;
+}
+
+void FieldMap::clear_learning() {
+  for (Field& f : fields_) {
+    f.motor.resize(0);
+    f.learned = false;
+    f.uses = 0;
+  }
+}
+
+void FieldMap::check_dims(const Eigen::VectorXd& v, const char* what) const {
+  if (v.size() != lower_.size()) {
+    throw std::invalid_argument("FieldMap(" + name_ + "): " + what + " has dimension " +
+                                std::to_string(v.size()) + ", expected " +
+                                std::to_string(lower_.size()));
+  }
+}
+
+Eigen::VectorXd FieldMap::to_map_units(const Eigen::VectorXd& raw) const {
+  check_dims(raw, "input");
+  return (raw - lower_).cwiseQuotient(unit_);
+}
+
+Eigen::VectorXd FieldMap::to_raw_units(const Eigen::VectorXd& map_units) const {
+  check_dims(map_units, "input");
+  return lower_ + map_units.cwiseProduct(unit_);
+}
+
+std::vector<Activation> FieldMap::covering(const Eigen::VectorXd& raw) const {
+  const Eigen::VectorXd p = to_map_units(raw);
+  std::vector<Activation> out;
+  for (int i = 0; i < capacity(); ++i) {
+    const Field& f = fields_[static_cast<std::size_t>(i)];
+    const double d = (p - f.centre).norm();
+    if (d < f.radius) out.push_back({i, 1.0 - d / f.radius, d});
+  }
+  std::sort(out.begin(), out.end(), [](const Activation& a, const Activation& b) {
+    return a.strength != b.strength ? a.strength > b.strength : a.field < b.field;
+  });
+  return out;
+}
+
+int FieldMap::nearest(const Eigen::VectorXd& raw) const {
+  const Eigen::VectorXd p = to_map_units(raw);
+  int best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < capacity(); ++i) {
+    const double d = (p - fields_[static_cast<std::size_t>(i)].centre).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+std::vector<int> FieldMap::centres_in_box(const Eigen::VectorXd& lower,
+                                          const Eigen::VectorXd& upper) const {
+  const Eigen::VectorXd lo = to_map_units(lower);
+  const Eigen::VectorXd hi = to_map_units(upper);
+  std::vector<int> out;
+  for (int i = 0; i < capacity(); ++i) {
+    const Eigen::VectorXd& c = fields_[static_cast<std::size_t>(i)].centre;
+    if ((c.array() >= lo.array()).all() && (c.array() <= hi.array()).all()) out.push_back(i);
+  }
+  return out;
+}
+
+LinkSet::LinkSet(int source_capacity) : by_source_(static_cast<std::size_t>(source_capacity)) {}
+
+LinkKind LinkSet::add(int from, int to, const Eigen::VectorXd& motor) {
+  auto& mine = by_source_.at(static_cast<std::size_t>(from));
+  if (linked(from, to)) return LinkKind::kExisting;
+  const bool first = mine.empty();
+  mine.push_back(static_cast<int>(links_.size()));
+  links_.push_back({from, to, motor});
+  if (first) {
+    ++new_count_;
+    return LinkKind::kNew;
+  }
+  ++multiple_count_;
+  return LinkKind::kMultiple;
+}
+
+bool LinkSet::linked(int from, int to) const {
+  for (int i : by_source_.at(static_cast<std::size_t>(from))) {
+    if (links_[static_cast<std::size_t>(i)].to == to) return true;
+  }
+  return false;
+}
+
+const std::vector<int>& LinkSet::links_from(int from) const {
+  return by_source_.at(static_cast<std::size_t>(from));
+}
+
+int LinkSet::linked_source_count() const {
+  return static_cast<int>(std::count_if(by_source_.begin(), by_source_.end(),
+                                        [](const std::vector<int>& v) { return !v.empty(); }));
+}
+
+Eigen::VectorXd merge_motor(const std::vector<WeightedMotor>& values) {
+  if (values.empty()) throw std::invalid_argument("merge_motor: nothing to merge");
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(values.front().motor.size());
+  double total = 0.0;
+  for (const WeightedMotor& v : values) {
+    if (v.motor.size() != sum.size()) {
+      throw std::invalid_argument("merge_motor: motor values of different dimensions");
+    }
+    sum += v.weight * v.motor;
+    total += v.weight;
+  }
+  if (!(total > 0.0)) throw std::invalid_argument("merge_motor: weights sum to zero");
+  return sum / total;
+}
+
+}  // namespace ontogeny::core

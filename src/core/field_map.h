@@ -1,0 +1,127 @@
+#pragma once
+// Receptive-field maps: the memory structure shared by all of Ontogeny's learners.
+//
+// A map holds fields, each a patch of an N-dimensional input space with a centre and a radius
+// (paper 001, Sec. 3.1.1, Fig. 3; paper 000 uses the same structure in 3-D and 4-D). A field has
+// two channels: its sensory centre, and the motor value it outputs once learned. A stimulus
+// activates every field whose radius covers it, more strongly the nearer the centre.
+//
+// Coordinates. Each map has its own "map units": for a grid, each input dimension is rescaled so
+// that neighbouring field centres are one unit apart (paper 001 eq. 1-2 reduce every input to the
+// range [0..19] for a 20x20 map); for a polar retina map, map units are the input units
+// themselves. Callers pass raw input values; the map does the scaling.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace ontogeny::core {
+
+struct Field {
+  Eigen::VectorXd centre;  // map units
+  double radius = 0.0;     // map units
+  Eigen::VectorXd motor;   // motor channel; meaningful only once `learned`
+  bool learned = false;
+  int uses = 0;            // times the motor value was written; lets learners refine estimates
+};
+
+// One field's response to a stimulus: 1 at the centre, falling linearly to 0 at the radius.
+struct Activation {
+  int field = -1;
+  double strength = 0.0;
+  double distance = 0.0;  // map units
+};
+
+class FieldMap {
+ public:
+  // A regular grid over the box [lower, upper] with counts[i] fields along dimension i; every
+  // field has radius `radius_cells` (in cells: 1.0 reaches the neighbouring centres).
+  static FieldMap grid(std::string name, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                       const std::vector<int>& counts, double radius_cells);
+
+  // A retina-like polar layout in 2-D: `rings` x `sectors` fields centred on the origin out to
+  // `max_radius` (input units). Ring radii grow quadratically, so fields crowd the centre and
+  // thin out and grow toward the periphery (paper 001 Sec. 3.1.3: boundary fields are larger and
+  // make coarser saccades; central fields are small and accurate).
+  static FieldMap polar(std::string name, double max_radius, int rings, int sectors,
+                        double overlap = 1.2);
+
+  const std::string& name() const { return name_; }
+  int dimensions() const { return static_cast<int>(lower_.size()); }
+  // The number of fields the map can hold (paper 001: "capacity", 400 for a 20x20 map).
+  int capacity() const { return static_cast<int>(fields_.size()); }
+  int learned_count() const;
+
+  const Field& field(int index) const { return fields_.at(static_cast<std::size_t>(index)); }
+  const std::vector<Field>& fields() const { return fields_; }
+
+  // Writes a field's motor channel and marks it learned.
+  void set_motor(int index, const Eigen::VectorXd& motor);
+  void clear_learning();
+
+  Eigen::VectorXd to_map_units(const Eigen::VectorXd& raw) const;
+  Eigen::VectorXd to_raw_units(const Eigen::VectorXd& map_units) const;
+  // Scale of one map unit in raw units, per dimension.
+  const Eigen::VectorXd& unit() const { return unit_; }
+
+  // Fields whose radius covers `raw`, strongest first.
+  std::vector<Activation> covering(const Eigen::VectorXd& raw) const;
+  // The field whose centre is nearest `raw` (always exists).
+  int nearest(const Eigen::VectorXd& raw) const;
+  // Fields whose centres lie inside the axis-aligned box [lower, upper] (raw units).
+  std::vector<int> centres_in_box(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) const;
+
+ private:
+  FieldMap(std::string name, Eigen::VectorXd lower, Eigen::VectorXd unit);
+  void check_dims(const Eigen::VectorXd& v, const char* what) const;
+
+  std::string name_;
+  Eigen::VectorXd lower_;  // raw value of map-unit 0
+  Eigen::VectorXd unit_;   // raw size of one map unit
+  std::vector<Field> fields_;
+};
+
+// Links between fields of two maps (paper 001 Sec. 3.1.6): a source field may link to several
+// target fields. Each link carries the motor value it delivers to its target.
+struct Link {
+  int from = -1;
+  int to = -1;
+  Eigen::VectorXd motor;
+};
+
+enum class LinkKind {
+  kNew,       // the source field had no links before
+  kMultiple,  // the source field had links, none to this target
+  kExisting,  // this link was already there; nothing added
+};
+
+class LinkSet {
+ public:
+  explicit LinkSet(int source_capacity);
+
+  LinkKind add(int from, int to, const Eigen::VectorXd& motor);
+  bool linked(int from, int to) const;
+  // Indices into links() of the links leaving `from`.
+  const std::vector<int>& links_from(int from) const;
+  const std::vector<Link>& links() const { return links_; }
+  int size() const { return static_cast<int>(links_.size()); }
+  int linked_source_count() const;
+  int new_count() const { return new_count_; }
+  int multiple_count() const { return multiple_count_; }
+
+ private:
+  std::vector<Link> links_;
+  std::vector<std::vector<int>> by_source_;
+  int new_count_ = 0;
+  int multiple_count_ = 0;
+};
+
+// Paper 001 eq. (13): the motor value of several activated fields is their strength-weighted
+// mean. Throws std::invalid_argument if there is nothing to merge or the weights sum to zero.
+struct WeightedMotor {
+  double weight = 0.0;
+  Eigen::VectorXd motor;
+};
+Eigen::VectorXd merge_motor(const std::vector<WeightedMotor>& values);
+
+}  // namespace ontogeny::core

@@ -1,0 +1,91 @@
+#include "core/run_folder.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <system_error>
+
+namespace ontogeny::core {
+
+RunFolder RunFolder::open(const std::filesystem::path& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec || !std::filesystem::is_directory(path)) {
+    throw RunFolderError(fmt::format("cannot create output folder '{}': {}", path.string(),
+                                     ec ? ec.message() : "not a directory"));
+  }
+  const auto probe = path / ".ontogeny-write-probe";
+  {
+    std::ofstream out(probe);
+    if (!out || !(out << "probe") || !out.flush()) {
+      throw RunFolderError(fmt::format("output folder '{}' is not writable", path.string()));
+    }
+  }
+  std::filesystem::remove(probe, ec);
+  return RunFolder(path);
+}
+
+void write_file_atomically(const std::filesystem::path& file, const std::string& content) {
+  const auto tmp = file.string() + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out || !out.write(content.data(), static_cast<std::streamsize>(content.size())) ||
+        !out.flush()) {
+      throw RunFolderError(fmt::format("cannot write '{}'", file.string()));
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw RunFolderError(fmt::format("cannot write '{}': {}", file.string(), ec.message()));
+  }
+}
+
+void RunFolder::write_text(const std::string& name, const std::string& content) const {
+  write_file_atomically(file(name), content);
+}
+
+void RunFolder::write_json(const std::string& name, const nlohmann::json& value) const {
+  write_text(name, value.dump(2) + "\n");
+}
+
+SeriesTable::SeriesTable(std::vector<std::string> columns) : columns_(std::move(columns)) {}
+
+void SeriesTable::add_row(const std::vector<double>& values) {
+  if (values.size() != columns_.size()) {
+    throw std::invalid_argument(fmt::format("SeriesTable: row has {} values, expected {}",
+                                            values.size(), columns_.size()));
+  }
+  rows_.push_back(values);
+}
+
+std::vector<double> SeriesTable::column(const std::string& name) const {
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    if (columns_[c] != name) continue;
+    std::vector<double> out;
+    out.reserve(rows_.size());
+    for (const auto& r : rows_) out.push_back(r[c]);
+    return out;
+  }
+  throw std::invalid_argument("SeriesTable: no column " + name);
+}
+
+std::string SeriesTable::to_csv() const {
+  std::string out;
+  for (std::size_t c = 0; c < columns_.size(); ++c) out += (c ? "," : "") + columns_[c];
+  out += "\n";
+  for (const auto& r : rows_) {
+    for (std::size_t c = 0; c < r.size(); ++c) {
+      if (c) out += ",";
+      // Shortest text that reads back to the same double; empty for "no value".
+      if (std::isfinite(r[c])) out += fmt::format("{}", r[c]);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace ontogeny::core

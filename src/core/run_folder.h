@@ -1,0 +1,54 @@
+#pragma once
+// The run folder every experiment writes (DESIGN.md): config.json, summary.json, series.csv,
+// report.html and learned memory. Files are written atomically (temp file, then rename), so a
+// run that is interrupted never leaves a half-written file behind.
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ontogeny::core {
+
+class RunFolderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class RunFolder {
+ public:
+  // Creates `path` (and parents) if needed and proves it writable by writing and removing a probe
+  // file. Throws RunFolderError naming the path. Call before any simulation starts.
+  static RunFolder open(const std::filesystem::path& path);
+
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path file(const std::string& name) const { return path_ / name; }
+
+  void write_text(const std::string& name, const std::string& content) const;
+  void write_json(const std::string& name, const nlohmann::json& value) const;
+
+ private:
+  explicit RunFolder(std::filesystem::path path) : path_(std::move(path)) {}
+  std::filesystem::path path_;
+};
+
+// Writes `content` to `file` through a temporary sibling and a rename. Throws RunFolderError.
+void write_file_atomically(const std::filesystem::path& file, const std::string& content);
+
+// A table of numbers with named columns, written as CSV. Rows are added in order.
+class SeriesTable {
+ public:
+  explicit SeriesTable(std::vector<std::string> columns);
+  void add_row(const std::vector<double>& values);  // throws if the width differs
+  const std::vector<std::string>& columns() const { return columns_; }
+  const std::vector<std::vector<double>>& rows() const { return rows_; }
+  std::vector<double> column(const std::string& name) const;
+  std::string to_csv() const;
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<std::vector<double>> rows_;
+};
+
+}  // namespace ontogeny::core

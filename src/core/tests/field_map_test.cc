@@ -1,0 +1,179 @@
+#include "core/field_map.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace ontogeny::core {
+namespace {
+
+constexpr double kTight = 1e-12;
+
+FieldMap grid20() {
+  return FieldMap::grid("vmm", Eigen::Vector2d(-0.5, -0.3), Eigen::Vector2d(0.5, 0.3), {20, 20},
+                        1.0);
+}
+
+TEST(FieldMapGrid, ScalesInputToZeroToNineteen) {
+  // Paper 001 eq. 1-2: the input range maps linearly onto [0, 19].
+  const FieldMap map = grid20();
+  EXPECT_EQ(map.capacity(), 400);
+  EXPECT_NEAR(map.to_map_units(Eigen::Vector2d(-0.5, -0.3)).norm(), 0.0, kTight);
+  const Eigen::VectorXd top = map.to_map_units(Eigen::Vector2d(0.5, 0.3));
+  EXPECT_NEAR(top[0], 19.0, kTight);
+  EXPECT_NEAR(top[1], 19.0, kTight);
+  const Eigen::Vector2d p(0.123, -0.21);
+  EXPECT_NEAR((map.to_raw_units(map.to_map_units(p)) - p).norm(), 0.0, kTight);
+}
+
+TEST(FieldMapGrid, CoveringMatchesBruteForceDistance) {
+  // Two implementations agree: covering() against a direct distance test over all centres.
+  const FieldMap map = grid20();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> ux(-0.5, 0.5), uy(-0.3, 0.3);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Vector2d p(ux(rng), uy(rng));
+    const Eigen::VectorXd m = map.to_map_units(p);
+    std::vector<int> expected;
+    for (int i = 0; i < map.capacity(); ++i) {
+      if ((map.field(i).centre - m).norm() < map.field(i).radius) expected.push_back(i);
+    }
+    std::vector<int> got;
+    double last = 2.0;
+    for (const Activation& a : map.covering(p)) {
+      got.push_back(a.field);
+      EXPECT_LE(a.strength, last);  // strongest first
+      EXPECT_GT(a.strength, 0.0);
+      EXPECT_LE(a.strength, 1.0);
+      last = a.strength;
+    }
+    std::sort(got.begin(), got.end());
+    EXPECT_EQ(got, expected);
+    // With radius 1 cell every interior point is covered, and the nearest field is among them.
+    ASSERT_FALSE(got.empty());
+    EXPECT_THAT(got, ::testing::Contains(map.nearest(p)));
+  }
+}
+
+TEST(FieldMapGrid, StrengthIsOneAtCentreAndFallsLinearly) {
+  const FieldMap map = grid20();
+  const int i = 7 * 20 + 3;  // column 3, row 7 (dimension 0 fastest)
+  const Eigen::VectorXd c = map.to_raw_units(map.field(i).centre);
+  auto strength_at = [&](const Eigen::VectorXd& p) {
+    for (const Activation& a : map.covering(p)) {
+      if (a.field == i) return a.strength;
+    }
+    return 0.0;
+  };
+  EXPECT_NEAR(strength_at(c), 1.0, kTight);
+  const Eigen::Vector2d half(0.5 * map.unit()[0], 0.0);  // half a cell along x
+  EXPECT_NEAR(strength_at(c + half), 0.5, 1e-9);
+  EXPECT_EQ(strength_at(c + 2.0 * half), 0.0);  // the rim is outside
+}
+
+TEST(FieldMapGrid, WorksInFourDimensions) {
+  // Paper 000 reuses the maps in 3-D and 4-D spaces.
+  const FieldMap map = FieldMap::grid("arm", Eigen::Vector4d::Zero(), Eigen::Vector4d::Ones(),
+                                      {3, 4, 5, 6}, 0.9);
+  EXPECT_EQ(map.capacity(), 3 * 4 * 5 * 6);
+  const Eigen::Vector4d p(0.5, 1.0 / 3.0, 0.25, 0.2);  // exactly on a field centre
+  const auto act = map.covering(p);
+  ASSERT_FALSE(act.empty());
+  EXPECT_NEAR(act.front().strength, 1.0, 1e-9);
+  EXPECT_NEAR((map.to_raw_units(map.field(act.front().field).centre) - p).norm(), 0.0, 1e-9);
+  EXPECT_THROW(map.covering(Eigen::Vector2d(0, 0)), std::invalid_argument);
+}
+
+TEST(FieldMapGrid, CentresInBoxSelectsExactlyTheInteriorCentres) {
+  // Paper 001 eq. 12: the PVS selects VMM fields whose centres fall in a square area.
+  const FieldMap map = grid20();
+  const Eigen::Vector2d lo(-0.1, -0.1), hi(0.1, 0.05);
+  int expected = 0;
+  for (int i = 0; i < map.capacity(); ++i) {
+    const Eigen::VectorXd c = map.to_raw_units(map.field(i).centre);
+    if ((c.array() >= lo.array()).all() && (c.array() <= hi.array()).all()) ++expected;
+  }
+  EXPECT_GT(expected, 0);
+  EXPECT_EQ(static_cast<int>(map.centres_in_box(lo, hi).size()), expected);
+}
+
+TEST(FieldMapPolar, FieldsGrowTowardThePeripheryAndCoverTheRetina) {
+  const double R = 160.0;
+  const FieldMap map = FieldMap::polar("vm", R, 20, 20);
+  EXPECT_EQ(map.capacity(), 400);
+  // Radius grows monotonically with eccentricity, ring by ring.
+  double last_radius = 0.0;
+  for (int ring = 0; ring < 20; ++ring) {
+    const Field& f = map.field(ring * 20);
+    EXPECT_GE(f.radius, last_radius);
+    last_radius = f.radius;
+  }
+  EXPECT_GT(map.field(19 * 20).radius, 10.0 * map.field(0).radius);
+  // Every point of the retina disc is covered by at least one field (property).
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int tested = 0;
+  while (tested < 2000) {
+    const Eigen::Vector2d p(R * u(rng), R * u(rng));
+    if (p.norm() > R * 0.95) continue;
+    ++tested;
+    EXPECT_FALSE(map.covering(p).empty()) << "uncovered point " << p.transpose();
+  }
+  // More fields per unit area at the centre than in the periphery.
+  const auto centre_fields = map.centres_in_box(Eigen::Vector2d(-20, -20), Eigen::Vector2d(20, 20));
+  const auto edge_fields = map.centres_in_box(Eigen::Vector2d(100, -20), Eigen::Vector2d(140, 20));
+  EXPECT_GT(centre_fields.size(), 4 * edge_fields.size());
+}
+
+TEST(FieldMap, SetMotorMarksLearned) {
+  FieldMap map = grid20();
+  EXPECT_EQ(map.learned_count(), 0);
+  map.set_motor(5, Eigen::Vector2d(0.1, 0.2));
+  map.set_motor(5, Eigen::Vector2d(0.3, 0.4));
+  EXPECT_EQ(map.learned_count(), 1);
+  EXPECT_EQ(map.field(5).uses, 2);
+  EXPECT_EQ(map.field(5).motor, Eigen::VectorXd(Eigen::Vector2d(0.3, 0.4)));
+  map.clear_learning();
+  EXPECT_EQ(map.learned_count(), 0);
+}
+
+TEST(LinkSet, CountsNewAndMultipleLinks) {
+  // Paper 001 Fig. 13: a "new link" is a source field's first link; further links from an already
+  // linked source field are "multiple links".
+  LinkSet links(10);
+  EXPECT_EQ(links.add(3, 7, Eigen::Vector2d(1, 2)), LinkKind::kNew);
+  EXPECT_EQ(links.add(3, 8, Eigen::Vector2d(1, 3)), LinkKind::kMultiple);
+  EXPECT_EQ(links.add(3, 7, Eigen::Vector2d(9, 9)), LinkKind::kExisting);
+  EXPECT_EQ(links.add(4, 7, Eigen::Vector2d(1, 2)), LinkKind::kNew);
+  EXPECT_EQ(links.new_count(), 2);
+  EXPECT_EQ(links.multiple_count(), 1);
+  EXPECT_EQ(links.size(), 3);
+  EXPECT_EQ(links.linked_source_count(), 2);
+  EXPECT_TRUE(links.linked(3, 8));
+  EXPECT_FALSE(links.linked(8, 3));
+  EXPECT_EQ(links.links_from(3).size(), 2u);
+  // The existing link keeps its first motor value.
+  EXPECT_EQ(links.links()[static_cast<std::size_t>(links.links_from(3)[0])].motor,
+            Eigen::VectorXd(Eigen::Vector2d(1, 2)));
+  EXPECT_THROW(links.add(10, 1, Eigen::Vector2d(0, 0)), std::out_of_range);
+}
+
+TEST(MergeMotor, IsTheWeightedMean) {
+  // Closed form: weights 1 and 3 put the result three quarters of the way to the second value.
+  const Eigen::VectorXd m =
+      merge_motor({{1.0, Eigen::Vector2d(0.0, 4.0)}, {3.0, Eigen::Vector2d(4.0, 0.0)}});
+  EXPECT_NEAR(m[0], 3.0, kTight);
+  EXPECT_NEAR(m[1], 1.0, kTight);
+  // A single value merges to itself; the result is invariant to scaling all weights.
+  EXPECT_EQ(merge_motor({{0.2, Eigen::Vector2d(1, 2)}}), Eigen::VectorXd(Eigen::Vector2d(1, 2)));
+  const Eigen::VectorXd scaled =
+      merge_motor({{10.0, Eigen::Vector2d(0.0, 4.0)}, {30.0, Eigen::Vector2d(4.0, 0.0)}});
+  EXPECT_NEAR((scaled - m).norm(), 0.0, kTight);
+  EXPECT_THROW(merge_motor({}), std::invalid_argument);
+  EXPECT_THROW(merge_motor({{0.0, Eigen::Vector2d(1, 2)}}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ontogeny::core
