@@ -1,0 +1,3 @@
+ontogeny_test(perception_tests
+  SOURCES color_blobs_test.cc
+  LIBS ontogeny_perception)
