@@ -1,0 +1,8 @@
+# learning: the papers' algorithms. They see body/, perception/ and core/, never sim/.
+ontogeny_library(ontogeny_learning
+  SOURCES
+    handeye/hand_eye_learner.cc
+    handeye/visual_system.cc
+  PUBLIC_LIBS ontogeny_body ontogeny_perception ontogeny_core)
+
+add_subdirectory(handeye/tests)

@@ -1,0 +1,133 @@
+#pragma once
+// The hand-eye half of paper 001: the visual memory map (VMM), the hand sensory-motor map (HSM),
+// the links between them, and the learning algorithm built on the infant "repeat movement"
+// pattern (Sec. 3.2, Fig. 5 and 6), plus the reaching procedure (Sec. 3.3, Fig. 7).
+//
+// The learner never uses the arm's kinematics: it knows only joint readings, what the eye sees,
+// and the eye's own posture. One learner per arm ("each arm learns separately").
+//
+// Reconstruction of the lost equations (the text kept their prose, not their formulas):
+//  - eq. 1-2 and the HSM scaling: each input dimension is scaled linearly from its joint range to
+//    [0, n-1] (core::FieldMap::grid).
+//  - eq. 3-6: a stimulus activates every field whose radius covers it, with strength 1 - d/r.
+//  - eq. 10-12 (PVS): VMM position = eye posture + VM motor of the retinal position; the VM
+//    field's radius widens it to a square area, and the VMM fields centred in it are selected.
+//  - eq. 13 (merge): strength-weighted mean of the motor values of the activated linked fields.
+//    Each link keeps the joint reading at which it was confirmed (its HSM motor value) and the
+//    VMM position of that moment. The weight of a link is the strength of its VMM field at the
+//    target times its own proximity (1 - d/r, r = VMM field radius) to the target's VMM position.
+//    A single motor value per 10x10 HSM field would cap reach accuracy at a tenth of each joint's
+//    range (~8 cm at the fingertip here); keeping the confirmed reading lets the links, not the
+//    HSM grid, set the accuracy, as the paper's reach rates require.
+
+#include <Eigen/Core>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "body/body.h"
+#include "core/field_map.h"
+#include "learning/handeye/visual_system.h"
+
+namespace ontogeny::learning::handeye {
+
+struct HandEyeOptions {
+  std::string arm_group = "left_arm";
+  std::string touch_sensor = "left_touch";
+  int vmm_size = 20;             // VMM capacity per side (paper: 20x20 over eye pan/tilt)
+  int hsm_size = 10;             // HSM capacity per side (paper: 10x10 over the two arm joints)
+  double vmm_radius_cells = 1.0; // field radius in cells: 1 reaches the neighbouring centres
+  double hsm_radius_cells = 1.0;
+  double repeat_amplitude = 0.35;  // rad: largest joint change of repeat-movement step 2
+  double arm_tolerance = 0.01;     // rad
+  double arm_timeout = 3.0;        // s
+};
+
+enum class MovementKind {
+  kRepeated,  // no link predicted the hand: the eye followed it and a repeat movement ran
+  kIgnored,   // a link between the eye's and the hand's current fields predicted it
+  kUnseen,    // the hand's movement was not seen (out of view or too small)
+};
+
+struct MovementOutcome {
+  MovementKind kind = MovementKind::kUnseen;
+  bool link_made = false;
+  core::LinkKind link_kind = core::LinkKind::kExisting;
+  bool confirmed = false;  // step 3 brought the eye back to the field of step 1
+};
+
+struct ReachOutcome {
+  bool seen = false;       // the VS found the new stimulus
+  bool fixated = false;
+  bool linked = false;     // some linked VMM field covered it: a reach was made
+  bool touched = false;    // the fingertip probe felt contact during the reach
+  Eigen::VectorXd joint_target;  // merged HSM motor value, when linked
+};
+
+// Short-term memory of the repeat movement: where eye and hand were at each step (Sec. 3.2.1).
+struct MemoryEntry {
+  Eigen::Vector2d vmm_position;
+  int vmm_field = -1;
+  Eigen::VectorXd joints;
+  int hsm_field = -1;
+};
+
+// Link bookkeeping beyond core::LinkSet: where each link was confirmed, in eye space.
+struct LinkRecord {
+  int vmm_field = -1;
+  int hsm_field = -1;
+  Eigen::Vector2d vmm_position;
+  Eigen::VectorXd joints;
+  int movement = 0;  // 1-based movement index that made it
+};
+
+class HandEyeLearner {
+ public:
+  HandEyeLearner(body::Body& body, VisualSystem& vision, HandEyeOptions options);
+
+  // One random hand movement and the learning of Fig. 5. `movement` is the 1-based index, kept
+  // with each link for the figures.
+  MovementOutcome learn_movement(std::mt19937_64& rng, int movement);
+
+  // The reaching procedure of Fig. 7 for a stimulus that appeared between `before` and now.
+  ReachOutcome reach(const std::vector<Stimulus>& before);
+
+  // Moves the arm to a joint posture (used by experiments to park it).
+  void move_arm(const Eigen::VectorXd& joints);
+
+  const core::FieldMap& vmm() const { return vmm_; }
+  const core::FieldMap& hsm() const { return hsm_; }
+  const core::LinkSet& links() const { return links_; }
+  const std::vector<LinkRecord>& link_records() const { return records_; }
+  const std::vector<MemoryEntry>& short_term_memory() const { return memory_; }
+  const HandEyeOptions& options() const { return options_; }
+  int repeated() const { return repeated_; }
+  int ignored() const { return ignored_; }
+  int unseen() const { return unseen_; }
+
+  // Whether a link predicts a hand seen at VMM area `vmm_fields` with joints `joints`.
+  bool predicted(const std::vector<int>& vmm_fields, const Eigen::VectorXd& joints) const;
+  // Eq. 13 over the links of the VMM fields covering `vmm_position`; nullopt if none is linked.
+  std::optional<Eigen::VectorXd> linked_motor(const Eigen::Vector2d& vmm_position) const;
+
+ private:
+  // Moves the arm, lets the eye see what changed, and fixates it: one step of the repeat movement.
+  std::optional<MemoryEntry> move_and_follow(const Eigen::VectorXd& joints);
+  MemoryEntry remember(const Eigen::Vector2d& vmm_position, const Eigen::VectorXd& joints) const;
+  std::vector<int> pvs_area(const Eigen::Vector2d& eye, const Eigen::Vector2d& retina) const;
+
+  body::Body& body_;
+  VisualSystem& vision_;
+  HandEyeOptions options_;
+  core::FieldMap vmm_;
+  core::FieldMap hsm_;
+  core::LinkSet links_;
+  std::vector<LinkRecord> records_;  // parallel to links_.links()
+  std::vector<MemoryEntry> memory_;
+  int repeated_ = 0;
+  int ignored_ = 0;
+  int unseen_ = 0;
+};
+
+}  // namespace ontogeny::learning::handeye

@@ -1,0 +1,3 @@
+ontogeny_test(handeye_learning_tests
+  SOURCES hand_eye_test.cc
+  LIBS ontogeny_learning)

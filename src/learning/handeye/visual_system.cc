@@ -1,0 +1,243 @@
+#include "learning/handeye/visual_system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "body/motion.h"
+
+namespace ontogeny::learning::handeye {
+namespace {
+
+// The retina map reaches the image corners.
+double retina_radius(const body::CameraIntrinsics& k) {
+  return std::hypot(k.width / 2.0, k.height / 2.0);
+}
+
+}  // namespace
+
+VisualSystem::VisualSystem(body::Body& body, VisualSystemOptions options)
+    : body_(body),
+      options_(std::move(options)),
+      vm_(core::FieldMap::polar("VM", retina_radius(body.camera_intrinsics(options_.camera)),
+                                options_.vm_rings, options_.vm_sectors, options_.vm_overlap)),
+      vm_quality_(static_cast<std::size_t>(vm_.capacity()), INFINITY) {
+  const body::CameraIntrinsics k = body_.camera_intrinsics(options_.camera);
+  centre_ = {k.cx, k.cy};
+  if (eye_group().size() != 2) {
+    throw std::invalid_argument("VisualSystem: eye group '" + options_.eye_group +
+                                "' must have 2 joints (pan, tilt)");
+  }
+}
+
+const body::JointGroupInfo& VisualSystem::eye_group() const {
+  return body_.joint_group(options_.eye_group);
+}
+
+Eigen::Vector2d VisualSystem::eye_posture() const {
+  return body_.joint_positions(options_.eye_group);
+}
+
+std::vector<Stimulus> VisualSystem::look() {
+  const body::ImageRGB image = body_.capture_rgb(options_.camera);
+  ++frames_;
+  std::vector<Stimulus> out;
+  for (const perception::Blob& b :
+       perception::find_color_blobs(image, options_.target_colour, options_.min_blob_area)) {
+    // Blob centroids are pixel indices; a pixel's centre lies half a pixel in.
+    out.push_back({b.centroid + Eigen::Vector2d(0.5, 0.5) - centre_, b.area});
+  }
+  return out;
+}
+
+std::vector<Stimulus> VisualSystem::changes(const std::vector<Stimulus>& before,
+                                            const std::vector<Stimulus>& after) const {
+  std::vector<Stimulus> out;
+  for (const Stimulus& a : after) {
+    const bool seen = std::any_of(before.begin(), before.end(), [&](const Stimulus& b) {
+      return (a.retina - b.retina).norm() <= options_.new_blob_match_px;
+    });
+    if (!seen) out.push_back(a);
+  }
+  return out;
+}
+
+bool VisualSystem::in_fovea(const Eigen::Vector2d& retina) const {
+  return retina.norm() <= options_.fovea_radius_px;
+}
+
+void VisualSystem::move_eye_by(const Eigen::Vector2d& delta) {
+  body::MoveOptions move;
+  move.tolerance = options_.eye_tolerance;
+  move.settle_speed = 0.02;
+  move.timeout = 1.0;
+  body::move_joints(body_, options_.eye_group, eye_posture() + delta, move);
+}
+
+void VisualSystem::record_sample(const Eigen::Vector2d& retina, const Eigen::Vector2d& motor,
+                                 double quality) {
+  // A field answers for its whole patch, so a sample taken off-centre errs by that offset too.
+  const int i = vm_.nearest(retina);
+  const double error = quality + (vm_.field(i).centre - retina).norm();
+  auto& best = vm_quality_[static_cast<std::size_t>(i)];
+  if (error < best) {
+    best = error;
+    vm_.set_motor(i, motor);
+  }
+}
+
+BabbleStats VisualSystem::learn_by_babbling(int movements, int refinements, std::mt19937_64& rng) {
+  BabbleStats stats;
+  const body::JointGroupInfo& eye = eye_group();
+  std::uniform_real_distribution<double> log_step(std::log(0.01), std::log(0.45));  // 0.6..26 deg
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * std::numbers::pi);
+
+  // Phase 1: random saccades of every size. A stimulus seen at b before a movement m and at a
+  // after it says that m shifts the retina by (a - b); so m would have centred a stimulus at
+  // (b - a). That holds exactly for a pure image translation and approximately for a rotating
+  // camera, the better the nearer a is to the centre: |a| is the sample's quality.
+  std::vector<Stimulus> before = look();
+  for (int k = 0; k < movements; ++k) {
+    const double step = std::exp(log_step(rng));
+    const double phi = angle(rng);
+    const Eigen::Vector2d start = eye_posture();
+    Eigen::Vector2d target = start + step * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+    target = target.cwiseMax(eye.lower).cwiseMin(eye.upper);
+    move_eye_by(target - start);
+    const Eigen::Vector2d moved = eye_posture() - start;
+    std::vector<Stimulus> after = look();
+    ++stats.movements;
+
+    // Every stimulus shifts by nearly the same vector: take the shift most pairs agree on.
+    int best_inliers = 0;
+    Eigen::Vector2d best_shift = Eigen::Vector2d::Zero();
+    for (const Stimulus& b : before) {
+      for (const Stimulus& a : after) {
+        const Eigen::Vector2d shift = a.retina - b.retina;
+        const double tolerance = 3.0 + 0.25 * shift.norm();
+        int inliers = 0;
+        for (const Stimulus& b2 : before) {
+          for (const Stimulus& a2 : after) {
+            if ((a2.retina - b2.retina - shift).norm() < tolerance) ++inliers;
+          }
+        }
+        if (inliers > best_inliers) {
+          best_inliers = inliers;
+          best_shift = shift;
+        }
+      }
+    }
+    // One stimulus on each side is unambiguous; otherwise require agreement of two.
+    const bool trusted = best_inliers >= 2 || (before.size() == 1 && after.size() == 1);
+    if (trusted) {
+      for (const Stimulus& b : before) {
+        for (const Stimulus& a : after) {
+          const Eigen::Vector2d shift = a.retina - b.retina;
+          if ((shift - best_shift).norm() >= 3.0 + 0.25 * best_shift.norm()) continue;
+          record_sample(b.retina - a.retina, moved, a.retina.norm());
+          ++stats.samples;
+        }
+      }
+    }
+    before = std::move(after);
+  }
+
+  // Phase 2: directed saccades. The residual r a saccade leaves is itself corrected by the VM,
+  // so motor + VM(r) is a better value for the field that made the saccade.
+  for (int k = 0; k < refinements; ++k) {
+    const std::vector<Stimulus> seen = look();
+    if (seen.empty()) {
+      move_eye_by(-eye_posture());  // look back to the middle
+      continue;
+    }
+    std::uniform_int_distribution<std::size_t> pick(0, seen.size() - 1);
+    const Eigen::Vector2d x = seen[pick(rng)].retina;
+    const auto motor = saccade_motor(x);
+    if (!motor || in_fovea(x)) continue;
+    move_eye_by(*motor);
+    const std::vector<Stimulus> now = look();
+    if (now.empty()) continue;
+    const auto nearest = std::min_element(now.begin(), now.end(), [](const auto& a, const auto& b) {
+      return a.retina.norm() < b.retina.norm();
+    });
+    const Eigen::Vector2d r = nearest->retina;
+    if (r.norm() > 0.5 * x.norm()) continue;  // probably not the same stimulus
+    const auto correction = saccade_motor(r);
+    if (!correction) continue;
+    record_sample(x, *motor + *correction, 0.2 * r.norm());
+    ++stats.samples;
+  }
+  stats.fields_learned = vm_.learned_count();
+  return stats;
+}
+
+std::optional<Eigen::Vector2d> VisualSystem::saccade_motor(const Eigen::Vector2d& retina) const {
+  std::vector<core::WeightedMotor> values;
+  for (const core::Activation& a : vm_.covering(retina)) {
+    const core::Field& f = vm_.field(a.field);
+    if (f.learned) values.push_back({a.strength, f.motor});
+  }
+  if (!values.empty()) return core::merge_motor(values);
+  // No learned field covers the point: a coarse saccade from the nearest learned one nearby.
+  int best = -1;
+  double best_d = INFINITY;
+  for (int i = 0; i < vm_.capacity(); ++i) {
+    const core::Field& f = vm_.field(i);
+    if (!f.learned) continue;
+    const double d = (f.centre - retina).norm();
+    if (d < 2.0 * f.radius && d < best_d) {
+      best = i;
+      best_d = d;
+    }
+  }
+  if (best < 0) return std::nullopt;
+  return Eigen::Vector2d(vm_.field(best).motor);
+}
+
+double VisualSystem::pvs_half_width(const Eigen::Vector2d& retina) const {
+  for (const core::Activation& a : vm_.covering(retina)) {
+    const core::Field& f = vm_.field(a.field);
+    if (!f.learned) continue;
+    // rad per px of this field: its motor over its eccentricity.
+    const double gain = f.motor.norm() / std::max(f.centre.norm(), 1.0);
+    return f.radius * gain;
+  }
+  return 0.0;
+}
+
+std::optional<Eigen::Vector2d> VisualSystem::pvs(const Eigen::Vector2d& eye,
+                                                 const Eigen::Vector2d& retina) const {
+  // Paper 001 Sec. 5: "the retinotopic position and the eye position are simply summed".
+  const auto motor = saccade_motor(retina);
+  if (!motor) return std::nullopt;
+  return Eigen::Vector2d(eye + *motor);
+}
+
+Fixation VisualSystem::fixate(const Eigen::Vector2d& retina) {
+  Fixation out;
+  Eigen::Vector2d x = retina;
+  bool lost = false;
+  while (!in_fovea(x) && out.saccades < options_.max_saccades) {
+    const auto motor = saccade_motor(x);
+    if (!motor) break;
+    move_eye_by(*motor);
+    ++out.saccades;
+    const std::vector<Stimulus> seen = look();
+    if (seen.empty()) {
+      lost = true;
+      break;
+    }
+    // After a saccade the target should be the stimulus nearest the centre.
+    x = std::min_element(seen.begin(), seen.end(), [](const auto& a, const auto& b) {
+          return a.retina.norm() < b.retina.norm();
+        })->retina;
+  }
+  out.fixated = !lost && in_fovea(x);
+  out.eye = eye_posture();
+  out.residual = x;
+  const auto refined = pvs(out.eye, x);
+  out.vmm_position = refined && !lost ? *refined : out.eye;
+  return out;
+}
+
+}  // namespace ontogeny::learning::handeye
