@@ -1,0 +1,86 @@
+#include "sim/handeye_platform.h"
+
+#include <cmath>
+#include <locale>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/model_template.h"
+
+namespace ontogeny::sim {
+
+namespace {
+
+// Locale-independent, round-trippable number text for MJCF.
+std::string number(double x) {
+  std::ostringstream out;
+  out.imbue(std::locale::classic());
+  out.precision(17);
+  out << x;
+  return out.str();
+}
+
+std::string check_range(const char* field, double value, double lo, double hi) {
+  if (!(value >= lo && value <= hi)) {
+    std::ostringstream msg;
+    msg << field << " = " << value << " is out of range; expected " << lo << " .. " << hi;
+    return msg.str();
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string HandEyePlatformParams::validate() const {
+  for (const std::string& problem : {
+           check_range("upper_arm_length", upper_arm_length, 0.05, 1.0),
+           check_range("forearm_length", forearm_length, 0.05, 1.0),
+           check_range("arm_separation", arm_separation, 0.05, 2.0),
+           check_range("camera_height", camera_height, 0.3, 5.0),
+           check_range("camera_y", camera_y, -1.0, 2.0),
+           check_range("camera_fovy", camera_fovy, 5.0, 150.0),
+           check_range("object_radius", object_radius, 0.005, 0.2),
+           check_range("eye_pan_range_deg", eye_pan_range_deg, 0.5, 80.0),
+           check_range("eye_tilt_range_deg", eye_tilt_range_deg, 0.5, 80.0),
+           check_range("image_width", image_width, 8, 4096),
+           check_range("image_height", image_height, 8, 4096),
+           check_range("control_period", control_period, 0.002, 1.0),
+       }) {
+    if (!problem.empty()) return problem;
+  }
+  return "";
+}
+
+std::unique_ptr<MujocoBody> make_handeye_platform(const HandEyePlatformParams& p) {
+  if (const std::string problem = p.validate(); !problem.empty()) {
+    throw std::invalid_argument("hand-eye platform: " + problem);
+  }
+  const double deg = M_PI / 180.0;
+  const std::map<std::string, std::string> values = {
+      {"upper_arm_length", number(p.upper_arm_length)},
+      {"forearm_length", number(p.forearm_length)},
+      {"shoulder_x", number(0.5 * p.arm_separation)},
+      {"camera_height", number(p.camera_height)},
+      {"camera_y", number(p.camera_y)},
+      {"camera_fovy", number(p.camera_fovy)},
+      {"object_radius", number(p.object_radius)},
+      {"eye_pan_range_deg", number(p.eye_pan_range_deg)},
+      {"eye_tilt_range_deg", number(p.eye_tilt_range_deg)},
+      {"eye_pan_range_rad", number(p.eye_pan_range_deg * deg)},
+      {"eye_tilt_range_rad", number(p.eye_tilt_range_deg * deg)},
+  };
+  const std::string xml = render_model_template(models_dir() / "handeye" / "platform.xml", values);
+
+  namespace n = handeye_names;
+  BodySpec spec;
+  spec.groups = {{n::kLeftArm, {n::kLeftShoulder, n::kLeftElbow}},
+                 {n::kRightArm, {n::kRightShoulder, n::kRightElbow}},
+                 {n::kEye, {n::kEyePan, n::kEyeTilt}}};
+  spec.cameras = {{n::kEyeCamera, p.image_width, p.image_height}};
+  spec.touch_sensors = {n::kLeftTouch, n::kRightTouch};
+  spec.control_period = p.control_period;
+  return MujocoBody::from_xml(xml, spec);
+}
+
+}  // namespace ontogeny::sim

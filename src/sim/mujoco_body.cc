@@ -1,0 +1,540 @@
+#include "sim/mujoco_body.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <sstream>
+#include <utility>
+
+#include "sim/offscreen_renderer.h"
+
+namespace ontogeny::sim {
+
+namespace {
+
+// Joint speeds above this (rad/s or m/s) mean the simulation has blown up, not that it moves.
+constexpr double kAbsurdSpeed = 1e3;
+
+// MuJoCo's default warning handler prints and appends to MUJOCO_LOG.TXT in the working directory;
+// we detect warnings through mjData::warning and report them as PhysicsError instead, so keep the
+// last text for the message and stay quiet.
+thread_local std::string g_last_warning;
+void capture_warning(const char* msg) { g_last_warning = msg ? msg : ""; }
+void install_mujoco_hooks() {
+  static std::once_flag once;
+  std::call_once(once, [] { mju_user_warning = capture_warning; });
+}
+
+const char* warning_name(int i) {
+  switch (i) {
+    case mjWARN_INERTIA:
+      return "INERTIA (singular inertia matrix)";
+    case mjWARN_CONTACTFULL:
+      return "CONTACTFULL (too many contacts)";
+    case mjWARN_CNSTRFULL:
+      return "CNSTRFULL (too many constraints)";
+    case mjWARN_VGEOMFULL:
+      return "VGEOMFULL (too many visual geoms)";
+    case mjWARN_BADQPOS:
+      return "BADQPOS (bad number in qpos)";
+    case mjWARN_BADQVEL:
+      return "BADQVEL (bad number in qvel)";
+    case mjWARN_BADQACC:
+      return "BADQACC (bad number in qacc)";
+    case mjWARN_BADCTRL:
+      return "BADCTRL (bad number in ctrl)";
+    default:
+      return "unknown";
+  }
+}
+
+std::string join(const std::vector<std::string>& names) {
+  if (names.empty()) return "(none)";
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+std::vector<std::string> model_names(const mjModel* m, mjtObj type, int count) {
+  std::vector<std::string> names;
+  for (int i = 0; i < count; ++i) {
+    const char* n = mj_id2name(m, type, i);
+    if (n && *n) names.emplace_back(n);
+  }
+  return names;
+}
+
+int count_of(const mjModel* m, mjtObj type) {
+  switch (type) {
+    case mjOBJ_BODY:
+      return m->nbody;
+    case mjOBJ_JOINT:
+      return m->njnt;
+    case mjOBJ_GEOM:
+      return m->ngeom;
+    case mjOBJ_SITE:
+      return m->nsite;
+    case mjOBJ_CAMERA:
+      return m->ncam;
+    case mjOBJ_SENSOR:
+      return m->nsensor;
+    default:
+      return 0;
+  }
+}
+
+struct Group {
+  body::JointGroupInfo info;
+  std::vector<int> qpos_adr;
+  std::vector<int> dof_adr;
+  std::vector<int> actuator;
+  Eigen::VectorXd setpoint;
+  Eigen::VectorXd rate;                    // rad/s; zero when position-commanded
+  Eigen::VectorXd ctrl_lower, ctrl_upper;  // joint range intersected with ctrlrange
+};
+
+struct Camera {
+  CameraSpec spec;
+  int id = -1;
+};
+
+struct Sensor {
+  std::string name;
+  int adr = -1;
+};
+
+}  // namespace
+
+struct MujocoBody::Impl {
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  BodySpec spec;
+  std::vector<Group> groups;
+  std::vector<Camera> cameras;
+  std::vector<Sensor> sensors;
+  std::unique_ptr<OffscreenRenderer> renderer;
+  std::uint64_t steps = 0;
+  int warnings_seen[mjNWARNING] = {};
+
+  ~Impl() {
+    renderer.reset();
+    if (d) mj_deleteData(d);
+    if (m) mj_deleteModel(m);
+  }
+
+  template <class T>
+  const T& find(const std::vector<T>& items, std::string_view name, const char* kind) const {
+    for (const auto& item : items) {
+      if (name_of(item) == name) return item;
+    }
+    std::vector<std::string> names;
+    for (const auto& item : items) names.push_back(name_of(item));
+    throw body::UnknownNameError("unknown " + std::string(kind) + " '" + std::string(name) +
+                                 "'; this body has: " + join(names));
+  }
+  template <class T>
+  T& find(std::vector<T>& items, std::string_view name, const char* kind) {
+    return const_cast<T&>(std::as_const(*this).find(std::as_const(items), name, kind));
+  }
+  static const std::string& name_of(const Group& g) { return g.info.name; }
+  static const std::string& name_of(const Camera& c) { return c.spec.name; }
+  static const std::string& name_of(const Sensor& s) { return s.name; }
+
+  // Id of a model object by name, or UnknownNameError listing those of that kind.
+  int id(mjtObj type, std::string_view name, const char* kind) const {
+    const int i = mj_name2id(m, type, std::string(name).c_str());
+    if (i < 0) {
+      throw body::UnknownNameError("the model has no " + std::string(kind) + " '" +
+                                   std::string(name) +
+                                   "'; it has: " + join(model_names(m, type, count_of(m, type))));
+    }
+    return i;
+  }
+
+  void apply_setpoints() {
+    for (const auto& g : groups) {
+      for (int j = 0; j < g.info.size(); ++j) d->ctrl[g.actuator[j]] = g.setpoint[j];
+    }
+  }
+
+  void reset_state() {
+    mj_resetData(m, d);
+    for (auto& g : groups) {
+      for (int j = 0; j < g.info.size(); ++j) {
+        g.setpoint[j] = std::clamp(d->qpos[g.qpos_adr[j]], g.ctrl_lower[j], g.ctrl_upper[j]);
+      }
+      g.rate.setZero();
+    }
+    apply_setpoints();
+    mj_forward(m, d);
+    for (int i = 0; i < mjNWARNING; ++i) warnings_seen[i] = d->warning[i].number;
+  }
+
+  // Throws PhysicsError if the step that began at `t_before` left the state untrustworthy.
+  void check_state(double t_before) {
+    auto fail = [&](const std::string& what) {
+      std::ostringstream msg;
+      msg << "physics failure in step " << steps << " (body time " << t_before << " s): " << what;
+      throw body::PhysicsError(msg.str());
+    };
+    for (int i = 0; i < mjNWARNING; ++i) {
+      if (d->warning[i].number != warnings_seen[i]) {
+        warnings_seen[i] = d->warning[i].number;
+        fail(std::string("MuJoCo warning ") + warning_name(i) + ", index " +
+             std::to_string(d->warning[i].lastinfo) + ": " + g_last_warning);
+      }
+    }
+    for (int i = 0; i < m->nq; ++i) {
+      if (!std::isfinite(d->qpos[i])) fail("qpos[" + std::to_string(i) + "] is not finite");
+    }
+    for (int i = 0; i < m->nv; ++i) {
+      if (!std::isfinite(d->qvel[i])) fail("qvel[" + std::to_string(i) + "] is not finite");
+      if (!std::isfinite(d->qacc[i])) fail("qacc[" + std::to_string(i) + "] is not finite");
+      if (std::abs(d->qvel[i]) > kAbsurdSpeed) {
+        fail("qvel[" + std::to_string(i) + "] = " + std::to_string(d->qvel[i]) +
+             " exceeds the plausible limit " + std::to_string(kAbsurdSpeed));
+      }
+    }
+  }
+
+  OffscreenRenderer& get_renderer() {
+    if (!renderer) {
+      int w = 1, h = 1;
+      for (const auto& c : cameras) {
+        w = std::max(w, c.spec.width);
+        h = std::max(h, c.spec.height);
+      }
+      renderer = std::make_unique<OffscreenRenderer>(m, w, h);
+    }
+    return *renderer;
+  }
+};
+
+MujocoBody::MujocoBody(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+MujocoBody::~MujocoBody() = default;
+
+std::unique_ptr<MujocoBody> MujocoBody::from_xml(const std::string& mjcf, const BodySpec& spec) {
+  install_mujoco_hooks();
+  auto impl = std::make_unique<Impl>();
+  impl->spec = spec;
+
+  // Compile from memory through MuJoCo's virtual file system (no temp files).
+  {
+    auto vfs = std::make_unique<mjVFS>();  // ~2 MB: keep it off the stack
+    mj_defaultVFS(vfs.get());
+    const char* file = "ontogeny_model.xml";
+    if (mj_makeEmptyFileVFS(vfs.get(), file, static_cast<int>(mjcf.size())) != 0) {
+      throw ModelError("MuJoCo: cannot make a virtual file for the model");
+    }
+    const int index = mj_findFileVFS(vfs.get(), file);
+    std::memcpy(vfs->filedata[index], mjcf.data(), mjcf.size());
+    char error[1024] = "";
+    impl->m = mj_loadXML(file, vfs.get(), error, sizeof(error));
+    mj_deleteVFS(vfs.get());
+    if (!impl->m) throw ModelError(std::string("MuJoCo cannot load the model: ") + error);
+  }
+  mjModel* m = impl->m;
+  impl->d = mj_makeData(m);
+  if (!impl->d) throw ModelError("MuJoCo: cannot allocate mjData");
+
+  // The control period must be a whole number of physics steps.
+  const double ratio = spec.control_period / m->opt.timestep;
+  if (!(spec.control_period > 0) || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+    throw ModelError("control_period " + std::to_string(spec.control_period) +
+                     " s is not a positive multiple of the model timestep " +
+                     std::to_string(m->opt.timestep) + " s");
+  }
+
+  // Joint groups: each joint scalar and driven by a position servo.
+  const auto joints = model_names(m, mjOBJ_JOINT, m->njnt);
+  for (const auto& gs : spec.groups) {
+    Group g;
+    g.info.name = gs.name;
+    g.info.joints = gs.joints;
+    const int n = static_cast<int>(gs.joints.size());
+    g.info.lower.resize(n);
+    g.info.upper.resize(n);
+    g.ctrl_lower.resize(n);
+    g.ctrl_upper.resize(n);
+    g.setpoint.setZero(n);
+    g.rate.setZero(n);
+    for (int j = 0; j < n; ++j) {
+      const std::string& jn = gs.joints[j];
+      const int jid = mj_name2id(m, mjOBJ_JOINT, jn.c_str());
+      if (jid < 0) {
+        throw ModelError("joint group '" + gs.name + "': the model has no joint '" + jn +
+                         "'; it has: " + join(joints));
+      }
+      if (m->jnt_type[jid] != mjJNT_HINGE && m->jnt_type[jid] != mjJNT_SLIDE) {
+        throw ModelError("joint group '" + gs.name + "': joint '" + jn +
+                         "' is not a hinge or slide joint");
+      }
+      if (!m->jnt_limited[jid]) {
+        throw ModelError("joint group '" + gs.name + "': joint '" + jn + "' has no range");
+      }
+      int act = -1;
+      for (int a = 0; a < m->nu; ++a) {
+        if (m->actuator_trntype[a] == mjTRN_JOINT && m->actuator_trnid[2 * a] == jid) act = a;
+      }
+      // A <position> actuator: fixed gain kp, affine bias -kp * q.
+      const bool is_position =
+          act >= 0 && m->actuator_gaintype[act] == mjGAIN_FIXED &&
+          m->actuator_biastype[act] == mjBIAS_AFFINE && m->actuator_gainprm[act * mjNGAIN] > 0 &&
+          m->actuator_biasprm[act * mjNBIAS + 1] == -m->actuator_gainprm[act * mjNGAIN];
+      if (!is_position) {
+        throw ModelError("joint group '" + gs.name + "': joint '" + jn +
+                         "' is not driven by a <position> actuator");
+      }
+      g.qpos_adr.push_back(m->jnt_qposadr[jid]);
+      g.dof_adr.push_back(m->jnt_dofadr[jid]);
+      g.actuator.push_back(act);
+      g.info.lower[j] = m->jnt_range[2 * jid];
+      g.info.upper[j] = m->jnt_range[2 * jid + 1];
+      g.ctrl_lower[j] = g.info.lower[j];
+      g.ctrl_upper[j] = g.info.upper[j];
+      if (m->actuator_ctrllimited[act]) {
+        g.ctrl_lower[j] = std::max(g.ctrl_lower[j], m->actuator_ctrlrange[2 * act]);
+        g.ctrl_upper[j] = std::min(g.ctrl_upper[j], m->actuator_ctrlrange[2 * act + 1]);
+      }
+      if (!(g.ctrl_lower[j] < g.ctrl_upper[j])) {
+        throw ModelError("joint group '" + gs.name + "': joint '" + jn +
+                         "' has an empty range (joint range and actuator ctrlrange disagree?)");
+      }
+    }
+    impl->groups.push_back(std::move(g));
+  }
+
+  for (const auto& cs : spec.cameras) {
+    const int cid = mj_name2id(m, mjOBJ_CAMERA, cs.name.c_str());
+    if (cid < 0) {
+      throw ModelError("the model has no camera '" + cs.name +
+                       "'; it has: " + join(model_names(m, mjOBJ_CAMERA, m->ncam)));
+    }
+    if (cs.width <= 0 || cs.height <= 0) {
+      throw ModelError("camera '" + cs.name + "': image size " + std::to_string(cs.width) + "x" +
+                       std::to_string(cs.height) + " is not positive");
+    }
+    impl->cameras.push_back({cs, cid});
+  }
+
+  for (const auto& sn : spec.touch_sensors) {
+    const int sid = mj_name2id(m, mjOBJ_SENSOR, sn.c_str());
+    if (sid < 0) {
+      throw ModelError("the model has no sensor '" + sn +
+                       "'; it has: " + join(model_names(m, mjOBJ_SENSOR, m->nsensor)));
+    }
+    if (m->sensor_type[sid] != mjSENS_TOUCH) {
+      throw ModelError("sensor '" + sn + "' is not a <touch> sensor");
+    }
+    impl->sensors.push_back({sn, m->sensor_adr[sid]});
+  }
+
+  impl->reset_state();
+  return std::unique_ptr<MujocoBody>(new MujocoBody(std::move(impl)));
+}
+
+// --- joints --------------------------------------------------------------------------------------
+
+std::vector<std::string> MujocoBody::joint_group_names() const {
+  std::vector<std::string> names;
+  for (const auto& g : impl_->groups) names.push_back(g.info.name);
+  return names;
+}
+
+const body::JointGroupInfo& MujocoBody::joint_group(std::string_view group) const {
+  return impl_->find(impl_->groups, group, "joint group").info;
+}
+
+Eigen::VectorXd MujocoBody::joint_positions(std::string_view group) const {
+  const Group& g = impl_->find(impl_->groups, group, "joint group");
+  Eigen::VectorXd q(g.info.size());
+  for (int j = 0; j < q.size(); ++j) q[j] = impl_->d->qpos[g.qpos_adr[j]];
+  return q;
+}
+
+Eigen::VectorXd MujocoBody::joint_velocities(std::string_view group) const {
+  const Group& g = impl_->find(impl_->groups, group, "joint group");
+  Eigen::VectorXd v(g.info.size());
+  for (int j = 0; j < v.size(); ++j) v[j] = impl_->d->qvel[g.dof_adr[j]];
+  return v;
+}
+
+namespace {
+void check_command(const Group& g, const Eigen::VectorXd& x, const char* what) {
+  if (x.size() != g.info.size()) {
+    throw std::invalid_argument(std::string(what) + " for joint group '" + g.info.name +
+                                "': expected " + std::to_string(g.info.size()) + " values, got " +
+                                std::to_string(x.size()));
+  }
+  if (!x.allFinite()) {
+    throw std::invalid_argument(std::string(what) + " for joint group '" + g.info.name +
+                                "' contains a non-finite value");
+  }
+}
+}  // namespace
+
+void MujocoBody::command_positions(std::string_view group, const Eigen::VectorXd& q) {
+  Group& g = impl_->find(impl_->groups, group, "joint group");
+  check_command(g, q, "position command");
+  g.setpoint = q.cwiseMax(g.ctrl_lower).cwiseMin(g.ctrl_upper);
+  g.rate.setZero();
+  impl_->apply_setpoints();
+}
+
+void MujocoBody::command_velocities(std::string_view group, const Eigen::VectorXd& qdot) {
+  Group& g = impl_->find(impl_->groups, group, "joint group");
+  check_command(g, qdot, "velocity command");
+  g.rate = qdot;
+}
+
+// --- cameras -------------------------------------------------------------------------------------
+
+std::vector<std::string> MujocoBody::camera_names() const {
+  std::vector<std::string> names;
+  for (const auto& c : impl_->cameras) names.push_back(c.spec.name);
+  return names;
+}
+
+body::CameraIntrinsics MujocoBody::camera_intrinsics(std::string_view camera) const {
+  const Camera& c = impl_->find(impl_->cameras, camera, "camera");
+  body::CameraIntrinsics k;
+  k.width = c.spec.width;
+  k.height = c.spec.height;
+  // MuJoCo's fovy is the full vertical field of view in degrees; pixels are square.
+  const double fovy = impl_->m->cam_fovy[c.id] * M_PI / 180.0;
+  k.fy = 0.5 * k.height / std::tan(0.5 * fovy);
+  k.fx = k.fy;
+  k.cx = 0.5 * k.width;
+  k.cy = 0.5 * k.height;
+  return k;
+}
+
+body::ImageRGB MujocoBody::capture_rgb(std::string_view camera) {
+  const Camera& c = impl_->find(impl_->cameras, camera, "camera");
+  body::ImageRGB image(c.spec.width, c.spec.height);
+  impl_->get_renderer().render(impl_->m, impl_->d, c.id, c.spec.width, c.spec.height,
+                               image.pixels.data(), nullptr);
+  return image;
+}
+
+body::DepthImage MujocoBody::capture_depth(std::string_view camera) {
+  const Camera& c = impl_->find(impl_->cameras, camera, "camera");
+  OffscreenRenderer& r = impl_->get_renderer();
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(c.spec.width) * c.spec.height * 3);
+  body::DepthImage depth;
+  depth.width = c.spec.width;
+  depth.height = c.spec.height;
+  depth.metres.resize(static_cast<std::size_t>(c.spec.width) * c.spec.height);
+  r.render(impl_->m, impl_->d, c.id, c.spec.width, c.spec.height, rgb.data(), depth.metres.data());
+  // The depth buffer holds window z in [0,1], hyperbolic in distance; invert the perspective
+  // projection: z = n / (1 - b (1 - n/f)). b = 1 is the far plane: nothing there.
+  const double n = r.znear(), f = r.zfar();
+  for (float& b : depth.metres) {
+    b = b >= 1.0f ? 0.0f : static_cast<float>(n / (1.0 - b * (1.0 - n / f)));
+  }
+  return depth;
+}
+
+// --- touch ---------------------------------------------------------------------------------------
+
+std::vector<std::string> MujocoBody::touch_sensor_names() const {
+  std::vector<std::string> names;
+  for (const auto& s : impl_->sensors) names.push_back(s.name);
+  return names;
+}
+
+double MujocoBody::touch(std::string_view sensor) const {
+  return impl_->d->sensordata[impl_->find(impl_->sensors, sensor, "touch sensor").adr];
+}
+
+// --- time ----------------------------------------------------------------------------------------
+
+double MujocoBody::time() const { return impl_->d->time; }
+double MujocoBody::control_period() const { return impl_->spec.control_period; }
+double MujocoBody::timestep() const { return impl_->m->opt.timestep; }
+std::uint64_t MujocoBody::physics_steps() const { return impl_->steps; }
+
+void MujocoBody::advance(double seconds) {
+  if (!(seconds >= 0) || !std::isfinite(seconds)) {
+    throw std::invalid_argument("advance: seconds must be finite and >= 0, got " +
+                                std::to_string(seconds));
+  }
+  Impl& s = *impl_;
+  const double dt = s.m->opt.timestep;
+  const long n = std::lround(seconds / dt);
+  // mj_step1 has already run for the current state (mj_forward at reset, the previous loop
+  // otherwise), so step2 + step1 integrates and leaves positions, sites and cameras consistent
+  // with qpos for the readers, at the cost of one mj_step. (Euler integrator only.)
+  for (long i = 0; i < n; ++i) {
+    for (auto& g : s.groups) {
+      if (!g.rate.isZero(0.0)) {
+        g.setpoint = (g.setpoint + g.rate * dt).cwiseMax(g.ctrl_lower).cwiseMin(g.ctrl_upper);
+      }
+    }
+    s.apply_setpoints();
+    const double t_before = s.d->time;
+    mj_step2(s.m, s.d);
+    mj_step1(s.m, s.d);
+    ++s.steps;
+    s.check_state(t_before);
+  }
+}
+
+// --- world access --------------------------------------------------------------------------------
+
+void MujocoBody::reset() { impl_->reset_state(); }
+
+void MujocoBody::set_mocap_position(std::string_view body_name, const Eigen::Vector3d& p_W) {
+  const int b = impl_->id(mjOBJ_BODY, body_name, "body");
+  const int mocap = impl_->m->body_mocapid[b];
+  if (mocap < 0) {
+    throw std::invalid_argument("body '" + std::string(body_name) + "' is not a mocap body");
+  }
+  if (!p_W.allFinite()) throw std::invalid_argument("set_mocap_position: non-finite position");
+  for (int k = 0; k < 3; ++k) impl_->d->mocap_pos[3 * mocap + k] = p_W[k];
+  // Recompute positions, contacts and sensors so readers and the next step see the new pose.
+  mj_forward(impl_->m, impl_->d);
+}
+
+Eigen::Vector3d MujocoBody::site_position(std::string_view site_name) const {
+  const int i = impl_->id(mjOBJ_SITE, site_name, "site");
+  return Eigen::Map<const Eigen::Vector3d>(impl_->d->site_xpos + 3 * i);
+}
+
+Eigen::Vector3d MujocoBody::body_position(std::string_view body_name) const {
+  const int i = impl_->id(mjOBJ_BODY, body_name, "body");
+  return Eigen::Map<const Eigen::Vector3d>(impl_->d->xpos + 3 * i);
+}
+
+bool MujocoBody::in_contact(std::string_view geom_a, std::string_view geom_b) const {
+  const int a = impl_->id(mjOBJ_GEOM, geom_a, "geom");
+  const int b = impl_->id(mjOBJ_GEOM, geom_b, "geom");
+  for (int i = 0; i < impl_->d->ncon; ++i) {
+    const mjContact& c = impl_->d->contact[i];
+    if ((c.geom1 == a && c.geom2 == b) || (c.geom1 == b && c.geom2 == a)) return true;
+  }
+  return false;
+}
+
+std::optional<Eigen::Vector2d> MujocoBody::project_to_pixels(std::string_view camera,
+                                                             const Eigen::Vector3d& p_W) const {
+  const Camera& c = impl_->find(impl_->cameras, camera, "camera");
+  const body::CameraIntrinsics k = camera_intrinsics(camera);
+  // cam_xmat's columns are the camera axes in world; the camera looks along its -z, y up.
+  const Eigen::Vector3d p_WC = Eigen::Map<const Eigen::Vector3d>(impl_->d->cam_xpos + 3 * c.id);
+  const Eigen::Matrix3d R_WC =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(impl_->d->cam_xmat + 9 * c.id);
+  const Eigen::Vector3d p_C = R_WC.transpose() * (p_W - p_WC);
+  const double depth = -p_C.z();
+  if (!(depth > 0)) return std::nullopt;
+  return Eigen::Vector2d(k.cx + k.fx * p_C.x() / depth, k.cy - k.fy * p_C.y() / depth);
+}
+
+std::vector<std::string> MujocoBody::model_joint_names() const {
+  return model_names(impl_->m, mjOBJ_JOINT, impl_->m->njnt);
+}
+
+}  // namespace ontogeny::sim

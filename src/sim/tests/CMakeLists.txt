@@ -1,0 +1,6 @@
+ontogeny_test(sim_tests
+  SOURCES
+    handeye_platform_test.cc
+    model_template_test.cc
+    mujoco_body_test.cc
+  LIBS ontogeny_sim ontogeny_sim_testing)
