@@ -29,9 +29,9 @@ namespace {
 using nlohmann::json;
 
 // Figure sizes in CSS pixels: two charts fit side by side in the 1200 px page.
-constexpr int kChartWidth = 560;
+constexpr int kChartWidth = 544;
 constexpr int kChartHeight = 360;
-constexpr int kFieldMapHeight = 560;
+constexpr int kFieldMapHeight = 544;
 
 constexpr const char* kStyle = R"css(
 :root { color-scheme: light; }
@@ -107,6 +107,7 @@ constexpr const char* kBootstrap = R"js(
     var options = baseOptions(datasets);
     options.scales = { x: linearScale(spec.x), y: linearScale(spec.y) };
     options.interaction = { mode: 'nearest', intersect: false };
+    options.plugins.legend.labels = { usePointStyle: true, pointStyle: 'line' };
     return new Chart(canvas, { type: 'line', data: { datasets: datasets }, options: options });
   }
 
@@ -206,15 +207,18 @@ constexpr const char* kBootstrap = R"js(
     return range;
   }
 
-  // Widens one axis about its centre until a data unit spans equal pixels on both axes. Tick
-  // labels can change the plot area, so it settles over a few passes.
+  // Widens one axis about its centre until a data unit spans equal pixels on both axes. New
+  // ranges can move tick labels and so the plot area; repeat until the scales agree.
   function equalise(chart, range) {
     var cx = (range.x[0] + range.x[1]) / 2, cy = (range.y[0] + range.y[1]) / 2;
     var wx = range.x[1] - range.x[0], wy = range.y[1] - range.y[0];
-    for (var pass = 0; pass < 3; pass++) {
+    for (var pass = 0; pass < 8; pass++) {
       var a = chart.chartArea, w = a.right - a.left, h = a.bottom - a.top;
       if (!(w > 0 && h > 0)) return;
-      var u = Math.max(wx / w, wy / h);  // data units per pixel
+      var sx = chart.scales.x, sy = chart.scales.y;
+      var px = (sx.max - sx.min) / w, py = (sy.max - sy.min) / h;  // data units per pixel
+      if (pass > 0 && Math.abs(px - py) <= 1e-4 * Math.max(px, py)) return;
+      var u = Math.max(wx / w, wy / h);
       var ox = chart.options.scales.x, oy = chart.options.scales.y;
       ox.min = cx - u * w / 2; ox.max = cx + u * w / 2;
       oy.min = cy - u * h / 2; oy.max = cy + u * h / 2;
@@ -226,6 +230,8 @@ constexpr const char* kBootstrap = R"js(
     var range = fieldRange(spec);
     var options = baseOptions([]);
     options.plugins.tooltip = { enabled: false };
+    // Room for the outermost tick labels, so that they do not resize the plot as ranges change.
+    options.layout = { padding: { top: 8, right: 28 } };
     options.scales = {
       x: linearScale(spec.x, { min: range.x[0], max: range.x[1], ticks: { includeBounds: false } }),
       y: linearScale(spec.y, { min: range.y[0], max: range.y[1], ticks: { includeBounds: false } })
