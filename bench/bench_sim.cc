@@ -33,7 +33,7 @@ void BM_PhysicsSteps(benchmark::State& state) {
   state.counters["realtime_factor"] =
       benchmark::Counter(steps * body->timestep(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PhysicsSteps)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PhysicsSteps)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 void BM_CaptureRgb320x240(benchmark::State& state) {
   auto body = ontogeny::sim::make_handeye_platform();
@@ -50,7 +50,8 @@ void BM_CaptureRgb320x240(benchmark::State& state) {
   state.counters["frames_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_CaptureRgb320x240)->Unit(benchmark::kMillisecond);
+// Real time: OSMesa (llvmpipe) renders on worker threads, so CPU time would flatter it.
+BENCHMARK(BM_CaptureRgb320x240)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_CaptureDepth320x240(benchmark::State& state) {
   auto body = ontogeny::sim::make_handeye_platform();
@@ -59,7 +60,7 @@ void BM_CaptureDepth320x240(benchmark::State& state) {
   state.counters["frames_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_CaptureDepth320x240)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CaptureDepth320x240)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
