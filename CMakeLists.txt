@@ -16,7 +16,7 @@ option(ONTOGENY_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 # Every dependency comes from Debian; scripts/setup installs them.
 find_package(mujoco REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -39,6 +39,7 @@ endif()
 
 # Modules, bottom layer first; each links only the layers below it.
 add_subdirectory(src/core)
+add_subdirectory(src/report)
 add_subdirectory(src/body)
 add_subdirectory(src/sim)
 add_subdirectory(src/perception)

@@ -1,5 +1,6 @@
 #include "core/field_map.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -198,6 +199,36 @@ Eigen::VectorXd merge_motor(const std::vector<WeightedMotor>& values) {
   }
   if (!(total > 0.0)) throw std::invalid_argument("merge_motor: weights sum to zero");
   return sum / total;
+}
+
+Eigen::VectorXd merge_motor_local_linear(const std::vector<PlacedMotor>& values,
+                                         const Eigen::VectorXd& at) {
+  std::vector<WeightedMotor> plain;
+  plain.reserve(values.size());
+  for (const PlacedMotor& v : values) plain.push_back({v.weight, v.motor});
+  const Eigen::VectorXd mean = merge_motor(plain);  // also validates the inputs
+  const auto n = static_cast<Eigen::Index>(values.size());
+  const Eigen::Index dim = at.size();
+  if (n < dim + 1) return mean;
+  // Rows [1, p_i - at] scaled by sqrt(w_i); solve for [a; B^T] by weighted least squares.
+  Eigen::MatrixXd X(n, dim + 1);
+  Eigen::MatrixXd Y(n, mean.size());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const PlacedMotor& v = values[static_cast<std::size_t>(i)];
+    if (v.position.size() != dim) {
+      throw std::invalid_argument("merge_motor_local_linear: position of the wrong dimension");
+    }
+    const double s = std::sqrt(std::max(v.weight, 0.0));
+    X(i, 0) = s;
+    X.row(i).tail(dim) = s * (v.position - at).transpose();
+    Y.row(i) = s * v.motor.transpose();
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(X, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  // Degenerate spread (all samples on a line, or one dominating): the fit would extrapolate wildly.
+  if (sv.size() < dim + 1 || sv(sv.size() - 1) < 1e-3 * sv(0)) return mean;
+  const Eigen::MatrixXd coef = svd.solve(Y);
+  return coef.row(0).transpose();
 }
 
 }  // namespace ontogeny::core

@@ -124,4 +124,17 @@ struct WeightedMotor {
 };
 Eigen::VectorXd merge_motor(const std::vector<WeightedMotor>& values);
 
+// The same merge, corrected to first order: each motor value also carries the sensory position it
+// was learned at, and a weighted least-squares affine fit motor ~ a + B (position - at) returns a.
+// Exact for motor values that depend affinely on position; the plain weighted mean is biased
+// toward where the samples happen to lie. Falls back to merge_motor() when the positions do not
+// span the space (fewer than dim + 1 samples, or nearly collinear ones).
+struct PlacedMotor {
+  double weight = 0.0;
+  Eigen::VectorXd position;
+  Eigen::VectorXd motor;
+};
+Eigen::VectorXd merge_motor_local_linear(const std::vector<PlacedMotor>& values,
+                                         const Eigen::VectorXd& at);
+
 }  // namespace ontogeny::core

@@ -175,5 +175,38 @@ TEST(MergeMotor, IsTheWeightedMean) {
   EXPECT_THROW(merge_motor({{0.0, Eigen::Vector2d(1, 2)}}), std::invalid_argument);
 }
 
+TEST(MergeMotor, LocalLinearIsExactForAffineMaps) {
+  // Oracle: motor = A p + b exactly; the fit must return A at + b whatever the weights.
+  Eigen::Matrix2d A;
+  A << 0.7, -0.2, 0.1, 1.3;
+  const Eigen::Vector2d b(0.05, -0.4);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), w(0.1, 1.0);
+  std::vector<PlacedMotor> values;
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Vector2d p(u(rng), u(rng));
+    values.push_back({w(rng), p, A * p + b});
+  }
+  const Eigen::Vector2d at(0.3, -0.6);
+  EXPECT_NEAR((merge_motor_local_linear(values, at) - (A * at + b)).norm(), 0.0, 1e-9);
+  // The plain weighted mean is biased here: the linear correction is doing real work.
+  std::vector<WeightedMotor> plain;
+  for (const auto& v : values) plain.push_back({v.weight, v.motor});
+  EXPECT_GT((merge_motor(plain) - (A * at + b)).norm(), 0.05);
+}
+
+TEST(MergeMotor, LocalLinearFallsBackToTheMeanWhenPositionsAreDegenerate) {
+  // Two samples cannot fix a 2-D affine map; collinear samples neither.
+  const std::vector<PlacedMotor> two{{1.0, Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 0)},
+                                     {1.0, Eigen::Vector2d(1, 0), Eigen::Vector2d(2, 2)}};
+  EXPECT_NEAR((merge_motor_local_linear(two, Eigen::Vector2d(5, 5)) - Eigen::Vector2d(1, 1)).norm(),
+              0.0, kTight);
+  const std::vector<PlacedMotor> line{{1.0, Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 0)},
+                                      {1.0, Eigen::Vector2d(1, 1), Eigen::Vector2d(3, 3)},
+                                      {1.0, Eigen::Vector2d(2, 2), Eigen::Vector2d(6, 6)}};
+  EXPECT_NEAR((merge_motor_local_linear(line, Eigen::Vector2d(0, 9)) - Eigen::Vector2d(3, 3)).norm(),
+              0.0, kTight);
+}
+
 }  // namespace
 }  // namespace ontogeny::core

@@ -42,9 +42,11 @@ std::vector<int> HandEyeLearner::pvs_area(const Eigen::Vector2d& eye,
   const double w = vision_.pvs_half_width(retina);
   const Eigen::Vector2d half(w, w);
   std::vector<int> area = vmm_.centres_in_box(*p - half, *p + half);
-  // A narrow area may fall between centres; the nearest field always belongs to it.
-  const int nearest = vmm_.nearest(*p);
-  if (std::find(area.begin(), area.end(), nearest) == area.end()) area.push_back(nearest);
+  // The fields that cover the PVS position itself (eq. 3-6) belong to the area too, so a narrow
+  // square that falls between centres still selects fields.
+  for (const core::Activation& a : vmm_.covering(*p)) {
+    if (std::find(area.begin(), area.end(), a.field) == area.end()) area.push_back(a.field);
+  }
   return area;
 }
 
@@ -85,7 +87,9 @@ MovementOutcome HandEyeLearner::learn_movement(std::mt19937_64& rng, int movemen
   move_arm(target);
   const std::vector<Stimulus> fresh = vision_.changes(before, vision_.look());
   if (fresh.empty()) {
+    // Unseen, perhaps because the eye looks elsewhere: look at the whole workspace again.
     ++unseen_;
+    vision_.rest();
     return out;
   }
 
@@ -140,17 +144,17 @@ MovementOutcome HandEyeLearner::learn_movement(std::mt19937_64& rng, int movemen
 std::optional<Eigen::VectorXd> HandEyeLearner::linked_motor(
     const Eigen::Vector2d& vmm_position) const {
   const Eigen::VectorXd target = vmm_.to_map_units(vmm_position);
-  std::vector<core::WeightedMotor> values;
+  std::vector<core::PlacedMotor> values;
   for (const core::Activation& a : vmm_.covering(vmm_position)) {
     for (int li : links_.links_from(a.field)) {
       const LinkRecord& rec = records_[static_cast<std::size_t>(li)];
-      const double d = (vmm_.to_map_units(rec.vmm_position) - target).norm();
-      const double proximity = 1.0 - d / (2.0 * options_.vmm_radius_cells);
-      if (proximity > 0.0) values.push_back({a.strength * proximity, rec.joints});
+      const Eigen::VectorXd at = vmm_.to_map_units(rec.vmm_position);
+      const double proximity = 1.0 - (at - target).norm() / (2.0 * options_.vmm_radius_cells);
+      if (proximity > 0.0) values.push_back({a.strength * proximity, at, rec.joints});
     }
   }
   if (values.empty()) return std::nullopt;
-  return core::merge_motor(values);
+  return core::merge_motor_local_linear(values, target);
 }
 
 ReachOutcome HandEyeLearner::reach(const std::vector<Stimulus>& before) {

@@ -66,6 +66,11 @@ bool VisualSystem::in_fovea(const Eigen::Vector2d& retina) const {
   return retina.norm() <= options_.fovea_radius_px;
 }
 
+void VisualSystem::rest() {
+  const body::JointGroupInfo& eye = eye_group();
+  move_eye_by(0.5 * (eye.lower + eye.upper) - eye_posture());
+}
+
 void VisualSystem::move_eye_by(const Eigen::Vector2d& delta) {
   body::MoveOptions move;
   move.tolerance = options_.eye_tolerance;
@@ -147,7 +152,7 @@ BabbleStats VisualSystem::learn_by_babbling(int movements, int refinements, std:
   for (int k = 0; k < refinements; ++k) {
     const std::vector<Stimulus> seen = look();
     if (seen.empty()) {
-      move_eye_by(-eye_posture());  // look back to the middle
+      rest();
       continue;
     }
     std::uniform_int_distribution<std::size_t> pick(0, seen.size() - 1);

@@ -89,6 +89,8 @@ class VisualSystem {
   std::optional<Eigen::Vector2d> pvs(const Eigen::Vector2d& eye, const Eigen::Vector2d& retina) const;
 
   Eigen::Vector2d eye_posture() const;
+  // Turns the eye back to the middle of its range, where it sees the whole workspace.
+  void rest();
   const body::JointGroupInfo& eye_group() const;
   const VisualSystemOptions& options() const { return options_; }
   int frames_captured() const { return frames_; }

@@ -82,3 +82,20 @@ TEST(ColorBlobs, NewBlobsAreThoseThatMovedOrAppeared) {
 
 }  // namespace
 }  // namespace ontogeny::perception
+
+#include "perception/image_io.h"
+
+namespace ontogeny::perception {
+namespace {
+
+TEST(ImageIo, PngHasSignatureAndEmptyImageGivesNothing) {
+  body::ImageRGB img = white(16, 8);
+  const auto png = encode_png(img);
+  ASSERT_GT(png.size(), 8u);
+  EXPECT_EQ(png[0], 0x89);
+  EXPECT_EQ(png[1], 'P');
+  EXPECT_TRUE(encode_png(body::ImageRGB{}).empty());
+}
+
+}  // namespace
+}  // namespace ontogeny::perception

@@ -1,0 +1,12 @@
+# experiments: one protocol per paper, with its scripted world, metrics and report.
+ontogeny_library(ontogeny_experiments
+  SOURCES
+    experiment.cc
+    handeye/handeye_experiment.cc
+    handeye/handeye_report.cc
+    handeye/handeye_results.cc
+  PUBLIC_LIBS ontogeny_core
+  PRIVATE_LIBS ontogeny_learning ontogeny_sim ontogeny_perception ontogeny_report fmt::fmt)
+target_compile_definitions(ontogeny_experiments PRIVATE ONTOGENY_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(tests)
