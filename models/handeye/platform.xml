@@ -5,7 +5,7 @@
   A template: sim/model_template.h replaces the dollar-brace placeholders. The experiment's defaults
   (sim/handeye_platform.h, HandEyePlatformParams) are
     upper_arm_length 0.25 m, forearm_length 0.25 m, shoulder_x 0.25 m (= arm_separation 0.5 / 2),
-    camera_height 1.2 m, camera_y 0.2 m, camera_fovy 50 deg, object_radius 0.025 m,
+    camera_height 1.3 m, camera_y 0.2 m, camera_fovy 50 deg, object_radius 0.025 m,
     eye_pan_range_deg 35, eye_tilt_range_deg 20 (eye_*_range_rad: the same in radians).
 
   Frames: world z up, table top at z = 0, backplane front face at y = -0.05, workspace y > 0.

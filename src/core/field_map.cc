@@ -226,9 +226,14 @@ Eigen::VectorXd merge_motor_local_linear(const std::vector<PlacedMotor>& values,
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(X, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd sv = svd.singularValues();
   // Degenerate spread (all samples on a line, or one dominating): the fit would extrapolate wildly.
-  if (sv.size() < dim + 1 || sv(sv.size() - 1) < 1e-3 * sv(0)) return mean;
-  const Eigen::MatrixXd coef = svd.solve(Y);
-  return coef.row(0).transpose();
+  if (sv.size() < dim + 1 || sv(sv.size() - 1) < 1e-2 * sv(0)) return mean;
+  const Eigen::VectorXd fit = svd.solve(Y).row(0).transpose();
+  // An affine fit may only interpolate: a value beyond the samples' own spread around their mean
+  // means the target lies outside them and the fit extrapolates; keep the mean then.
+  double spread = 0.0;
+  for (const PlacedMotor& v : values) spread = std::max(spread, (v.motor - mean).norm());
+  if ((fit - mean).norm() > spread) return mean;
+  return fit;
 }
 
 }  // namespace ontogeny::core

@@ -128,7 +128,8 @@ Eigen::VectorXd merge_motor(const std::vector<WeightedMotor>& values);
 // was learned at, and a weighted least-squares affine fit motor ~ a + B (position - at) returns a.
 // Exact for motor values that depend affinely on position; the plain weighted mean is biased
 // toward where the samples happen to lie. Falls back to merge_motor() when the positions do not
-// span the space (fewer than dim + 1 samples, or nearly collinear ones).
+// span the space (fewer than dim + 1 samples, or nearly collinear ones), or when the fit would
+// leave the samples' spread (the target lies outside them: extrapolation).
 struct PlacedMotor {
   double weight = 0.0;
   Eigen::VectorXd position;

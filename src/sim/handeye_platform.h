@@ -44,7 +44,10 @@ struct HandEyePlatformParams {
   double upper_arm_length = 0.25;
   double forearm_length = 0.25;
   double arm_separation = 0.5;  // distance between the two shoulders along x
-  double camera_height = 1.2;   // camera above the table top
+  // Camera above the table top. 1.3 m puts the whole workspace of both arms in the image at rest
+  // (paper 001 Sec. 4.1.1: "the camera's vision covers the entire workspace"); at 1.2 m the
+  // fingertips of fully outstretched arms leave the image by a few pixels.
+  double camera_height = 1.3;
   double camera_y = 0.2;        // camera mount's distance in front of the shoulders
   double camera_fovy = 50;      // vertical field of view
   double object_radius = 0.025;

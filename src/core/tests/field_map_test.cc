@@ -206,6 +206,14 @@ TEST(MergeMotor, LocalLinearFallsBackToTheMeanWhenPositionsAreDegenerate) {
                                       {1.0, Eigen::Vector2d(2, 2), Eigen::Vector2d(6, 6)}};
   EXPECT_NEAR((merge_motor_local_linear(line, Eigen::Vector2d(0, 9)) - Eigen::Vector2d(3, 3)).norm(),
               0.0, kTight);
+  // Far outside the samples an affine fit extrapolates; the merge keeps the mean instead.
+  const std::vector<PlacedMotor> tri{{1.0, Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 0)},
+                                     {1.0, Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 0)},
+                                     {1.0, Eigen::Vector2d(0, 1), Eigen::Vector2d(0, 1)}};
+  EXPECT_NEAR((merge_motor_local_linear(tri, Eigen::Vector2d(0.2, 0.3)) - Eigen::Vector2d(0.2, 0.3)).norm(),
+              0.0, 1e-9);
+  EXPECT_NEAR((merge_motor_local_linear(tri, Eigen::Vector2d(20, 20)) - Eigen::Vector2d(1, 1) / 3.0).norm(),
+              0.0, 1e-9);
 }
 
 }  // namespace

@@ -28,6 +28,7 @@ namespace names = sim::handeye_names;
 
 core::ConfigSchema HandEyeExperiment::schema() const {
   const sim::HandEyePlatformParams robot;
+  const HandEyeOptions options;
   core::ConfigSchema s = common_schema();
   s.add_double("robot.upper_arm_length", robot.upper_arm_length, 0.1, 0.6, "upper arm, metres")
       .add_double("robot.forearm_length", robot.forearm_length, 0.1, 0.6, "forearm, metres")
@@ -51,11 +52,15 @@ core::ConfigSchema HandEyeExperiment::schema() const {
       .add_int("vm.toys", 3, 0, 3, "green toys on the table while the VM learns")
       .add_int("maps.vmm_size", 20, 2, 100, "VMM fields per side (paper: 20)")
       .add_int("maps.hsm_size", 10, 2, 100, "HSM fields per side (paper: 10)")
-      .add_double("maps.vmm_radius", 1.0, 0.3, 5.0, "VMM field radius, in cells")
-      .add_double("maps.hsm_radius", 1.0, 0.3, 5.0, "HSM field radius, in cells")
+      .add_double("maps.vmm_radius", options.vmm_radius_cells, 0.3, 5.0,
+                  "VMM field radius, in cells")
+      .add_double("maps.hsm_radius", options.hsm_radius_cells, 0.3, 5.0,
+                  "HSM field radius, in cells")
       .add_double("vision.fovea_radius_px", 3.0, 0.5, 50.0, "fovea radius, pixels")
-      .add_double("learning.repeat_amplitude", 0.35, 0.02, 1.5,
-                  "largest joint change of repeat-movement step 2, radians");
+      .add_double("learning.repeat_amplitude", options.repeat_amplitude, 0.02, 1.5,
+                  "largest joint change of repeat-movement step 2, radians")
+      .add_bool("learning.link_second_position", options.link_second_position,
+                "also link repeat-movement position P2 once step 3 confirms the hand");
   return s;
 }
 
@@ -314,7 +319,8 @@ nlohmann::json summarise(const HandEyeResults& r, const core::Config& c, const R
 core::SeriesTable series(const HandEyeResults& r) {
   core::SeriesTable t({"arm", "movement", "kind", "repeated_total", "ignored_total",
                        "unseen_total", "repeated_percent", "links_new", "links_multiple",
-                       "sim_time", "reach_success_rate", "reach_error_mm_median"});
+                       "sim_time", "reach_success_rate", "reach_error_mm_median", "link_kind",
+                       "fixated", "confirmed", "shoulder", "elbow"});
   for (std::size_t a = 0; a < r.arms.size(); ++a) {
     const ArmResult& arm = r.arms[a];
     for (const MovementRow& m : arm.rows) {
@@ -328,7 +334,24 @@ core::SeriesTable series(const HandEyeResults& r) {
                  static_cast<double>(m.ignored_total), static_cast<double>(m.unseen_total),
                  m.movement > 0 ? 100.0 * m.repeated_total / m.movement : NAN,
                  static_cast<double>(m.links_new), static_cast<double>(m.links_multiple),
-                 m.sim_time, test ? test->success_rate() : NAN, err ? *err : NAN});
+                 m.sim_time, test ? test->success_rate() : NAN, err ? *err : NAN,
+                 static_cast<double>(m.link_kind), m.fixated ? 1.0 : 0.0,
+                 m.confirmed ? 1.0 : 0.0, m.shoulder, m.elbow});
+    }
+  }
+  return t;
+}
+
+core::SeriesTable reach_trials(const HandEyeResults& r) {
+  core::SeriesTable t({"arm", "movement", "object_x", "object_y", "seen", "linked", "touched",
+                       "error_mm"});
+  for (std::size_t a = 0; a < r.arms.size(); ++a) {
+    for (const ReachTest& test : r.arms[a].tests) {
+      for (const ReachTrial& trial : test.trials) {
+        t.add_row({static_cast<double>(a), static_cast<double>(test.movement), trial.object_x,
+                   trial.object_y, trial.seen ? 1.0 : 0.0, trial.linked ? 1.0 : 0.0,
+                   trial.touched ? 1.0 : 0.0, trial.linked ? trial.error_mm : NAN});
+      }
     }
   }
   return t;
@@ -346,6 +369,7 @@ void develop_arm(sim::MujocoBody& body, World& world, VisualSystem& vision, cons
   options.vmm_radius_cells = c.get_double("maps.vmm_radius");
   options.hsm_radius_cells = c.get_double("maps.hsm_radius");
   options.repeat_amplitude = c.get_double("learning.repeat_amplitude");
+  options.link_second_position = c.get_bool("learning.link_second_position");
   HandEyeLearner learner(body, vision, options);
 
   const int movements = static_cast<int>(c.get_int("handeye.movements"));
@@ -373,8 +397,14 @@ void develop_arm(sim::MujocoBody& body, World& world, VisualSystem& vision, cons
     const int kind = outcome.kind == MovementKind::kRepeated  ? 0
                      : outcome.kind == MovementKind::kIgnored ? 1
                                                               : 2;
-    out.rows.push_back({m, kind, learner.repeated(), learner.ignored(), learner.unseen(),
-                        learner.links().new_count(), learner.links().multiple_count(), body.time()});
+    MovementRow row{m, kind, learner.repeated(), learner.ignored(), learner.unseen(),
+                    learner.links().new_count(), learner.links().multiple_count(), body.time()};
+    row.link_kind = !outcome.link_made ? 0 : outcome.link_kind == core::LinkKind::kNew ? 1 : 2;
+    row.fixated = outcome.fixated;
+    row.confirmed = outcome.confirmed;
+    row.shoulder = outcome.joints.size() > 0 ? outcome.joints[0] : NAN;
+    row.elbow = outcome.joints.size() > 1 ? outcome.joints[1] : NAN;
+    out.rows.push_back(row);
     if (m % test_every == 0 || m == movements) {
       out.tests.push_back(
           reach_test(world, vision, learner, arm, positions, m, ctx.stop_requested));
@@ -411,6 +441,7 @@ bool HandEyeExperiment::run(const RunContext& ctx) {
   auto write_outputs = [&] {
     ctx.folder.write_json("summary.json", summarise(results, c, clock, body->time()));
     ctx.folder.write_text("series.csv", series(results).to_csv());
+    ctx.folder.write_text("reach_trials.csv", reach_trials(results).to_csv());
     write_handeye_report(ctx.folder.file("report.html"), results, c);
   };
 

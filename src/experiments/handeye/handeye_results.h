@@ -19,6 +19,9 @@ struct MovementRow {
   int links_new = 0;
   int links_multiple = 0;
   double sim_time = 0.0;
+  int link_kind = 0;  // 0 none, 1 new, 2 multiple
+  bool fixated = false, confirmed = false;
+  double shoulder = 0.0, elbow = 0.0;  // joint reading after the movement, rad
 };
 
 struct ReachTrial {

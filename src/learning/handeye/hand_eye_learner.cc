@@ -86,6 +86,7 @@ MovementOutcome HandEyeLearner::learn_movement(std::mt19937_64& rng, int movemen
   }
   move_arm(target);
   const std::vector<Stimulus> fresh = vision_.changes(before, vision_.look());
+  out.joints = body_.joint_positions(options_.arm_group);
   if (fresh.empty()) {
     // Unseen, perhaps because the eye looks elsewhere: look at the whole workspace again.
     ++unseen_;
@@ -108,6 +109,7 @@ MovementOutcome HandEyeLearner::learn_movement(std::mt19937_64& rng, int movemen
   memory_.clear();
   // Step 1: fixate the hand and remember P1 in both maps.
   const Fixation fix = vision_.fixate(x);
+  out.fixated = fix.fixated;
   if (!fix.fixated) return out;
   memory_.push_back(remember(fix.vmm_position, q1));
   // Step 2: a random motor value drives the hand to P2; the eye follows.
@@ -133,12 +135,18 @@ MovementOutcome HandEyeLearner::learn_movement(std::mt19937_64& rng, int movemen
   out.confirmed = eye_return < 0.5 && eye_moved > eye_return;
   if (!out.confirmed) return out;
 
-  out.link_kind = links_.add(m1.vmm_field, m1.hsm_field, m1.joints);
-  if (out.link_kind != core::LinkKind::kExisting) {
-    out.link_made = true;
-    records_.push_back({m1.vmm_field, m1.hsm_field, m1.vmm_position, m1.joints, movement});
-  }
+  out.link_kind = add_link(m1, movement);
+  out.link_made = out.link_kind != core::LinkKind::kExisting;
+  if (options_.link_second_position) add_link(*p2, movement);
   return out;
+}
+
+core::LinkKind HandEyeLearner::add_link(const MemoryEntry& m, int movement) {
+  const core::LinkKind kind = links_.add(m.vmm_field, m.hsm_field, m.joints);
+  if (kind != core::LinkKind::kExisting) {
+    records_.push_back({m.vmm_field, m.hsm_field, m.vmm_position, m.joints, movement});
+  }
+  return kind;
 }
 
 std::optional<Eigen::VectorXd> HandEyeLearner::linked_motor(

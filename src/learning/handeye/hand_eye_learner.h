@@ -37,9 +37,17 @@ struct HandEyeOptions {
   std::string touch_sensor = "left_touch";
   int vmm_size = 20;             // VMM capacity per side (paper: 20x20 over eye pan/tilt)
   int hsm_size = 10;             // HSM capacity per side (paper: 10x10 over the two arm joints)
-  double vmm_radius_cells = 1.0; // field radius in cells: 1 reaches the neighbouring centres
-  double hsm_radius_cells = 1.0;
+  // Field radii, in cells (1 reaches the neighbouring centres). The paper gives none; it notes
+  // that its VMM fields were large enough for one to cover many HSM fields (Sec. 4.2, Fig. 15).
+  // Measured on held-out seeds 11-15 (README): VMM radius 1 -> 2 raises reach success at 80
+  // movements from ~0.6 to ~0.9 and 3 loses accuracy; HSM radius 1.5 halves the repeated movements
+  // with no loss of reach success.
+  double vmm_radius_cells = 2.0;
+  double hsm_radius_cells = 1.5;
   double repeat_amplitude = 0.35;  // rad: largest joint change of repeat-movement step 2
+  // After step 3 confirms the hand, link P2 too: the eye followed the hand there and back, so P2
+  // is as much the hand as P1 (paper 001 links P1 only; see README for the measured effect).
+  bool link_second_position = true;
   double arm_tolerance = 0.01;     // rad
   double arm_timeout = 3.0;        // s
 };
@@ -55,6 +63,8 @@ struct MovementOutcome {
   bool link_made = false;
   core::LinkKind link_kind = core::LinkKind::kExisting;
   bool confirmed = false;  // step 3 brought the eye back to the field of step 1
+  bool fixated = false;    // step 1 fixated the hand
+  Eigen::VectorXd joints;  // the arm's reading after the random movement
 };
 
 struct ReachOutcome {
@@ -114,6 +124,7 @@ class HandEyeLearner {
  private:
   // Moves the arm, lets the eye see what changed, and fixates it: one step of the repeat movement.
   std::optional<MemoryEntry> move_and_follow(const Eigen::VectorXd& joints);
+  core::LinkKind add_link(const MemoryEntry& m, int movement);
   MemoryEntry remember(const Eigen::Vector2d& vmm_position, const Eigen::VectorXd& joints) const;
   std::vector<int> pvs_area(const Eigen::Vector2d& eye, const Eigen::Vector2d& retina) const;
 

@@ -233,9 +233,14 @@ Fixation VisualSystem::fixate(const Eigen::Vector2d& retina) {
       break;
     }
     // After a saccade the target should be the stimulus nearest the centre.
-    x = std::min_element(seen.begin(), seen.end(), [](const auto& a, const auto& b) {
+    const Eigen::Vector2d r = std::min_element(seen.begin(), seen.end(), [](const auto& a, const auto& b) {
           return a.retina.norm() < b.retina.norm();
         })->retina;
+    // Every saccade teaches the VM: the residual's own correction improves the field used.
+    if (options_.learn_online && r.norm() < 0.5 * x.norm()) {
+      if (const auto correction = saccade_motor(r)) record_sample(x, *motor + *correction, 0.2 * r.norm());
+    }
+    x = r;
   }
   out.fixated = !lost && in_fovea(x);
   out.eye = eye_posture();

@@ -34,6 +34,7 @@ struct VisualSystemOptions {
   double vm_overlap = 1.2;           // VM field radius relative to the gap between fields
   int max_saccades = 5;              // corrective saccades before giving up on a fixation
   double eye_tolerance = 0.001;      // rad: eye move accuracy
+  bool learn_online = true;          // every saccade's residual refines the VM field it used
 };
 
 // One stimulus on the retina.

@@ -307,7 +307,8 @@ TEST(HandEyePlatform, WorkspaceInView) {
             << "); " << inside << "/" << total << " samples inside\n";
   EXPECT_GE(lo.y(), 0);
   EXPECT_LE(hi.y(), p.image_height);
-  EXPECT_GE(static_cast<double>(inside) / total, 0.97);
+  // At the default camera height the whole workspace is in view (paper 001 Sec. 4.1.1).
+  EXPECT_EQ(inside, total);
 }
 
 }  // namespace

@@ -105,7 +105,9 @@ TEST(HandEyeLearner, RepeatMovementLinksThenIgnoresTheSamePlace) {
   VisualSystem vision(body, {});
   std::mt19937_64 rng(5);
   learn_saccades(body, vision, rng);
-  HandEyeLearner learner(body, vision, arm_options());
+  HandEyeOptions options = arm_options();
+  options.link_second_position = false;  // the paper's rule first: one link, at P1
+  HandEyeLearner learner(body, vision, options);
 
   // The first seen movement cannot be predicted: the eye follows, the repeat movement runs
   // its three steps and makes the VMM's first link.
@@ -132,6 +134,24 @@ TEST(HandEyeLearner, RepeatMovementLinksThenIgnoresTheSamePlace) {
   EXPECT_EQ(again.kind, MovementKind::kIgnored);
   EXPECT_EQ(learner.ignored(), 1);
   EXPECT_EQ(learner.repeated(), 1);
+}
+
+TEST(HandEyeLearner, SecondPositionLinkIsMadeAtP2) {
+  FakeBody body;
+  VisualSystem vision(body, {});
+  std::mt19937_64 rng(5);
+  learn_saccades(body, vision, rng);
+  HandEyeLearner learner(body, vision, arm_options());  // link_second_position on by default
+  MovementOutcome first;
+  for (int m = 1; first.kind == MovementKind::kUnseen && m < 10; ++m) {
+    first = learner.learn_movement(rng, m);
+  }
+  ASSERT_TRUE(first.confirmed);
+  ASSERT_EQ(learner.link_records().size(), 2u);
+  const auto& memory = learner.short_term_memory();
+  EXPECT_EQ(learner.link_records()[0].joints, memory[0].joints);  // P1
+  EXPECT_EQ(learner.link_records()[1].joints, memory[1].joints);  // P2
+  EXPECT_EQ(learner.link_records()[1].hsm_field, memory[1].hsm_field);
 }
 
 // Places a toy where the hand can reach and asks the learner to reach it; true on contact.

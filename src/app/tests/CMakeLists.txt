@@ -1,0 +1,5 @@
+ontogeny_test(cli_tests
+  SOURCES cli_test.cc
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE ONTOGENY_BINARY="$<TARGET_FILE:ontogeny>")
+add_dependencies(cli_tests ontogeny)

@@ -1,0 +1,189 @@
+// End-to-end tests of the `ontogeny` program: error messages and exit codes, a short `handeye`
+// run that must show learning, determinism, config round trip and Ctrl-C.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(ONTOGENY_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("ontogeny_cli_test_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+// A short run: one arm, fewer movements and babbling saccades than the paper's protocol.
+const std::string kShort =
+    " --quiet --set handeye.arms=left --set handeye.movements=80 --set handeye.test_every=40"
+    " --set vm.babble_movements=200 --set vm.refinements=80";
+
+TEST(Cli, UnknownExperimentIsABadInput) {
+  const fs::path out = scratch("unknown_experiment");
+  const Result r = run("run handeyes --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("unknown experiment 'handeyes'; experiments: handeye"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, BadConfigValuesNameTheKeyAndWriteNothing) {
+  const fs::path out = scratch("bad_config");
+  struct Case {
+    std::string set, message;
+  };
+  for (const Case& c : {Case{"robot.forarm_length=0.3",
+                             "unknown config key 'robot.forarm_length' (did you mean "
+                             "'robot.forearm_length'?)"},
+                        Case{"handeye.movements=many",
+                             "config key 'handeye.movements': expected an integer in [1, 5000], "
+                             "got 'many'"},
+                        Case{"robot.forearm_length=5",
+                             "config key 'robot.forearm_length': 5 is out of range; allowed: a "
+                             "number in [0.1, 0.6]"},
+                        Case{"handeye.arms=three", "allowed: one of: left, right, both"}}) {
+    const Result r = run("run handeye --out " + out.string() + " --set " + c.set);
+    EXPECT_EQ(r.exit_code, 2) << c.set;
+    EXPECT_THAT(r.output, HasSubstr(c.message));
+    EXPECT_FALSE(fs::exists(out)) << c.set;
+  }
+}
+
+TEST(Cli, UnwritableOutputFolderFailsBeforeSimulating) {
+  const Result r = run("run handeye --out /proc/ontogeny-no-such-place");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("cannot create output folder '/proc/ontogeny-no-such-place'"));
+}
+
+TEST(Cli, ListNamesExperimentsAndKeysWithDefaults) {
+  const Result r = run("list");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_THAT(r.output, HasSubstr("handeye:"));
+  EXPECT_THAT(r.output, HasSubstr("robot.forearm_length"));
+  EXPECT_THAT(r.output, HasSubstr("default 0.25"));
+}
+
+TEST(Cli, ShortHandEyeRunLearnsAndWritesTheRunFolder) {
+  const fs::path out = scratch("short_run");
+  const Result r = run("run handeye --seed 3 --out " + out.string() + kShort);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("report: " + (out / "report.html").string()));
+  const nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["complete"], true);
+  EXPECT_EQ(s["experiment"], "handeye");
+  EXPECT_EQ(s["movements_total"], 80);
+  // Learning happened: no reach is possible before any link, and reaching succeeds later.
+  std::ifstream trials(out / "reach_trials.csv");
+  std::string line;
+  std::getline(trials, line);
+  int before = 0, after = 0;
+  while (std::getline(trials, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<std::string> cells;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    ASSERT_GE(cells.size(), 7u);
+    if (cells[1] == "0") before += cells[6] == "1";
+    if (cells[1] == "80") after += cells[6] == "1";
+  }
+  EXPECT_EQ(before, 0);
+  EXPECT_GE(after, 4);  // of 10
+  EXPECT_GT(s["links_new"].get<double>(), 10);
+  EXPECT_GT(s["ignored_movements_total"].get<double>(), 0);
+  EXPECT_GT(s["real_time_factor"].get<double>(), 0);
+  // config.json is nested by key path and complete.
+  const nlohmann::json c = read_json(out / "config.json");
+  EXPECT_EQ(c["robot"]["forearm_length"], 0.25);
+  EXPECT_EQ(c["seed"], 3);
+  EXPECT_TRUE(fs::exists(out / "series.csv"));
+  std::ifstream report(out / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(report)), {});
+  EXPECT_THAT(html, HasSubstr("Fig. 16"));
+  EXPECT_THAT(html, HasSubstr("Fig. 9"));
+}
+
+TEST(Cli, SameSeedAndConfigGiveTheSameSummary) {
+  const fs::path a = scratch("determinism_a"), b = scratch("determinism_b");
+  ASSERT_EQ(run("run handeye --seed 4 --out " + a.string() + kShort +
+                " --set handeye.movements=30 --set handeye.test_every=30").exit_code, 0);
+  // The second run repeats the first from its config.json alone.
+  ASSERT_EQ(run("run handeye --quiet --config " + (a / "config.json").string() + " --out " +
+                b.string()).exit_code, 0);
+  nlohmann::json sa = read_json(a / "summary.json"), sb = read_json(b / "summary.json");
+  for (auto* s : {&sa, &sb}) {
+    s->erase("wall_seconds");
+    s->erase("real_time_factor");
+  }
+  EXPECT_EQ(sa, sb);
+  std::ifstream ca(a / "series.csv"), cb(b / "series.csv");
+  const std::string csv_a((std::istreambuf_iterator<char>(ca)), {});
+  const std::string csv_b((std::istreambuf_iterator<char>(cb)), {});
+  EXPECT_EQ(csv_a, csv_b);
+}
+
+TEST(Cli, CtrlCStopsTheRunAndKeepsWhatWasMeasured) {
+  const fs::path out = scratch("interrupted");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int devnull = open("/dev/null", O_WRONLY);
+    dup2(devnull, STDOUT_FILENO);
+    dup2(devnull, STDERR_FILENO);
+    execl(ONTOGENY_BINARY, ONTOGENY_BINARY, "run", "handeye", "--quiet", "--out",
+          out.c_str(), nullptr);
+    _exit(127);
+  }
+  // Wait until the run has started simulating (config.json is written first), then interrupt.
+  for (int i = 0; i < 100 && !fs::exists(out / "config.json"); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["complete"], false);
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+  EXPECT_TRUE(fs::exists(out / "series.csv"));
+}
+
+}  // namespace
