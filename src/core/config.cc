@@ -50,6 +50,8 @@ std::string KeySpec::allowed() const {
   switch (type) {
     case ValueType::kBool: return "true or false";
     case ValueType::kInt:
+      return fmt::format("{} in [{}, {}]", type_name(type), static_cast<std::int64_t>(*min),
+                         static_cast<std::int64_t>(*max));
     case ValueType::kDouble:
       return fmt::format("{} in [{}, {}]", type_name(type), fmt_number(min.value_or(-INFINITY)),
                          fmt_number(max.value_or(INFINITY)));

@@ -48,6 +48,14 @@ void RunFolder::write_text(const std::string& name, const std::string& content) 
   write_file_atomically(file(name), content);
 }
 
+void RunFolder::remove_stale(const std::vector<std::string>& names) const {
+  for (const std::string& name : names) {
+    std::error_code ec;
+    std::filesystem::remove(file(name), ec);
+    if (ec) throw RunFolderError(fmt::format("cannot remove old '{}': {}", file(name).string(), ec.message()));
+  }
+}
+
 void RunFolder::write_json(const std::string& name, const nlohmann::json& value) const {
   write_text(name, value.dump(2) + "\n");
 }

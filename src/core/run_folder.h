@@ -26,6 +26,8 @@ class RunFolder {
   std::filesystem::path file(const std::string& name) const { return path_ / name; }
 
   void write_text(const std::string& name, const std::string& content) const;
+  // Removes these files if a previous run left them, so old results never sit beside new ones.
+  void remove_stale(const std::vector<std::string>& names) const;
   void write_json(const std::string& name, const nlohmann::json& value) const;
 
  private:

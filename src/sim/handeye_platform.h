@@ -66,6 +66,8 @@ inline constexpr double kHandEyeObjectHeight = 0.06;
 // Shoulder and probe height above the table, and the fingertip marker's height, metres.
 inline constexpr double kHandEyeArmHeight = 0.04;
 inline constexpr double kHandEyeMarkerHeight = 0.07;
+// Radius of the fingertip touch probe (models/handeye/platform.xml, class "probe"), metres.
+inline constexpr double kHandEyeProbeRadius = 0.012;
 
 // Renders models/handeye/platform.xml (under models_dir()) with `params` and builds the body:
 // joint groups left_arm, right_arm, eye; camera eye; touch sensors left_touch, right_touch.

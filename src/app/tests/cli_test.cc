@@ -40,8 +40,10 @@ Result run(const std::string& args) {
   return r;
 }
 
+// Per-process folders, so two test runs on one machine never share files.
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("ontogeny_cli_test_" + name);
+  const fs::path p = fs::temp_directory_path() /
+                     ("ontogeny_cli_test_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(p);
   return p;
 }
@@ -123,8 +125,11 @@ TEST(Cli, ShortHandEyeRunLearnsAndWritesTheRunFolder) {
     if (cells[1] == "0") before += cells[6] == "1";
     if (cells[1] == "80") after += cells[6] == "1";
   }
-  EXPECT_EQ(before, 0);
-  EXPECT_GE(after, 4);  // of 10
+  EXPECT_EQ(before, 0);  // the protocol's baseline: nothing is linked before any movement
+  EXPECT_GE(after, 6);   // of 10: learning happened
+  EXPECT_TRUE(s.contains("matured"));
+  EXPECT_TRUE(fs::exists(out / "memory.json"));
+  EXPECT_GT(read_json(out / "memory.json")["arms"]["left"]["links"].size(), 10u);
   EXPECT_GT(s["links_new"].get<double>(), 10);
   EXPECT_GT(s["ignored_movements_total"].get<double>(), 0);
   EXPECT_GT(s["real_time_factor"].get<double>(), 0);

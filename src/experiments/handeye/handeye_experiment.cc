@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <fstream>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -14,6 +15,7 @@
 #include "learning/handeye/hand_eye_learner.h"
 #include "learning/handeye/visual_system.h"
 #include "perception/image_io.h"
+#include "report/report.h"
 #include "sim/handeye_platform.h"
 
 namespace ontogeny::experiments {
@@ -180,6 +182,8 @@ ReachTest reach_test(World& world, VisualSystem& vision,
                      const std::atomic<bool>& stop) {
   ReachTest test;
   test.movement = movement;
+  test.planned = static_cast<int>(positions.size());
+  vision.set_online_learning(false);  // measure the VM, do not teach it
   for (const Eigen::Vector2d& p : positions) {
     if (stop) break;
     world.park(arm.group);
@@ -203,6 +207,7 @@ ReachTest reach_test(World& world, VisualSystem& vision,
     test.trials.push_back(t);
   }
   world.park(arm.group);
+  vision.set_online_learning(true);
   return test;
 }
 
@@ -212,6 +217,7 @@ void evaluate_saccades(sim::MujocoBody& body, World& world, VisualSystem& vision
                        std::mt19937_64& rng, handeye::VmResult& out) {
   std::uniform_real_distribution<double> ux(-0.6, 0.6), uy(0.05, 0.5);
   int fixated = 0, tried = 0;
+  vision.set_online_learning(false);
   for (int t = 0; t < trials; ++t) {
     vision.rest();
     const auto before = vision.look();
@@ -239,13 +245,7 @@ void evaluate_saccades(sim::MujocoBody& body, World& world, VisualSystem& vision
     world.remove(0);
   }
   out.fixation_rate = tried ? static_cast<double>(fixated) / tried : 0.0;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  vision.set_online_learning(true);
 }
 
 nlohmann::json number_or_null(std::optional<double> v) {
@@ -260,7 +260,7 @@ nlohmann::json summarise(const HandEyeResults& r, const core::Config& c, const R
   j["arms"] = static_cast<int>(r.arms.size());
   j["vm_fields_learned"] = r.vm.fields_learned;
   j["vm_babble_samples"] = r.vm.samples;
-  j["saccade_error_px_median"] = number_or_null(median(r.vm.one_saccade_error_px));
+  j["saccade_error_px_median"] = number_or_null(handeye::median(r.vm.one_saccade_error_px));
   j["saccade_fixation_rate"] = r.vm.fixation_rate;
   // Headline metrics are the mean over the arms that learned (each learns separately, so each
   // is one run of the paper's protocol); maturity is the latest arm's. Per-arm values follow.
@@ -278,35 +278,64 @@ nlohmann::json summarise(const HandEyeResults& r, const core::Config& c, const R
     return sum / n;
   };
   const int movements = static_cast<int>(c.get_int("handeye.movements"));
+  // Contact is possible while the fingertip is within object + probe radius of the centre.
+  const double contact_mm = 1000.0 * (c.get_double("world.object_radius") + sim::kHandEyeProbeRadius);
   auto per_arm = [&](const ArmResult& a) {
-    const ReachTest* last = a.tests.empty() ? nullptr : &a.tests.back();
+    const ReachTest* last = nullptr;
+    for (const ReachTest& t : a.tests) {
+      if (t.complete()) last = &t;
+    }
     nlohmann::json m;
     m["movements_total"] = a.rows.empty() ? 0 : a.rows.back().movement;
     m["repeated_movements_total"] = a.repeated;
     m["ignored_movements_total"] = a.ignored;
     m["unseen_movements_total"] = a.unseen;
-    m["maturity_movement"] = a.maturity_movement;
+    const auto maturity = a.maturity_movement();
+    m["maturity_movement"] = maturity ? nlohmann::json(*maturity) : nlohmann::json(nullptr);
+    m["matured"] = maturity.has_value();
+    m["last_repeated_movement"] = a.last_repeated_movement;
     m["links_new"] = a.links_new;
     m["links_multiple"] = a.links_multiple;
+    m["links_from_p2"] = std::count_if(a.links.begin(), a.links.end(), [](const auto& l) { return l.step == 2; });
+    // How often the eye still had to follow the hand at the end: Fig. 10's tail, a steadier view
+    // of maturity than the single last repeated movement.
+    const int tail = std::min<int>(50, static_cast<int>(a.rows.size()) - 1);
+    int tail_repeats = 0;
+    for (int k = 0; k < tail; ++k) tail_repeats += a.rows[a.rows.size() - 1 - static_cast<std::size_t>(k)].kind == 0;
+    m["repeated_fraction_last_50"] = tail > 0 ? static_cast<double>(tail_repeats) / tail : 0.0;
     m["reach_success_at_80"] = number_or_null(a.success_at(80));
     m["reach_success_final"] = number_or_null(last ? std::optional(last->success_rate()) : std::nullopt);
     m["reach_error_mm_final"] = number_or_null(last ? last->median_error_mm() : std::nullopt);
+    m["reach_linked_final"] = last ? last->linked() : 0;
+    m["reach_hits_en_route_final"] = last ? last->hits_en_route(contact_mm) : 0;
     return m;
   };
   std::vector<nlohmann::json> arms;
   for (const ArmResult& a : r.arms) arms.push_back(per_arm(a));
   for (const char* key : {"movements_total", "repeated_movements_total", "ignored_movements_total",
                           "unseen_movements_total", "links_new", "links_multiple",
-                          "reach_success_at_80", "reach_success_final", "reach_error_mm_final"}) {
+                          "reach_success_at_80", "reach_success_final", "reach_error_mm_final",
+                          "reach_linked_final", "reach_hits_en_route_final", "links_from_p2",
+                          "repeated_fraction_last_50"}) {
     j[key] = mean_of([&](const ArmResult& a) -> std::optional<double> {
       const auto& v = arms[static_cast<std::size_t>(&a - r.arms.data())][key];
       if (v.is_null()) return std::nullopt;
       return v.get<double>();
     });
   }
-  int maturity = 0;
-  for (const ArmResult& a : r.arms) maturity = std::max(maturity, a.maturity_movement);
-  j["maturity_movement"] = maturity;
+  // Maturity of the run: the later arm's; not observed (null) if any arm did not mature.
+  std::optional<int> maturity = r.arms.empty() ? std::nullopt : std::optional<int>(0);
+  for (const ArmResult& a : r.arms) {
+    const auto m = a.maturity_movement();
+    maturity = maturity && m ? std::optional<int>(std::max(*maturity, *m)) : std::nullopt;
+  }
+  j["maturity_movement"] = maturity ? nlohmann::json(*maturity) : nlohmann::json(nullptr);
+  j["matured"] = maturity.has_value();
+  j["reach_contact_distance_mm"] = contact_mm;
+  std::vector<std::string> arm_names;
+  for (const ArmResult& a : r.arms) arm_names.push_back(a.arm);
+  j["arm_names"] = arm_names;  // series.csv's arm column indexes this list
+  j["headline_is_mean_over_arms"] = true;
   j["movements_per_arm"] = movements;
   for (std::size_t i = 0; i < r.arms.size(); ++i) {
     for (auto it = arms[i].begin(); it != arms[i].end(); ++it) {
@@ -334,12 +363,50 @@ core::SeriesTable series(const HandEyeResults& r) {
                  static_cast<double>(m.ignored_total), static_cast<double>(m.unseen_total),
                  m.movement > 0 ? 100.0 * m.repeated_total / m.movement : NAN,
                  static_cast<double>(m.links_new), static_cast<double>(m.links_multiple),
-                 m.sim_time, test ? test->success_rate() : NAN, err ? *err : NAN,
+                 m.sim_time, test && test->complete() ? test->success_rate() : NAN, err ? *err : NAN,
                  static_cast<double>(m.link_kind), m.fixated ? 1.0 : 0.0,
                  m.confirmed ? 1.0 : 0.0, m.shoulder, m.elbow});
     }
   }
   return t;
+}
+
+// The learned memory: VM fields, and per arm the linked VMM and HSM fields and the links, so a
+// later tool can load or inspect what the robot learned.
+nlohmann::json memory(const HandEyeResults& r) {
+  auto field_json = [](const core::FieldMap& map, int i) {
+    const core::Field& f = map.field(i);
+    nlohmann::json j;
+    j["index"] = i;
+    const Eigen::VectorXd centre = map.to_raw_units(f.centre);
+    j["centre_raw"] = std::vector<double>(centre.data(), centre.data() + centre.size());
+    j["radius_map_units"] = f.radius;
+    if (f.learned) j["motor"] = std::vector<double>(f.motor.data(), f.motor.data() + f.motor.size());
+    return j;
+  };
+  nlohmann::json j;
+  if (r.vm.vm) {
+    nlohmann::json vm = nlohmann::json::array();
+    for (int i = 0; i < r.vm.vm->capacity(); ++i) {
+      if (r.vm.vm->field(i).learned) vm.push_back(field_json(*r.vm.vm, i));
+    }
+    j["vm"] = {{"capacity", r.vm.vm->capacity()}, {"units", "retina px -> eye rad"}, {"fields", vm}};
+  }
+  for (const ArmResult& a : r.arms) {
+    nlohmann::json links = nlohmann::json::array();
+    for (const auto& l : a.links) {
+      links.push_back({{"vmm_field", l.vmm_field},
+                       {"hsm_field", l.hsm_field},
+                       {"vmm_position_rad", {l.vmm_position[0], l.vmm_position[1]}},
+                       {"joints_rad", std::vector<double>(l.joints.data(), l.joints.data() + l.joints.size())},
+                       {"movement", l.movement},
+                       {"step", l.step}});
+    }
+    j["arms"][a.arm] = {{"vmm_capacity", a.vmm ? a.vmm->capacity() : 0},
+                        {"hsm_capacity", a.hsm ? a.hsm->capacity() : 0},
+                        {"links", links}};
+  }
+  return j;
 }
 
 core::SeriesTable reach_trials(const HandEyeResults& r) {
@@ -393,7 +460,7 @@ void develop_arm(sim::MujocoBody& body, World& world, VisualSystem& vision, cons
   out.rows.push_back({0, 2, 0, 0, 0, 0, 0, body.time()});
   for (int m = 1; m <= movements && !ctx.stop_requested; ++m) {
     const auto outcome = learner.learn_movement(rng, m);
-    if (outcome.kind == MovementKind::kRepeated) out.maturity_movement = m;
+    if (outcome.kind == MovementKind::kRepeated) out.last_repeated_movement = m;
     const int kind = outcome.kind == MovementKind::kRepeated  ? 0
                      : outcome.kind == MovementKind::kIgnored ? 1
                                                               : 2;
@@ -425,6 +492,14 @@ void develop_arm(sim::MujocoBody& body, World& world, VisualSystem& vision, cons
 bool HandEyeExperiment::run(const RunContext& ctx) {
   const core::Config& c = ctx.config;
   const RunClock clock;
+  // Fail before simulating, not after, if the report cannot be drawn.
+  if (!std::ifstream(report::chartjs_path())) {
+    throw std::runtime_error(fmt::format("cannot read the plotting library '{}'; run scripts/setup "
+                                         "(Debian package libjs-chart.js)",
+                                         report::chartjs_path().string()));
+  }
+  ctx.folder.remove_stale({"summary.json", "series.csv", "reach_trials.csv", "report.html",
+                           "memory.json"});
   HandEyeResults results;
   std::unique_ptr<sim::MujocoBody> body = sim::make_handeye_platform(platform_params(c));
   World world(*body, sim::kHandEyeObjectHeight);
@@ -442,6 +517,7 @@ bool HandEyeExperiment::run(const RunContext& ctx) {
     ctx.folder.write_json("summary.json", summarise(results, c, clock, body->time()));
     ctx.folder.write_text("series.csv", series(results).to_csv());
     ctx.folder.write_text("reach_trials.csv", reach_trials(results).to_csv());
+    ctx.folder.write_json("memory.json", memory(results));
     write_handeye_report(ctx.folder.file("report.html"), results, c);
   };
 
@@ -455,12 +531,23 @@ bool HandEyeExperiment::run(const RunContext& ctx) {
     vision.rest();
     results.camera_png = perception::encode_png(body->capture_rgb(names::kEyeCamera));
 
-    // Stage 0: saccade babbling with toys scattered on the table.
+    // Stage 0: saccade babbling with toys scattered on the table, well apart from each other and
+    // from the parked fingertips, so that no two stimuli can be taken for one another.
     std::uniform_real_distribution<double> ux(-0.6, 0.6), uy(0.05, 0.5);
     const int toys = static_cast<int>(c.get_int("vm.toys"));
-    for (int i = 0; i < toys; ++i) world.place(i, {ux(rng), uy(rng)});
-    const auto babble = vision.learn_by_babbling(static_cast<int>(c.get_int("vm.babble_movements")),
-                                                 static_cast<int>(c.get_int("vm.refinements")), rng);
+    std::vector<Eigen::Vector2d> taken{world.fingertip(names::kLeftFingertipSite),
+                                       world.fingertip(names::kRightFingertipSite)};
+    for (int i = 0, tries = 0; i < toys && tries < 1000; ++tries) {
+      const Eigen::Vector2d p(ux(rng), uy(rng));
+      if (std::any_of(taken.begin(), taken.end(), [&](const auto& t) { return (t - p).norm() < 0.25; })) {
+        continue;
+      }
+      taken.push_back(p);
+      world.place(i++, p);
+    }
+    const auto babble = vision.learn_by_babbling(
+        static_cast<int>(c.get_int("vm.babble_movements")),
+        static_cast<int>(c.get_int("vm.refinements")), rng, [&] { return ctx.stop_requested.load(); });
     world.remove_all();
     results.vm.babble_movements = babble.movements;
     results.vm.samples = babble.samples;

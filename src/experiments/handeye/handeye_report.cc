@@ -45,8 +45,9 @@ void arm_figures(report::Report& r, const ArmResult& a) {
                    {.label = "movements", .min = 0.0},
                    {{.label = "repeated", .x = m, .y = rep}, {.label = "ignored", .x = m, .y = ign}},
                    fmt::format("Paper: repeated movements virtually stop at about movement 110. "
-                               "Ours: the last repeated movement is movement {}.",
-                               a.maturity_movement));
+                               "Ours: the last repeated movement is movement {}{}.",
+                               a.last_repeated_movement,
+                               a.maturity_movement() ? "" : " (not mature within the run)"));
   r.add_line_chart("Fig. 10: repeated movements, % of all (" + who + ")", {.label = "movement"},
                    {.label = "%", .min = 0.0, .max = 100.0}, {{.label = "repeated %", .x = m, .y = pct}},
                    "Paper: above 90% until about movement 80, then falling; flat from about 120.");
@@ -163,13 +164,14 @@ void write_handeye_report(const std::filesystem::path& file, const handeye::Hand
 
   std::vector<std::vector<std::string>> rows;
   for (const ArmResult& a : res.arms) {
-    rows.push_back({a.arm, std::to_string(a.maturity_movement), std::to_string(a.links_new),
+    const auto maturity = a.maturity_movement();
+    rows.push_back({a.arm, maturity ? std::to_string(*maturity) : "not mature", std::to_string(a.links_new),
                     std::to_string(a.links_multiple), fmt_opt(a.success_at(80)),
                     fmt_opt(a.tests.empty() ? std::nullopt : std::optional(a.tests.back().success_rate())),
                     fmt_opt(a.tests.empty() ? std::nullopt : a.tests.back().median_error_mm(), "{:.0f}")});
   }
   rows.push_back({"paper", "110-125", "77", "14", "~0.70", "n/a", "n/a"});
-  r.add_table({"arm", "last repeated movement", "new links", "multiple links", "reach success @80",
+  r.add_table({"arm", "maturity (last repeated movement)", "new links", "multiple links", "reach success @80",
                "reach success final", "reach error final (mm)"},
               rows, "Ours beside the paper's reported values.");
 
@@ -192,11 +194,7 @@ void write_handeye_report(const std::filesystem::path& file, const handeye::Hand
                                 res.vm.babble_movements,
                                 res.vm.one_saccade_error_px.empty()
                                     ? std::string("n/a")
-                                    : fmt::format("{:.1f}", [&] {
-                                        auto v = res.vm.one_saccade_error_px;
-                                        std::sort(v.begin(), v.end());
-                                        return v[v.size() / 2];
-                                      }()),
+                                    : fmt::format("{:.1f}", handeye::median(res.vm.one_saccade_error_px)),
                                 100.0 * res.vm.fixation_rate));
   }
   r.end_row();

@@ -32,8 +32,14 @@ struct ReachTrial {
 
 struct ReachTest {
   int movement = 0;
+  int planned = 0;  // positions the test meant to try; fewer trials means it was stopped
   std::vector<ReachTrial> trials;
+  bool complete() const { return static_cast<int>(trials.size()) == planned; }
   double success_rate() const;
+  int linked() const;
+  // Successes whose merged motor value missed the object (final error beyond object + probe
+  // radius): the probe met the object on the way, which the paper's sweeping probe also counts.
+  int hits_en_route(double contact_distance_mm) const;
   std::optional<double> median_error_mm() const;  // over the trials that reached
 };
 
@@ -41,13 +47,16 @@ struct ArmResult {
   std::string arm;  // "left" or "right"
   std::vector<MovementRow> rows;
   std::vector<ReachTest> tests;
-  int maturity_movement = 0;  // the last movement that was a repeated movement
+  int last_repeated_movement = 0;  // 0 if none
+  // Paper 001: the movement after which no repeated movement occurs. Only observed if the last
+  // repeated movement came before the last movement; nullopt otherwise (not mature in the run).
+  std::optional<int> maturity_movement() const;
   std::optional<core::FieldMap> vmm, hsm;
   std::vector<learning::handeye::LinkRecord> links;
   int links_new = 0, links_multiple = 0;
   int repeated = 0, ignored = 0, unseen = 0;
 
-  // Success of the last test at or before `movement`; nullopt if none.
+  // Success of the last complete test at or before `movement`; nullopt if none.
   std::optional<double> success_at(int movement) const;
 };
 
@@ -67,5 +76,8 @@ struct HandEyeResults {
   bool complete = false;
   std::string error;  // physics failure, if any
 };
+
+// Median of `v`; NaN if empty (the mean of the two middle values for an even count).
+double median(std::vector<double> v);
 
 }  // namespace ontogeny::experiments::handeye

@@ -67,9 +67,10 @@ bool HandEyeLearner::predicted(const std::vector<int>& vmm_fields,
 std::optional<MemoryEntry> HandEyeLearner::move_and_follow(const Eigen::VectorXd& joints) {
   const std::vector<Stimulus> before = vision_.look();
   move_arm(joints);
-  const std::vector<Stimulus> fresh = vision_.changes(before, vision_.look());
+  const std::vector<Stimulus> after = vision_.look();
+  const std::vector<Stimulus> fresh = vision_.changes(before, after);
   if (fresh.empty()) return std::nullopt;
-  const Fixation fix = vision_.fixate(fresh.front().retina);
+  const Fixation fix = vision_.fixate(fresh.front().retina, after);
   if (!fix.fixated) return std::nullopt;
   return remember(fix.vmm_position, body_.joint_positions(options_.arm_group));
 }
@@ -85,7 +86,8 @@ MovementOutcome HandEyeLearner::learn_movement(std::mt19937_64& rng, int movemen
     target[j] = std::uniform_real_distribution<double>(arm.lower[j], arm.upper[j])(rng);
   }
   move_arm(target);
-  const std::vector<Stimulus> fresh = vision_.changes(before, vision_.look());
+  const std::vector<Stimulus> after = vision_.look();
+  const std::vector<Stimulus> fresh = vision_.changes(before, after);
   out.joints = body_.joint_positions(options_.arm_group);
   if (fresh.empty()) {
     // Unseen, perhaps because the eye looks elsewhere: look at the whole workspace again.
@@ -108,7 +110,7 @@ MovementOutcome HandEyeLearner::learn_movement(std::mt19937_64& rng, int movemen
   out.kind = MovementKind::kRepeated;
   memory_.clear();
   // Step 1: fixate the hand and remember P1 in both maps.
-  const Fixation fix = vision_.fixate(x);
+  const Fixation fix = vision_.fixate(x, after);
   out.fixated = fix.fixated;
   if (!fix.fixated) return out;
   memory_.push_back(remember(fix.vmm_position, q1));
@@ -135,16 +137,16 @@ MovementOutcome HandEyeLearner::learn_movement(std::mt19937_64& rng, int movemen
   out.confirmed = eye_return < 0.5 && eye_moved > eye_return;
   if (!out.confirmed) return out;
 
-  out.link_kind = add_link(m1, movement);
+  out.link_kind = add_link(m1, movement, 1);
   out.link_made = out.link_kind != core::LinkKind::kExisting;
-  if (options_.link_second_position) add_link(*p2, movement);
+  if (options_.link_second_position) add_link(*p2, movement, 2);
   return out;
 }
 
-core::LinkKind HandEyeLearner::add_link(const MemoryEntry& m, int movement) {
+core::LinkKind HandEyeLearner::add_link(const MemoryEntry& m, int movement, int step) {
   const core::LinkKind kind = links_.add(m.vmm_field, m.hsm_field, m.joints);
   if (kind != core::LinkKind::kExisting) {
-    records_.push_back({m.vmm_field, m.hsm_field, m.vmm_position, m.joints, movement});
+    records_.push_back({m.vmm_field, m.hsm_field, m.vmm_position, m.joints, movement, step});
   }
   return kind;
 }
@@ -167,12 +169,14 @@ std::optional<Eigen::VectorXd> HandEyeLearner::linked_motor(
 
 ReachOutcome HandEyeLearner::reach(const std::vector<Stimulus>& before) {
   ReachOutcome out;
-  const std::vector<Stimulus> fresh = vision_.changes(before, vision_.look());
+  const std::vector<Stimulus> after = vision_.look();
+  const std::vector<Stimulus> fresh = vision_.changes(before, after);
   if (fresh.empty()) return out;
   out.seen = true;
   // The eye fixates the new stimulus; its VMM position is where the object is in eye space.
-  const Fixation fix = vision_.fixate(fresh.front().retina);
+  const Fixation fix = vision_.fixate(fresh.front().retina, after);
   out.fixated = fix.fixated;
+  if (!fix.fixated) return out;  // without fixation the object's VMM position is unknown
   const auto motor = linked_motor(fix.vmm_position);
   if (!motor) return out;  // Fig. 7: no link, the eye fixates but the hand cannot reach
   out.linked = true;

@@ -15,7 +15,8 @@
 //  - eq. 13 (merge): strength-weighted mean of the motor values of the activated linked fields.
 //    Each link keeps the joint reading at which it was confirmed (its HSM motor value) and the
 //    VMM position of that moment. The weight of a link is the strength of its VMM field at the
-//    target times its own proximity (1 - d/r, r = VMM field radius) to the target's VMM position.
+//    target times its own proximity (1 - d/2r, r = VMM field radius) to the target's VMM position,
+//    and the merge is corrected to first order (core::merge_motor_local_linear).
 //    A single motor value per 10x10 HSM field would cap reach accuracy at a tenth of each joint's
 //    range (~8 cm at the fingertip here); keeping the confirmed reading lets the links, not the
 //    HSM grid, set the accuracy, as the paper's reach rates require.
@@ -90,6 +91,7 @@ struct LinkRecord {
   Eigen::Vector2d vmm_position;
   Eigen::VectorXd joints;
   int movement = 0;  // 1-based movement index that made it
+  int step = 1;      // repeat-movement position it was made at: 1 (P1) or 2 (P2)
 };
 
 class HandEyeLearner {
@@ -124,7 +126,7 @@ class HandEyeLearner {
  private:
   // Moves the arm, lets the eye see what changed, and fixates it: one step of the repeat movement.
   std::optional<MemoryEntry> move_and_follow(const Eigen::VectorXd& joints);
-  core::LinkKind add_link(const MemoryEntry& m, int movement);
+  core::LinkKind add_link(const MemoryEntry& m, int movement, int step);
   MemoryEntry remember(const Eigen::Vector2d& vmm_position, const Eigen::VectorXd& joints) const;
   std::vector<int> pvs_area(const Eigen::Vector2d& eye, const Eigen::Vector2d& retina) const;
 

@@ -16,12 +16,37 @@ double retina_radius(const body::CameraIntrinsics& k) {
 
 }  // namespace
 
+double shift_tolerance(const Eigen::Vector2d& shift) { return 3.0 + 0.15 * shift.norm(); }
+
+Shift consensus_shift(const std::vector<Stimulus>& before, const std::vector<Stimulus>& after,
+                      const Eigen::Vector2d& expected) {
+  Shift best;
+  for (const Stimulus& b : before) {
+    for (const Stimulus& a : after) {
+      const Eigen::Vector2d shift = a.retina - b.retina;
+      const double tolerance = shift_tolerance(shift);
+      int inliers = 0;
+      for (const Stimulus& b2 : before) {
+        for (const Stimulus& a2 : after) {
+          if ((a2.retina - b2.retina - shift).norm() < tolerance) ++inliers;
+        }
+      }
+      const bool nearer = (shift - expected).norm() < (best.shift - expected).norm();
+      if (inliers > best.inliers || (inliers == best.inliers && inliers > 0 && nearer)) {
+        best = {shift, inliers};
+      }
+    }
+  }
+  return best;
+}
+
 VisualSystem::VisualSystem(body::Body& body, VisualSystemOptions options)
     : body_(body),
       options_(std::move(options)),
       vm_(core::FieldMap::polar("VM", retina_radius(body.camera_intrinsics(options_.camera)),
                                 options_.vm_rings, options_.vm_sectors, options_.vm_overlap)),
-      vm_quality_(static_cast<std::size_t>(vm_.capacity()), INFINITY) {
+      vm_quality_(static_cast<std::size_t>(vm_.capacity()), INFINITY),
+      vm_sample_at_(static_cast<std::size_t>(vm_.capacity()), Eigen::Vector2d::Zero()) {
   const body::CameraIntrinsics k = body_.camera_intrinsics(options_.camera);
   centre_ = {k.cx, k.cy};
   if (eye_group().size() != 2) {
@@ -83,15 +108,18 @@ void VisualSystem::record_sample(const Eigen::Vector2d& retina, const Eigen::Vec
                                  double quality) {
   // A field answers for its whole patch, so a sample taken off-centre errs by that offset too.
   const int i = vm_.nearest(retina);
-  const double error = quality + (vm_.field(i).centre - retina).norm();
+  const double error = quality + 0.25 * (vm_.field(i).centre - retina).norm();
   auto& best = vm_quality_[static_cast<std::size_t>(i)];
   if (error < best) {
     best = error;
     vm_.set_motor(i, motor);
+    vm_sample_at_[static_cast<std::size_t>(i)] = retina;
   }
 }
 
-BabbleStats VisualSystem::learn_by_babbling(int movements, int refinements, std::mt19937_64& rng) {
+BabbleStats VisualSystem::learn_by_babbling(int movements, int refinements, std::mt19937_64& rng,
+                                            const std::function<bool()>& stop) {
+  auto stopped = [&] { return stop && stop(); };
   BabbleStats stats;
   const body::JointGroupInfo& eye = eye_group();
   std::uniform_real_distribution<double> log_step(std::log(0.01), std::log(0.45));  // 0.6..26 deg
@@ -102,7 +130,7 @@ BabbleStats VisualSystem::learn_by_babbling(int movements, int refinements, std:
   // (b - a). That holds exactly for a pure image translation and approximately for a rotating
   // camera, the better the nearer a is to the centre: |a| is the sample's quality.
   std::vector<Stimulus> before = look();
-  for (int k = 0; k < movements; ++k) {
+  for (int k = 0; k < movements && !stopped(); ++k) {
     const double step = std::exp(log_step(rng));
     const double phi = angle(rng);
     const Eigen::Vector2d start = eye_posture();
@@ -114,31 +142,18 @@ BabbleStats VisualSystem::learn_by_babbling(int movements, int refinements, std:
     ++stats.movements;
 
     // Every stimulus shifts by nearly the same vector: take the shift most pairs agree on.
-    int best_inliers = 0;
-    Eigen::Vector2d best_shift = Eigen::Vector2d::Zero();
-    for (const Stimulus& b : before) {
-      for (const Stimulus& a : after) {
-        const Eigen::Vector2d shift = a.retina - b.retina;
-        const double tolerance = 3.0 + 0.25 * shift.norm();
-        int inliers = 0;
-        for (const Stimulus& b2 : before) {
-          for (const Stimulus& a2 : after) {
-            if ((a2.retina - b2.retina - shift).norm() < tolerance) ++inliers;
-          }
-        }
-        if (inliers > best_inliers) {
-          best_inliers = inliers;
-          best_shift = shift;
-        }
-      }
-    }
+    const Shift best = consensus_shift(before, after);
     // One stimulus on each side is unambiguous; otherwise require agreement of two.
-    const bool trusted = best_inliers >= 2 || (before.size() == 1 && after.size() == 1);
+    // Wrong pairings make wrong samples that no later sample can outvote, so demand that nearly
+    // every stimulus seen in both frames agree.
+    const int both = static_cast<int>(std::min(before.size(), after.size()));
+    const bool trusted = (best.inliers >= 2 && best.inliers >= both - 1) ||
+                         (before.size() == 1 && after.size() == 1);
     if (trusted) {
       for (const Stimulus& b : before) {
         for (const Stimulus& a : after) {
           const Eigen::Vector2d shift = a.retina - b.retina;
-          if ((shift - best_shift).norm() >= 3.0 + 0.25 * best_shift.norm()) continue;
+          if ((shift - best.shift).norm() >= shift_tolerance(best.shift)) continue;
           record_sample(b.retina - a.retina, moved, a.retina.norm());
           ++stats.samples;
         }
@@ -149,7 +164,7 @@ BabbleStats VisualSystem::learn_by_babbling(int movements, int refinements, std:
 
   // Phase 2: directed saccades. The residual r a saccade leaves is itself corrected by the VM,
   // so motor + VM(r) is a better value for the field that made the saccade.
-  for (int k = 0; k < refinements; ++k) {
+  for (int k = 0; k < refinements && !stopped(); ++k) {
     const std::vector<Stimulus> seen = look();
     if (seen.empty()) {
       rest();
@@ -177,26 +192,16 @@ BabbleStats VisualSystem::learn_by_babbling(int movements, int refinements, std:
 }
 
 std::optional<Eigen::Vector2d> VisualSystem::saccade_motor(const Eigen::Vector2d& retina) const {
-  std::vector<core::WeightedMotor> values;
-  for (const core::Activation& a : vm_.covering(retina)) {
-    const core::Field& f = vm_.field(a.field);
-    if (f.learned) values.push_back({a.strength, f.motor});
-  }
-  if (!values.empty()) return core::merge_motor(values);
-  // No learned field covers the point: a coarse saccade from the nearest learned one nearby.
-  int best = -1;
-  double best_d = INFINITY;
+  std::vector<core::PlacedMotor> values;
   for (int i = 0; i < vm_.capacity(); ++i) {
     const core::Field& f = vm_.field(i);
     if (!f.learned) continue;
-    const double d = (f.centre - retina).norm();
-    if (d < 2.0 * f.radius && d < best_d) {
-      best = i;
-      best_d = d;
-    }
+    const Eigen::Vector2d& at = vm_sample_at_[static_cast<std::size_t>(i)];
+    const double weight = 1.0 - (at - retina).norm() / (2.0 * f.radius);
+    if (weight > 0.0) values.push_back({weight, at, f.motor});
   }
-  if (best < 0) return std::nullopt;
-  return Eigen::Vector2d(vm_.field(best).motor);
+  if (values.empty()) return std::nullopt;
+  return Eigen::Vector2d(core::merge_motor_local_linear(values, retina));
 }
 
 double VisualSystem::pvs_half_width(const Eigen::Vector2d& retina) const {
@@ -218,29 +223,47 @@ std::optional<Eigen::Vector2d> VisualSystem::pvs(const Eigen::Vector2d& eye,
   return Eigen::Vector2d(eye + *motor);
 }
 
-Fixation VisualSystem::fixate(const Eigen::Vector2d& retina) {
+Fixation VisualSystem::fixate(const Eigen::Vector2d& retina) { return fixate(retina, look()); }
+
+Fixation VisualSystem::fixate(const Eigen::Vector2d& retina, const std::vector<Stimulus>& view) {
   Fixation out;
   Eigen::Vector2d x = retina;
+  std::vector<Stimulus> before = view;
   bool lost = false;
   while (!in_fovea(x) && out.saccades < options_.max_saccades) {
     const auto motor = saccade_motor(x);
     if (!motor) break;
     move_eye_by(*motor);
     ++out.saccades;
-    const std::vector<Stimulus> seen = look();
-    if (seen.empty()) {
-      lost = true;
+    std::vector<Stimulus> after = look();
+    // Where did the target go? Everything static moved by the same shift as the target.
+    // The saccade meant to bring the target to the centre: a shift of -x is what it expected.
+    const Shift s = consensus_shift(before, after, -x);
+    const Eigen::Vector2d predicted = x + s.shift;
+    const auto target = std::min_element(after.begin(), after.end(), [&](const auto& a, const auto& b) {
+      return (a.retina - predicted).norm() < (b.retina - predicted).norm();
+    });
+    if (s.inliers == 0 || target == after.end() ||
+        (target->retina - predicted).norm() > shift_tolerance(s.shift)) {
+      lost = true;  // out of view, or no consistent shift
       break;
     }
-    // After a saccade the target should be the stimulus nearest the centre.
-    const Eigen::Vector2d r = std::min_element(seen.begin(), seen.end(), [](const auto& a, const auto& b) {
-          return a.retina.norm() < b.retina.norm();
-        })->retina;
-    // Every saccade teaches the VM: the residual's own correction improves the field used.
-    if (options_.learn_online && r.norm() < 0.5 * x.norm()) {
-      if (const auto correction = saccade_motor(r)) record_sample(x, *motor + *correction, 0.2 * r.norm());
+    const Eigen::Vector2d r = target->retina;
+    if (options_.learn_online) {
+      // Every saccade teaches the VM. A saccade that left more than half the error shows the
+      // field's value is poor, whatever its estimate said; and the residual's own correction
+      // gives a better value when the residual is small.
+      const int f = vm_.nearest(x);
+      auto& q = vm_quality_[static_cast<std::size_t>(f)];
+      if (r.norm() > 0.5 * x.norm()) q = std::max(q, r.norm());
+      if (r.norm() < 0.5 * x.norm()) {
+        if (const auto correction = saccade_motor(r)) {
+          record_sample(x, *motor + *correction, 0.2 * r.norm());
+        }
+      }
     }
     x = r;
+    before = std::move(after);
   }
   out.fixated = !lost && in_fovea(x);
   out.eye = eye_posture();

@@ -1,6 +1,8 @@
 #pragma once
 // The visual half of paper 001's hand-eye system: the visual sensor (VS), the visual map (VM) that
 // drives saccades, and the periphery view sensor (PVS) that places a seen stimulus in eye space.
+// The VS has the paper's two parts: a periphery sensor, changes() over the whole image (what
+// appeared or moved, and where, Sec. 3.1.5), and a central sensor, in_fovea().
 //
 // Frames. Retinal positions are pixels relative to the image centre, x right, y down. Eye
 // postures are the joint readings of the body's eye group (radians). A "VMM position" is an eye
@@ -11,6 +13,7 @@
 // as learned before ([31]); here it is learned first, by saccade babbling (learn_by_babbling).
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <random>
 #include <string>
@@ -51,6 +54,18 @@ struct Fixation {
   Eigen::Vector2d vmm_position;  // PVS estimate of the fixating posture: eye + VM(residual)
 };
 
+// The retinal shift that most stimulus pairs between two frames agree on, and the number of
+// pairs that agree, when the eye moved and the world did not. Pairs agree within
+// 3 px + 15% of the shift (a rotating camera does not shift the image exactly uniformly).
+struct Shift {
+  Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+  int inliers = 0;
+};
+// Ties (e.g. one pair each when stimuli left the view) go to the shift nearest `expected`.
+Shift consensus_shift(const std::vector<Stimulus>& before, const std::vector<Stimulus>& after,
+                      const Eigen::Vector2d& expected = Eigen::Vector2d::Zero());
+double shift_tolerance(const Eigen::Vector2d& shift);
+
 // What babbling produced, for the report (paper 001 Fig. 4 shows a VM with 94 fields).
 struct BabbleStats {
   int movements = 0;
@@ -74,9 +89,16 @@ class VisualSystem {
   // Saccade babbling: random eye movements; every stimulus tracked across a movement is a sample
   // of "this movement brings that retinal position to the centre". Then `refinements` directed
   // saccades correct the learned fields with the residual error they leave.
-  BabbleStats learn_by_babbling(int movements, int refinements, std::mt19937_64& rng);
-  // The eye movement (rad) that should centre a stimulus at `retina`, merged over the learned VM
-  // fields covering it (eq. 13); falls back to the nearest learned field; nullopt if none learned.
+  // `stop`, if given, is polled between saccades (Ctrl-C).
+  BabbleStats learn_by_babbling(int movements, int refinements, std::mt19937_64& rng,
+                                const std::function<bool()>& stop = {});
+  // Online VM learning from every saccade (options().learn_online) can be paused, so that a test
+  // measures the VM without changing it.
+  void set_online_learning(bool on) { options_.learn_online = on; }
+  // The eye movement (rad) that should centre a stimulus at `retina`: the learned VM fields near
+  // it (within twice their radius) merged by eq. 13, corrected to first order with the retinal
+  // positions their samples were taken at (core::merge_motor_local_linear), so that a field's
+  // value is not applied unchanged across its whole patch. nullopt if no learned field is near.
   std::optional<Eigen::Vector2d> saccade_motor(const Eigen::Vector2d& retina) const;
   // Half-width (rad) of the eye-space area a stimulus at `retina` may occupy: the radius of the VM
   // field that places it, converted to eye units (the PVS widening of eq. 12).
@@ -84,7 +106,11 @@ class VisualSystem {
   const core::FieldMap& vm() const { return vm_; }
 
   // --- saccades and PVS -------------------------------------------------------------------------
-  // Saccades to the stimulus at `retina` until it is in the fovea (or max_saccades).
+  // Saccades to the stimulus at `retina` until it is in the fovea (or max_saccades). The target
+  // is tracked across saccades by the image shift all stimuli share (the eye moved, the world
+  // did not), so another stimulus that lands nearer the centre is not mistaken for it. `view` is
+  // the frame `retina` was seen in; without it the eye looks first.
+  Fixation fixate(const Eigen::Vector2d& retina, const std::vector<Stimulus>& view);
   Fixation fixate(const Eigen::Vector2d& retina);
   // PVS (eq. 10): the eye posture that would fixate a stimulus at `retina` seen from `eye`.
   std::optional<Eigen::Vector2d> pvs(const Eigen::Vector2d& eye, const Eigen::Vector2d& retina) const;
@@ -105,6 +131,7 @@ class VisualSystem {
   Eigen::Vector2d centre_;  // principal point, px
   core::FieldMap vm_;
   std::vector<double> vm_quality_;  // per VM field: estimated px error of its motor value
+  std::vector<Eigen::Vector2d> vm_sample_at_;  // per VM field: retinal position of its sample
   int frames_ = 0;
 };
 
