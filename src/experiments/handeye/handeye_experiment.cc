@@ -61,31 +61,14 @@ core::ConfigSchema HandEyeExperiment::schema() const {
       .add_double("vision.fovea_radius_px", 3.0, 0.5, 50.0, "fovea radius, pixels")
       .add_double("learning.repeat_amplitude", options.repeat_amplitude, 0.02, 1.5,
                   "largest joint change of repeat-movement step 2, radians")
+      .add_double("learning.target_margin", options.target_margin, 0.0, 0.4,
+                  "fraction of each joint range kept clear by random movements, at both ends")
       .add_bool("learning.link_second_position", options.link_second_position,
                 "also link repeat-movement position P2 once step 3 confirms the hand");
   return s;
 }
 
-void HandEyeExperiment::validate(const core::Config& c) const {
-  sim::HandEyePlatformParams p;
-  p.upper_arm_length = c.get_double("robot.upper_arm_length");
-  p.forearm_length = c.get_double("robot.forearm_length");
-  p.arm_separation = c.get_double("robot.arm_separation");
-  p.camera_height = c.get_double("robot.camera_height");
-  p.camera_fovy = c.get_double("robot.camera_fovy");
-  p.image_width = static_cast<int>(c.get_int("robot.image_width"));
-  p.image_height = static_cast<int>(c.get_int("robot.image_height"));
-  p.object_radius = c.get_double("world.object_radius");
-  if (const std::string problem = p.validate(); !problem.empty()) throw core::ConfigError(problem);
-}
-
 namespace {
-
-using handeye::ArmResult;
-using handeye::HandEyeResults;
-using handeye::MovementRow;
-using handeye::ReachTest;
-using handeye::ReachTrial;
 
 sim::HandEyePlatformParams platform_params(const core::Config& c) {
   sim::HandEyePlatformParams p;
@@ -99,6 +82,22 @@ sim::HandEyePlatformParams platform_params(const core::Config& c) {
   p.object_radius = c.get_double("world.object_radius");
   return p;
 }
+
+}  // namespace
+
+void HandEyeExperiment::validate(const core::Config& c) const {
+  if (const std::string problem = platform_params(c).validate(); !problem.empty()) {
+    throw core::ConfigError(problem);
+  }
+}
+
+namespace {
+
+using handeye::ArmResult;
+using handeye::HandEyeResults;
+using handeye::MovementRow;
+using handeye::ReachTest;
+using handeye::ReachTrial;
 
 struct ArmNames {
   std::string side, group, touch, fingertip;
@@ -437,6 +436,7 @@ void develop_arm(sim::MujocoBody& body, World& world, VisualSystem& vision, cons
   options.hsm_radius_cells = c.get_double("maps.hsm_radius");
   options.repeat_amplitude = c.get_double("learning.repeat_amplitude");
   options.link_second_position = c.get_bool("learning.link_second_position");
+  options.target_margin = c.get_double("learning.target_margin");
   HandEyeLearner learner(body, vision, options);
 
   const int movements = static_cast<int>(c.get_int("handeye.movements"));

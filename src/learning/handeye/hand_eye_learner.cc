@@ -83,7 +83,9 @@ MovementOutcome HandEyeLearner::learn_movement(std::mt19937_64& rng, int movemen
   const std::vector<Stimulus> before = vision_.look();
   Eigen::VectorXd target(arm.size());
   for (int j = 0; j < arm.size(); ++j) {
-    target[j] = std::uniform_real_distribution<double>(arm.lower[j], arm.upper[j])(rng);
+    const double margin = options_.target_margin * (arm.upper[j] - arm.lower[j]);
+    target[j] = std::uniform_real_distribution<double>(arm.lower[j] + margin,
+                                                       arm.upper[j] - margin)(rng);
   }
   move_arm(target);
   const std::vector<Stimulus> after = vision_.look();

@@ -46,6 +46,9 @@ struct HandEyeOptions {
   double vmm_radius_cells = 2.0;
   double hsm_radius_cells = 1.5;
   double repeat_amplitude = 0.35;  // rad: largest joint change of repeat-movement step 2
+  // Random movement targets keep this fraction of each joint's range clear at both ends, as a
+  // robot keeps off its hard stops.
+  double target_margin = 0.0;
   // After step 3 confirms the hand, link P2 too: the eye followed the hand there and back, so P2
   // is as much the hand as P1 (paper 001 links P1 only; see README for the measured effect).
   bool link_second_position = true;
