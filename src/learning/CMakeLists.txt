@@ -3,6 +3,8 @@ ontogeny_library(ontogeny_learning
   SOURCES
     handeye/hand_eye_learner.cc
     handeye/visual_system.cc
+    mtrnn/mtrnn.cc
   PUBLIC_LIBS ontogeny_body ontogeny_perception ontogeny_core)
 
 add_subdirectory(handeye/tests)
+add_subdirectory(mtrnn/tests)

@@ -1,0 +1,3 @@
+ontogeny_test(mtrnn_tests
+  SOURCES mtrnn_test.cc
+  LIBS ontogeny_learning)
