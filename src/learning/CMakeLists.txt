@@ -4,7 +4,10 @@ ontogeny_library(ontogeny_learning
     handeye/hand_eye_learner.cc
     handeye/visual_system.cc
     mtrnn/mtrnn.cc
+    pas/exploration.cc
+    pas/pas.cc
   PUBLIC_LIBS ontogeny_body ontogeny_perception ontogeny_core)
 
 add_subdirectory(handeye/tests)
 add_subdirectory(mtrnn/tests)
+add_subdirectory(pas/tests)

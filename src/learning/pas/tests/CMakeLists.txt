@@ -1,0 +1,3 @@
+ontogeny_test(pas_tests
+  SOURCES pas_test.cc
+  LIBS ontogeny_learning)

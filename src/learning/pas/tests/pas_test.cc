@@ -1,0 +1,175 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "learning/pas/exploration.h"
+#include "learning/pas/pas.h"
+
+namespace ontogeny::learning::pas {
+namespace {
+
+// A physics-free head: joints slew toward their set-points at 4 rad/s. The visual feature is the
+// image position of an object at a fixed direction, through a pinhole camera of 60 x 48 degrees.
+class FakeHead : public body::Body {
+ public:
+  FakeHead() {
+    groups_["head"] = {"head", {"yaw", "pitch"}, Eigen::Vector2d(-2.0, -0.6), Eigen::Vector2d(2.0, 0.6)};
+    groups_["neck3"] = {"neck3", {"a", "b", "c"}, -Eigen::Vector3d::Ones(), Eigen::Vector3d::Ones()};
+    for (const auto& [name, g] : groups_) q_[name] = target_[name] = rate_[name] = Eigen::VectorXd::Zero(g.size());
+  }
+  Eigen::Vector2d object{0.1, 0.05};  // yaw, pitch of the object, rad
+
+  std::optional<Eigen::VectorXd> feature() const {
+    const Eigen::VectorXd& q = q_.at("head");
+    const double x = 0.5 + 0.5 * std::tan(object[0] - q[0]) / std::tan(30.0 * M_PI / 180);
+    const double y = 0.5 + 0.5 * std::tan(q[1] - object[1]) / std::tan(24.0 * M_PI / 180);
+    if (x < 0 || x > 1 || y < 0 || y > 1) return std::nullopt;
+    return Eigen::Vector2d(x, y);
+  }
+
+  std::vector<std::string> joint_group_names() const override { return {"head", "neck3"}; }
+  const body::JointGroupInfo& joint_group(std::string_view g) const override {
+    return groups_.at(std::string(g));
+  }
+  Eigen::VectorXd joint_positions(std::string_view g) const override { return q_.at(std::string(g)); }
+  Eigen::VectorXd joint_velocities(std::string_view g) const override { return rate_.at(std::string(g)); }
+  void command_positions(std::string_view g, const Eigen::VectorXd& q) override {
+    const auto& info = joint_group(g);
+    target_[std::string(g)] = q.cwiseMax(info.lower).cwiseMin(info.upper);
+  }
+  void command_velocities(std::string_view, const Eigen::VectorXd&) override {}
+  std::vector<std::string> camera_names() const override { return {}; }
+  body::CameraIntrinsics camera_intrinsics(std::string_view) const override { return {}; }
+  body::ImageRGB capture_rgb(std::string_view) override { return {}; }
+  body::DepthImage capture_depth(std::string_view) override { return {}; }
+  std::vector<std::string> touch_sensor_names() const override { return {}; }
+  double touch(std::string_view) const override { return 0.0; }
+  double time() const override { return time_; }
+  double control_period() const override { return 0.01; }
+  void advance(double seconds) override {
+    for (int s = 0; s < std::lround(seconds / 0.01); ++s) {
+      for (auto& [name, q] : q_) {
+        const Eigen::VectorXd step = (target_[name] - q).cwiseMax(-0.04).cwiseMin(0.04);
+        rate_[name] = step / 0.01;
+        q += step;
+      }
+      time_ += 0.01;
+    }
+  }
+
+ private:
+  std::map<std::string, body::JointGroupInfo> groups_;
+  std::map<std::string, Eigen::VectorXd> q_, target_, rate_;
+  double time_ = 0.0;
+};
+
+mtrnn::MtrnnConfig head_smp() {  // paper 002 Table I, SMP head
+  mtrnn::MtrnnConfig c;
+  c.io = 4;
+  c.fast_context = 5;
+  c.slow_context = 5;
+  c.tau_io = 7;
+  c.tau_fast = 20;
+  c.tau_slow = 20;
+  return c;
+}
+
+mtrnn::TrainingOptions training() {
+  mtrnn::TrainingOptions t;
+  t.epochs = 3000;
+  t.learning_rate = 0.02;
+  return t;
+}
+
+// Runs the PAS loop at 20 Hz for `steps`; returns the visual error after each step.
+std::vector<double> run_loop(FakeHead& body, const PredictiveActionSelector& pas, int steps) {
+  const JointNormaliser norm{body.joint_group("head").lower, body.joint_group("head").upper};
+  const Eigen::Vector2d goal(0.5, 0.5);
+  std::vector<double> errors;
+  for (int s = 0; s < steps; ++s) {
+    const auto v = body.feature();
+    if (!v) break;
+    const PasStep step = pas.select(goal, *v, norm.normalise(body.joint_positions("head")));
+    body.command_positions("head", norm.joints(step.p_out));
+    body.advance(0.05);
+    const auto after = body.feature();
+    errors.push_back(after ? (goal - *after).norm() : 1.0);
+  }
+  return errors;
+}
+
+TEST(ConstrainedExploration, RecordsTwoSequencesPerDofPlusIdle) {
+  FakeHead body;
+  const auto observe = [&]() -> std::optional<Eigen::VectorXd> { return Eigen::Vector3d(0.5, 0.5, 0.5); };
+  ExplorationOptions opt;
+  opt.feature_dims = 3;
+  const ExplorationData d = explore_constrained(body, "neck3", Eigen::Vector3d::Zero(), observe, opt);
+  ASSERT_EQ(d.sequences.size(), 7u);  // 2N + 1
+  EXPECT_EQ(d.samples, 7 * (opt.steps + 1));
+  EXPECT_EQ(d.dof, (std::vector<int>{0, 0, 1, 1, 2, 2, -1}));
+  // One DOF at a time: sequence 2 moves joint b up by the amplitude and nothing else.
+  const auto& s = d.sequences[2];
+  const Eigen::VectorXd dq = d.normaliser.joints(s.back().tail(3)) - d.normaliser.joints(s.front().tail(3));
+  EXPECT_NEAR(dq[1], opt.amplitude, 0.05);
+  EXPECT_NEAR(dq[0], 0.0, 1e-12);
+  EXPECT_NEAR(dq[2], 0.0, 1e-12);
+  EXPECT_THROW(explore_constrained(body, "neck3", Eigen::Vector3d(5, 0, 0), observe, opt),
+               std::invalid_argument);
+}
+
+TEST(PredictiveActionSelector, LearnsToTrackFromTheExplorationAlone) {
+  FakeHead body;
+  const auto observe = [&] { return body.feature(); };
+  const ExplorationData d = explore_constrained(body, "head", Eigen::Vector2d::Zero(), observe);
+  EXPECT_EQ(d.sequences.size(), 5u);
+  EXPECT_EQ(d.feature_missing, 0);
+  std::mt19937_64 rng(4);
+  const PredictiveActionSelector pas(d, head_smp(), training(), rng, {});
+  EXPECT_LT(pas.training().loss_per_epoch.back(), 0.1 * pas.training().loss_per_epoch.front());
+
+  // The object now sits elsewhere; tracking must bring it to the centre of view.
+  body.object = {0.3, -0.15};
+  const double before = (Eigen::Vector2d(0.5, 0.5) - *body.feature()).norm();
+  const std::vector<double> errors = run_loop(body, pas, 100);
+  ASSERT_FALSE(errors.empty());
+  std::printf("PAS tracking: error %.3f -> %.4f after %zu steps\n", before, errors.back(), errors.size());
+  EXPECT_GT(before, 0.3);
+  EXPECT_LT(errors.back(), 0.02);  // paper 002: 1-2% residual at rest
+}
+
+TEST(PredictiveActionSelector, EvadesWhenTheSelfMotionTermFlipsSign) {
+  FakeHead body;
+  const auto observe = [&] { return body.feature(); };
+  const ExplorationData d = explore_constrained(body, "head", Eigen::Vector2d::Zero(), observe);
+  std::mt19937_64 rng(4);
+  PredictiveActionSelector pas(d, head_smp(), training(), rng, {});
+  pas.set_alteration(-1.0, +1.0);
+  body.object = {0.05, 0.02};
+  const double before = (Eigen::Vector2d(0.5, 0.5) - *body.feature()).norm();
+  const std::vector<double> errors = run_loop(body, pas, 30);
+  ASSERT_FALSE(errors.empty());
+  EXPECT_GT(errors.back(), before + 0.2);  // the object is pushed away from the centre
+}
+
+TEST(PredictiveActionSelector, NeverSeenFeatureDegradesWithoutCrashing) {
+  FakeHead body;
+  const auto blind = []() -> std::optional<Eigen::VectorXd> { return std::nullopt; };
+  const ExplorationData d = explore_constrained(body, "head", Eigen::Vector2d::Zero(), blind);
+  EXPECT_FALSE(d.feature_ever_seen);
+  EXPECT_EQ(d.feature_missing, d.samples);
+  std::mt19937_64 rng(1);
+  const PredictiveActionSelector pas(d, head_smp(), training(), rng, {});
+  // No self-motion was ever seen, so the SMP predicts (almost) no visual change for any move:
+  // the PAS degrades on its predictions, moving at most what one exploration step allows.
+  const Eigen::Vector2d p_in(0.5, 0.5), v_f(0.9, 0.9);
+  const PasStep step = pas.select(Eigen::Vector2d(0.5, 0.5), v_f, p_in);
+  EXPECT_LT((step.v_f_predicted - v_f).norm(), 0.02);
+  const Eigen::VectorXd amplitude = d.normaliser.normalise(Eigen::Vector2d(0.15, 0.15)) -
+                                    d.normaliser.normalise(Eigen::Vector2d(0.0, 0.0));
+  EXPECT_TRUE(((step.p_out - p_in).cwiseAbs().array() <= amplitude.array() + 1e-9).all());
+}
+
+}  // namespace
+}  // namespace ontogeny::learning::pas
