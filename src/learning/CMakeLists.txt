@@ -5,6 +5,7 @@ ontogeny_library(ontogeny_learning
     handeye/visual_system.cc
     mtrnn/mtrnn.cc
     pas/exploration.cc
+    pas/feature_predictor.cc
     pas/pas.cc
   PUBLIC_LIBS ontogeny_body ontogeny_perception ontogeny_core)
 

@@ -111,6 +111,31 @@ std::vector<Eigen::VectorXd> Mtrnn::predict(const Sequence& x, const Eigen::Vect
   return out;
 }
 
+std::vector<Eigen::VectorXd> Mtrnn::continue_after(const Sequence& history,
+                                                   const Eigen::VectorXd& context,
+                                                   int steps) const {
+  if (history.empty()) throw std::invalid_argument("MTRNN: continue_after needs a history");
+  for (const auto& p : history) {
+    if (p.size() != config_.io) throw std::invalid_argument("MTRNN: pattern of wrong dimension");
+  }
+  const int io = config_.io;
+  const int n = config_.neurons();
+  Eigen::VectorXd u(n);
+  u.head(io) = logit(history[0]);
+  u.tail(n - io) = context;
+  Eigen::VectorXd y = sigmoid(u);
+  std::vector<Eigen::VectorXd> out;
+  const std::size_t total = history.size() + static_cast<std::size_t>(std::max(steps, 0));
+  for (std::size_t s = 0; s + 1 < total; ++s) {
+    Eigen::VectorXd z = y;
+    if (s < history.size()) z.head(io) = history[s];  // observed: open loop; later: own output
+    u = leak_.cwiseProduct(u) + gain_.cwiseProduct(params_.weights * z + params_.bias);
+    y = sigmoid(u);
+    if (s + 1 >= history.size()) out.push_back(y.head(io));
+  }
+  return out;
+}
+
 std::vector<Eigen::VectorXd> Mtrnn::generate(const Eigen::VectorXd& x0,
                                              const Eigen::VectorXd& context, int steps) const {
   // Closed loop needs no observations beyond x0: pad with x0, which teacher forcing 0 ignores.

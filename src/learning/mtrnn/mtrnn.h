@@ -68,6 +68,11 @@ class Mtrnn {
   // own previous prediction (closed loop), values between blend them.
   std::vector<Eigen::VectorXd> predict(const Sequence& x, const Eigen::VectorXd& initial_context,
                                        double teacher_forcing) const;
+  // Feeds the observed `history` (open loop), then continues closed loop: the `steps` patterns
+  // predicted after the last observation.
+  std::vector<Eigen::VectorXd> continue_after(const Sequence& history,
+                                              const Eigen::VectorXd& initial_context,
+                                              int steps) const;
   // Closed-loop generation of `steps` patterns after x0.
   std::vector<Eigen::VectorXd> generate(const Eigen::VectorXd& x0,
                                         const Eigen::VectorXd& initial_context, int steps) const;

@@ -149,6 +149,31 @@ TEST(Mtrnn, LearnsKnownSequencesToAStatedError) {
   }
 }
 
+TEST(Mtrnn, ContinueAfterAgreesWithPredictAndGenerate) {
+  // Two implementations agree: feeding a one-pattern history and continuing closed loop is
+  // generate(); continuing after a full history matches the open-loop prediction's last step.
+  std::mt19937_64 rng(5);
+  MtrnnConfig cfg;
+  cfg.io = 2;
+  cfg.init_weight_range = 0.7;
+  const Mtrnn net(cfg, rng);
+  const Eigen::VectorXd ctx = Eigen::VectorXd::Random(cfg.context());
+  const auto seq = known_sequences()[1];
+  const auto gen = net.generate(seq[0], ctx, 6);
+  const auto cont = net.continue_after({seq[0]}, ctx, 6);
+  ASSERT_EQ(gen.size(), cont.size());
+  for (std::size_t i = 0; i < gen.size(); ++i) EXPECT_NEAR((gen[i] - cont[i]).norm(), 0.0, 1e-12);
+  const mtrnn::Sequence history(seq.begin(), seq.begin() + 10);
+  const auto open = net.predict(history, ctx, 1.0);
+  const auto next = net.continue_after(history, ctx, 1);
+  ASSERT_EQ(next.size(), 1u);
+  // predict() on history + one padding pattern gives, as its last output, the step after it.
+  mtrnn::Sequence padded = history;
+  padded.push_back(history.back());
+  EXPECT_NEAR((net.predict(padded, ctx, 1.0).back() - next[0]).norm(), 0.0, 1e-12);
+  EXPECT_EQ(open.size(), history.size() - 1);
+}
+
 TEST(Mtrnn, TrainingIsDeterministicUnderASeed) {
   auto run = [] {
     std::mt19937_64 rng(9);

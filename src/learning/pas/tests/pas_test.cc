@@ -173,3 +173,51 @@ TEST(PredictiveActionSelector, NeverSeenFeatureDegradesWithoutCrashing) {
 
 }  // namespace
 }  // namespace ontogeny::learning::pas
+
+#include "learning/pas/feature_predictor.h"
+
+namespace ontogeny::learning::pas {
+namespace {
+
+// Straight constant-velocity passes of an object across the view, as a person moves a cup.
+mtrnn::Sequence pass(const Eigen::Vector2d& start, const Eigen::Vector2d& velocity, int length) {
+  mtrnn::Sequence s;
+  for (int t = 0; t < length; ++t) s.push_back(start + t * velocity);
+  return s;
+}
+
+TEST(FeaturePredictor, PredictsAHiddenObjectBetterThanHoldingItsLastPosition) {
+  const std::vector<mtrnn::Sequence> seen{
+      pass({0.2, 0.5}, {0.03, 0.0}, 20), pass({0.8, 0.45}, {-0.03, 0.0}, 20),
+      pass({0.5, 0.2}, {0.0, 0.03}, 20), pass({0.45, 0.8}, {0.0, -0.03}, 20)};
+  mtrnn::MtrnnConfig cfg;  // paper 002 Table I, TRFP head: 2 IO, 5 FC, 5 SC; faster IO here
+  cfg.io = 2;
+  cfg.tau_io = 2;
+  cfg.tau_fast = 5;
+  cfg.tau_slow = 20;
+  mtrnn::TrainingOptions t;
+  t.epochs = 3000;
+  t.learning_rate = 0.02;
+  std::mt19937_64 rng(6);
+  const FeaturePredictor trfp(seen, cfg, t, rng);
+  EXPECT_LT(trfp.training().loss_per_epoch.back(), 1e-3);
+  // A new rightward pass, a little lower than the one learned: seen for 8 steps, then hidden.
+  const mtrnn::Sequence truth = pass({0.22, 0.47}, {0.03, 0.0}, 14);
+  const mtrnn::Sequence history(truth.begin(), truth.begin() + 8);
+  const auto predicted = trfp.predict(history, 6);
+  ASSERT_EQ(predicted.size(), 6u);
+  double err = 0.0, hold = 0.0;
+  for (std::size_t k = 0; k < 6; ++k) {
+    err += (predicted[k] - truth[8 + k]).norm();
+    hold += (history.back() - truth[8 + k]).norm();
+  }
+  err /= 6;
+  hold /= 6;
+  std::printf("TRFP: mean error %.4f while hidden (holding the last position: %.4f)\n", err, hold);
+  EXPECT_LT(err, 0.03);
+  EXPECT_LT(err, 0.5 * hold);
+  EXPECT_THROW(trfp.predict({truth[0]}, 3), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ontogeny::learning::pas
