@@ -5,6 +5,7 @@ ontogeny_library(ontogeny_sim
     handeye_platform.cc
     model_template.cc
     mujoco_body.cc
+    nao_platform.cc
     offscreen_renderer.cc
   PUBLIC_LIBS ontogeny_body
   # libEGL is dlopen'ed only when ONTOGENY_GL=egl (see offscreen_renderer.cc): linking it would

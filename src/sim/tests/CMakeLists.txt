@@ -3,4 +3,5 @@ ontogeny_test(sim_tests
     handeye_platform_test.cc
     model_template_test.cc
     mujoco_body_test.cc
+    nao_platform_test.cc
   LIBS ontogeny_sim ontogeny_sim_testing)
