@@ -7,6 +7,7 @@ ontogeny_library(ontogeny_sim
     mujoco_body.cc
     nao_platform.cc
     offscreen_renderer.cc
+    scripted_person.cc
   PUBLIC_LIBS ontogeny_body
   # libEGL is dlopen'ed only when ONTOGENY_GL=egl (see offscreen_renderer.cc): linking it would
   # make MuJoCo's GL loader pick EGL over OSMesa and break the default backend.
