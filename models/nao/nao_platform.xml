@@ -176,9 +176,10 @@
     <body name="cup" mocap="true" pos="0.5 0.02 0.24">
       <geom name="cup_geom" type="cylinder" size="0.035 0.045" material="cup"/>
     </body>
-    <!-- Grey occluder board facing the robot (0.04 x 0.16 x 0.16 m). -->
+    <!-- Grey occluder board facing the robot (0.04 x 0.10 x 0.12 m): wide enough to hide the cup
+         (0.07 m), small enough to leave most of the view free at 0.4 m. -->
     <body name="occluder" mocap="true" pos="0.3 0.12 0.3">
-      <geom name="occluder_geom" type="box" size="0.02 0.08 0.08" material="occluder"/>
+      <geom name="occluder_geom" type="box" size="0.02 0.05 0.06" material="occluder"/>
     </body>
     <!-- Blue marker on the end of a thin stick (a chopstick) pointing away from the robot. -->
     <body name="person_marker" mocap="true" pos="0.22 -0.07 0.4">

@@ -1,6 +1,7 @@
 #include "experiments/experiment.h"
 
 #include "experiments/handeye/handeye_experiment.h"
+#include "experiments/pas/pas_head_experiment.h"
 
 #ifndef ONTOGENY_VERSION
 #define ONTOGENY_VERSION "unknown"
@@ -11,6 +12,7 @@ namespace ontogeny::experiments {
 std::vector<std::unique_ptr<Experiment>> all_experiments() {
   std::vector<std::unique_ptr<Experiment>> out;
   out.push_back(std::make_unique<HandEyeExperiment>());
+  out.push_back(std::make_unique<PasHeadExperiment>());
   return out;
 }
 

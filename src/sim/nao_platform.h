@@ -73,7 +73,7 @@ inline constexpr double kNaoPersonMarkerRadius = 0.02;  // blue marker, metres
 inline constexpr double kNaoCupRadius = 0.035;          // cup cylinder: radius, half height
 inline constexpr double kNaoCupHalfHeight = 0.045;
 // Occluder box half sizes along world x, y, z, metres.
-inline constexpr double kNaoOccluderHalfSize[3] = {0.02, 0.08, 0.08};
+inline constexpr double kNaoOccluderHalfSize[3] = {0.02, 0.05, 0.06};
 
 // Morphology (robot.arm_link_scale, robot.locked_joints) and camera of the platform.
 struct NaoPlatformParams {

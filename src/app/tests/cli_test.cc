@@ -192,3 +192,32 @@ TEST(Cli, CtrlCStopsTheRunAndKeepsWhatWasMeasured) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, PasHeadLearnsToTrackAndEvade) {
+  const fs::path out = scratch("pas_head");
+  const Result r = run("run pas-head --quiet --seed 2 --out " + out.string() +
+                       " --set tracking.seconds=12 --set evading.seconds=3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["complete"], true);
+  EXPECT_EQ(s["sequences"], 5);  // 2N + 1 for the 2-DOF head
+  EXPECT_EQ(s["exploration_samples"], 50);
+  // Tracking holds the cup near the centre whenever it rests, though the person moves it up to
+  // ~0.3 of the view away; evading pushes it away from the centre.
+  ASSERT_FALSE(s["tracking_residual_error"].is_null());
+  EXPECT_LT(s["tracking_residual_error"].get<double>(), 0.05);
+  EXPECT_GT(s["evading_min_distance"].get<double>(), 0.05);
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+}
+
+TEST(Cli, PasHeadRejectsAJointThatDoesNotExist) {
+  const fs::path out = scratch("pas_head_bad");
+  const Result r = run("run pas-head --out " + out.string() + " --set robot.locked_joints=Neck");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("'Neck' is not a joint of the NAO platform; its joints are HeadYaw"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace

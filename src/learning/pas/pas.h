@@ -15,7 +15,9 @@
 // Our choice where the paper is silent: eq. (5) gives m = 0 for e_v < 1/kappa (0.067 for the
 // head), which would stop all motion there, yet the paper reports 1-2% residual error; so m is
 // at least `min_prediction_length` (1), and the idle candidate decides when to stop.
-// Alteration parameters: tracking a_f = a_s = -1 (drive v_f + dv_s to v_g); evading a_s = +1.
+// Alteration parameters: tracking a_f = a_s = -1 drives the predicted feature v_f + dv_s to v_g;
+// evading a_f = a_s = +1 drives it toward -v_g, out of the view (with a_f = -1, a_s = +1 the
+// centred object would be an equilibrium: no move lowers |v_g - v_f + dv_s| from there).
 
 #include <Eigen/Core>
 #include <random>
@@ -29,7 +31,7 @@ namespace ontogeny::learning::pas {
 struct PasOptions {
   double kappa = 15.0;  // prediction length factor: 15 head, 8 arm (paper 002)
   double a_f = -1.0;
-  double a_s = -1.0;  // -1 tracking / reaching, +1 evading
+  double a_s = -1.0;  // a_f = a_s = -1 tracking / reaching; a_f = a_s = +1 evading
   int min_prediction_length = 1;
 };
 

@@ -145,8 +145,8 @@ TEST(PredictiveActionSelector, EvadesWhenTheSelfMotionTermFlipsSign) {
   const ExplorationData d = explore_constrained(body, "head", Eigen::Vector2d::Zero(), observe);
   std::mt19937_64 rng(4);
   PredictiveActionSelector pas(d, head_smp(), training(), rng, {});
-  pas.set_alteration(-1.0, +1.0);
-  body.object = {0.05, 0.02};
+  pas.set_alteration(+1.0, +1.0);
+  body.object = {0.0, 0.0};  // dead centre: evading must leave even this equilibrium
   const double before = (Eigen::Vector2d(0.5, 0.5) - *body.feature()).norm();
   const std::vector<double> errors = run_loop(body, pas, 30);
   ASSERT_FALSE(errors.empty());
