@@ -295,13 +295,16 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
                               c.get_int("seed"), exploration.samples, exploration.sequences.size(),
                               pas.training().loss_per_epoch.back()));
   r.add_line_chart("Fig. 3: visual error while tracking, then evading", {.label = "time, s"},
-                   {.label = "normalised visual error", .min = 0.0},
+                   {.label = "normalised visual error", .min = 0.0, .max = 1.0},
                    {{.label = "true error", .x = series.column("t"), .y = series.column("true_error")},
                     {.label = "cup hidden behind the occluder", .x = series.column("t"),
                      .y = series.column("hidden_behind_occluder"), .dashed = true},
                     {.label = "cup resting", .x = series.column("t"), .y = series.column("resting"),
                      .dashed = true}},
-                   "Paper: 1-2% residual error once the cup rests; tracking survives an occlusion.");
+                   fmt::format("Tracking until {:.0f} s, then evading. The axis stops at 1: beyond "
+                               "about 0.71 the cup is outside the view. Paper: 1-2% residual error "
+                               "once the cup rests; tracking survives an occlusion.",
+                               tracking_seconds));
   r.write(ctx.folder.file("report.html"));
   return complete;
 }
