@@ -3,14 +3,14 @@
 // Exit codes: 0 done; 2 bad input (nothing written); 3 the simulation failed (what was measured
 // is written, marked incomplete); 130 stopped by Ctrl-C (likewise written, marked incomplete).
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
-#include <unistd.h>
 
 #include "body/body.h"
 #include "core/config.h"
@@ -80,9 +80,9 @@ int run_experiment(const RunArgs& args) {
   } catch (const core::ConfigError& e) {
     return fail_input(e.what());
   }
-  const std::string out = args.out.empty()
-                              ? fmt::format("runs/{}-seed{}", experiment->name(), config->get_int("seed"))
-                              : args.out;
+  const std::string out =
+      args.out.empty() ? fmt::format("runs/{}-seed{}", experiment->name(), config->get_int("seed"))
+                       : args.out;
   std::optional<core::RunFolder> folder;
   try {
     folder = core::RunFolder::open(out);
@@ -117,7 +117,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   RunArgs args;
   CLI::App* run = app.add_subcommand("run", "run an experiment and write its run folder");
-  run->add_option("experiment", args.experiment, "experiment name (see `ontogeny list`)")->required();
+  run->add_option("experiment", args.experiment, "experiment name (see `ontogeny list`)")
+      ->required();
   run->add_option("--seed", args.seed, "random seed (same as --set seed=N)");
   run->add_option("--out", args.out, "run folder (default runs/EXPERIMENT-seedN)");
   run->add_option("--config", args.config_file, "a config.json to start from");

@@ -9,9 +9,9 @@
 namespace ontogeny::body {
 
 struct MoveOptions {
-  double tolerance = 0.005;   // rad: every joint within this of its target counts as arrived
-  double settle_speed = 0.05; // rad/s: and every joint slower than this
-  double timeout = 3.0;       // s of body time before giving up
+  double tolerance = 0.005;    // rad: every joint within this of its target counts as arrived
+  double settle_speed = 0.05;  // rad/s: and every joint slower than this
+  double timeout = 3.0;        // s of body time before giving up
 };
 
 struct MoveResult {

@@ -1,8 +1,9 @@
 #include "core/config.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <fstream>
 #include <sstream>
 
@@ -11,11 +12,16 @@ namespace {
 
 const char* type_name(ValueType t) {
   switch (t) {
-    case ValueType::kBool: return "true or false";
-    case ValueType::kInt: return "an integer";
-    case ValueType::kDouble: return "a number";
-    case ValueType::kString: return "a string";
-    case ValueType::kStringList: return "a comma-separated list";
+    case ValueType::kBool:
+      return "true or false";
+    case ValueType::kInt:
+      return "an integer";
+    case ValueType::kDouble:
+      return "a number";
+    case ValueType::kString:
+      return "a string";
+    case ValueType::kStringList:
+      return "a comma-separated list";
   }
   return "?";
 }
@@ -48,7 +54,8 @@ std::string fmt_number(double v) { return fmt::format("{:g}", v); }
 
 std::string KeySpec::allowed() const {
   switch (type) {
-    case ValueType::kBool: return "true or false";
+    case ValueType::kBool:
+      return "true or false";
     case ValueType::kInt:
       return fmt::format("{} in [{}, {}]", type_name(type), static_cast<std::int64_t>(*min),
                          static_cast<std::int64_t>(*max));
@@ -61,7 +68,8 @@ std::string KeySpec::allowed() const {
       for (std::size_t i = 0; i < choices.size(); ++i) out += (i ? ", " : "") + choices[i];
       return out;
     }
-    case ValueType::kStringList: return "a comma-separated list of names";
+    case ValueType::kStringList:
+      return "a comma-separated list of names";
   }
   return "?";
 }
@@ -92,11 +100,11 @@ ConfigSchema& ConfigSchema::add_bool(const std::string& key, bool def, const std
 }
 ConfigSchema& ConfigSchema::add_int(const std::string& key, std::int64_t def, std::int64_t min,
                                     std::int64_t max, const std::string& help) {
-  return add({key, ValueType::kInt, def, static_cast<double>(min), static_cast<double>(max), {},
-              help});
+  return add(
+      {key, ValueType::kInt, def, static_cast<double>(min), static_cast<double>(max), {}, help});
 }
-ConfigSchema& ConfigSchema::add_double(const std::string& key, double def, double min,
-                                       double max, const std::string& help) {
+ConfigSchema& ConfigSchema::add_double(const std::string& key, double def, double min, double max,
+                                       const std::string& help) {
   return add({key, ValueType::kDouble, def, min, max, {}, help});
 }
 ConfigSchema& ConfigSchema::add_string(const std::string& key, const std::string& def,
@@ -125,8 +133,7 @@ Config::Config(const ConfigSchema& schema) : schema_(schema) {
   for (const KeySpec& k : schema_.keys()) values_[k.key] = k.default_value;
 }
 
-Config Config::resolve(const ConfigSchema& schema,
-                       const std::optional<std::filesystem::path>& file,
+Config Config::resolve(const ConfigSchema& schema, const std::optional<std::filesystem::path>& file,
                        const std::vector<std::string>& overrides) {
   Config config(schema);
   if (file) {
@@ -136,8 +143,8 @@ Config Config::resolve(const ConfigSchema& schema,
     try {
       doc = nlohmann::json::parse(in);
     } catch (const nlohmann::json::parse_error& e) {
-      throw ConfigError(fmt::format("config file '{}' is not valid JSON: {}", file->string(),
-                                    e.what()));
+      throw ConfigError(
+          fmt::format("config file '{}' is not valid JSON: {}", file->string(), e.what()));
     }
     if (!doc.is_object()) {
       throw ConfigError(fmt::format("config file '{}' must hold a JSON object", file->string()));
@@ -193,7 +200,8 @@ void Config::store(const KeySpec& s, ConfigValue v) {
 void Config::set_from_text(const std::string& key, const std::string& text) {
   const KeySpec& s = spec(key);
   auto bad = [&]() {
-    return ConfigError(fmt::format("config key '{}': expected {}, got '{}'", key, s.allowed(), text));
+    return ConfigError(
+        fmt::format("config key '{}': expected {}, got '{}'", key, s.allowed(), text));
   };
   switch (s.type) {
     case ValueType::kBool:
@@ -222,7 +230,8 @@ void Config::set_from_text(const std::string& key, const std::string& text) {
       if (used != text.size()) throw bad();
       return store(s, v);
     }
-    case ValueType::kString: return store(s, text);
+    case ValueType::kString:
+      return store(s, text);
     case ValueType::kStringList: {
       std::vector<std::string> items;
       std::stringstream ss(text);
@@ -238,7 +247,8 @@ void Config::set_from_text(const std::string& key, const std::string& text) {
 void Config::set_from_json(const std::string& key, const nlohmann::json& j) {
   const KeySpec& s = spec(key);
   auto bad = [&]() {
-    return ConfigError(fmt::format("config key '{}': expected {}, got {}", key, s.allowed(), j.dump()));
+    return ConfigError(
+        fmt::format("config key '{}': expected {}, got {}", key, s.allowed(), j.dump()));
   };
   switch (s.type) {
     case ValueType::kBool:

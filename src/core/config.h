@@ -67,7 +67,8 @@ class Config {
   explicit Config(const ConfigSchema& schema);  // all defaults
 
   // Defaults, then the JSON file (if given), then each "key=value" in order.
-  static Config resolve(const ConfigSchema& schema, const std::optional<std::filesystem::path>& file,
+  static Config resolve(const ConfigSchema& schema,
+                        const std::optional<std::filesystem::path>& file,
                         const std::vector<std::string>& overrides);
 
   void set_from_text(const std::string& key, const std::string& text);

@@ -18,7 +18,8 @@ FieldMap FieldMap::grid(std::string name, const Eigen::VectorXd& lower,
                         double radius_cells) {
   const auto dims = static_cast<std::size_t>(lower.size());
   if (dims == 0 || static_cast<std::size_t>(upper.size()) != dims || counts.size() != dims) {
-    throw std::invalid_argument("FieldMap::grid(" + name + "): lower, upper and counts need the "
+    throw std::invalid_argument("FieldMap::grid(" + name +
+                                "): lower, upper and counts need the "
                                 "same non-zero dimension");
   }
   if (!(radius_cells > 0.0)) {

@@ -22,7 +22,7 @@ struct Field {
   double radius = 0.0;     // map units
   Eigen::VectorXd motor;   // motor channel; meaningful only once `learned`
   bool learned = false;
-  int uses = 0;            // times the motor value was written; lets learners refine estimates
+  int uses = 0;  // times the motor value was written; lets learners refine estimates
 };
 
 // One field's response to a stimulus: 1 at the centre, falling linearly to 0 at the radius.

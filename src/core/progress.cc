@@ -25,9 +25,11 @@ void Progress::update(int done, const std::string& note) {
   last_draw_ = now;
   constexpr int kWidth = 30;
   const int filled = static_cast<int>(static_cast<double>(done) / total_ * kWidth);
-  const std::string bar = std::string(static_cast<std::size_t>(std::min(filled, kWidth)), '#') +
-                          std::string(static_cast<std::size_t>(kWidth - std::min(filled, kWidth)), '.');
-  std::fputs(fmt::format("\r{} [{}] {}/{} {}\x1b[K", label_, bar, done, total_, note).c_str(), stderr);
+  const std::string bar =
+      std::string(static_cast<std::size_t>(std::min(filled, kWidth)), '#') +
+      std::string(static_cast<std::size_t>(kWidth - std::min(filled, kWidth)), '.');
+  std::fputs(fmt::format("\r{} [{}] {}/{} {}\x1b[K", label_, bar, done, total_, note).c_str(),
+             stderr);
   std::fflush(stderr);
 }
 

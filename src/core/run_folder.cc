@@ -52,7 +52,9 @@ void RunFolder::remove_stale(const std::vector<std::string>& names) const {
   for (const std::string& name : names) {
     std::error_code ec;
     std::filesystem::remove(file(name), ec);
-    if (ec) throw RunFolderError(fmt::format("cannot remove old '{}': {}", file(name).string(), ec.message()));
+    if (ec)
+      throw RunFolderError(
+          fmt::format("cannot remove old '{}': {}", file(name).string(), ec.message()));
   }
 }
 
@@ -64,8 +66,8 @@ SeriesTable::SeriesTable(std::vector<std::string> columns) : columns_(std::move(
 
 void SeriesTable::add_row(const std::vector<double>& values) {
   if (values.size() != columns_.size()) {
-    throw std::invalid_argument(fmt::format("SeriesTable: row has {} values, expected {}",
-                                            values.size(), columns_.size()));
+    throw std::invalid_argument(
+        fmt::format("SeriesTable: row has {} values, expected {}", values.size(), columns_.size()));
   }
   rows_.push_back(values);
 }

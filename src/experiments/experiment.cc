@@ -1,7 +1,13 @@
 #include "experiments/experiment.h"
 
+#include <fmt/format.h>
+
+#include <fstream>
+#include <stdexcept>
+
 #include "experiments/handeye/handeye_experiment.h"
 #include "experiments/pas/pas_head_experiment.h"
+#include "report/report.h"
 
 #ifndef ONTOGENY_VERSION
 #define ONTOGENY_VERSION "unknown"
@@ -27,6 +33,15 @@ core::ConfigSchema common_schema() {
   core::ConfigSchema s;
   s.add_int("seed", 1, 0, 2147483647, "random seed; same seed and config, same summary.json");
   return s;
+}
+
+void require_plotting_library() {
+  if (!std::ifstream(report::chartjs_path())) {
+    throw std::runtime_error(
+        fmt::format("cannot read the plotting library '{}'; run scripts/setup "
+                    "(Debian package libjs-chart.js)",
+                    report::chartjs_path().string()));
+  }
 }
 
 double RunClock::wall_seconds() const {

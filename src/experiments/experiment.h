@@ -49,6 +49,10 @@ std::unique_ptr<Experiment> find_experiment(const std::string& name);
 // Keys every experiment has.
 core::ConfigSchema common_schema();
 
+// Throws std::runtime_error, before any simulation, if report.html could not be drawn (the
+// plotting library is missing).
+void require_plotting_library();
+
 // Wall-clock and body-time bookkeeping shared by every experiment's summary.json: experiment,
 // seed, version, complete, sim_seconds, wall_seconds, real_time_factor.
 class RunClock {

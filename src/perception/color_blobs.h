@@ -21,8 +21,8 @@ struct HsvRange {
 inline HsvRange green() { return {}; }
 
 struct Blob {
-  Eigen::Vector2d centroid;  // pixels, origin top-left, x right, y down
-  double area = 0.0;         // pixels
+  Eigen::Vector2d centroid;                 // pixels, origin top-left, x right, y down
+  double area = 0.0;                        // pixels
   int x = 0, y = 0, width = 0, height = 0;  // bounding box, pixels
 };
 

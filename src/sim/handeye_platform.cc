@@ -10,28 +10,6 @@
 
 namespace ontogeny::sim {
 
-namespace {
-
-// Locale-independent, round-trippable number text for MJCF.
-std::string number(double x) {
-  std::ostringstream out;
-  out.imbue(std::locale::classic());
-  out.precision(17);
-  out << x;
-  return out.str();
-}
-
-std::string check_range(const char* field, double value, double lo, double hi) {
-  if (!(value >= lo && value <= hi)) {
-    std::ostringstream msg;
-    msg << field << " = " << value << " is out of range; expected " << lo << " .. " << hi;
-    return msg.str();
-  }
-  return "";
-}
-
-}  // namespace
-
 std::string HandEyePlatformParams::validate() const {
   for (const std::string& problem : {
            check_range("upper_arm_length", upper_arm_length, 0.05, 1.0),
@@ -58,17 +36,17 @@ std::unique_ptr<MujocoBody> make_handeye_platform(const HandEyePlatformParams& p
   }
   const double deg = M_PI / 180.0;
   const std::map<std::string, std::string> values = {
-      {"upper_arm_length", number(p.upper_arm_length)},
-      {"forearm_length", number(p.forearm_length)},
-      {"shoulder_x", number(0.5 * p.arm_separation)},
-      {"camera_height", number(p.camera_height)},
-      {"camera_y", number(p.camera_y)},
-      {"camera_fovy", number(p.camera_fovy)},
-      {"object_radius", number(p.object_radius)},
-      {"eye_pan_range_deg", number(p.eye_pan_range_deg)},
-      {"eye_tilt_range_deg", number(p.eye_tilt_range_deg)},
-      {"eye_pan_range_rad", number(p.eye_pan_range_deg * deg)},
-      {"eye_tilt_range_rad", number(p.eye_tilt_range_deg * deg)},
+      {"upper_arm_length", template_number(p.upper_arm_length)},
+      {"forearm_length", template_number(p.forearm_length)},
+      {"shoulder_x", template_number(0.5 * p.arm_separation)},
+      {"camera_height", template_number(p.camera_height)},
+      {"camera_y", template_number(p.camera_y)},
+      {"camera_fovy", template_number(p.camera_fovy)},
+      {"object_radius", template_number(p.object_radius)},
+      {"eye_pan_range_deg", template_number(p.eye_pan_range_deg)},
+      {"eye_tilt_range_deg", template_number(p.eye_tilt_range_deg)},
+      {"eye_pan_range_rad", template_number(p.eye_pan_range_deg * deg)},
+      {"eye_tilt_range_rad", template_number(p.eye_tilt_range_deg * deg)},
   };
   const std::string xml = render_model_template(models_dir() / "handeye" / "platform.xml", values);
 

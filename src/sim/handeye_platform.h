@@ -48,8 +48,8 @@ struct HandEyePlatformParams {
   // (paper 001 Sec. 4.1.1: "the camera's vision covers the entire workspace"); at 1.2 m the
   // fingertips of fully outstretched arms leave the image by a few pixels.
   double camera_height = 1.3;
-  double camera_y = 0.2;        // camera mount's distance in front of the shoulders
-  double camera_fovy = 50;      // vertical field of view
+  double camera_y = 0.2;    // camera mount's distance in front of the shoulders
+  double camera_fovy = 50;  // vertical field of view
   double object_radius = 0.025;
   double eye_pan_range_deg = 35;   // pan limits are +-this
   double eye_tilt_range_deg = 20;  // tilt limits are +-this

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <locale>
 #include <set>
 #include <sstream>
 
@@ -88,6 +89,23 @@ std::filesystem::path models_dir() {
   const char* env = std::getenv("ONTOGENY_MODELS_DIR");
   if (env != nullptr && *env != '\0') return std::filesystem::path(env);
   return std::filesystem::path(ONTOGENY_MODELS_DIR);
+}
+
+std::string template_number(double x) {
+  std::ostringstream out;
+  out.imbue(std::locale::classic());
+  out.precision(17);
+  out << x;
+  return out.str();
+}
+
+std::string check_range(const char* field, double value, double lo, double hi) {
+  if (!(value >= lo && value <= hi)) {
+    std::ostringstream msg;
+    msg << field << " = " << value << " is out of range; expected " << lo << " .. " << hi;
+    return msg.str();
+  }
+  return "";
 }
 
 }  // namespace ontogeny::sim

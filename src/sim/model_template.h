@@ -24,4 +24,11 @@ std::string render_model_template_text(const std::string& text,
 // models/ folder as configured at build time.
 std::filesystem::path models_dir();
 
+// Locale-independent, round-trippable number text for a template value.
+std::string template_number(double x);
+
+// "" if lo <= value <= hi, else "FIELD = VALUE is out of range; expected LO .. HI" (for the
+// validate() of a platform's parameters).
+std::string check_range(const char* field, double value, double lo, double hi);
+
 }  // namespace ontogeny::sim

@@ -16,24 +16,6 @@ namespace {
 // Servo gain of every joint, N m/rad (models/nao/nao_platform.xml explains the design).
 constexpr double kServoKp = 9.0;
 
-// Locale-independent, round-trippable number text for MJCF.
-std::string number(double x) {
-  std::ostringstream out;
-  out.imbue(std::locale::classic());
-  out.precision(17);
-  out << x;
-  return out.str();
-}
-
-std::string check_range(const char* field, double value, double lo, double hi) {
-  if (!(value >= lo && value <= hi)) {
-    std::ostringstream msg;
-    msg << field << " = " << value << " is out of range; expected " << lo << " .. " << hi;
-    return msg.str();
-  }
-  return "";
-}
-
 std::string joint_list() {
   std::string out;
   for (const auto& h : kNaoHomeDeg) out += (out.empty() ? "" : ", ") + std::string(h.joint);
@@ -75,20 +57,20 @@ std::unique_ptr<MujocoBody> make_nao_platform(const NaoPlatformParams& p) {
   // Arm link vectors, scaled as a whole so the arm's shape is kept.
   const double s = p.arm_link_scale;
   std::map<std::string, std::string> values = {
-      {"upper_arm_length", number(s * kNaoUpperArmLength)},
-      {"elbow_offset_y", number(s * kNaoElbowOffsetY)},
-      {"forearm_length", number(s * kNaoForearmLength)},
-      {"hand_length", number(s * kNaoHandLength)},
-      {"arm_tip_offset", number(s * kNaoArmTipOffset)},
+      {"upper_arm_length", template_number(s * kNaoUpperArmLength)},
+      {"elbow_offset_y", template_number(s * kNaoElbowOffsetY)},
+      {"forearm_length", template_number(s * kNaoForearmLength)},
+      {"hand_length", template_number(s * kNaoHandLength)},
+      {"arm_tip_offset", template_number(s * kNaoArmTipOffset)},
   };
   // Per joint: home angle, and the servo either in the actuator (free) or in a joint spring
   // toward home (locked: the actuator's ctrl then has no effect).
   for (const auto& h : kNaoHomeDeg) {
     const std::string j = h.joint;
     const bool locked = is_locked(p, j);
-    values[j + "_home"] = number(h.home_deg);
-    values[j + "_kp"] = number(locked ? 0.0 : kServoKp);
-    values[j + "_stiffness"] = number(locked ? kServoKp : 0.0);
+    values[j + "_home"] = template_number(h.home_deg);
+    values[j + "_kp"] = template_number(locked ? 0.0 : kServoKp);
+    values[j + "_stiffness"] = template_number(locked ? kServoKp : 0.0);
   }
   const std::string xml = render_model_template(models_dir() / "nao" / "nao_platform.xml", values);
 

@@ -1,11 +1,11 @@
 // End-to-end tests of the `ontogeny` program: error messages and exit codes, a short `handeye`
 // run that must show learning, determinism, config round trip and Ctrl-C.
 
+#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <array>
@@ -42,8 +42,8 @@ Result run(const std::string& args) {
 
 // Per-process folders, so two test runs on one machine never share files.
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() /
-                     ("ontogeny_cli_test_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path p =
+      fs::temp_directory_path() / ("ontogeny_cli_test_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(p);
   return p;
 }
@@ -147,10 +147,14 @@ TEST(Cli, ShortHandEyeRunLearnsAndWritesTheRunFolder) {
 TEST(Cli, SameSeedAndConfigGiveTheSameSummary) {
   const fs::path a = scratch("determinism_a"), b = scratch("determinism_b");
   ASSERT_EQ(run("run handeye --seed 4 --out " + a.string() + kShort +
-                " --set handeye.movements=30 --set handeye.test_every=30").exit_code, 0);
+                " --set handeye.movements=30 --set handeye.test_every=30")
+                .exit_code,
+            0);
   // The second run repeats the first from its config.json alone.
-  ASSERT_EQ(run("run handeye --quiet --config " + (a / "config.json").string() + " --out " +
-                b.string()).exit_code, 0);
+  ASSERT_EQ(
+      run("run handeye --quiet --config " + (a / "config.json").string() + " --out " + b.string())
+          .exit_code,
+      0);
   nlohmann::json sa = read_json(a / "summary.json"), sb = read_json(b / "summary.json");
   for (auto* s : {&sa, &sb}) {
     s->erase("wall_seconds");
@@ -171,8 +175,8 @@ TEST(Cli, CtrlCStopsTheRunAndKeepsWhatWasMeasured) {
     const int devnull = open("/dev/null", O_WRONLY);
     dup2(devnull, STDOUT_FILENO);
     dup2(devnull, STDERR_FILENO);
-    execl(ONTOGENY_BINARY, ONTOGENY_BINARY, "run", "handeye", "--quiet", "--out",
-          out.c_str(), nullptr);
+    execl(ONTOGENY_BINARY, ONTOGENY_BINARY, "run", "handeye", "--quiet", "--out", out.c_str(),
+          nullptr);
     _exit(127);
   }
   // Wait until the run has started simulating (config.json is written first), then interrupt.
@@ -216,7 +220,8 @@ TEST(Cli, PasHeadRejectsAJointThatDoesNotExist) {
   const fs::path out = scratch("pas_head_bad");
   const Result r = run("run pas-head --out " + out.string() + " --set robot.locked_joints=Neck");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("'Neck' is not a joint of the NAO platform; its joints are HeadYaw"));
+  EXPECT_THAT(r.output,
+              HasSubstr("'Neck' is not a joint of the NAO platform; its joints are HeadYaw"));
   EXPECT_FALSE(fs::exists(out));
 }
 

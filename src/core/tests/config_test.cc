@@ -30,9 +30,9 @@ std::string error_of(const std::function<void()>& f) {
 }
 
 TEST(Config, DefaultsThenOverrides) {
-  const Config c = Config::resolve(schema(), std::nullopt,
-                                   {"robot.forearm_length=0.3", "seed=5", "report.enabled=false",
-                                    "robot.locked_joints=a, b"});
+  const Config c = Config::resolve(
+      schema(), std::nullopt,
+      {"robot.forearm_length=0.3", "seed=5", "report.enabled=false", "robot.locked_joints=a, b"});
   EXPECT_EQ(c.get_double("robot.forearm_length"), 0.3);
   EXPECT_EQ(c.get_int("seed"), 5);
   EXPECT_FALSE(c.get_bool("report.enabled"));
@@ -44,8 +44,9 @@ TEST(Config, ErrorsNameTheKeyAndWhatIsAllowed) {
   EXPECT_THAT(error_of([] { Config::resolve(schema(), std::nullopt, {"robot.forarm_length=1"}); }),
               HasSubstr("unknown config key 'robot.forarm_length' (did you mean "
                         "'robot.forearm_length'?)"));
-  EXPECT_THAT(error_of([] { Config::resolve(schema(), std::nullopt, {"robot.forearm_length=abc"}); }),
-              HasSubstr("config key 'robot.forearm_length': expected a number in [0.05, 1], got 'abc'"));
+  EXPECT_THAT(
+      error_of([] { Config::resolve(schema(), std::nullopt, {"robot.forearm_length=abc"}); }),
+      HasSubstr("config key 'robot.forearm_length': expected a number in [0.05, 1], got 'abc'"));
   EXPECT_THAT(error_of([] { Config::resolve(schema(), std::nullopt, {"robot.forearm_length=5"}); }),
               HasSubstr("5 is out of range; allowed: a number in [0.05, 1]"));
   EXPECT_THAT(error_of([] { Config::resolve(schema(), std::nullopt, {"seed=1.5"}); }),
@@ -54,14 +55,15 @@ TEST(Config, ErrorsNameTheKeyAndWhatIsAllowed) {
               HasSubstr("allowed: one of: fovea, periphery"));
   EXPECT_THAT(error_of([] { Config::resolve(schema(), std::nullopt, {"seed"}); }),
               HasSubstr("--set expects key=value"));
-  EXPECT_THAT(error_of([] { Config::resolve(schema(), std::nullopt, {"robot.forearm_length=nan"}); }),
-              HasSubstr("out of range"));
+  EXPECT_THAT(
+      error_of([] { Config::resolve(schema(), std::nullopt, {"robot.forearm_length=nan"}); }),
+      HasSubstr("out of range"));
 }
 
 TEST(Config, NestedJsonRoundTrips) {
   // Property: writing config.json and reading it back reproduces the same configuration.
-  const Config c =
-      Config::resolve(schema(), std::nullopt, {"robot.forearm_length=0.31", "vision.mode=periphery"});
+  const Config c = Config::resolve(schema(), std::nullopt,
+                                   {"robot.forearm_length=0.31", "vision.mode=periphery"});
   const nlohmann::json j = c.to_json();
   EXPECT_EQ(j["robot"]["forearm_length"], 0.31);
   const auto path = std::filesystem::temp_directory_path() / "ontogeny_config_test.json";
@@ -77,9 +79,11 @@ TEST(Config, FileErrorsNameTheFile) {
   EXPECT_THAT(error_of([&] { Config::resolve(schema(), path, {}); }),
               HasSubstr("config key 'robot.forearm_length': expected a number"));
   { std::ofstream(path) << "{not json"; }
-  EXPECT_THAT(error_of([&] { Config::resolve(schema(), path, {}); }), HasSubstr("is not valid JSON"));
+  EXPECT_THAT(error_of([&] { Config::resolve(schema(), path, {}); }),
+              HasSubstr("is not valid JSON"));
   std::filesystem::remove(path);
-  EXPECT_THAT(error_of([&] { Config::resolve(schema(), path, {}); }), HasSubstr("cannot read config file"));
+  EXPECT_THAT(error_of([&] { Config::resolve(schema(), path, {}); }),
+              HasSubstr("cannot read config file"));
 }
 
 }  // namespace

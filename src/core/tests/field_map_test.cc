@@ -75,8 +75,8 @@ TEST(FieldMapGrid, StrengthIsOneAtCentreAndFallsLinearly) {
 
 TEST(FieldMapGrid, WorksInFourDimensions) {
   // Paper 000 reuses the maps in 3-D and 4-D spaces.
-  const FieldMap map = FieldMap::grid("arm", Eigen::Vector4d::Zero(), Eigen::Vector4d::Ones(),
-                                      {3, 4, 5, 6}, 0.9);
+  const FieldMap map =
+      FieldMap::grid("arm", Eigen::Vector4d::Zero(), Eigen::Vector4d::Ones(), {3, 4, 5, 6}, 0.9);
   EXPECT_EQ(map.capacity(), 3 * 4 * 5 * 6);
   const Eigen::Vector4d p(0.5, 1.0 / 3.0, 0.25, 0.2);  // exactly on a field centre
   const auto act = map.covering(p);
@@ -204,16 +204,19 @@ TEST(MergeMotor, LocalLinearFallsBackToTheMeanWhenPositionsAreDegenerate) {
   const std::vector<PlacedMotor> line{{1.0, Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 0)},
                                       {1.0, Eigen::Vector2d(1, 1), Eigen::Vector2d(3, 3)},
                                       {1.0, Eigen::Vector2d(2, 2), Eigen::Vector2d(6, 6)}};
-  EXPECT_NEAR((merge_motor_local_linear(line, Eigen::Vector2d(0, 9)) - Eigen::Vector2d(3, 3)).norm(),
-              0.0, kTight);
+  EXPECT_NEAR(
+      (merge_motor_local_linear(line, Eigen::Vector2d(0, 9)) - Eigen::Vector2d(3, 3)).norm(), 0.0,
+      kTight);
   // Far outside the samples an affine fit extrapolates; the merge keeps the mean instead.
   const std::vector<PlacedMotor> tri{{1.0, Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 0)},
                                      {1.0, Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 0)},
                                      {1.0, Eigen::Vector2d(0, 1), Eigen::Vector2d(0, 1)}};
-  EXPECT_NEAR((merge_motor_local_linear(tri, Eigen::Vector2d(0.2, 0.3)) - Eigen::Vector2d(0.2, 0.3)).norm(),
-              0.0, 1e-9);
-  EXPECT_NEAR((merge_motor_local_linear(tri, Eigen::Vector2d(20, 20)) - Eigen::Vector2d(1, 1) / 3.0).norm(),
-              0.0, 1e-9);
+  EXPECT_NEAR(
+      (merge_motor_local_linear(tri, Eigen::Vector2d(0.2, 0.3)) - Eigen::Vector2d(0.2, 0.3)).norm(),
+      0.0, 1e-9);
+  EXPECT_NEAR(
+      (merge_motor_local_linear(tri, Eigen::Vector2d(20, 20)) - Eigen::Vector2d(1, 1) / 3.0).norm(),
+      0.0, 1e-9);
 }
 
 }  // namespace

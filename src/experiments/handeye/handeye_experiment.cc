@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <fstream>
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <random>
 
@@ -103,7 +103,8 @@ struct ArmNames {
   std::string side, group, touch, fingertip;
 };
 ArmNames arm_names(const std::string& side) {
-  if (side == "left") return {"left", names::kLeftArm, names::kLeftTouch, names::kLeftFingertipSite};
+  if (side == "left")
+    return {"left", names::kLeftArm, names::kLeftTouch, names::kLeftFingertipSite};
   return {"right", names::kRightArm, names::kRightTouch, names::kRightFingertipSite};
 }
 
@@ -124,7 +125,8 @@ class World {
     body::move_joints(body_, group, park_pose(group), move);
   }
   void place(int object, const Eigen::Vector2d& xy) {
-    body_.set_mocap_position(names::kObjectBodies[object], Eigen::Vector3d(xy.x(), xy.y(), object_z_));
+    body_.set_mocap_position(names::kObjectBodies[object],
+                             Eigen::Vector3d(xy.x(), xy.y(), object_z_));
   }
   void remove(int object) {
     body_.set_mocap_position(names::kObjectBodies[object],
@@ -145,8 +147,8 @@ class World {
 // Positions the arm can reach, found by the experimenter moving the arm there (the scripted
 // world may use the simulator's ground truth; the learner never does).
 std::vector<Eigen::Vector2d> reachable_positions(sim::MujocoBody& body, World& world,
-                                                 const ArmNames& arm, int count,
-                                                 double clearance, std::mt19937_64& rng) {
+                                                 const ArmNames& arm, int count, double clearance,
+                                                 std::mt19937_64& rng) {
   const auto& g = body.joint_group(arm.group);
   std::vector<Eigen::Vector2d> out;
   const Eigen::Vector2d park_tip = [&] {
@@ -175,10 +177,9 @@ std::vector<Eigen::Vector2d> reachable_positions(sim::MujocoBody& body, World& w
   return out;
 }
 
-ReachTest reach_test(World& world, VisualSystem& vision,
-                     HandEyeLearner& learner, const ArmNames& arm,
-                     const std::vector<Eigen::Vector2d>& positions, int movement,
-                     const std::atomic<bool>& stop) {
+ReachTest reach_test(World& world, VisualSystem& vision, HandEyeLearner& learner,
+                     const ArmNames& arm, const std::vector<Eigen::Vector2d>& positions,
+                     int movement, const std::atomic<bool>& stop) {
   ReachTest test;
   test.movement = movement;
   test.planned = static_cast<int>(positions.size());
@@ -278,7 +279,8 @@ nlohmann::json summarise(const HandEyeResults& r, const core::Config& c, const R
   };
   const int movements = static_cast<int>(c.get_int("handeye.movements"));
   // Contact is possible while the fingertip is within object + probe radius of the centre.
-  const double contact_mm = 1000.0 * (c.get_double("world.object_radius") + sim::kHandEyeProbeRadius);
+  const double contact_mm =
+      1000.0 * (c.get_double("world.object_radius") + sim::kHandEyeProbeRadius);
   auto per_arm = [&](const ArmResult& a) {
     const ReachTest* last = nullptr;
     for (const ReachTest& t : a.tests) {
@@ -295,15 +297,18 @@ nlohmann::json summarise(const HandEyeResults& r, const core::Config& c, const R
     m["last_repeated_movement"] = a.last_repeated_movement;
     m["links_new"] = a.links_new;
     m["links_multiple"] = a.links_multiple;
-    m["links_from_p2"] = std::count_if(a.links.begin(), a.links.end(), [](const auto& l) { return l.step == 2; });
+    m["links_from_p2"] =
+        std::count_if(a.links.begin(), a.links.end(), [](const auto& l) { return l.step == 2; });
     // How often the eye still had to follow the hand at the end: Fig. 10's tail, a steadier view
     // of maturity than the single last repeated movement.
     const int tail = std::min<int>(50, static_cast<int>(a.rows.size()) - 1);
     int tail_repeats = 0;
-    for (int k = 0; k < tail; ++k) tail_repeats += a.rows[a.rows.size() - 1 - static_cast<std::size_t>(k)].kind == 0;
+    for (int k = 0; k < tail; ++k)
+      tail_repeats += a.rows[a.rows.size() - 1 - static_cast<std::size_t>(k)].kind == 0;
     m["repeated_fraction_last_50"] = tail > 0 ? static_cast<double>(tail_repeats) / tail : 0.0;
     m["reach_success_at_80"] = number_or_null(a.success_at(80));
-    m["reach_success_final"] = number_or_null(last ? std::optional(last->success_rate()) : std::nullopt);
+    m["reach_success_final"] =
+        number_or_null(last ? std::optional(last->success_rate()) : std::nullopt);
     m["reach_error_mm_final"] = number_or_null(last ? last->median_error_mm() : std::nullopt);
     m["reach_linked_final"] = last ? last->linked() : 0;
     m["reach_hits_en_route_final"] = last ? last->hits_en_route(contact_mm) : 0;
@@ -311,11 +316,11 @@ nlohmann::json summarise(const HandEyeResults& r, const core::Config& c, const R
   };
   std::vector<nlohmann::json> arms;
   for (const ArmResult& a : r.arms) arms.push_back(per_arm(a));
-  for (const char* key : {"movements_total", "repeated_movements_total", "ignored_movements_total",
-                          "unseen_movements_total", "links_new", "links_multiple",
-                          "reach_success_at_80", "reach_success_final", "reach_error_mm_final",
-                          "reach_linked_final", "reach_hits_en_route_final", "links_from_p2",
-                          "repeated_fraction_last_50"}) {
+  for (const char* key :
+       {"movements_total", "repeated_movements_total", "ignored_movements_total",
+        "unseen_movements_total", "links_new", "links_multiple", "reach_success_at_80",
+        "reach_success_final", "reach_error_mm_final", "reach_linked_final",
+        "reach_hits_en_route_final", "links_from_p2", "repeated_fraction_last_50"}) {
     j[key] = mean_of([&](const ArmResult& a) -> std::optional<double> {
       const auto& v = arms[static_cast<std::size_t>(&a - r.arms.data())][key];
       if (v.is_null()) return std::nullopt;
@@ -345,10 +350,10 @@ nlohmann::json summarise(const HandEyeResults& r, const core::Config& c, const R
 }
 
 core::SeriesTable series(const HandEyeResults& r) {
-  core::SeriesTable t({"arm", "movement", "kind", "repeated_total", "ignored_total",
-                       "unseen_total", "repeated_percent", "links_new", "links_multiple",
-                       "sim_time", "reach_success_rate", "reach_error_mm_median", "link_kind",
-                       "fixated", "confirmed", "shoulder", "elbow"});
+  core::SeriesTable t({"arm", "movement", "kind", "repeated_total", "ignored_total", "unseen_total",
+                       "repeated_percent", "links_new", "links_multiple", "sim_time",
+                       "reach_success_rate", "reach_error_mm_median", "link_kind", "fixated",
+                       "confirmed", "shoulder", "elbow"});
   for (std::size_t a = 0; a < r.arms.size(); ++a) {
     const ArmResult& arm = r.arms[a];
     for (const MovementRow& m : arm.rows) {
@@ -362,8 +367,8 @@ core::SeriesTable series(const HandEyeResults& r) {
                  static_cast<double>(m.ignored_total), static_cast<double>(m.unseen_total),
                  m.movement > 0 ? 100.0 * m.repeated_total / m.movement : NAN,
                  static_cast<double>(m.links_new), static_cast<double>(m.links_multiple),
-                 m.sim_time, test && test->complete() ? test->success_rate() : NAN, err ? *err : NAN,
-                 static_cast<double>(m.link_kind), m.fixated ? 1.0 : 0.0,
+                 m.sim_time, test && test->complete() ? test->success_rate() : NAN,
+                 err ? *err : NAN, static_cast<double>(m.link_kind), m.fixated ? 1.0 : 0.0,
                  m.confirmed ? 1.0 : 0.0, m.shoulder, m.elbow});
     }
   }
@@ -380,7 +385,8 @@ nlohmann::json memory(const HandEyeResults& r) {
     const Eigen::VectorXd centre = map.to_raw_units(f.centre);
     j["centre_raw"] = std::vector<double>(centre.data(), centre.data() + centre.size());
     j["radius_map_units"] = f.radius;
-    if (f.learned) j["motor"] = std::vector<double>(f.motor.data(), f.motor.data() + f.motor.size());
+    if (f.learned)
+      j["motor"] = std::vector<double>(f.motor.data(), f.motor.data() + f.motor.size());
     return j;
   };
   nlohmann::json j;
@@ -389,17 +395,19 @@ nlohmann::json memory(const HandEyeResults& r) {
     for (int i = 0; i < r.vm.vm->capacity(); ++i) {
       if (r.vm.vm->field(i).learned) vm.push_back(field_json(*r.vm.vm, i));
     }
-    j["vm"] = {{"capacity", r.vm.vm->capacity()}, {"units", "retina px -> eye rad"}, {"fields", vm}};
+    j["vm"] = {
+        {"capacity", r.vm.vm->capacity()}, {"units", "retina px -> eye rad"}, {"fields", vm}};
   }
   for (const ArmResult& a : r.arms) {
     nlohmann::json links = nlohmann::json::array();
     for (const auto& l : a.links) {
-      links.push_back({{"vmm_field", l.vmm_field},
-                       {"hsm_field", l.hsm_field},
-                       {"vmm_position_rad", {l.vmm_position[0], l.vmm_position[1]}},
-                       {"joints_rad", std::vector<double>(l.joints.data(), l.joints.data() + l.joints.size())},
-                       {"movement", l.movement},
-                       {"step", l.step}});
+      links.push_back(
+          {{"vmm_field", l.vmm_field},
+           {"hsm_field", l.hsm_field},
+           {"vmm_position_rad", {l.vmm_position[0], l.vmm_position[1]}},
+           {"joints_rad", std::vector<double>(l.joints.data(), l.joints.data() + l.joints.size())},
+           {"movement", l.movement},
+           {"step", l.step}});
     }
     j["arms"][a.arm] = {{"vmm_capacity", a.vmm ? a.vmm->capacity() : 0},
                         {"hsm_capacity", a.hsm ? a.hsm->capacity() : 0},
@@ -409,8 +417,8 @@ nlohmann::json memory(const HandEyeResults& r) {
 }
 
 core::SeriesTable reach_trials(const HandEyeResults& r) {
-  core::SeriesTable t({"arm", "movement", "object_x", "object_y", "seen", "linked", "touched",
-                       "error_mm"});
+  core::SeriesTable t(
+      {"arm", "movement", "object_x", "object_y", "seen", "linked", "touched", "error_mm"});
   for (std::size_t a = 0; a < r.arms.size(); ++a) {
     for (const ReachTest& test : r.arms[a].tests) {
       for (const ReachTrial& trial : test.trials) {
@@ -464,8 +472,14 @@ void develop_arm(sim::MujocoBody& body, World& world, VisualSystem& vision, cons
     const int kind = outcome.kind == MovementKind::kRepeated  ? 0
                      : outcome.kind == MovementKind::kIgnored ? 1
                                                               : 2;
-    MovementRow row{m, kind, learner.repeated(), learner.ignored(), learner.unseen(),
-                    learner.links().new_count(), learner.links().multiple_count(), body.time()};
+    MovementRow row{m,
+                    kind,
+                    learner.repeated(),
+                    learner.ignored(),
+                    learner.unseen(),
+                    learner.links().new_count(),
+                    learner.links().multiple_count(),
+                    body.time()};
     row.link_kind = !outcome.link_made ? 0 : outcome.link_kind == core::LinkKind::kNew ? 1 : 2;
     row.fixated = outcome.fixated;
     row.confirmed = outcome.confirmed;
@@ -478,10 +492,11 @@ void develop_arm(sim::MujocoBody& body, World& world, VisualSystem& vision, cons
     }
     snapshot();
     const ReachTest& last = out.tests.back();
-    progress.update(progress_offset + m,
-                    fmt::format("{} arm: repeated {} ignored {} links {}+{} reach {:.0f}%", arm.side,
-                                learner.repeated(), learner.ignored(), learner.links().new_count(),
-                                learner.links().multiple_count(), 100.0 * last.success_rate()));
+    progress.update(
+        progress_offset + m,
+        fmt::format("{} arm: repeated {} ignored {} links {}+{} reach {:.0f}%", arm.side,
+                    learner.repeated(), learner.ignored(), learner.links().new_count(),
+                    learner.links().multiple_count(), 100.0 * last.success_rate()));
   }
   snapshot();
   world.park(arm.group);
@@ -492,14 +507,9 @@ void develop_arm(sim::MujocoBody& body, World& world, VisualSystem& vision, cons
 bool HandEyeExperiment::run(const RunContext& ctx) {
   const core::Config& c = ctx.config;
   const RunClock clock;
-  // Fail before simulating, not after, if the report cannot be drawn.
-  if (!std::ifstream(report::chartjs_path())) {
-    throw std::runtime_error(fmt::format("cannot read the plotting library '{}'; run scripts/setup "
-                                         "(Debian package libjs-chart.js)",
-                                         report::chartjs_path().string()));
-  }
-  ctx.folder.remove_stale({"summary.json", "series.csv", "reach_trials.csv", "report.html",
-                           "memory.json"});
+  require_plotting_library();  // fail before simulating, not after
+  ctx.folder.remove_stale(
+      {"summary.json", "series.csv", "reach_trials.csv", "report.html", "memory.json"});
   HandEyeResults results;
   std::unique_ptr<sim::MujocoBody> body = sim::make_handeye_platform(platform_params(c));
   World world(*body, sim::kHandEyeObjectHeight);
@@ -510,8 +520,7 @@ bool HandEyeExperiment::run(const RunContext& ctx) {
   if (arms == "left" || arms == "both") sides.push_back("left");
   if (arms == "right" || arms == "both") sides.push_back("right");
   const int movements = static_cast<int>(c.get_int("handeye.movements"));
-  core::Progress progress("handeye", movements * static_cast<int>(sides.size()),
-                          ctx.show_progress);
+  core::Progress progress("handeye", movements * static_cast<int>(sides.size()), ctx.show_progress);
 
   auto write_outputs = [&] {
     ctx.folder.write_json("summary.json", summarise(results, c, clock, body->time()));
@@ -539,15 +548,16 @@ bool HandEyeExperiment::run(const RunContext& ctx) {
                                        world.fingertip(names::kRightFingertipSite)};
     for (int i = 0, tries = 0; i < toys && tries < 1000; ++tries) {
       const Eigen::Vector2d p(ux(rng), uy(rng));
-      if (std::any_of(taken.begin(), taken.end(), [&](const auto& t) { return (t - p).norm() < 0.25; })) {
+      if (std::any_of(taken.begin(), taken.end(),
+                      [&](const auto& t) { return (t - p).norm() < 0.25; })) {
         continue;
       }
       taken.push_back(p);
       world.place(i++, p);
     }
-    const auto babble = vision.learn_by_babbling(
-        static_cast<int>(c.get_int("vm.babble_movements")),
-        static_cast<int>(c.get_int("vm.refinements")), rng, [&] { return ctx.stop_requested.load(); });
+    const auto babble = vision.learn_by_babbling(static_cast<int>(c.get_int("vm.babble_movements")),
+                                                 static_cast<int>(c.get_int("vm.refinements")), rng,
+                                                 [&] { return ctx.stop_requested.load(); });
     world.remove_all();
     results.vm.babble_movements = babble.movements;
     results.vm.samples = babble.samples;

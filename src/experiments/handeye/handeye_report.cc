@@ -41,24 +41,27 @@ void arm_figures(report::Report& r, const ArmResult& a) {
   }
   r.add_heading("Development of the " + who);
   r.begin_row();
-  r.add_line_chart("Fig. 9: accumulated movements (" + who + ")", {.label = "movement"},
-                   {.label = "movements", .min = 0.0},
-                   {{.label = "repeated", .x = m, .y = rep}, {.label = "ignored", .x = m, .y = ign}},
-                   fmt::format("Paper: repeated movements virtually stop at about movement 110. "
-                               "Ours: the last repeated movement is movement {}{}.",
-                               a.last_repeated_movement,
-                               a.maturity_movement() ? "" : " (not mature within the run)"));
+  r.add_line_chart(
+      "Fig. 9: accumulated movements (" + who + ")", {.label = "movement"},
+      {.label = "movements", .min = 0.0},
+      {{.label = "repeated", .x = m, .y = rep}, {.label = "ignored", .x = m, .y = ign}},
+      fmt::format("Paper: repeated movements virtually stop at about movement 110. "
+                  "Ours: the last repeated movement is movement {}{}.",
+                  a.last_repeated_movement,
+                  a.maturity_movement() ? "" : " (not mature within the run)"));
   r.add_line_chart("Fig. 10: repeated movements, % of all (" + who + ")", {.label = "movement"},
-                   {.label = "%", .min = 0.0, .max = 100.0}, {{.label = "repeated %", .x = m, .y = pct}},
+                   {.label = "%", .min = 0.0, .max = 100.0},
+                   {{.label = "repeated %", .x = m, .y = pct}},
                    "Paper: above 90% until about movement 80, then falling; flat from about 120.");
   r.end_row();
   r.begin_row();
-  r.add_line_chart("Fig. 13: links (" + who + ")", {.label = "movement"}, {.label = "links", .min = 0.0},
-                   {{.label = "new links", .x = m, .y = nl},
-                    {.label = "multiple links", .x = m, .y = ml},
-                    {.label = "paper: 77 new", .x = {0, 200}, .y = {77, 77}, .dashed = true},
-                    {.label = "paper: 14 multiple", .x = {0, 200}, .y = {14, 14}, .dashed = true}},
-                   fmt::format("Ours: {} new and {} multiple links.", a.links_new, a.links_multiple));
+  r.add_line_chart(
+      "Fig. 13: links (" + who + ")", {.label = "movement"}, {.label = "links", .min = 0.0},
+      {{.label = "new links", .x = m, .y = nl},
+       {.label = "multiple links", .x = m, .y = ml},
+       {.label = "paper: 77 new", .x = {0, 200}, .y = {77, 77}, .dashed = true},
+       {.label = "paper: 14 multiple", .x = {0, 200}, .y = {14, 14}, .dashed = true}},
+      fmt::format("Ours: {} new and {} multiple links.", a.links_new, a.links_multiple));
   std::vector<double> tm, ts, te;
   for (const auto& t : a.tests) {
     tm.push_back(t.movement);
@@ -69,12 +72,15 @@ void arm_figures(report::Report& r, const ArmResult& a) {
   r.add_line_chart("Fig. 16: reaching success (" + who + ")", {.label = "movement"},
                    {.label = "success %", .min = 0.0, .max = 100.0},
                    {{.label = "ours", .x = tm, .y = ts},
-                    {.label = "paper (text): rare before 20, ~70% after 80", .x = {20, 80}, .y = {0, 70},
+                    {.label = "paper (text): rare before 20, ~70% after 80",
+                     .x = {20, 80},
+                     .y = {0, 70},
                      .dashed = true}},
                    "One object at the same 10 positions in each test; contact of the fingertip "
                    "probe with the object is a success.");
   r.end_row();
-  r.add_line_chart("Reach error (" + who + ")", {.label = "movement"}, {.label = "median error, mm", .min = 0.0},
+  r.add_line_chart("Reach error (" + who + ")", {.label = "movement"},
+                   {.label = "median error, mm", .min = 0.0},
                    {{.label = "fingertip to object centre", .x = tm, .y = te}},
                    "Over the reaches made (fields with links); not in the paper.");
 
@@ -101,14 +107,22 @@ void arm_figures(report::Report& r, const ArmResult& a) {
   std::vector<Circle> vmm_d, hsm_d;
   for (const auto& [f, ids] : vmm_labels) {
     const auto& c = a.vmm->field(f).centre;
-    vmm_c.push_back({.x = c[0], .y = c[1], .radius = a.vmm->field(f).radius, .label = label_of(ids)});
-    vmm_d.push_back({.x = c[0], .y = c[1], .radius = 0.5, .label = std::to_string(vmm_count[f]),
+    vmm_c.push_back(
+        {.x = c[0], .y = c[1], .radius = a.vmm->field(f).radius, .label = label_of(ids)});
+    vmm_d.push_back({.x = c[0],
+                     .y = c[1],
+                     .radius = 0.5,
+                     .label = std::to_string(vmm_count[f]),
                      .fill = density_colour(vmm_count[f])});
   }
   for (const auto& [f, ids] : hsm_labels) {
     const auto& c = a.hsm->field(f).centre;
-    hsm_c.push_back({.x = c[0], .y = c[1], .radius = a.hsm->field(f).radius, .label = label_of(ids)});
-    hsm_d.push_back({.x = c[0], .y = c[1], .radius = 0.5, .label = std::to_string(hsm_count[f]),
+    hsm_c.push_back(
+        {.x = c[0], .y = c[1], .radius = a.hsm->field(f).radius, .label = label_of(ids)});
+    hsm_d.push_back({.x = c[0],
+                     .y = c[1],
+                     .radius = 0.5,
+                     .label = std::to_string(hsm_count[f]),
                      .fill = density_colour(hsm_count[f])});
   }
   const double vn = std::sqrt(static_cast<double>(a.vmm->capacity()));
@@ -119,10 +133,11 @@ void arm_figures(report::Report& r, const ArmResult& a) {
                   {.label = "eye tilt, VMM cell", .min = -1.0, .max = vn}, vmm_c, {},
                   "Each circle is a VMM field with links; the numbers are the links (in the order "
                   "made), matched by number in the HSM figure.");
-  r.add_field_map("Fig. 12: linked HSM fields (" + who + ")",
-                  {.label = "shoulder, HSM cell", .min = -1.0, .max = hn},
-                  {.label = "elbow, HSM cell", .min = -1.0, .max = hn}, hsm_c, {},
-                  "HSM fields the links point to; a field with several numbers receives several links.");
+  r.add_field_map(
+      "Fig. 12: linked HSM fields (" + who + ")",
+      {.label = "shoulder, HSM cell", .min = -1.0, .max = hn},
+      {.label = "elbow, HSM cell", .min = -1.0, .max = hn}, hsm_c, {},
+      "HSM fields the links point to; a field with several numbers receives several links.");
   r.end_row();
   r.begin_row();
   r.add_field_map("Fig. 14: link density of the VMM (" + who + ")",
@@ -159,43 +174,47 @@ void write_handeye_report(const std::filesystem::path& file, const handeye::Hand
       "Seed {}; {} movements per arm; reaching test every {} movements at {} positions. {}",
       config.get_int("seed"), config.get_int("handeye.movements"),
       config.get_int("handeye.test_every"), config.get_int("handeye.test_positions"),
-      res.complete ? "The run completed." : "The run did NOT complete: these are partial results."));
+      res.complete ? "The run completed."
+                   : "The run did NOT complete: these are partial results."));
   if (!res.error.empty()) r.add_paragraph("Stopped by a physics failure: " + res.error);
 
   std::vector<std::vector<std::string>> rows;
   for (const ArmResult& a : res.arms) {
     const auto maturity = a.maturity_movement();
-    rows.push_back({a.arm, maturity ? std::to_string(*maturity) : "not mature", std::to_string(a.links_new),
-                    std::to_string(a.links_multiple), fmt_opt(a.success_at(80)),
-                    fmt_opt(a.tests.empty() ? std::nullopt : std::optional(a.tests.back().success_rate())),
-                    fmt_opt(a.tests.empty() ? std::nullopt : a.tests.back().median_error_mm(), "{:.0f}")});
+    rows.push_back(
+        {a.arm, maturity ? std::to_string(*maturity) : "not mature", std::to_string(a.links_new),
+         std::to_string(a.links_multiple), fmt_opt(a.success_at(80)),
+         fmt_opt(a.tests.empty() ? std::nullopt : std::optional(a.tests.back().success_rate())),
+         fmt_opt(a.tests.empty() ? std::nullopt : a.tests.back().median_error_mm(), "{:.0f}")});
   }
   rows.push_back({"paper", "110-125", "77", "14", "~0.70", "n/a", "n/a"});
-  r.add_table({"arm", "maturity (last repeated movement)", "new links", "multiple links", "reach success @80",
-               "reach success final", "reach error final (mm)"},
+  r.add_table({"arm", "maturity (last repeated movement)", "new links", "multiple links",
+               "reach success @80", "reach success final", "reach error final (mm)"},
               rows, "Ours beside the paper's reported values.");
 
   r.add_heading("The eye and its saccades");
   r.begin_row();
   if (!res.camera_png.empty()) {
-    r.add_image("The eye's view at rest", res.camera_png, "image/png",
-                "Two arms with green fingertips over the white table, seen from the pan/tilt camera.");
+    r.add_image(
+        "The eye's view at rest", res.camera_png, "image/png",
+        "Two arms with green fingertips over the white table, seen from the pan/tilt camera.");
   }
   if (res.vm.vm) {
     std::vector<Circle> fields;
     for (const auto& f : res.vm.vm->fields()) {
       if (f.learned) fields.push_back({.x = f.centre[0], .y = -f.centre[1], .radius = f.radius});
     }
-    r.add_field_map(fmt::format("Fig. 4: the learned VM, {} fields", res.vm.fields_learned),
-                    {.label = "retina x, px"}, {.label = "retina y (up), px"}, fields, {},
-                    fmt::format("Polar 20x20 retina map learned by {} babbling saccades. Paper: 94 "
-                                "fields. Median error after one saccade: {} px; fixated within two "
-                                "saccades: {:.0f}%.",
-                                res.vm.babble_movements,
-                                res.vm.one_saccade_error_px.empty()
-                                    ? std::string("n/a")
-                                    : fmt::format("{:.1f}", handeye::median(res.vm.one_saccade_error_px)),
-                                100.0 * res.vm.fixation_rate));
+    r.add_field_map(
+        fmt::format("Fig. 4: the learned VM, {} fields", res.vm.fields_learned),
+        {.label = "retina x, px"}, {.label = "retina y (up), px"}, fields, {},
+        fmt::format("Polar 20x20 retina map learned by {} babbling saccades. Paper: 94 "
+                    "fields. Median error after one saccade: {} px; fixated within two "
+                    "saccades: {:.0f}%.",
+                    res.vm.babble_movements,
+                    res.vm.one_saccade_error_px.empty()
+                        ? std::string("n/a")
+                        : fmt::format("{:.1f}", handeye::median(res.vm.one_saccade_error_px)),
+                    100.0 * res.vm.fixation_rate));
   }
   r.end_row();
   for (const ArmResult& a : res.arms) arm_figures(r, a);

@@ -7,12 +7,14 @@ namespace ontogeny::experiments::handeye {
 
 double ReachTest::success_rate() const {
   if (trials.empty()) return NAN;
-  const auto hits = std::count_if(trials.begin(), trials.end(), [](const auto& t) { return t.touched; });
+  const auto hits =
+      std::count_if(trials.begin(), trials.end(), [](const auto& t) { return t.touched; });
   return static_cast<double>(hits) / static_cast<double>(trials.size());
 }
 
 int ReachTest::linked() const {
-  return static_cast<int>(std::count_if(trials.begin(), trials.end(), [](const auto& t) { return t.linked; }));
+  return static_cast<int>(
+      std::count_if(trials.begin(), trials.end(), [](const auto& t) { return t.linked; }));
 }
 
 int ReachTest::hits_en_route(double contact_distance_mm) const {

@@ -32,7 +32,8 @@ core::ConfigSchema PasHeadExperiment::schema() const {
       .add_double("smp.learning_rate", 0.02, 1e-5, 1.0, "SMP Adam learning rate")
       .add_int("trfp.trajectories", 6, 1, 100, "cup trajectories the TRFP learns from")
       .add_int("trfp.epochs", 3000, 10, 100000, "TRFP training epochs")
-      .add_double("pas.kappa", 15.0, 0.5, 100.0, "prediction length factor (paper: 15 for the head)")
+      .add_double("pas.kappa", 15.0, 0.5, 100.0,
+                  "prediction length factor (paper: 15 for the head)")
       .add_double("tracking.seconds", 30.0, 2.0, 600.0, "length of the tracking phase, s")
       .add_double("evading.seconds", 8.0, 1.0, 600.0, "length of the evading phase, s")
       .add_double("tracking.settle_seconds", 0.5, 0.0, 5.0,
@@ -77,7 +78,8 @@ Eigen::Vector3d point_in_view_centre(const sim::MujocoBody& body, const sim::Pos
   for (int i = 0; i <= 10; ++i) {
     for (int j = 0; j <= 10; ++j) {
       for (int k = 0; k <= 4; ++k) {
-        const Eigen::Vector3d p = box.lo + (box.hi - box.lo).cwiseProduct(Eigen::Vector3d(i / 10.0, j / 10.0, k / 4.0));
+        const Eigen::Vector3d p =
+            box.lo + (box.hi - box.lo).cwiseProduct(Eigen::Vector3d(i / 10.0, j / 10.0, k / 4.0));
         const auto px = body.project_to_pixels(names::kTopCamera, p);
         if (!px) continue;
         const double d = (*px - Eigen::Vector2d(w / 2.0, h / 2.0)).norm();
@@ -106,10 +108,7 @@ void PasHeadExperiment::validate(const core::Config& c) const {
 bool PasHeadExperiment::run(const RunContext& ctx) {
   const core::Config& c = ctx.config;
   const RunClock clock;
-  if (!std::ifstream(report::chartjs_path())) {
-    throw std::runtime_error(fmt::format("cannot read the plotting library '{}'; run scripts/setup",
-                                         report::chartjs_path().string()));
-  }
+  require_plotting_library();  // fail before simulating, not after
   ctx.folder.remove_stale({"summary.json", "series.csv", "report.html"});
   std::mt19937_64 rng(static_cast<std::uint64_t>(c.get_int("seed")));
   auto body = sim::make_nao_platform(platform_params(c));
@@ -189,7 +188,8 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
   // Random moves on the other side of the view from the occluder.
   const sim::PositionBox person_box{cup_home - Eigen::Vector3d(0.1, 0.02, 0.08),
                                     cup_home + Eigen::Vector3d(0.1, 0.15, 0.08)};
-  sim::ScriptedPerson random = sim::ScriptedPerson::random_script(rng, person_box, 8, script_options);
+  sim::ScriptedPerson random =
+      sim::ScriptedPerson::random_script(rng, person_box, 8, script_options);
   std::vector<sim::Waypoint> legs = random.waypoints();
   // The occluder stands to one side, between the robot and the cup's path there; the cup passes
   // behind it and comes back to rest where the robot first saw it.
@@ -202,7 +202,8 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
   const sim::ScriptedPerson script(random.start(), legs);
 
   const Eigen::Vector2d goal(0.5, 0.5);
-  const double tracking_seconds = std::min(c.get_double("tracking.seconds"), script.total_duration());
+  const double tracking_seconds =
+      std::min(c.get_double("tracking.seconds"), script.total_duration());
   const double evading_seconds = c.get_double("evading.seconds");
   const double settle = c.get_double("tracking.settle_seconds");
   core::Progress progress("pas-head", static_cast<int>((tracking_seconds + evading_seconds) / dt),
@@ -217,7 +218,8 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
   double evade_min = INFINITY;
   int step = 0;
   body->set_mocap_position(names::kOccluderBody, occluder);
-  for (double t = 0.0; t < tracking_seconds + evading_seconds && !ctx.stop_requested; t += dt, ++step) {
+  for (double t = 0.0; t < tracking_seconds + evading_seconds && !ctx.stop_requested;
+       t += dt, ++step) {
     const bool evading = t >= tracking_seconds;
     if (evading) pas.set_alteration(+1.0, +1.0);
     const double ts = evading ? tracking_seconds : t;  // the cup rests during evading
@@ -226,7 +228,8 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
       // While evading, the person brings the cup back toward where the robot looks.
       body->set_mocap_position(names::kCupBody, cup_home);
     }
-    const bool moving = (script.position_at(ts) - script.position_at(std::max(0.0, ts - dt))).norm() > 1e-6;
+    const bool moving =
+        (script.position_at(ts) - script.position_at(std::max(0.0, ts - dt))).norm() > 1e-6;
     rest_since = moving ? -1.0 : (rest_since < 0 ? t : rest_since);
     const auto seen = observe();
     Eigen::Vector2d v_f;
@@ -250,7 +253,8 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
     const auto truth = true_feature(*body, w, h);
     const double e_true = truth ? (*truth - goal).norm() : NAN;
     const double e_obs = seen ? (*seen - goal).norm() : NAN;
-    const bool behind = !seen && truth && (truth->array() >= 0).all() && (truth->array() <= 1).all();
+    const bool behind =
+        !seen && truth && (truth->array() >= 0).all() && (truth->array() <= 1).all();
     if (!evading) {
       if (rest_since >= 0 && t - rest_since >= settle && seen) residual.push_back(e_true);
       if (behind) occluded.push_back(e_true);
@@ -286,7 +290,8 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
   out["occluded_steps"] = occluded.size();
   out["reacquire_seconds"] = mean(reacquire);
   out["reacquisitions"] = reacquire.size();
-  out["evading_min_distance"] = std::isfinite(evade_min) ? nlohmann::json(evade_min) : nlohmann::json(nullptr);
+  out["evading_min_distance"] =
+      std::isfinite(evade_min) ? nlohmann::json(evade_min) : nlohmann::json(nullptr);
   ctx.folder.write_json("summary.json", out);
   ctx.folder.write_text("series.csv", series.to_csv());
 
@@ -294,17 +299,22 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
   r.add_paragraph(fmt::format("Seed {}. {} exploration samples in {} sequences; SMP loss {:.2g}.",
                               c.get_int("seed"), exploration.samples, exploration.sequences.size(),
                               pas.training().loss_per_epoch.back()));
-  r.add_line_chart("Fig. 3: visual error while tracking, then evading", {.label = "time, s"},
-                   {.label = "normalised visual error", .min = 0.0, .max = 1.0},
-                   {{.label = "true error", .x = series.column("t"), .y = series.column("true_error")},
-                    {.label = "cup hidden behind the occluder", .x = series.column("t"),
-                     .y = series.column("hidden_behind_occluder"), .dashed = true},
-                    {.label = "cup resting", .x = series.column("t"), .y = series.column("resting"),
-                     .dashed = true}},
-                   fmt::format("Tracking until {:.0f} s, then evading. The axis stops at 1: beyond "
-                               "about 0.71 the cup is outside the view. Paper: 1-2% residual error "
-                               "once the cup rests; tracking survives an occlusion.",
-                               tracking_seconds));
+  r.add_line_chart(
+      "Fig. 3: visual error while tracking, then evading", {.label = "time, s"},
+      {.label = "normalised visual error", .min = 0.0, .max = 1.0},
+      {{.label = "true error", .x = series.column("t"), .y = series.column("true_error")},
+       {.label = "cup hidden behind the occluder",
+        .x = series.column("t"),
+        .y = series.column("hidden_behind_occluder"),
+        .dashed = true},
+       {.label = "cup resting",
+        .x = series.column("t"),
+        .y = series.column("resting"),
+        .dashed = true}},
+      fmt::format("Tracking until {:.0f} s, then evading. The axis stops at 1: beyond "
+                  "about 0.71 the cup is outside the view. Paper: 1-2% residual error "
+                  "once the cup rests; tracking survives an occlusion.",
+                  tracking_seconds));
   r.write(ctx.folder.file("report.html"));
   return complete;
 }

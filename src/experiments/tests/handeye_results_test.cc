@@ -38,14 +38,16 @@ TEST(ArmResult, MaturityIsObservedOnlyBeforeTheLastMovement) {
   EXPECT_EQ(a.maturity_movement(), 7);
   a.last_repeated_movement = 10;  // still repeating at the end: not mature
   EXPECT_FALSE(a.maturity_movement().has_value());
-  a.last_repeated_movement = 0;   // never repeated: the hand was never seen
+  a.last_repeated_movement = 0;  // never repeated: the hand was never seen
   EXPECT_FALSE(a.maturity_movement().has_value());
 }
 
 TEST(ArmResult, SuccessAtUsesTheLastCompleteTestAtOrBefore) {
   ArmResult a;
-  ReachTest t40{.movement = 40, .planned = 2, .trials = {trial(true, true, 5), trial(true, false, 60)}};
-  ReachTest t80{.movement = 80, .planned = 2, .trials = {trial(true, true, 5), trial(true, true, 6)}};
+  ReachTest t40{
+      .movement = 40, .planned = 2, .trials = {trial(true, true, 5), trial(true, false, 60)}};
+  ReachTest t80{
+      .movement = 80, .planned = 2, .trials = {trial(true, true, 5), trial(true, true, 6)}};
   ReachTest t100{.movement = 100, .planned = 2, .trials = {trial(true, true, 5)}};  // stopped
   a.tests = {t40, t80, t100};
   EXPECT_DOUBLE_EQ(*a.success_at(79), 0.5);

@@ -13,14 +13,13 @@ HandEyeLearner::HandEyeLearner(body::Body& body, VisualSystem& vision, HandEyeOp
       options_(std::move(options)),
       // The VMM spans the eye's proprioceptive range; the HSM spans the arm's.
       vmm_(core::FieldMap::grid("VMM", vision.eye_group().lower, vision.eye_group().upper,
-                                {options_.vmm_size, options_.vmm_size},
-                                options_.vmm_radius_cells)),
-      hsm_(core::FieldMap::grid("HSM", body.joint_group(options_.arm_group).lower,
-                                body.joint_group(options_.arm_group).upper,
-                                std::vector<int>(static_cast<std::size_t>(
-                                                     body.joint_group(options_.arm_group).size()),
-                                                 options_.hsm_size),
-                                options_.hsm_radius_cells)),
+                                {options_.vmm_size, options_.vmm_size}, options_.vmm_radius_cells)),
+      hsm_(core::FieldMap::grid(
+          "HSM", body.joint_group(options_.arm_group).lower,
+          body.joint_group(options_.arm_group).upper,
+          std::vector<int>(static_cast<std::size_t>(body.joint_group(options_.arm_group).size()),
+                           options_.hsm_size),
+          options_.hsm_radius_cells)),
       links_(vmm_.capacity()) {}
 
 void HandEyeLearner::move_arm(const Eigen::VectorXd& joints) {
@@ -84,8 +83,8 @@ MovementOutcome HandEyeLearner::learn_movement(std::mt19937_64& rng, int movemen
   Eigen::VectorXd target(arm.size());
   for (int j = 0; j < arm.size(); ++j) {
     const double margin = options_.target_margin * (arm.upper[j] - arm.lower[j]);
-    target[j] = std::uniform_real_distribution<double>(arm.lower[j] + margin,
-                                                       arm.upper[j] - margin)(rng);
+    target[j] =
+        std::uniform_real_distribution<double>(arm.lower[j] + margin, arm.upper[j] - margin)(rng);
   }
   move_arm(target);
   const std::vector<Stimulus> after = vision_.look();
@@ -120,8 +119,8 @@ MovementOutcome HandEyeLearner::learn_movement(std::mt19937_64& rng, int movemen
   Eigen::VectorXd q2 = q1;
   for (int j = 0; j < arm.size(); ++j) {
     const double amp = options_.repeat_amplitude;
-    q2[j] = std::clamp(q1[j] + std::uniform_real_distribution<double>(-amp, amp)(rng),
-                       arm.lower[j], arm.upper[j]);
+    q2[j] = std::clamp(q1[j] + std::uniform_real_distribution<double>(-amp, amp)(rng), arm.lower[j],
+                       arm.upper[j]);
   }
   const auto p2 = move_and_follow(q2);
   if (!p2) return out;

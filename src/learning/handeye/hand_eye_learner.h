@@ -36,8 +36,8 @@ namespace ontogeny::learning::handeye {
 struct HandEyeOptions {
   std::string arm_group = "left_arm";
   std::string touch_sensor = "left_touch";
-  int vmm_size = 20;             // VMM capacity per side (paper: 20x20 over eye pan/tilt)
-  int hsm_size = 10;             // HSM capacity per side (paper: 10x10 over the two arm joints)
+  int vmm_size = 20;  // VMM capacity per side (paper: 20x20 over eye pan/tilt)
+  int hsm_size = 10;  // HSM capacity per side (paper: 10x10 over the two arm joints)
   // Field radii, in cells (1 reaches the neighbouring centres). The paper gives none; it notes
   // that its VMM fields were large enough for one to cover many HSM fields (Sec. 4.2, Fig. 15).
   // Measured on held-out seeds 11-15 (README): VMM radius 1 -> 2 raises reach success at 80
@@ -52,8 +52,8 @@ struct HandEyeOptions {
   // After step 3 confirms the hand, link P2 too: the eye followed the hand there and back, so P2
   // is as much the hand as P1 (paper 001 links P1 only; see README for the measured effect).
   bool link_second_position = true;
-  double arm_tolerance = 0.01;     // rad
-  double arm_timeout = 3.0;        // s
+  double arm_tolerance = 0.01;  // rad
+  double arm_timeout = 3.0;     // s
 };
 
 enum class MovementKind {
@@ -72,10 +72,10 @@ struct MovementOutcome {
 };
 
 struct ReachOutcome {
-  bool seen = false;       // the VS found the new stimulus
+  bool seen = false;  // the VS found the new stimulus
   bool fixated = false;
-  bool linked = false;     // some linked VMM field covered it: a reach was made
-  bool touched = false;    // the fingertip probe felt contact during the reach
+  bool linked = false;           // some linked VMM field covered it: a reach was made
+  bool touched = false;          // the fingertip probe felt contact during the reach
   Eigen::VectorXd joint_target;  // merged HSM motor value, when linked
 };
 

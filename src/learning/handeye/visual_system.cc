@@ -240,9 +240,10 @@ Fixation VisualSystem::fixate(const Eigen::Vector2d& retina, const std::vector<S
     // The saccade meant to bring the target to the centre: a shift of -x is what it expected.
     const Shift s = consensus_shift(before, after, -x);
     const Eigen::Vector2d predicted = x + s.shift;
-    const auto target = std::min_element(after.begin(), after.end(), [&](const auto& a, const auto& b) {
-      return (a.retina - predicted).norm() < (b.retina - predicted).norm();
-    });
+    const auto target =
+        std::min_element(after.begin(), after.end(), [&](const auto& a, const auto& b) {
+          return (a.retina - predicted).norm() < (b.retina - predicted).norm();
+        });
     if (s.inliers == 0 || target == after.end() ||
         (target->retina - predicted).norm() > shift_tolerance(s.shift)) {
       lost = true;  // out of view, or no consistent shift

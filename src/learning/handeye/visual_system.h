@@ -29,15 +29,15 @@ struct VisualSystemOptions {
   std::string camera = "eye";
   std::string eye_group = "eye";
   perception::HsvRange target_colour = perception::green();
-  int min_blob_area = 6;             // px: smaller specks are noise
-  double fovea_radius_px = 3.0;      // a stimulus this close to the centre is fixated
-  double new_blob_match_px = 2.0;    // a blob that moved less than this did not change
-  int vm_rings = 20;                 // VM capacity: rings x sectors (paper: 20x20)
+  int min_blob_area = 6;           // px: smaller specks are noise
+  double fovea_radius_px = 3.0;    // a stimulus this close to the centre is fixated
+  double new_blob_match_px = 2.0;  // a blob that moved less than this did not change
+  int vm_rings = 20;               // VM capacity: rings x sectors (paper: 20x20)
   int vm_sectors = 20;
-  double vm_overlap = 1.2;           // VM field radius relative to the gap between fields
-  int max_saccades = 5;              // corrective saccades before giving up on a fixation
-  double eye_tolerance = 0.001;      // rad: eye move accuracy
-  bool learn_online = true;          // every saccade's residual refines the VM field it used
+  double vm_overlap = 1.2;       // VM field radius relative to the gap between fields
+  int max_saccades = 5;          // corrective saccades before giving up on a fixation
+  double eye_tolerance = 0.001;  // rad: eye move accuracy
+  bool learn_online = true;      // every saccade's residual refines the VM field it used
 };
 
 // One stimulus on the retina.
@@ -47,10 +47,10 @@ struct Stimulus {
 };
 
 struct Fixation {
-  bool fixated = false;        // the stimulus ended inside the fovea
-  int saccades = 0;            // saccades made
-  Eigen::Vector2d eye;         // eye posture at the end (rad)
-  Eigen::Vector2d residual;    // retinal position of the stimulus at the end (px)
+  bool fixated = false;          // the stimulus ended inside the fovea
+  int saccades = 0;              // saccades made
+  Eigen::Vector2d eye;           // eye posture at the end (rad)
+  Eigen::Vector2d residual;      // retinal position of the stimulus at the end (px)
   Eigen::Vector2d vmm_position;  // PVS estimate of the fixating posture: eye + VM(residual)
 };
 
@@ -113,7 +113,8 @@ class VisualSystem {
   Fixation fixate(const Eigen::Vector2d& retina, const std::vector<Stimulus>& view);
   Fixation fixate(const Eigen::Vector2d& retina);
   // PVS (eq. 10): the eye posture that would fixate a stimulus at `retina` seen from `eye`.
-  std::optional<Eigen::Vector2d> pvs(const Eigen::Vector2d& eye, const Eigen::Vector2d& retina) const;
+  std::optional<Eigen::Vector2d> pvs(const Eigen::Vector2d& eye,
+                                     const Eigen::Vector2d& retina) const;
 
   Eigen::Vector2d eye_posture() const;
   // Turns the eye back to the middle of its range, where it sees the whole workspace.

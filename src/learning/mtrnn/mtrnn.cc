@@ -104,8 +104,8 @@ Trace forward(const Eigen::MatrixXd& w, const Eigen::VectorXd& b, const Eigen::V
 std::vector<Eigen::VectorXd> Mtrnn::predict(const Sequence& x, const Eigen::VectorXd& context,
                                             double teacher_forcing) const {
   check_sequence(x, config_.io);
-  const Trace t = forward(params_.weights, params_.bias, leak_, gain_, config_.io, x, context,
-                          teacher_forcing);
+  const Trace t =
+      forward(params_.weights, params_.bias, leak_, gain_, config_.io, x, context, teacher_forcing);
   std::vector<Eigen::VectorXd> out;
   for (std::size_t s = 1; s < t.y.size(); ++s) out.push_back(t.y[s].head(config_.io));
   return out;

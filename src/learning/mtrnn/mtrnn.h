@@ -83,8 +83,8 @@ class Mtrnn {
                            Eigen::VectorXd* grad_context) const;
 
  private:
-  Eigen::VectorXd leak_;     // 1 - 1/tau per neuron
-  Eigen::VectorXd gain_;     // 1/tau per neuron
+  Eigen::VectorXd leak_;  // 1 - 1/tau per neuron
+  Eigen::VectorXd gain_;  // 1/tau per neuron
   MtrnnConfig config_;
   Parameters params_;
   Eigen::MatrixXd mask_;
@@ -99,7 +99,7 @@ struct TrainingOptions {
 };
 
 struct TrainingResult {
-  std::vector<double> loss_per_epoch;  // mean squared error per step and dimension
+  std::vector<double> loss_per_epoch;             // mean squared error per step and dimension
   std::vector<Eigen::VectorXd> initial_contexts;  // one per sequence, for recall
   int epochs = 0;
 };

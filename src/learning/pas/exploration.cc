@@ -21,10 +21,12 @@ ExplorationData explore_constrained(body::Body& body, const std::string& group,
                                     const ExplorationOptions& options) {
   const body::JointGroupInfo& info = body.joint_group(group);
   const int n = info.size();
-  if (n == 0) throw std::invalid_argument("explore_constrained: group '" + group + "' has no joints");
+  if (n == 0)
+    throw std::invalid_argument("explore_constrained: group '" + group + "' has no joints");
   if (home.size() != n || (home.array() < info.lower.array()).any() ||
       (home.array() > info.upper.array()).any()) {
-    throw std::invalid_argument("explore_constrained: home posture outside the limits of '" + group + "'");
+    throw std::invalid_argument("explore_constrained: home posture outside the limits of '" +
+                                group + "'");
   }
   ExplorationData data;
   data.normaliser = {info.lower, info.upper};

@@ -53,7 +53,7 @@ PasStep PredictiveActionSelector::select(const Eigen::VectorXd& v_g, const Eigen
   Eigen::VectorXd v_f = v_f_in;
   out.visual_error = (v_g - v_f).norm();
   for (int d = 0; d < dofs; ++d) {
-    const double e_v = (v_g - v_f).norm();                                    // (4)
+    const double e_v = (v_g - v_f).norm();  // (4)
     // Candidates: idle first, so a move is chosen only when strictly better than staying.
     std::vector<std::size_t> candidates;
     for (std::size_t c = 0; c < recalled_.size(); ++c) {
@@ -69,8 +69,8 @@ PasStep PredictiveActionSelector::select(const Eigen::VectorXd& v_g, const Eigen
       const int m = std::clamp(static_cast<int>(std::floor(options_.kappa * e_v)),  // (5)
                                std::min(options_.min_prediction_length, len - 1), len - 1);
       const Eigen::VectorXd dv = seq[static_cast<std::size_t>(m)].head(k) - seq[0].head(k);  // (3)
-      const double value = (v_g + options_.a_f * v_f + options_.a_s * dv).norm();  // (2)
-      if (value < best_value) {  // (6)
+      const double value = (v_g + options_.a_f * v_f + options_.a_s * dv).norm();            // (2)
+      if (value < best_value) {                                                              // (6)
         best_value = value;
         best = static_cast<int>(c);
         best_m = m;

@@ -36,11 +36,11 @@ struct PasOptions {
 };
 
 struct PasStep {
-  Eigen::VectorXd p_out;        // normalised joint positions to command
+  Eigen::VectorXd p_out;          // normalised joint positions to command
   Eigen::VectorXd v_f_predicted;  // eq. (9) after the last DOF
-  double visual_error = 0.0;    // eq. (4) before the step
-  std::vector<int> winners;     // winner sequence per DOF
-  std::vector<int> lengths;     // m per DOF
+  double visual_error = 0.0;      // eq. (4) before the step
+  std::vector<int> winners;       // winner sequence per DOF
+  std::vector<int> lengths;       // m per DOF
 };
 
 class PredictiveActionSelector {

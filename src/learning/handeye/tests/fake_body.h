@@ -16,8 +16,10 @@ namespace ontogeny::learning::handeye::testing {
 class FakeBody : public body::Body {
  public:
   FakeBody() {
-    groups_["eye"] = {"eye", {"pan", "tilt"}, Eigen::Vector2d(-0.6, -0.35), Eigen::Vector2d(0.6, 0.35)};
-    groups_["arm"] = {"arm", {"shoulder", "elbow"}, Eigen::Vector2d(-1.3, 0.0), Eigen::Vector2d(1.3, 2.3)};
+    groups_["eye"] = {
+        "eye", {"pan", "tilt"}, Eigen::Vector2d(-0.6, -0.35), Eigen::Vector2d(0.6, 0.35)};
+    groups_["arm"] = {
+        "arm", {"shoulder", "elbow"}, Eigen::Vector2d(-1.3, 0.0), Eigen::Vector2d(1.3, 2.3)};
     for (const auto& [name, g] : groups_) {
       q_[name] = Eigen::VectorXd::Zero(g.size());
       target_[name] = q_[name];
@@ -50,8 +52,12 @@ class FakeBody : public body::Body {
     if (it == groups_.end()) throw body::UnknownNameError("no group " + std::string(g));
     return it->second;
   }
-  Eigen::VectorXd joint_positions(std::string_view g) const override { return q_.at(std::string(g)); }
-  Eigen::VectorXd joint_velocities(std::string_view g) const override { return rate_.at(std::string(g)); }
+  Eigen::VectorXd joint_positions(std::string_view g) const override {
+    return q_.at(std::string(g));
+  }
+  Eigen::VectorXd joint_velocities(std::string_view g) const override {
+    return rate_.at(std::string(g));
+  }
   void command_positions(std::string_view g, const Eigen::VectorXd& q) override {
     const auto& info = joint_group(g);
     target_[std::string(g)] = q.cwiseMax(info.lower).cwiseMin(info.upper);
@@ -86,7 +92,8 @@ class FakeBody : public body::Body {
     for (int s = 0; s < steps; ++s) {
       for (auto& [name, q] : q_) {
         const double speed = name == "eye" ? 8.0 : 3.0;  // rad/s
-        const Eigen::VectorXd step = (target_[name] - q).cwiseMax(-speed * 0.01).cwiseMin(speed * 0.01);
+        const Eigen::VectorXd step =
+            (target_[name] - q).cwiseMax(-speed * 0.01).cwiseMin(speed * 0.01);
         rate_[name] = step / 0.01;
         q += step;
       }
@@ -96,7 +103,7 @@ class FakeBody : public body::Body {
 
  private:
   static constexpr int kWidth = 320, kHeight = 240;
-  static constexpr double kFocal = 257.0;   // px: a 50-degree vertical field of view
+  static constexpr double kFocal = 257.0;  // px: a 50-degree vertical field of view
   static constexpr double kUpper = 0.25, kFore = 0.25;
   static constexpr double kCameraHeight = 1.2, kCameraY = 0.2;
 
@@ -118,8 +125,10 @@ class FakeBody : public body::Body {
     double depth = 0;
     if (!project(p, px, depth)) return;
     const double r = kFocal * radius / depth;
-    for (int y = std::max(0, int(px.y() - r - 1)); y < std::min(kHeight, int(px.y() + r + 2)); ++y) {
-      for (int x = std::max(0, int(px.x() - r - 1)); x < std::min(kWidth, int(px.x() + r + 2)); ++x) {
+    for (int y = std::max(0, int(px.y() - r - 1)); y < std::min(kHeight, int(px.y() + r + 2));
+         ++y) {
+      for (int x = std::max(0, int(px.x() - r - 1)); x < std::min(kWidth, int(px.x() + r + 2));
+           ++x) {
         if (std::hypot(x + 0.5 - px.x(), y + 0.5 - px.y()) <= r) {
           std::uint8_t* c = img.at(x, y);
           c[0] = 30;

@@ -4,8 +4,8 @@
 #include <random>
 
 #include "learning/handeye/hand_eye_learner.h"
-#include "learning/handeye/visual_system.h"
 #include "learning/handeye/tests/fake_body.h"
+#include "learning/handeye/visual_system.h"
 
 namespace ontogeny::learning::handeye {
 namespace {
@@ -35,7 +35,8 @@ struct SaccadeScore {
   double fixated_within_two = 0;
   double median_first_error = 0;
 };
-SaccadeScore score_saccades(FakeBody& body, VisualSystem& vision, int trials, std::mt19937_64& rng) {
+SaccadeScore score_saccades(FakeBody& body, VisualSystem& vision, int trials,
+                            std::mt19937_64& rng) {
   std::uniform_real_distribution<double> ux(-0.35, 0.35), uy(0.0, 0.4);
   int good = 0;
   std::vector<double> first;
@@ -85,7 +86,9 @@ TEST(VisualSystem, SaccadeBabblingLearnsToFixate) {
   learn_saccades(body, vision, rng);
   EXPECT_GT(vision.vm().learned_count(), 60);
   const SaccadeScore after = score_saccades(body, vision, 40, rng);
-  std::printf("saccades: before %.1f px, after %.1f px, within two %.2f, fields %d\n", before.median_first_error, after.median_first_error, after.fixated_within_two, vision.vm().learned_count());
+  std::printf("saccades: before %.1f px, after %.1f px, within two %.2f, fields %d\n",
+              before.median_first_error, after.median_first_error, after.fixated_within_two,
+              vision.vm().learned_count());
   EXPECT_GE(after.fixated_within_two, 0.8);
   EXPECT_LT(after.median_first_error, 0.25 * before.median_first_error);
 }

@@ -95,9 +95,9 @@ TEST(Mtrnn, ConnectivityFollowsTheTimescaleMode) {
   cfg.multiple_timescale = true;
   const Mtrnn multi(cfg, rng);
   const auto& m = multi.connectivity();
-  EXPECT_EQ(m.block(0, 9, 4, 5).sum(), 0.0);   // SC -> IO cut
-  EXPECT_EQ(m.block(9, 0, 5, 4).sum(), 0.0);   // IO -> SC cut
-  EXPECT_EQ(m.block(0, 4, 4, 5).sum(), 20.0);  // FC -> IO kept
+  EXPECT_EQ(m.block(0, 9, 4, 5).sum(), 0.0);    // SC -> IO cut
+  EXPECT_EQ(m.block(9, 0, 5, 4).sum(), 0.0);    // IO -> SC cut
+  EXPECT_EQ(m.block(0, 4, 4, 5).sum(), 20.0);   // FC -> IO kept
   EXPECT_EQ(m.topLeftCorner(4, 4).sum(), 0.0);  // no IO -> IO
   cfg.multiple_timescale = false;
   const Mtrnn single(cfg, rng);
@@ -132,7 +132,8 @@ TEST(Mtrnn, LearnsKnownSequencesToAStatedError) {
   opt.epochs = 3000;
   opt.learning_rate = 0.02;
   const TrainingResult r = train(net, sequences, opt);
-  std::printf("MTRNN loss: first %.4g, last %.4g after %d epochs\n", r.loss_per_epoch.front(), r.loss_per_epoch.back(), r.epochs);
+  std::printf("MTRNN loss: first %.4g, last %.4g after %d epochs\n", r.loss_per_epoch.front(),
+              r.loss_per_epoch.back(), r.epochs);
   // Learning happened: the error fell by orders of magnitude, to below a stated bound.
   EXPECT_LT(r.loss_per_epoch.back(), 1e-3);
   EXPECT_LT(r.loss_per_epoch.back(), 0.05 * r.loss_per_epoch.front());

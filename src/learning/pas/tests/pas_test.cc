@@ -1,3 +1,5 @@
+#include "learning/pas/pas.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -5,7 +7,6 @@
 #include <map>
 
 #include "learning/pas/exploration.h"
-#include "learning/pas/pas.h"
 
 namespace ontogeny::learning::pas {
 namespace {
@@ -15,9 +16,12 @@ namespace {
 class FakeHead : public body::Body {
  public:
   FakeHead() {
-    groups_["head"] = {"head", {"yaw", "pitch"}, Eigen::Vector2d(-2.0, -0.6), Eigen::Vector2d(2.0, 0.6)};
-    groups_["neck3"] = {"neck3", {"a", "b", "c"}, -Eigen::Vector3d::Ones(), Eigen::Vector3d::Ones()};
-    for (const auto& [name, g] : groups_) q_[name] = target_[name] = rate_[name] = Eigen::VectorXd::Zero(g.size());
+    groups_["head"] = {
+        "head", {"yaw", "pitch"}, Eigen::Vector2d(-2.0, -0.6), Eigen::Vector2d(2.0, 0.6)};
+    groups_["neck3"] = {
+        "neck3", {"a", "b", "c"}, -Eigen::Vector3d::Ones(), Eigen::Vector3d::Ones()};
+    for (const auto& [name, g] : groups_)
+      q_[name] = target_[name] = rate_[name] = Eigen::VectorXd::Zero(g.size());
   }
   Eigen::Vector2d object{0.1, 0.05};  // yaw, pitch of the object, rad
 
@@ -33,8 +37,12 @@ class FakeHead : public body::Body {
   const body::JointGroupInfo& joint_group(std::string_view g) const override {
     return groups_.at(std::string(g));
   }
-  Eigen::VectorXd joint_positions(std::string_view g) const override { return q_.at(std::string(g)); }
-  Eigen::VectorXd joint_velocities(std::string_view g) const override { return rate_.at(std::string(g)); }
+  Eigen::VectorXd joint_positions(std::string_view g) const override {
+    return q_.at(std::string(g));
+  }
+  Eigen::VectorXd joint_velocities(std::string_view g) const override {
+    return rate_.at(std::string(g));
+  }
   void command_positions(std::string_view g, const Eigen::VectorXd& q) override {
     const auto& info = joint_group(g);
     target_[std::string(g)] = q.cwiseMax(info.lower).cwiseMin(info.upper);
@@ -102,16 +110,20 @@ std::vector<double> run_loop(FakeHead& body, const PredictiveActionSelector& pas
 
 TEST(ConstrainedExploration, RecordsTwoSequencesPerDofPlusIdle) {
   FakeHead body;
-  const auto observe = [&]() -> std::optional<Eigen::VectorXd> { return Eigen::Vector3d(0.5, 0.5, 0.5); };
+  const auto observe = [&]() -> std::optional<Eigen::VectorXd> {
+    return Eigen::Vector3d(0.5, 0.5, 0.5);
+  };
   ExplorationOptions opt;
   opt.feature_dims = 3;
-  const ExplorationData d = explore_constrained(body, "neck3", Eigen::Vector3d::Zero(), observe, opt);
+  const ExplorationData d =
+      explore_constrained(body, "neck3", Eigen::Vector3d::Zero(), observe, opt);
   ASSERT_EQ(d.sequences.size(), 7u);  // 2N + 1
   EXPECT_EQ(d.samples, 7 * (opt.steps + 1));
   EXPECT_EQ(d.dof, (std::vector<int>{0, 0, 1, 1, 2, 2, -1}));
   // One DOF at a time: sequence 2 moves joint b up by the amplitude and nothing else.
   const auto& s = d.sequences[2];
-  const Eigen::VectorXd dq = d.normaliser.joints(s.back().tail(3)) - d.normaliser.joints(s.front().tail(3));
+  const Eigen::VectorXd dq =
+      d.normaliser.joints(s.back().tail(3)) - d.normaliser.joints(s.front().tail(3));
   EXPECT_NEAR(dq[1], opt.amplitude, 0.05);
   EXPECT_NEAR(dq[0], 0.0, 1e-12);
   EXPECT_NEAR(dq[2], 0.0, 1e-12);
@@ -134,7 +146,8 @@ TEST(PredictiveActionSelector, LearnsToTrackFromTheExplorationAlone) {
   const double before = (Eigen::Vector2d(0.5, 0.5) - *body.feature()).norm();
   const std::vector<double> errors = run_loop(body, pas, 100);
   ASSERT_FALSE(errors.empty());
-  std::printf("PAS tracking: error %.3f -> %.4f after %zu steps\n", before, errors.back(), errors.size());
+  std::printf("PAS tracking: error %.3f -> %.4f after %zu steps\n", before, errors.back(),
+              errors.size());
   EXPECT_GT(before, 0.3);
   EXPECT_LT(errors.back(), 0.02);  // paper 002: 1-2% residual at rest
 }
