@@ -264,15 +264,15 @@ nlohmann::json summarise(const HandEyeResults& r, const core::Config& c, const R
   j["saccade_fixation_rate"] = r.vm.fixation_rate;
   // Headline metrics are the mean over the arms that learned (each learns separately, so each
   // is one run of the paper's protocol); maturity is the latest arm's. Per-arm values follow.
-  auto mean_of = [&](auto f) -> nlohmann::json {
+  // Mean over the arms of one per-arm value, skipping arms where it is null.
+  auto mean_over_arms = [](const std::vector<nlohmann::json>& arms,
+                           const char* key) -> nlohmann::json {
     double sum = 0;
     int n = 0;
-    for (const ArmResult& a : r.arms) {
-      const std::optional<double> v = f(a);
-      if (v && std::isfinite(*v)) {
-        sum += *v;
-        ++n;
-      }
+    for (const nlohmann::json& arm : arms) {
+      if (arm[key].is_null()) continue;
+      sum += arm[key].get<double>();
+      ++n;
     }
     if (n == 0) return nullptr;
     return sum / n;
@@ -321,11 +321,7 @@ nlohmann::json summarise(const HandEyeResults& r, const core::Config& c, const R
         "unseen_movements_total", "links_new", "links_multiple", "reach_success_at_80",
         "reach_success_final", "reach_error_mm_final", "reach_linked_final",
         "reach_hits_en_route_final", "links_from_p2", "repeated_fraction_last_50"}) {
-    j[key] = mean_of([&](const ArmResult& a) -> std::optional<double> {
-      const auto& v = arms[static_cast<std::size_t>(&a - r.arms.data())][key];
-      if (v.is_null()) return std::nullopt;
-      return v.get<double>();
-    });
+    j[key] = mean_over_arms(arms, key);
   }
   // Maturity of the run: the later arm's; not observed (null) if any arm did not mature.
   std::optional<int> maturity = r.arms.empty() ? std::nullopt : std::optional<int>(0);

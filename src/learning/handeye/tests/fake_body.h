@@ -9,29 +9,22 @@
 #include <string>
 #include <vector>
 
-#include "body/body.h"
+#include "body/testing/slewing_joints.h"
 
 namespace ontogeny::learning::handeye::testing {
 
-class FakeBody : public body::Body {
+class FakeBody : public body::testing::SlewingJointsBody {
  public:
   FakeBody() {
-    groups_["eye"] = {
-        "eye", {"pan", "tilt"}, Eigen::Vector2d(-0.6, -0.35), Eigen::Vector2d(0.6, 0.35)};
-    groups_["arm"] = {
-        "arm", {"shoulder", "elbow"}, Eigen::Vector2d(-1.3, 0.0), Eigen::Vector2d(1.3, 2.3)};
-    for (const auto& [name, g] : groups_) {
-      q_[name] = Eigen::VectorXd::Zero(g.size());
-      target_[name] = q_[name];
-      rate_[name] = Eigen::VectorXd::Zero(g.size());
-    }
-    q_["arm"] = Eigen::Vector2d(0.0, 1.0);
-    target_["arm"] = q_["arm"];
+    add_group({"eye", {"pan", "tilt"}, Eigen::Vector2d(-0.6, -0.35), Eigen::Vector2d(0.6, 0.35)},
+              8.0);
+    add_group({"arm", {"shoulder", "elbow"}, Eigen::Vector2d(-1.3, 0.0), Eigen::Vector2d(1.3, 2.3)},
+              3.0, Eigen::Vector2d(0.0, 1.0));
   }
 
   // --- world access for the tests -------------------------------------------------------------
   Eigen::Vector2d fingertip() const {
-    const Eigen::VectorXd& q = q_.at("arm");
+    const Eigen::VectorXd q = joint_positions("arm");
     return shoulder_ + kUpper * Eigen::Vector2d(-std::sin(q[0]), std::cos(q[0])) +
            kFore * Eigen::Vector2d(-std::sin(q[0] + q[1]), std::cos(q[0] + q[1]));
   }
@@ -46,25 +39,6 @@ class FakeBody : public body::Body {
   static constexpr double kProbeRadius = 0.012;
 
   // --- Body ------------------------------------------------------------------------------------
-  std::vector<std::string> joint_group_names() const override { return {"arm", "eye"}; }
-  const body::JointGroupInfo& joint_group(std::string_view g) const override {
-    auto it = groups_.find(std::string(g));
-    if (it == groups_.end()) throw body::UnknownNameError("no group " + std::string(g));
-    return it->second;
-  }
-  Eigen::VectorXd joint_positions(std::string_view g) const override {
-    return q_.at(std::string(g));
-  }
-  Eigen::VectorXd joint_velocities(std::string_view g) const override {
-    return rate_.at(std::string(g));
-  }
-  void command_positions(std::string_view g, const Eigen::VectorXd& q) override {
-    const auto& info = joint_group(g);
-    target_[std::string(g)] = q.cwiseMax(info.lower).cwiseMin(info.upper);
-  }
-  void command_velocities(std::string_view g, const Eigen::VectorXd& qdot) override {
-    command_positions(g, q_.at(std::string(g)) + qdot * 0.01);
-  }
   std::vector<std::string> camera_names() const override { return {"eye"}; }
   body::CameraIntrinsics camera_intrinsics(std::string_view) const override {
     return {kWidth, kHeight, kFocal, kFocal, kWidth / 2.0, kHeight / 2.0};
@@ -85,21 +59,6 @@ class FakeBody : public body::Body {
     }
     return 0.0;
   }
-  double time() const override { return time_; }
-  double control_period() const override { return 0.01; }
-  void advance(double seconds) override {
-    const int steps = std::max(1, static_cast<int>(std::lround(seconds / 0.01)));
-    for (int s = 0; s < steps; ++s) {
-      for (auto& [name, q] : q_) {
-        const double speed = name == "eye" ? 8.0 : 3.0;  // rad/s
-        const Eigen::VectorXd step =
-            (target_[name] - q).cwiseMax(-speed * 0.01).cwiseMin(speed * 0.01);
-        rate_[name] = step / 0.01;
-        q += step;
-      }
-      time_ += 0.01;
-    }
-  }
 
  private:
   static constexpr int kWidth = 320, kHeight = 240;
@@ -109,7 +68,7 @@ class FakeBody : public body::Body {
 
   // Pinhole camera looking down, rotated by pan (about world y) and tilt (about world x).
   bool project(const Eigen::Vector2d& p, Eigen::Vector2d& pixel, double& depth) const {
-    const Eigen::VectorXd& e = q_.at("eye");
+    const Eigen::VectorXd e = joint_positions("eye");
     Eigen::Vector3d d(p.x(), p.y() - kCameraY, -kCameraHeight);
     const double cp = std::cos(e[0]), sp = std::sin(e[0]), ct = std::cos(e[1]), st = std::sin(e[1]);
     // Undo pan, then tilt: coordinates in the camera frame (x right, y up in image, -z forward).
@@ -139,11 +98,8 @@ class FakeBody : public body::Body {
     }
   }
 
-  std::map<std::string, body::JointGroupInfo> groups_;
-  std::map<std::string, Eigen::VectorXd> q_, target_, rate_;
   std::vector<Eigen::Vector2d> objects_;
   Eigen::Vector2d shoulder_{-0.1, 0.0};
-  double time_ = 0.0;
   bool drop_frames_ = false;
 };
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <map>
 
+#include "body/testing/slewing_joints.h"
 #include "learning/pas/exploration.h"
 
 namespace ontogeny::learning::pas {
@@ -13,64 +13,22 @@ namespace {
 
 // A physics-free head: joints slew toward their set-points at 4 rad/s. The visual feature is the
 // image position of an object at a fixed direction, through a pinhole camera of 60 x 48 degrees.
-class FakeHead : public body::Body {
+class FakeHead : public body::testing::SlewingJointsBody {
  public:
   FakeHead() {
-    groups_["head"] = {
-        "head", {"yaw", "pitch"}, Eigen::Vector2d(-2.0, -0.6), Eigen::Vector2d(2.0, 0.6)};
-    groups_["neck3"] = {
-        "neck3", {"a", "b", "c"}, -Eigen::Vector3d::Ones(), Eigen::Vector3d::Ones()};
-    for (const auto& [name, g] : groups_)
-      q_[name] = target_[name] = rate_[name] = Eigen::VectorXd::Zero(g.size());
+    add_group({"head", {"yaw", "pitch"}, Eigen::Vector2d(-2.0, -0.6), Eigen::Vector2d(2.0, 0.6)},
+              4.0);
+    add_group({"neck3", {"a", "b", "c"}, -Eigen::Vector3d::Ones(), Eigen::Vector3d::Ones()}, 4.0);
   }
   Eigen::Vector2d object{0.1, 0.05};  // yaw, pitch of the object, rad
 
   std::optional<Eigen::VectorXd> feature() const {
-    const Eigen::VectorXd& q = q_.at("head");
+    const Eigen::VectorXd q = joint_positions("head");
     const double x = 0.5 + 0.5 * std::tan(object[0] - q[0]) / std::tan(30.0 * M_PI / 180);
     const double y = 0.5 + 0.5 * std::tan(q[1] - object[1]) / std::tan(24.0 * M_PI / 180);
     if (x < 0 || x > 1 || y < 0 || y > 1) return std::nullopt;
     return Eigen::Vector2d(x, y);
   }
-
-  std::vector<std::string> joint_group_names() const override { return {"head", "neck3"}; }
-  const body::JointGroupInfo& joint_group(std::string_view g) const override {
-    return groups_.at(std::string(g));
-  }
-  Eigen::VectorXd joint_positions(std::string_view g) const override {
-    return q_.at(std::string(g));
-  }
-  Eigen::VectorXd joint_velocities(std::string_view g) const override {
-    return rate_.at(std::string(g));
-  }
-  void command_positions(std::string_view g, const Eigen::VectorXd& q) override {
-    const auto& info = joint_group(g);
-    target_[std::string(g)] = q.cwiseMax(info.lower).cwiseMin(info.upper);
-  }
-  void command_velocities(std::string_view, const Eigen::VectorXd&) override {}
-  std::vector<std::string> camera_names() const override { return {}; }
-  body::CameraIntrinsics camera_intrinsics(std::string_view) const override { return {}; }
-  body::ImageRGB capture_rgb(std::string_view) override { return {}; }
-  body::DepthImage capture_depth(std::string_view) override { return {}; }
-  std::vector<std::string> touch_sensor_names() const override { return {}; }
-  double touch(std::string_view) const override { return 0.0; }
-  double time() const override { return time_; }
-  double control_period() const override { return 0.01; }
-  void advance(double seconds) override {
-    for (int s = 0; s < std::lround(seconds / 0.01); ++s) {
-      for (auto& [name, q] : q_) {
-        const Eigen::VectorXd step = (target_[name] - q).cwiseMax(-0.04).cwiseMin(0.04);
-        rate_[name] = step / 0.01;
-        q += step;
-      }
-      time_ += 0.01;
-    }
-  }
-
- private:
-  std::map<std::string, body::JointGroupInfo> groups_;
-  std::map<std::string, Eigen::VectorXd> q_, target_, rate_;
-  double time_ = 0.0;
 };
 
 mtrnn::MtrnnConfig head_smp() {  // paper 002 Table I, SMP head
