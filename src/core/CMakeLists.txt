@@ -1,6 +1,6 @@
 # core: receptive-field maps and links, configuration, run output, progress. The bottom layer.
 ontogeny_library(ontogeny_core
-  SOURCES config.cc field_map.cc progress.cc run_folder.cc
+  SOURCES config.cc field_map.cc progress.cc run_folder.cc stage_controller.cc
   PUBLIC_LIBS Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
 
 add_subdirectory(tests)

@@ -1,3 +1,3 @@
 ontogeny_test(core_tests
-  SOURCES config_test.cc field_map_test.cc run_folder_test.cc
+  SOURCES config_test.cc field_map_test.cc run_folder_test.cc stage_controller_test.cc
   LIBS ontogeny_core)
