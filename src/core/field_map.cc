@@ -238,4 +238,41 @@ Eigen::VectorXd merge_motor_local_linear(const std::vector<PlacedMotor>& values,
   return fit;
 }
 
+SampledFieldMap::SampledFieldMap(FieldMap map)
+    : map_(std::move(map)),
+      error_(static_cast<std::size_t>(map_.capacity()), std::numeric_limits<double>::infinity()),
+      sample_at_(static_cast<std::size_t>(map_.capacity()),
+                 Eigen::VectorXd::Zero(map_.dimensions())) {}
+
+bool SampledFieldMap::offer(int index, const Eigen::VectorXd& position,
+                            const Eigen::VectorXd& motor, double error) {
+  auto& best = error_.at(static_cast<std::size_t>(index));
+  if (!(error < best)) return false;
+  best = error;
+  map_.set_motor(index, motor);
+  sample_at_[static_cast<std::size_t>(index)] = position;
+  return true;
+}
+
+void SampledFieldMap::raise_error(int index, double error) {
+  auto& e = error_.at(static_cast<std::size_t>(index));
+  e = std::max(e, error);
+}
+
+std::optional<Eigen::VectorXd> SampledFieldMap::motor_near(
+    const Eigen::VectorXd& at, double reach, const std::function<bool(int)>& use) const {
+  const Eigen::VectorXd at_units = map_.to_map_units(at);
+  std::vector<PlacedMotor> values;
+  for (int i = 0; i < map_.capacity(); ++i) {
+    const Field& f = map_.field(i);
+    if (!f.learned || (use && !use(i))) continue;
+    const Eigen::VectorXd& p = sample_at_[static_cast<std::size_t>(i)];
+    // Distances in map units, where the radii are.
+    const double weight = 1.0 - (map_.to_map_units(p) - at_units).norm() / (reach * f.radius);
+    if (weight > 0.0) values.push_back({weight, p, f.motor});
+  }
+  if (values.empty()) return std::nullopt;
+  return merge_motor_local_linear(values, at);
+}
+
 }  // namespace ontogeny::core

@@ -12,6 +12,8 @@
 // themselves. Callers pass raw input values; the map does the scaling.
 
 #include <Eigen/Core>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -137,5 +139,39 @@ struct PlacedMotor {
 };
 Eigen::VectorXd merge_motor_local_linear(const std::vector<PlacedMotor>& values,
                                          const Eigen::VectorXd& at);
+
+// A map whose fields each keep their best sample of a motor value: the value, the input position
+// it was observed at (raw units) and an estimate of its error (lower is better; +inf when
+// unlearned). A learner offers every sample it makes; a field keeps one only if it beats the one
+// it has. Reading merges the learned fields near a position to first order with the positions
+// their samples came from (merge_motor_local_linear), so a field's value is not applied unchanged
+// across its whole patch. Paper 001's VM and paper 000's retina maps are of this kind.
+class SampledFieldMap {
+ public:
+  explicit SampledFieldMap(FieldMap map);
+
+  const FieldMap& map() const { return map_; }
+  // Offers a sample to field `index`; kept, and the field learned, if `error` is below the
+  // field's current estimate. Returns whether it was kept.
+  bool offer(int index, const Eigen::VectorXd& position, const Eigen::VectorXd& motor,
+             double error);
+  // Evidence that a field's value is poorer than estimated: its error becomes at least `error`.
+  void raise_error(int index, double error);
+  double error(int index) const { return error_.at(static_cast<std::size_t>(index)); }
+  const Eigen::VectorXd& sample_at(int index) const {
+    return sample_at_.at(static_cast<std::size_t>(index));
+  }
+
+  // The merged motor value at `at` (raw units) of the learned fields whose sample lies within
+  // `reach` times their radius of it (in map units), weighted 1 - distance / (reach radius) (eq.
+  // 13); `use`, if given, picks which fields may take part. nullopt if none does.
+  std::optional<Eigen::VectorXd> motor_near(const Eigen::VectorXd& at, double reach,
+                                            const std::function<bool(int)>& use = {}) const;
+
+ private:
+  FieldMap map_;
+  std::vector<double> error_;
+  std::vector<Eigen::VectorXd> sample_at_;
+};
 
 }  // namespace ontogeny::core

@@ -219,5 +219,41 @@ TEST(MergeMotor, LocalLinearFallsBackToTheMeanWhenPositionsAreDegenerate) {
       0.0, 1e-9);
 }
 
+TEST(SampledFieldMap, KeepsEachFieldsBestSampleAndRaisesErrors) {
+  SampledFieldMap m(FieldMap::polar("retina", 100.0, 4, 8));
+  EXPECT_EQ(m.map().learned_count(), 0);
+  EXPECT_TRUE(std::isinf(m.error(3)));
+  EXPECT_FALSE(m.motor_near(Eigen::Vector2d(10, 0), 2.0).has_value());
+  EXPECT_TRUE(m.offer(3, Eigen::Vector2d(1, 2), Eigen::Vector2d(0.1, 0.2), 5.0));
+  EXPECT_FALSE(m.offer(3, Eigen::Vector2d(2, 2), Eigen::Vector2d(0.3, 0.3), 6.0));  // worse
+  EXPECT_EQ(m.map().field(3).motor, Eigen::VectorXd(Eigen::Vector2d(0.1, 0.2)));
+  EXPECT_TRUE(m.offer(3, Eigen::Vector2d(2, 2), Eigen::Vector2d(0.3, 0.3), 4.0));  // better
+  EXPECT_EQ(m.sample_at(3), Eigen::VectorXd(Eigen::Vector2d(2, 2)));
+  EXPECT_EQ(m.map().field(3).uses, 2);
+  m.raise_error(3, 1.0);  // lower than the estimate: no change
+  EXPECT_EQ(m.error(3), 4.0);
+  m.raise_error(3, 9.0);
+  EXPECT_EQ(m.error(3), 9.0);
+}
+
+TEST(SampledFieldMap, MotorNearIsExactForAnAffineMotorOnAGrid) {
+  // Oracle: samples of an affine function, off the field centres, merge to its value.
+  SampledFieldMap m(
+      FieldMap::grid("motor", Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1), {9, 9}, 1.0));
+  const Eigen::Matrix2d A{{0.5, -0.2}, {0.1, 0.3}};
+  const Eigen::Vector2d b(0.05, -0.02);
+  for (int i = 0; i < m.map().capacity(); ++i) {
+    const Eigen::VectorXd p = m.map().to_raw_units(m.map().field(i).centre) +
+                              Eigen::Vector2d(0.03 * (i % 3), -0.02 * (i % 5));
+    m.offer(i, p, A * p + b, 0.0);
+  }
+  const Eigen::Vector2d at(0.37, -0.41);
+  const auto merged = m.motor_near(at, 1.5);
+  ASSERT_TRUE(merged.has_value());
+  EXPECT_NEAR((*merged - (A * at + b)).norm(), 0.0, 1e-9);
+  // `use` filters the fields: none allowed, nothing merged.
+  EXPECT_FALSE(m.motor_near(at, 1.5, [](int) { return false; }).has_value());
+}
+
 }  // namespace
 }  // namespace ontogeny::core

@@ -44,9 +44,7 @@ VisualSystem::VisualSystem(body::Body& body, VisualSystemOptions options)
     : body_(body),
       options_(std::move(options)),
       vm_(core::FieldMap::polar("VM", retina_radius(body.camera_intrinsics(options_.camera)),
-                                options_.vm_rings, options_.vm_sectors, options_.vm_overlap)),
-      vm_quality_(static_cast<std::size_t>(vm_.capacity()), INFINITY),
-      vm_sample_at_(static_cast<std::size_t>(vm_.capacity()), Eigen::Vector2d::Zero()) {
+                                options_.vm_rings, options_.vm_sectors, options_.vm_overlap)) {
   const body::CameraIntrinsics k = body_.camera_intrinsics(options_.camera);
   centre_ = {k.cx, k.cy};
   if (eye_group().size() != 2) {
@@ -107,14 +105,9 @@ void VisualSystem::move_eye_by(const Eigen::Vector2d& delta) {
 void VisualSystem::record_sample(const Eigen::Vector2d& retina, const Eigen::Vector2d& motor,
                                  double quality) {
   // A field answers for its whole patch, so a sample taken off-centre errs by that offset too.
-  const int i = vm_.nearest(retina);
-  const double error = quality + 0.25 * (vm_.field(i).centre - retina).norm();
-  auto& best = vm_quality_[static_cast<std::size_t>(i)];
-  if (error < best) {
-    best = error;
-    vm_.set_motor(i, motor);
-    vm_sample_at_[static_cast<std::size_t>(i)] = retina;
-  }
+  const int i = vm_.map().nearest(retina);
+  const double error = quality + 0.25 * (vm_.map().field(i).centre - retina).norm();
+  vm_.offer(i, retina, motor, error);
 }
 
 BabbleStats VisualSystem::learn_by_babbling(int movements, int refinements, std::mt19937_64& rng,
@@ -187,26 +180,19 @@ BabbleStats VisualSystem::learn_by_babbling(int movements, int refinements, std:
     record_sample(x, *motor + *correction, 0.2 * r.norm());
     ++stats.samples;
   }
-  stats.fields_learned = vm_.learned_count();
+  stats.fields_learned = vm_.map().learned_count();
   return stats;
 }
 
 std::optional<Eigen::Vector2d> VisualSystem::saccade_motor(const Eigen::Vector2d& retina) const {
-  std::vector<core::PlacedMotor> values;
-  for (int i = 0; i < vm_.capacity(); ++i) {
-    const core::Field& f = vm_.field(i);
-    if (!f.learned) continue;
-    const Eigen::Vector2d& at = vm_sample_at_[static_cast<std::size_t>(i)];
-    const double weight = 1.0 - (at - retina).norm() / (2.0 * f.radius);
-    if (weight > 0.0) values.push_back({weight, at, f.motor});
-  }
-  if (values.empty()) return std::nullopt;
-  return Eigen::Vector2d(core::merge_motor_local_linear(values, retina));
+  const auto motor = vm_.motor_near(retina, 2.0);
+  if (!motor) return std::nullopt;
+  return Eigen::Vector2d(*motor);
 }
 
 double VisualSystem::pvs_half_width(const Eigen::Vector2d& retina) const {
-  for (const core::Activation& a : vm_.covering(retina)) {
-    const core::Field& f = vm_.field(a.field);
+  for (const core::Activation& a : vm_.map().covering(retina)) {
+    const core::Field& f = vm_.map().field(a.field);
     if (!f.learned) continue;
     // rad per px of this field: its motor over its eccentricity.
     const double gain = f.motor.norm() / std::max(f.centre.norm(), 1.0);
@@ -254,9 +240,8 @@ Fixation VisualSystem::fixate(const Eigen::Vector2d& retina, const std::vector<S
       // Every saccade teaches the VM. A saccade that left more than half the error shows the
       // field's value is poor, whatever its estimate said; and the residual's own correction
       // gives a better value when the residual is small.
-      const int f = vm_.nearest(x);
-      auto& q = vm_quality_[static_cast<std::size_t>(f)];
-      if (r.norm() > 0.5 * x.norm()) q = std::max(q, r.norm());
+      const int f = vm_.map().nearest(x);
+      if (r.norm() > 0.5 * x.norm()) vm_.raise_error(f, r.norm());
       if (r.norm() < 0.5 * x.norm()) {
         if (const auto correction = saccade_motor(r)) {
           record_sample(x, *motor + *correction, 0.2 * r.norm());

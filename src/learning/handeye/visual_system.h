@@ -103,7 +103,7 @@ class VisualSystem {
   // Half-width (rad) of the eye-space area a stimulus at `retina` may occupy: the radius of the VM
   // field that places it, converted to eye units (the PVS widening of eq. 12).
   double pvs_half_width(const Eigen::Vector2d& retina) const;
-  const core::FieldMap& vm() const { return vm_; }
+  const core::FieldMap& vm() const { return vm_.map(); }
 
   // --- saccades and PVS -------------------------------------------------------------------------
   // Saccades to the stimulus at `retina` until it is in the fovea (or max_saccades). The target
@@ -130,9 +130,8 @@ class VisualSystem {
   body::Body& body_;
   VisualSystemOptions options_;
   Eigen::Vector2d centre_;  // principal point, px
-  core::FieldMap vm_;
-  std::vector<double> vm_quality_;  // per VM field: estimated px error of its motor value
-  std::vector<Eigen::Vector2d> vm_sample_at_;  // per VM field: retinal position of its sample
+  // Per VM field: its motor value, the retinal position of its sample and its estimated px error.
+  core::SampledFieldMap vm_;
   int frames_ = 0;
 };
 
