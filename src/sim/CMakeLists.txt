@@ -3,6 +3,7 @@
 ontogeny_library(ontogeny_sim
   SOURCES
     handeye_platform.cc
+    icub_platform.cc
     model_template.cc
     mujoco_body.cc
     nao_platform.cc

@@ -1,6 +1,7 @@
 ontogeny_test(sim_tests
   SOURCES
     handeye_platform_test.cc
+    icub_platform_test.cc
     model_template_test.cc
     mujoco_body_test.cc
     nao_platform_test.cc

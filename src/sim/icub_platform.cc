@@ -1,0 +1,103 @@
+#include "sim/icub_platform.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "sim/model_template.h"
+
+namespace ontogeny::sim {
+
+namespace {
+
+// Servo gains by joint class, N m/rad (models/icub/icub_platform.xml explains the design).
+constexpr double kArmKp = 45.0;    // neck and arms
+constexpr double kEyeKp = 18.0;    // eyes_tilt, eyes_version, eyes_vergence
+constexpr double kFingerKp = 0.9;  // hands
+
+bool is_eye(const std::string& group) { return group == icub_names::kEyes; }
+
+double servo_kp(const std::string& group) {
+  if (is_eye(group)) return kEyeKp;
+  if (group == icub_names::kLeftHand || group == icub_names::kRightHand) return kFingerKp;
+  return kArmKp;
+}
+
+std::string joint_list() {
+  std::string out;
+  for (const auto& j : kIcubJoints) {
+    if (!out.empty()) out += ", ";
+    out += j.joint;
+  }
+  return out;
+}
+
+bool is_locked(const IcubPlatformParams& p, const std::string& joint) {
+  return std::find(p.locked_joints.begin(), p.locked_joints.end(), joint) != p.locked_joints.end();
+}
+
+}  // namespace
+
+std::string IcubPlatformParams::validate() const {
+  for (const std::string& problem : {
+           check_range("arm_link_scale", arm_link_scale, 0.5, 2.0),
+           check_range("image_width", image_width, 8, 4096),
+           check_range("image_height", image_height, 8, 4096),
+           check_range("camera_fovy", camera_fovy, 10.0, 120.0),
+           check_range("control_period", control_period, 0.002, 1.0),
+       }) {
+    if (!problem.empty()) return problem;
+  }
+  std::set<std::string> seen;
+  for (const std::string& name : locked_joints) {
+    const bool known = std::any_of(std::begin(kIcubJoints), std::end(kIcubJoints),
+                                   [&](const IcubJoint& j) { return name == j.joint; });
+    if (!known) {
+      return "locked_joints: '" + name + "' is not a joint of the iCub platform; its joints are " +
+             joint_list();
+    }
+    if (!seen.insert(name).second) return "locked_joints: '" + name + "' is listed twice";
+  }
+  return "";
+}
+
+std::unique_ptr<MujocoBody> make_icub_platform(const IcubPlatformParams& p) {
+  if (const std::string problem = p.validate(); !problem.empty()) {
+    throw std::invalid_argument("iCub platform: " + problem);
+  }
+  std::map<std::string, std::string> values = {
+      {"upper_arm_length", template_number(p.arm_link_scale * kIcubUpperArmLength)},
+      {"forearm_length", template_number(p.arm_link_scale * kIcubForearmLength)},
+      {"camera_fovy", template_number(p.camera_fovy)},
+  };
+  // Per joint: home angle (not for the eyes, which start at zero), and the servo either in the
+  // actuator (free) or in a joint spring toward home (locked: the actuator's ctrl has no effect).
+  for (const auto& j : kIcubJoints) {
+    const std::string name = j.joint;
+    const double kp = servo_kp(j.group);
+    const bool locked = is_locked(p, name);
+    if (!is_eye(j.group)) values[name + "_home"] = template_number(j.home_deg);
+    values[name + "_kp"] = template_number(locked ? 0.0 : kp);
+    values[name + "_stiffness"] = template_number(locked ? kp : 0.0);
+  }
+  const std::string xml =
+      render_model_template(models_dir() / "icub" / "icub_platform.xml", values);
+
+  BodySpec spec;
+  for (const char* group : icub_names::kGroups) {
+    JointGroupSpec g{group, {}};
+    for (const auto& j : kIcubJoints) {
+      if (std::string(j.group) == group && !is_locked(p, j.joint)) g.joints.push_back(j.joint);
+    }
+    if (!g.joints.empty()) spec.groups.push_back(std::move(g));
+  }
+  spec.cameras = {{icub_names::kLeftCamera, p.image_width, p.image_height},
+                  {icub_names::kRightCamera, p.image_width, p.image_height}};
+  spec.touch_sensors.assign(std::begin(icub_names::kTouchSensors),
+                            std::end(icub_names::kTouchSensors));
+  spec.control_period = p.control_period;
+  return MujocoBody::from_xml(xml, spec);
+}
+
+}  // namespace ontogeny::sim
