@@ -5,6 +5,8 @@ ontogeny_library(ontogeny_experiments
     handeye/handeye_experiment.cc
     handeye/handeye_report.cc
     handeye/handeye_results.cc
+    pas/nao_world.cc
+    pas/pas_arm_experiment.cc
     pas/pas_head_experiment.cc
   PUBLIC_LIBS ontogeny_core
   PRIVATE_LIBS ontogeny_learning ontogeny_sim ontogeny_perception ontogeny_report fmt::fmt)

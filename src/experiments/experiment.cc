@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "experiments/handeye/handeye_experiment.h"
+#include "experiments/pas/pas_arm_experiment.h"
 #include "experiments/pas/pas_head_experiment.h"
 #include "report/report.h"
 
@@ -19,6 +20,7 @@ std::vector<std::unique_ptr<Experiment>> all_experiments() {
   std::vector<std::unique_ptr<Experiment>> out;
   out.push_back(std::make_unique<HandEyeExperiment>());
   out.push_back(std::make_unique<PasHeadExperiment>());
+  out.push_back(std::make_unique<PasArmExperiment>());
   return out;
 }
 

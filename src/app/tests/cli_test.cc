@@ -226,3 +226,76 @@ TEST(Cli, PasHeadRejectsAJointThatDoesNotExist) {
 }
 
 }  // namespace
+
+namespace {
+
+// The rows of a CSV file written by the app, header first.
+std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    rows.emplace_back();
+    while (std::getline(ss, cell, ',')) rows.back().push_back(cell);
+  }
+  return rows;
+}
+
+TEST(Cli, PasArmLearnsToReach) {
+  const fs::path out = scratch("pas_arm");
+  const Result r = run("run pas-arm --quiet --seed 3 --out " + out.string() +
+                       " --set reaching.trials=4 --set reaching.trial_seconds=5");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["complete"], true);
+  EXPECT_EQ(s["sequences"], 11);  // 2N + 1 for the 5-DOF arm
+  EXPECT_EQ(s["exploration_samples"], 121);
+  EXPECT_EQ(s["reach_trials"], 4);
+  // Learning happened: every reach starts far from the marker and ends much nearer.
+  ASSERT_FALSE(s["reach_final_visual_error"].is_null());
+  EXPECT_LT(s["reach_final_visual_error"].get<double>(),
+            0.5 * s["reach_initial_visual_error"].get<double>());
+  EXPECT_GE(s["reach_success_rate"].get<double>(), 0.75);
+  const auto trials = read_csv(out / "reach_trials.csv");
+  ASSERT_EQ(trials.size(), 5u);
+  EXPECT_EQ(trials[0][5], "initial_error");
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+}
+
+TEST(Cli, PasArmReexploresWhatALockedJointLeaves) {
+  const fs::path out = scratch("pas_arm_locked");
+  const Result r = run("run pas-arm --quiet --seed 1 --out " + out.string() +
+                       " --set robot.locked_joints=RElbowYaw --set reaching.trials=1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["arm_dofs"], 4);
+  EXPECT_EQ(s["sequences"], 9);  // 2 (N - 1) + 1
+}
+
+TEST(Cli, PasArmNeedsAFreeArmJoint) {
+  const fs::path out = scratch("pas_arm_all_locked");
+  const Result r = run("run pas-arm --out " + out.string() +
+                       " --set robot.locked_joints=RShoulderPitch,RShoulderRoll,RElbowYaw,"
+                       "RElbowRoll,RWristYaw");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("every arm joint is locked"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, PasArmIsDeterministic) {
+  const fs::path a = scratch("pas_arm_a"), b = scratch("pas_arm_b");
+  const std::string args = " --quiet --seed 5 --set reaching.trials=2 --set smp.epochs=500";
+  ASSERT_EQ(run("run pas-arm --out " + a.string() + args).exit_code, 0);
+  ASSERT_EQ(run("run pas-arm --out " + b.string() + args).exit_code, 0);
+  nlohmann::json sa = read_json(a / "summary.json"), sb = read_json(b / "summary.json");
+  for (auto* s : {&sa, &sb}) {
+    for (const char* wall : {"wall_seconds", "real_time_factor", "mtrnn_train_seconds"}) {
+      s->erase(wall);
+    }
+  }
+  EXPECT_EQ(sa, sb);
+}
+
+}  // namespace

@@ -9,6 +9,7 @@
 
 #include "body/motion.h"
 #include "core/progress.h"
+#include "experiments/pas/nao_world.h"
 #include "learning/pas/exploration.h"
 #include "learning/pas/feature_predictor.h"
 #include "learning/pas/pas.h"
@@ -24,9 +25,8 @@ using learning::pas::PredictiveActionSelector;
 
 core::ConfigSchema PasHeadExperiment::schema() const {
   core::ConfigSchema s = common_schema();
-  s.add_double("robot.arm_link_scale", 1.0, 0.5, 1.5, "scales upper arm and forearm")
-      .add_string_list("robot.locked_joints", {}, "joints held fixed, unavailable to the learner")
-      .add_double("exploration.amplitude", 0.1, 0.01, 0.5, "l: excursion of each DOF, radians")
+  nao_world::add_platform_keys(s);
+  s.add_double("exploration.amplitude", 0.1, 0.01, 0.5, "l: excursion of each DOF, radians")
       .add_int("exploration.steps", 9, 2, 100, "samples per excursion after home (20 Hz)")
       .add_int("smp.epochs", 3000, 10, 100000, "SMP training epochs (Adam, full batch)")
       .add_double("smp.learning_rate", 0.02, 1e-5, 1.0, "SMP Adam learning rate")
@@ -43,23 +43,15 @@ core::ConfigSchema PasHeadExperiment::schema() const {
 
 namespace {
 
-sim::NaoPlatformParams platform_params(const core::Config& c) {
-  sim::NaoPlatformParams p;
-  p.arm_link_scale = c.get_double("robot.arm_link_scale");
-  p.locked_joints = c.get_string_list("robot.locked_joints");
-  return p;
-}
-
-// The cup as the robot sees it: orange-red, H about 18 degrees.
-perception::HsvRange cup_colour() { return {350.0, 40.0, 0.5, 1.0, 0.3, 1.0}; }
+using nao_world::platform_params;
+using nao_world::seconds_since;
 
 // v_f: the cup's centroid in the image, normalised to [0, 1] on both axes.
 std::optional<Eigen::VectorXd> observe_cup(body::Body& body) {
   const body::ImageRGB img = body.capture_rgb(names::kTopCamera);
-  const auto blobs = perception::find_color_blobs(img, cup_colour(), 8);
+  const auto blobs = perception::find_color_blobs(img, nao_world::cup_colour(), 8);
   if (blobs.empty()) return std::nullopt;
-  const auto& b = blobs.front();
-  return Eigen::Vector2d((b.centroid.x() + 0.5) / img.width, (b.centroid.y() + 0.5) / img.height);
+  return nao_world::blob_feature(blobs.front(), img.width, img.height, /*with_size=*/false);
 }
 
 // Ground truth for scoring: where the cup's centre projects, normalised; nullopt if behind.
@@ -91,10 +83,6 @@ Eigen::Vector3d point_in_view_centre(const sim::MujocoBody& body, const sim::Pos
     }
   }
   return best;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace
@@ -277,12 +265,7 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
   complete = !ctx.stop_requested;
   progress.finish(complete ? "done" : "stopped");
 
-  auto mean = [](const std::vector<double>& v) -> nlohmann::json {
-    if (v.empty()) return nullptr;
-    double s = 0;
-    for (double x : v) s += x;
-    return s / static_cast<double>(v.size());
-  };
+  const auto mean = nao_world::mean_or_null;
   nlohmann::json out = clock.summary_header("pas-head", c.get_int("seed"), complete, body->time());
   out.update(summary);
   out["tracking_residual_error"] = mean(residual);
