@@ -26,7 +26,9 @@ using learning::pas::PredictiveActionSelector;
 core::ConfigSchema PasHeadExperiment::schema() const {
   core::ConfigSchema s = common_schema();
   nao_world::add_platform_keys(s);
-  s.add_double("exploration.amplitude", 0.1, 0.01, 0.5, "l: excursion of each DOF, radians")
+  s.add_double("exploration.amplitude", 0.2, 0.01, 0.5,
+               "l: excursion of each DOF, radians (0.2 from held-out seeds 11-15: 0.1 "
+               "tracked slower, with 2-5x the residual error)")
       .add_int("exploration.steps", 9, 2, 100, "samples per excursion after home (20 Hz)")
       .add_int("smp.epochs", 3000, 10, 100000, "SMP training epochs (Adam, full batch)")
       .add_double("smp.learning_rate", 0.02, 1e-5, 1.0, "SMP Adam learning rate")

@@ -1,0 +1,51 @@
+#include "experiments/pas/nao_world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace ontogeny::experiments::nao_world {
+namespace {
+
+// A blob as color_blobs would report a disc of radius r at (cx, cy), with a strip of `cut`
+// pixels' width removed through its middle (an arm link across the marker).
+perception::Blob disc(double cx, double cy, double r, double cut = 0.0) {
+  perception::Blob b;
+  b.centroid = {cx, cy};
+  b.area = M_PI * r * r - 2.0 * r * cut;
+  b.x = static_cast<int>(cx - r);
+  b.y = static_cast<int>(cy - r);
+  b.width = b.height = static_cast<int>(2 * r);
+  return b;
+}
+
+TEST(NaoWorld, MarkerFeatureIsTheNormalisedCentroidAndExtent) {
+  const Eigen::VectorXd f = blob_feature(disc(159.5, 119.5, 30), 320, 240, true);
+  ASSERT_EQ(f.size(), 3);
+  EXPECT_DOUBLE_EQ(f[0], 0.5);
+  EXPECT_DOUBLE_EQ(f[1], 0.5);
+  EXPECT_DOUBLE_EQ(f[2], 60.0 / 240.0);  // the diameter over the image height
+  EXPECT_EQ(blob_feature(disc(10, 10, 5), 320, 240, false).size(), 2);
+}
+
+TEST(NaoWorld, AStripCutThroughTheMarkerLeavesItsSizeButNotItsWholeness) {
+  // The extent ignores a link crossing the marker; the area test notices a bite out of it.
+  const auto whole = disc(100, 100, 20), crossed = disc(100, 100, 20, 8.0);
+  EXPECT_DOUBLE_EQ(blob_feature(whole, 320, 240, true)[2],
+                   blob_feature(crossed, 320, 240, true)[2]);
+  EXPECT_TRUE(looks_whole(whole));
+  // pi r^2 - 2 r w over pi r^2 = 1 - 2w/(pi r) = 0.75 < 0.8 for w = 8, r = 20.
+  EXPECT_FALSE(looks_whole(crossed));
+  EXPECT_TRUE(looks_whole(crossed, 0.7));
+}
+
+TEST(NaoWorld, MedianAndMeanOfNothingAreNull) {
+  EXPECT_TRUE(median_or_null({}).is_null());
+  EXPECT_TRUE(mean_or_null({}).is_null());
+  EXPECT_DOUBLE_EQ(median_or_null({3.0, 1.0, 2.0}).get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(median_or_null({4.0, 1.0, 3.0, 2.0}).get<double>(), 2.5);
+  EXPECT_DOUBLE_EQ(mean_or_null({1.0, 2.0, 6.0}).get<double>(), 3.0);
+}
+
+}  // namespace
+}  // namespace ontogeny::experiments::nao_world
