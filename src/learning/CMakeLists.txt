@@ -7,8 +7,10 @@ ontogeny_library(ontogeny_learning
     pas/exploration.cc
     pas/feature_predictor.cc
     pas/pas.cc
+    saccades/saccade_learner.cc
   PUBLIC_LIBS ontogeny_body ontogeny_perception ontogeny_core)
 
 add_subdirectory(handeye/tests)
 add_subdirectory(mtrnn/tests)
 add_subdirectory(pas/tests)
+add_subdirectory(saccades/tests)

@@ -1,0 +1,448 @@
+#include "learning/saccades/saccade_learner.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "body/motion.h"
+
+namespace ontogeny::learning::saccades {
+namespace {
+
+int joint_index(const body::JointGroupInfo& group, const std::string& joint) {
+  for (int i = 0; i < group.size(); ++i) {
+    if (group.joints[static_cast<std::size_t>(i)] == joint) return i;
+  }
+  std::string names;
+  for (const std::string& j : group.joints) {
+    if (!names.empty()) names += ", ";
+    names += j;
+  }
+  throw std::invalid_argument(fmt::format(
+      "SaccadeLearner: group '{}' has no joint '{}' (it has: {})", group.name, joint, names));
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  if (v.size() % 2 == 1) return *mid;
+  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
+}
+
+// A grid over relative movements: +-(joint span) per dimension.
+core::FieldMap motor_map(std::string name, const Eigen::Vector2d& lower,
+                         const Eigen::Vector2d& upper, const SaccadeOptions& o) {
+  const Eigen::Vector2d span = upper - lower;
+  return core::FieldMap::grid(std::move(name), -span, span, {o.motor_fields, o.motor_fields},
+                              o.motor_radius_cells);
+}
+
+}  // namespace
+
+void SaccadeOptions::validate() const {
+  auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("SaccadeOptions: " + what);
+  };
+  need(retina_width > 0 && retina_height > 0,
+       fmt::format("retina size must be positive, got {}x{}", retina_width, retina_height));
+  need(retina_rings >= 1 && retina_sectors >= 1,
+       fmt::format("retina_rings and retina_sectors must be >= 1, got {} and {}", retina_rings,
+                   retina_sectors));
+  need(retina_overlap > 0.0, fmt::format("retina_overlap must be > 0, got {}", retina_overlap));
+  need(merge_reach > 0.0, fmt::format("merge_reach must be > 0, got {}", merge_reach));
+  need(motor_fields >= 2, fmt::format("motor_fields must be >= 2, got {}", motor_fields));
+  need(motor_radius_cells > 0.0,
+       fmt::format("motor_radius_cells must be > 0, got {}", motor_radius_cells));
+  need(fovea_radius_px > 0.0, fmt::format("fovea_radius_px must be > 0, got {}", fovea_radius_px));
+  need(max_saccades >= 1, fmt::format("max_saccades must be >= 1, got {}", max_saccades));
+  need(babble_min_step > 0.0 && babble_max_step >= babble_min_step,
+       fmt::format("babbling steps need 0 < min <= max, got {} and {}", babble_min_step,
+                   babble_max_step));
+  need(neck_babble_share >= 0.0 && neck_babble_share <= 1.0,
+       fmt::format("neck_babble_share must be in [0, 1], got {}", neck_babble_share));
+  need(eye_range_margin >= 0.0 && neck_recentre_margin >= eye_range_margin,
+       fmt::format("need 0 <= eye_range_margin <= neck_recentre_margin, got {} and {}",
+                   eye_range_margin, neck_recentre_margin));
+  need(move_tolerance > 0.0 && move_timeout > 0.0, "move_tolerance and move_timeout must be > 0");
+  need(progress_window >= 1, fmt::format("progress_window must be >= 1, got {}", progress_window));
+}
+
+SaccadeLearner::SaccadeLearner(body::Body& body, SaccadeOptions options)
+    : body_(body),
+      options_((options.validate(), std::move(options))),
+      fov_(options_.retina_width, options_.retina_height),
+      retina_eye_(core::FieldMap::polar(
+          "retina-eye", std::hypot(options_.retina_width / 2.0, options_.retina_height / 2.0),
+          options_.retina_rings, options_.retina_sectors, options_.retina_overlap)),
+      retina_neck_(retina_eye_.map()),
+      eye_map_(core::FieldMap::grid("eye", Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones(), {2, 2},
+                                    1.0)),
+      neck_map_(eye_map_),
+      eye_links_(retina_eye_.map().capacity()),
+      neck_links_(retina_eye_.map().capacity()) {
+  const body::JointGroupInfo& eyes = body_.joint_group(options_.eye_group);
+  const body::JointGroupInfo& neck = body_.joint_group(options_.neck_group);
+  version_ = joint_index(eyes, options_.eye_version_joint);
+  tilt_ = joint_index(eyes, options_.eye_tilt_joint);
+  pitch_ = joint_index(neck, options_.neck_pitch_joint);
+  yaw_ = joint_index(neck, options_.neck_yaw_joint);
+  eye_lower_ = {eyes.lower[version_], eyes.lower[tilt_]};
+  eye_upper_ = {eyes.upper[version_], eyes.upper[tilt_]};
+  neck_lower_ = {neck.lower[pitch_], neck.lower[yaw_]};
+  neck_upper_ = {neck.upper[pitch_], neck.upper[yaw_]};
+  eye_map_ = motor_map("eye-motor", eye_lower_, eye_upper_, options_);
+  neck_map_ = motor_map("neck-motor", neck_lower_, neck_upper_, options_);
+  set_field_of_view(options_.retina_width, options_.retina_height);
+}
+
+// --- development --------------------------------------------------------------------------------
+
+void SaccadeLearner::set_field_of_view(double width_px, double height_px) {
+  if (!(width_px > 0.0 && width_px <= options_.retina_width && height_px > 0.0 &&
+        height_px <= options_.retina_height)) {
+    throw std::invalid_argument(fmt::format(
+        "SaccadeLearner::set_field_of_view: expected a size in (0, {}] x (0, {}] px, got {} x {}",
+        options_.retina_width, options_.retina_height, width_px, height_px));
+  }
+  fov_ = {width_px, height_px};
+  // The fields whose centres the field of view covers; with a wider view, more of them.
+  const core::FieldMap& map = retina_eye_.map();
+  field_in_view_.assign(static_cast<std::size_t>(map.capacity()), false);
+  for (int i : map.centres_in_box(-0.5 * fov_, 0.5 * fov_)) {
+    field_in_view_[static_cast<std::size_t>(i)] = true;
+  }
+}
+
+void SaccadeLearner::set_locked_joints(const std::vector<std::string>& joints) { locked_ = joints; }
+
+bool SaccadeLearner::neck_free() const {
+  auto locked = [&](const std::string& j) {
+    return std::find(locked_.begin(), locked_.end(), j) != locked_.end();
+  };
+  return !locked(options_.neck_pitch_joint) || !locked(options_.neck_yaw_joint);
+}
+
+int SaccadeLearner::retina_fields_in_view() const {
+  return static_cast<int>(std::count(field_in_view_.begin(), field_in_view_.end(), true));
+}
+
+int SaccadeLearner::retina_field_count() const {
+  int n = 0;
+  for (int i = 0; i < retina_eye_.map().capacity(); ++i) {
+    if (retina_eye_.map().field(i).learned || retina_neck_.map().field(i).learned) ++n;
+  }
+  return n;
+}
+
+// --- geometry -----------------------------------------------------------------------------------
+
+Eigen::Vector2d SaccadeLearner::to_retina(const RetinaTarget& t) const {
+  if (t.width <= 0 || t.height <= 0) {
+    throw std::invalid_argument(fmt::format(
+        "SaccadeLearner: the target's image size must be positive, got {}x{}", t.width, t.height));
+  }
+  const Eigen::Vector2d size(t.width, t.height);
+  const Eigen::Vector2d scale(options_.retina_width / size.x(), options_.retina_height / size.y());
+  return (t.pixel - 0.5 * size).cwiseProduct(scale);
+}
+
+bool SaccadeLearner::in_fovea(const Eigen::Vector2d& retina) const {
+  return retina.norm() <= options_.fovea_radius_px;
+}
+
+bool SaccadeLearner::in_view(const Eigen::Vector2d& retina) const {
+  return (retina.cwiseAbs().array() <= 0.5 * fov_.array()).all();
+}
+
+std::optional<Eigen::Vector2d> SaccadeLearner::observe(const TargetLocator& locate) const {
+  const std::optional<RetinaTarget> t = locate();
+  if (!t) return std::nullopt;
+  const Eigen::Vector2d r = to_retina(*t);
+  if (!in_view(r)) return std::nullopt;  // the detector saw beyond what this stage may see
+  return r;
+}
+
+Eigen::Vector2d SaccadeLearner::eye_posture() const {
+  const Eigen::VectorXd q = body_.joint_positions(options_.eye_group);
+  return {q[version_], q[tilt_]};
+}
+
+Eigen::Vector2d SaccadeLearner::neck_posture() const {
+  const Eigen::VectorXd q = body_.joint_positions(options_.neck_group);
+  return {q[pitch_], q[yaw_]};
+}
+
+std::pair<Eigen::Vector2d, Eigen::Vector2d> SaccadeLearner::move_by(const Eigen::Vector2d& eye,
+                                                                    const Eigen::Vector2d& neck) {
+  auto held = [&](const std::string& j) {
+    return std::find(locked_.begin(), locked_.end(), j) != locked_.end();
+  };
+  const Eigen::Vector2d eye0 = eye_posture(), neck0 = neck_posture();
+  Eigen::VectorXd eye_goal = body_.joint_positions(options_.eye_group);
+  Eigen::VectorXd neck_goal = body_.joint_positions(options_.neck_group);
+  if (!held(options_.eye_version_joint)) eye_goal[version_] += eye.x();
+  if (!held(options_.eye_tilt_joint)) eye_goal[tilt_] += eye.y();
+  if (!held(options_.neck_pitch_joint)) neck_goal[pitch_] += neck.x();
+  if (!held(options_.neck_yaw_joint)) neck_goal[yaw_] += neck.y();
+  body::MoveOptions move;
+  move.tolerance = options_.move_tolerance;
+  move.settle_speed = 0.02;
+  move.timeout = options_.move_timeout;
+  // Both groups start together; the eyes are faster and arrive while the neck still moves.
+  const body::JointGroupInfo& eyes = body_.joint_group(options_.eye_group);
+  body_.command_positions(options_.eye_group, eye_goal.cwiseMax(eyes.lower).cwiseMin(eyes.upper));
+  if (neck.squaredNorm() > 0.0) body::move_joints(body_, options_.neck_group, neck_goal, move);
+  body::move_joints(body_, options_.eye_group, eye_goal, move);
+  return {eye_posture() - eye0, neck_posture() - neck0};
+}
+
+// --- maps ---------------------------------------------------------------------------------------
+
+void SaccadeLearner::offer(core::SampledFieldMap& map, const Eigen::Vector2d& at,
+                           const Eigen::Vector2d& motor, double error) {
+  // Only a field inside the present field of view may learn.
+  const int i = map.map().nearest(at);
+  if (!field_in_view_[static_cast<std::size_t>(i)]) return;
+  // A field answers for its whole patch: a sample off its centre errs by that offset too.
+  map.offer(i, at, motor, error + 0.25 * (map.map().field(i).centre - at).norm());
+}
+
+std::optional<Eigen::Vector2d> SaccadeLearner::eye_motor(const Eigen::Vector2d& retina) const {
+  const auto m = retina_eye_.motor_near(retina, options_.merge_reach, [&](int i) {
+    return field_in_view_[static_cast<std::size_t>(i)];
+  });
+  if (!m) return std::nullopt;
+  return Eigen::Vector2d(*m);
+}
+
+std::optional<Eigen::Vector2d> SaccadeLearner::neck_motor(const Eigen::Vector2d& retina) const {
+  const auto m = retina_neck_.motor_near(retina, options_.merge_reach, [&](int i) {
+    return field_in_view_[static_cast<std::size_t>(i)];
+  });
+  if (!m) return std::nullopt;
+  return Eigen::Vector2d(*m);
+}
+
+void SaccadeLearner::link_success(const Eigen::Vector2d& retina, const Eigen::Vector2d& eye,
+                                  const Eigen::Vector2d& neck) {
+  // The saccade centred the target: activate the motor fields of the movement made and link the
+  // retina field the target was in to them.
+  const int r = retina_eye_.map().nearest(retina);
+  if (!field_in_view_[static_cast<std::size_t>(r)]) return;
+  if (eye.norm() > 0.0) {
+    const int e = eye_map_.nearest(eye);
+    eye_map_.set_motor(e, eye);
+    eye_links_.add(r, e, eye);
+  }
+  if (neck.norm() > 0.0) {
+    const int n = neck_map_.nearest(neck);
+    neck_map_.set_motor(n, neck);
+    neck_links_.add(r, n, neck);
+  }
+}
+
+// --- acting -------------------------------------------------------------------------------------
+
+SaccadeResult SaccadeLearner::babble(const TargetLocator& locate, std::mt19937_64& rng,
+                                     bool neck_only) {
+  SaccadeResult out;
+  const auto b = observe(locate);
+  if (!b) return out;
+  out.before = *b;
+  std::uniform_real_distribution<double> log_step(std::log(options_.babble_min_step),
+                                                  std::log(options_.babble_max_step));
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * std::numbers::pi), unit(0.0, 1.0);
+  const bool neck = neck_free() && (unit(rng) < options_.neck_babble_share || neck_only);
+  const double step = std::exp(log_step(rng));
+  const double phi = angle(rng);
+  const Eigen::Vector2d delta = step * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+  const auto [eye_made, neck_made] =
+      neck ? move_by(Eigen::Vector2d::Zero(), delta) : move_by(delta, Eigen::Vector2d::Zero());
+  out.made = true;
+  out.eye_delta = eye_made;
+  out.neck_delta = neck_made;
+  out.neck_used = neck_made.norm() > 0.0;
+  const auto a = observe(locate);
+  if (!a) {
+    out.lost = true;
+    return out;
+  }
+  out.after = *a;
+  if (options_.learn_online) {
+    // The movement shifted the target from b to a: it would have centred a stimulus at b - a.
+    if (neck) {
+      if (neck_made.norm() > 0.0) offer(retina_neck_, *b - *a, neck_made, a->norm());
+    } else if (eye_made.norm() > 0.0) {
+      offer(retina_eye_, *b - *a, eye_made, a->norm());
+    }
+    if (in_fovea(*a)) link_success(*b, eye_made, neck_made);
+  }
+  return out;
+}
+
+double SaccadeLearner::neck_share(const Eigen::Vector2d& eye, double margin) const {
+  // The share alpha of `eye` that would take the eyes past [lower + margin, upper - margin].
+  const Eigen::Vector2d e0 = eye_posture();
+  const Eigen::Vector2d lo = eye_lower_.array() + margin;
+  const Eigen::Vector2d hi = eye_upper_.array() - margin;
+  double alpha = 0.0;
+  for (int j = 0; j < 2; ++j) {
+    const double goal = e0[j] + eye[j];
+    const double bound = std::clamp(goal, std::min(lo[j], e0[j]), std::max(hi[j], e0[j]));
+    if (bound != goal && std::abs(eye[j]) > 0.0) {
+      alpha = std::max(alpha, 1.0 - (bound - e0[j]) / eye[j]);
+    }
+  }
+  return std::clamp(alpha, 0.0, 1.0);
+}
+
+SaccadeResult SaccadeLearner::saccade(const TargetLocator& locate) {
+  SaccadeResult out;
+  auto x = observe(locate);
+  if (!x) return out;
+  out.before = *x;
+  out.after = *x;
+  if (in_fovea(*x)) return out;
+  auto eye = eye_motor(*x);
+
+  // When the eyes would pass their range the neck joins first, taking the share of the shift the
+  // eyes cannot make (and a margin more, so the eyes land inside their range); the eyes then make
+  // the rest from where the target went, by their own map.
+  if (!eye) return out;
+  if (neck_free() && neck_share(*eye, options_.eye_range_margin) > 0.0) {
+    const auto neck = neck_motor(*x);
+    if (!neck) {
+      out.needs_neck = true;  // the neck must join but does not know this area yet
+      return out;
+    }
+    const double alpha = neck_share(*eye, options_.neck_recentre_margin);
+    const Eigen::Vector2d neck_made = move_by(Eigen::Vector2d::Zero(), alpha * *neck).second;
+    out.made = out.learned = true;
+    out.neck_delta = neck_made;
+    out.neck_used = neck_made.norm() > 0.0;
+    const auto moved = observe(locate);
+    if (!moved) {
+      out.lost = true;
+      return out;
+    }
+    // The neck movement shifted the target from x to `moved`: a sample for the neck map.
+    if (options_.learn_online && out.neck_used) {
+      offer(retina_neck_, *x - *moved, neck_made, moved->norm());
+    }
+    out.after = *moved;
+    if (in_fovea(*moved)) return out;
+    x = moved;
+    eye = eye_motor(*x);
+  }
+  if (!eye) return out;
+
+  const Eigen::Vector2d eye_made = move_by(*eye, Eigen::Vector2d::Zero()).first;
+  out.made = out.learned = true;
+  out.eye_delta = eye_made;
+  const auto r = observe(locate);
+  if (!r) {
+    out.lost = true;
+    return out;
+  }
+  out.after = *r;
+  if (!options_.learn_online) return out;
+  if (in_fovea(*r)) link_success(out.before, eye_made, out.neck_delta);
+  // The residual refines the field the eyes used: motor + the map's value at the residual is a
+  // better value for x. A saccade that left more than half the error shows the value is poorer
+  // than its estimate.
+  const int f = retina_eye_.map().nearest(*x);
+  if (r->norm() > 0.5 * x->norm()) {
+    retina_eye_.raise_error(f, r->norm());
+  } else if (const auto correction = eye_motor(*r)) {
+    offer(retina_eye_, *x, eye_made + *correction, 0.2 * r->norm());
+  } else if (in_fovea(*r)) {
+    offer(retina_eye_, *x, eye_made, r->norm());
+  }
+  return out;
+}
+
+Fixation SaccadeLearner::fixate(const TargetLocator& locate, std::mt19937_64& rng) {
+  Fixation out;
+  auto x = observe(locate);
+  if (!x) {
+    out.lost = true;
+    return out;
+  }
+  const double start_error = x->norm();
+  while (!in_fovea(*x) && out.saccades < options_.max_saccades) {
+    SaccadeResult s = saccade(locate);
+    if (!s.made) s = babble(locate, rng, s.needs_neck);
+    if (!s.made) break;
+    ++out.saccades;
+    if (out.saccades == 1) {
+      // A babbling movement is no saccade: without a learned one the error stays where it was.
+      out.first_error_px = s.lost || !s.learned ? start_error : s.after.norm();
+    }
+    if (s.lost) {
+      out.lost = true;
+      break;
+    }
+    x = s.after;
+  }
+  if (out.saccades == 0) out.first_error_px = start_error;
+  out.residual = *x;
+  out.fixated = !out.lost && in_fovea(*x);
+
+  ++fixations_;
+  if (out.fixated) {
+    ++fixated_;
+    saccades_to_fixate_ += out.saccades;
+    if (out.saccades <= 2) ++within_two_;
+  }
+  first_errors_.push_back(out.first_error_px);
+  recent_errors_.push_back(out.first_error_px);
+  const auto keep = static_cast<std::size_t>(options_.progress_window);
+  if (recent_errors_.size() > keep) {
+    recent_errors_.erase(recent_errors_.begin(),
+                         recent_errors_.end() - static_cast<std::ptrdiff_t>(keep));
+  }
+  return out;
+}
+
+void SaccadeLearner::rest() {
+  const Eigen::Vector2d eye = 0.5 * (eye_lower_ + eye_upper_) - eye_posture();
+  const Eigen::Vector2d neck =
+      neck_free() ? Eigen::Vector2d(0.5 * (neck_lower_ + neck_upper_) - neck_posture())
+                  : Eigen::Vector2d::Zero();
+  move_by(eye, neck);
+}
+
+// --- measures -----------------------------------------------------------------------------------
+
+SaccadeMeasures SaccadeLearner::measures() const {
+  SaccadeMeasures m;
+  m.retina_fields = retina_field_count();
+  m.eye_fields = eye_map_.learned_count();
+  m.neck_fields = neck_map_.learned_count();
+  m.links = eye_links_.size() + neck_links_.size();
+  m.fixations = fixations_;
+  m.fixated = fixated_;
+  m.fixated_within_two = within_two_;
+  m.mean_saccades_to_fixate =
+      fixated_ > 0 ? static_cast<double>(saccades_to_fixate_) / fixated_ : 0.0;
+  m.median_first_error_px = median(first_errors_);
+  return m;
+}
+
+void SaccadeLearner::reset_measures() {
+  fixations_ = fixated_ = within_two_ = saccades_to_fixate_ = 0;
+  first_errors_.clear();
+  recent_errors_.clear();
+}
+
+bool SaccadeLearner::progress_ready() const {
+  return recent_errors_.size() >= static_cast<std::size_t>(options_.progress_window);
+}
+
+double SaccadeLearner::progress_measure() const { return median(recent_errors_); }
+
+}  // namespace ontogeny::learning::saccades
