@@ -67,8 +67,9 @@
   to the left): version moves both eyes the same way, vergence in opposite ways, each about its
   own centre, and the Body presents exactly tilt, version and vergence. The tilt is a real
   common hinge (the iCub's eyes share one tilt motor). The copies are stiff soft constraints
-  (solref 0.004): at rest they hold to ~1e-9 rad; during a saccade they lag by well under a
-  pixel-equivalent. The cameras sit at the eye centres (rotation and optical centres coincide).
+  (solref 0.004); once a move has settled both eyes aim within 0.05 px of the closed form
+  (sim/tests/icub_platform_test.cc). The cameras sit at the eye centres (rotation and optical
+  centres coincide).
 
   Servos (position actuators; armature dominates the link inertia, gravity is off as on the NAO
   platform: the servos hold every pose and the toys are mocap bodies):

@@ -1,0 +1,397 @@
+#include "perception/feature_detectors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+namespace ontogeny::perception {
+
+namespace {
+
+// Margin around a changed region in which its shift is measured, pixels.
+constexpr int kMotionPatchMargin = 4;
+// The field mask is eroded by this radius before edges are kept: the rim of the field (blank
+// outside, image inside) is a strong edge that belongs to no object.
+constexpr int kFieldRimPx = 3;
+
+cv::Mat wrap(const body::ImageRGB& image) {
+  // The const_cast is safe: OpenCV only reads through this header.
+  return cv::Mat(image.height, image.width, CV_8UC3,
+                 const_cast<std::uint8_t*>(image.pixels.data()));
+}
+
+void check_image(const body::ImageRGB& image, const std::vector<std::uint8_t>* mask,
+                 const char* what) {
+  if (image.pixels.size() != static_cast<std::size_t>(image.width) * image.height * 3) {
+    throw std::invalid_argument(std::string(what) + ": image buffer does not match its size " +
+                                std::to_string(image.width) + "x" + std::to_string(image.height));
+  }
+  if (mask && mask->size() != static_cast<std::size_t>(image.width) * image.height) {
+    throw std::invalid_argument(std::string(what) + ": field mask has " +
+                                std::to_string(mask->size()) + " bytes, expected " +
+                                std::to_string(image.width * image.height));
+  }
+}
+
+cv::Mat wrap_mask(const std::vector<std::uint8_t>* mask, int width, int height) {
+  if (!mask) return {};
+  return cv::Mat(height, width, CV_8UC1, const_cast<std::uint8_t*>(mask->data()));
+}
+
+Eigen::Vector2d normalised(const Eigen::Vector2d& px, int width, int height) {
+  return {(px.x() - width / 2.0) / (width / 2.0), (px.y() - height / 2.0) / (height / 2.0)};
+}
+
+// Hue [0, 360), saturation and value [0, 1] of an RGB colour (0-255 channels).
+void rgb_to_hsv(const Eigen::Vector3d& rgb, double* h, double* s, double* v) {
+  const double r = rgb[0] / 255.0, g = rgb[1] / 255.0, b = rgb[2] / 255.0;
+  const double mx = std::max({r, g, b}), mn = std::min({r, g, b}), c = mx - mn;
+  *v = mx;
+  *s = mx > 0 ? c / mx : 0;
+  if (c <= 0) {
+    *h = 0;
+  } else if (mx == r) {
+    *h = 60 * std::fmod((g - b) / c + 6, 6);
+  } else if (mx == g) {
+    *h = 60 * ((b - r) / c + 2);
+  } else {
+    *h = 60 * ((r - g) / c + 4);
+  }
+}
+
+bool in_range(const HsvRange& r, double h, double s, double v) {
+  const bool hue_ok =
+      r.h_min <= r.h_max ? (h >= r.h_min && h <= r.h_max) : (h >= r.h_min || h <= r.h_max);
+  return hue_ok && s >= r.s_min && s <= r.s_max && v >= r.v_min && v <= r.v_max;
+}
+
+// Pixels of `hsv` (OpenCV 8-bit: H [0, 180), S and V [0, 255]) in `r`, into `mask`.
+void threshold_hsv(const cv::Mat& hsv, const HsvRange& r, cv::Mat& mask, cv::Mat& scratch) {
+  auto h8 = [](double deg) { return deg / 2.0; };
+  auto u8 = [](double unit) { return unit * 255.0; };
+  if (r.h_min <= r.h_max) {
+    cv::inRange(hsv, cv::Scalar(h8(r.h_min), u8(r.s_min), u8(r.v_min)),
+                cv::Scalar(h8(r.h_max), u8(r.s_max), u8(r.v_max)), mask);
+  } else {  // wraps through 0
+    cv::inRange(hsv, cv::Scalar(h8(r.h_min), u8(r.s_min), u8(r.v_min)),
+                cv::Scalar(180, u8(r.s_max), u8(r.v_max)), mask);
+    cv::inRange(hsv, cv::Scalar(0, u8(r.s_min), u8(r.v_min)),
+                cv::Scalar(h8(r.h_max), u8(r.s_max), u8(r.v_max)), scratch);
+    cv::bitwise_or(mask, scratch, mask);
+  }
+}
+
+// Per-label pixel sums over a labelled image: count, x, y and up to three channel values.
+struct RegionSums {
+  double count = 0, x = 0, y = 0, c[3] = {0, 0, 0};
+};
+std::vector<RegionSums> region_sums(const cv::Mat& labels, int n, const cv::Mat* values,
+                                    const cv::Mat* only) {
+  std::vector<RegionSums> sums(n);
+  const int channels = values ? values->channels() : 0;
+  for (int y = 0; y < labels.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    const std::uint8_t* v = values ? values->ptr<std::uint8_t>(y) : nullptr;
+    const std::uint8_t* o = only ? only->ptr<std::uint8_t>(y) : nullptr;
+    for (int x = 0; x < labels.cols; ++x) {
+      if (l[x] == 0 || (o && !o[x])) continue;
+      RegionSums& s = sums[l[x]];
+      s.count += 1;
+      s.x += x;
+      s.y += y;
+      for (int ch = 0; ch < channels; ++ch) s.c[ch] += v[x * channels + ch];
+    }
+  }
+  return sums;
+}
+
+template <class T>
+void largest_first(std::vector<T>& targets) {
+  std::stable_sort(targets.begin(), targets.end(),
+                   [](const T& a, const T& b) { return a.area_px > b.area_px; });
+}
+
+}  // namespace
+
+std::string FeatureOptions::validate() const {
+  auto bad = [](const std::string& field, const std::string& expected) {
+    return "feature detectors: " + field + " is out of range; expected " + expected;
+  };
+  for (std::size_t i = 0; i < colours.size(); ++i) {
+    const HsvRange& r = colours[i];
+    const std::string name = "colours[" + std::to_string(i) + "]";
+    if (!(r.h_min >= 0 && r.h_min <= 360 && r.h_max >= 0 && r.h_max <= 360)) {
+      return bad(name + " hue", "degrees in 0 .. 360");
+    }
+    if (!(r.s_min >= 0 && r.s_min <= r.s_max && r.s_max <= 1 && r.v_min >= 0 &&
+          r.v_min <= r.v_max && r.v_max <= 1)) {
+      return bad(name + " saturation/value", "0 <= min <= max <= 1");
+    }
+  }
+  if (min_colour_area_px < 1) return bad("min_colour_area_px", ">= 1");
+  if (!(bright_value > 0 && bright_value <= 1)) return bad("bright_value", "0 < value <= 1");
+  if (min_bright_area_px < 1) return bad("min_bright_area_px", ">= 1");
+  if (!(canny_low > 0 && canny_low <= canny_high)) return bad("canny_low/high", "0 < low <= high");
+  if (min_edge_area_px < 1) return bad("min_edge_area_px", ">= 1");
+  if (!(min_solidity >= 0 && min_solidity <= 1)) return bad("min_solidity", "0 .. 1");
+  if (!(motion_threshold >= 1 && motion_threshold <= 255)) {
+    return bad("motion_threshold", "1 .. 255");
+  }
+  if (min_motion_area_px < 1) return bad("min_motion_area_px", ">= 1");
+  return "";
+}
+
+// Working buffers, reused from call to call.
+struct FeatureDetectors::Impl {
+  cv::Mat hsv, grey, previous_rgb;
+  cv::Mat mask, scratch, labels, stats, centroids, edges, rim_free, diff3, diff, merged;
+  bool has_previous = false;
+};
+
+FeatureDetectors::FeatureDetectors(FeatureOptions options)
+    : options_(std::move(options)), impl_(std::make_unique<Impl>()) {
+  if (const std::string problem = options_.validate(); !problem.empty()) {
+    throw std::invalid_argument(problem);
+  }
+}
+
+FeatureDetectors::~FeatureDetectors() = default;
+
+void FeatureDetectors::reset() { impl_->has_previous = false; }
+
+namespace {
+
+// The detectors on prepared images (rgb, its HSV and grey), so detect() converts once.
+std::vector<ColourTarget> colour_from(const FeatureOptions& o, const cv::Mat& rgb,
+                                      const cv::Mat& hsv, const cv::Mat& field, cv::Mat& mask,
+                                      cv::Mat& scratch, cv::Mat& labels, cv::Mat& stats,
+                                      cv::Mat& centroids) {
+  std::vector<ColourTarget> out;
+  for (std::size_t c = 0; c < o.colours.size(); ++c) {
+    threshold_hsv(hsv, o.colours[c], mask, scratch);
+    if (!field.empty()) cv::bitwise_and(mask, field, mask);
+    const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+    if (n <= 1) continue;
+    const auto sums = region_sums(labels, n, &rgb, nullptr);
+    for (int i = 1; i < n; ++i) {
+      const RegionSums& s = sums[i];
+      if (s.count < o.min_colour_area_px) continue;  // specks and anti-aliasing noise
+      ColourTarget t;
+      t.colour = static_cast<int>(c);
+      t.retina_px = {s.x / s.count + 0.5, s.y / s.count + 0.5};
+      t.retina = normalised(t.retina_px, rgb.cols, rgb.rows);
+      t.area_px = s.count;
+      t.mean_rgb = Eigen::Vector3d(s.c[0], s.c[1], s.c[2]) / s.count;
+      rgb_to_hsv(t.mean_rgb, &t.mean_hue_deg, &t.mean_saturation, &t.mean_value);
+      // The paper's test: the region's average colour lies in the range.
+      if (!in_range(o.colours[c], t.mean_hue_deg, t.mean_saturation, t.mean_value)) continue;
+      out.push_back(t);
+    }
+  }
+  largest_first(out);
+  return out;
+}
+
+std::vector<BrightTarget> bright_from(const FeatureOptions& o, const cv::Mat& hsv,
+                                      const cv::Mat& field, cv::Mat& value, cv::Mat& mask,
+                                      cv::Mat& labels, cv::Mat& stats, cv::Mat& centroids) {
+  std::vector<BrightTarget> out;
+  cv::extractChannel(hsv, value, 2);
+  // Value >= bright_value (8-bit: v > ceil(255 bright_value) - 1).
+  cv::threshold(value, mask, std::ceil(o.bright_value * 255.0 - 1e-9) - 1.0, 255,
+                cv::THRESH_BINARY);
+  if (!field.empty()) cv::bitwise_and(mask, field, mask);
+  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  if (n <= 1) return out;
+  const auto sums = region_sums(labels, n, &value, nullptr);
+  for (int i = 1; i < n; ++i) {
+    const RegionSums& s = sums[i];
+    if (s.count < o.min_bright_area_px) continue;
+    BrightTarget t;
+    t.retina_px = {s.x / s.count + 0.5, s.y / s.count + 0.5};
+    t.retina = normalised(t.retina_px, hsv.cols, hsv.rows);
+    t.area_px = s.count;
+    t.mean_value = s.c[0] / s.count / 255.0;
+    out.push_back(t);
+  }
+  largest_first(out);
+  return out;
+}
+
+std::vector<EdgeShape> edges_from(const FeatureOptions& o, const cv::Mat& grey,
+                                  const cv::Mat& field, cv::Mat& edges, cv::Mat& rim_free) {
+  std::vector<EdgeShape> out;
+  cv::Canny(grey, edges, o.canny_low, o.canny_high, 3, true);
+  if (!field.empty()) {
+    cv::erode(field, rim_free,
+              cv::getStructuringElement(cv::MORPH_ELLIPSE,
+                                        cv::Size(2 * kFieldRimPx + 1, 2 * kFieldRimPx + 1)),
+              cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    cv::bitwise_and(edges, rim_free, edges);
+  }
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(edges, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  std::vector<cv::Point> hull;
+  for (const auto& contour : contours) {
+    cv::convexHull(contour, hull);
+    const double hull_area = cv::contourArea(hull);
+    if (hull_area < o.min_edge_area_px) continue;
+    // Only outlines that close around a convex region: an open curve encloses ~nothing.
+    if (cv::contourArea(contour) < o.min_solidity * hull_area) continue;
+    EdgeShape e;
+    e.area_px = hull_area;
+    e.perimeter_px = cv::arcLength(hull, true);
+    // Extreme points; ties broken by the smaller other coordinate.
+    auto left = hull[0], right = hull[0], top = hull[0], bottom = hull[0];
+    for (const auto& p : hull) {
+      if (p.x < left.x || (p.x == left.x && p.y < left.y)) left = p;
+      if (p.x > right.x || (p.x == right.x && p.y < right.y)) right = p;
+      if (p.y < top.y || (p.y == top.y && p.x < top.x)) top = p;
+      if (p.y > bottom.y || (p.y == bottom.y && p.x < bottom.x)) bottom = p;
+    }
+    e.horizontal_px = std::hypot(right.x - left.x, right.y - left.y);
+    e.vertical_px = std::hypot(bottom.x - top.x, bottom.y - top.y);
+    const cv::Moments m = cv::moments(hull);
+    e.retina_px = {m.m10 / m.m00 + 0.5, m.m01 / m.m00 + 0.5};
+    e.retina = normalised(e.retina_px, grey.cols, grey.rows);
+    out.push_back(e);
+  }
+  largest_first(out);
+  return out;
+}
+
+std::vector<MotionTarget> motion_from(const FeatureOptions& o, const cv::Mat& previous,
+                                      const cv::Mat& current, const cv::Mat& field, cv::Mat& diff3,
+                                      cv::Mat& diff, cv::Mat& merged, cv::Mat& labels,
+                                      cv::Mat& stats, cv::Mat& centroids) {
+  std::vector<MotionTarget> out;
+  // Change per pixel: the largest change of the three channels, so that a thing as bright as
+  // its background but of another colour still counts.
+  cv::absdiff(previous, current, diff3);
+  cv::Mat channels[3];
+  cv::split(diff3, channels);
+  cv::max(channels[0], channels[1], diff);
+  cv::max(diff, channels[2], diff);
+  cv::threshold(diff, diff, o.motion_threshold - 1, 255, cv::THRESH_BINARY);
+  if (!field.empty()) cv::bitwise_and(diff, field, diff);
+  // A thing that moves less than its width leaves two crescents (where it was, where it is):
+  // join them before labelling, then count only the pixels that changed.
+  cv::dilate(diff, merged, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
+  const int n = cv::connectedComponentsWithStats(merged, labels, stats, centroids, 8, CV_32S);
+  if (n <= 1) return out;
+  const auto sums = region_sums(labels, n, nullptr, &diff);
+  cv::Mat a, b;
+  for (int i = 1; i < n; ++i) {
+    const RegionSums& s = sums[i];
+    if (s.count < o.min_motion_area_px) continue;
+    MotionTarget t;
+    t.area_px = s.count;
+    // The shift: phase correlation of the two frames over the region and a margin, in the
+    // channel that changed most there.
+    const int x0 = std::max(0, stats.at<int>(i, cv::CC_STAT_LEFT) - kMotionPatchMargin);
+    const int y0 = std::max(0, stats.at<int>(i, cv::CC_STAT_TOP) - kMotionPatchMargin);
+    const int x1 =
+        std::min(current.cols, stats.at<int>(i, cv::CC_STAT_LEFT) +
+                                   stats.at<int>(i, cv::CC_STAT_WIDTH) + kMotionPatchMargin);
+    const int y1 =
+        std::min(current.rows, stats.at<int>(i, cv::CC_STAT_TOP) +
+                                   stats.at<int>(i, cv::CC_STAT_HEIGHT) + kMotionPatchMargin);
+    const cv::Rect box(x0, y0, x1 - x0, y1 - y0);
+    const cv::Scalar change = cv::sum(diff3(box));
+    int channel = 0;
+    for (int c = 1; c < 3; ++c) {
+      if (change[c] > change[channel]) channel = c;
+    }
+    cv::extractChannel(previous(box), a, channel);
+    a.convertTo(a, CV_64F);
+    cv::extractChannel(current(box), b, channel);
+    b.convertTo(b, CV_64F);
+    const cv::Point2d shift = cv::phaseCorrelate(a, b);
+    t.shift_px = {shift.x, shift.y};
+    const double norm = t.shift_px.norm();
+    t.direction = norm > 1e-6 ? Eigen::Vector2d(t.shift_px / norm) : Eigen::Vector2d::Zero();
+    // The changed pixels straddle the old and the new place; the thing is half a shift ahead.
+    t.retina_px = Eigen::Vector2d(s.x / s.count + 0.5, s.y / s.count + 0.5) + t.shift_px / 2;
+    t.retina = normalised(t.retina_px, current.cols, current.rows);
+    out.push_back(t);
+  }
+  largest_first(out);
+  return out;
+}
+
+}  // namespace
+
+Features FeatureDetectors::detect(const body::ImageRGB& image,
+                                  const std::vector<std::uint8_t>* field_mask) {
+  Impl& w = *impl_;
+  Features f;
+  if (image.empty()) {
+    w.has_previous = false;
+    return f;
+  }
+  check_image(image, field_mask, "feature detectors");
+  const cv::Mat rgb = wrap(image);
+  const cv::Mat field = wrap_mask(field_mask, image.width, image.height);
+  cv::cvtColor(rgb, w.hsv, cv::COLOR_RGB2HSV);  // 8-bit: H in [0,180), S and V in [0,255]
+  cv::cvtColor(rgb, w.grey, cv::COLOR_RGB2GRAY);
+  f.colour =
+      colour_from(options_, rgb, w.hsv, field, w.mask, w.scratch, w.labels, w.stats, w.centroids);
+  f.bright = bright_from(options_, w.hsv, field, w.scratch, w.mask, w.labels, w.stats, w.centroids);
+  f.edges = edges_from(options_, w.grey, field, w.edges, w.rim_free);
+  if (w.has_previous && w.previous_rgb.size() == rgb.size()) {
+    f.motion = motion_from(options_, w.previous_rgb, rgb, field, w.diff3, w.diff, w.merged,
+                           w.labels, w.stats, w.centroids);
+  }
+  rgb.copyTo(w.previous_rgb);
+  w.has_previous = true;
+  return f;
+}
+
+std::vector<ColourTarget> FeatureDetectors::colour_targets(
+    const body::ImageRGB& image, const std::vector<std::uint8_t>* field_mask) {
+  if (image.empty()) return {};
+  check_image(image, field_mask, "colour targets");
+  Impl& w = *impl_;
+  const cv::Mat rgb = wrap(image);
+  cv::cvtColor(rgb, w.hsv, cv::COLOR_RGB2HSV);
+  return colour_from(options_, rgb, w.hsv, wrap_mask(field_mask, image.width, image.height), w.mask,
+                     w.scratch, w.labels, w.stats, w.centroids);
+}
+
+std::vector<BrightTarget> FeatureDetectors::bright_targets(
+    const body::ImageRGB& image, const std::vector<std::uint8_t>* field_mask) {
+  if (image.empty()) return {};
+  check_image(image, field_mask, "bright targets");
+  Impl& w = *impl_;
+  cv::cvtColor(wrap(image), w.hsv, cv::COLOR_RGB2HSV);
+  return bright_from(options_, w.hsv, wrap_mask(field_mask, image.width, image.height), w.scratch,
+                     w.mask, w.labels, w.stats, w.centroids);
+}
+
+std::vector<EdgeShape> FeatureDetectors::edge_shapes(const body::ImageRGB& image,
+                                                     const std::vector<std::uint8_t>* field_mask) {
+  if (image.empty()) return {};
+  check_image(image, field_mask, "edge shapes");
+  Impl& w = *impl_;
+  cv::cvtColor(wrap(image), w.grey, cv::COLOR_RGB2GRAY);
+  return edges_from(options_, w.grey, wrap_mask(field_mask, image.width, image.height), w.edges,
+                    w.rim_free);
+}
+
+std::vector<MotionTarget> FeatureDetectors::motion_targets(
+    const body::ImageRGB& previous, const body::ImageRGB& current,
+    const std::vector<std::uint8_t>* field_mask) {
+  if (previous.empty() || current.empty()) return {};
+  check_image(previous, nullptr, "motion targets");
+  check_image(current, field_mask, "motion targets");
+  if (previous.width != current.width || previous.height != current.height) {
+    throw std::invalid_argument("motion targets: consecutive frames differ in size");
+  }
+  Impl& w = *impl_;
+  return motion_from(options_, wrap(previous), wrap(current),
+                     wrap_mask(field_mask, current.width, current.height), w.diff3, w.diff,
+                     w.merged, w.labels, w.stats, w.centroids);
+}
+
+}  // namespace ontogeny::perception

@@ -1,0 +1,199 @@
+// The four feature detectors on images drawn here with known answers: exact areas and centroids
+// of colour and bright regions, the perimeter and extreme-point distances of a rectangle and a
+// diamond, the shift and direction of a moved disc, and noise below the size thresholds ignored.
+
+#include "perception/feature_detectors.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace ontogeny::perception {
+namespace {
+
+using ::testing::HasSubstr;
+
+constexpr double kExact = 1e-9;     // px, centroids of drawn regions
+constexpr double kEdgePx = 3.0;     // px, Canny outlines sit within a pixel or two of the step
+constexpr double kShiftPx = 0.5;    // px, phase correlation of a shifted disc
+constexpr double kMovedAtPx = 1.5;  // px, where the moved disc is said to be
+
+body::ImageRGB flat(int w, int h, std::uint8_t grey) {
+  body::ImageRGB img(w, h);
+  std::fill(img.pixels.begin(), img.pixels.end(), grey);
+  return img;
+}
+
+void put(body::ImageRGB& img, int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+  std::uint8_t* p = img.at(x, y);
+  p[0] = r;
+  p[1] = g;
+  p[2] = b;
+}
+
+// Draws a filled disc; returns its pixel count and centroid (pixel-centre convention).
+struct Region {
+  int pixels = 0;
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+};
+Region disc(body::ImageRGB& img, double cx, double cy, double r, std::uint8_t red,
+            std::uint8_t green, std::uint8_t blue) {
+  Region d;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      if ((x + 0.5 - cx) * (x + 0.5 - cx) + (y + 0.5 - cy) * (y + 0.5 - cy) <= r * r) {
+        put(img, x, y, red, green, blue);
+        ++d.pixels;
+        d.centroid += Eigen::Vector2d(x + 0.5, y + 0.5);
+      }
+    }
+  }
+  d.centroid /= d.pixels;
+  return d;
+}
+
+void rect(body::ImageRGB& img, int x0, int y0, int w, int h, std::uint8_t v) {
+  for (int y = y0; y < y0 + h; ++y) {
+    for (int x = x0; x < x0 + w; ++x) put(img, x, y, v, v, v);
+  }
+}
+
+TEST(FeatureDetectors, ColourTargetsHaveExactSizeCentroidAndMeanColour) {
+  body::ImageRGB img = flat(320, 240, 110);
+  const Region red = disc(img, 240.5, 60.5, 12, 220, 25, 30);
+  const Region blue = disc(img, 80, 170, 9, 20, 70, 230);
+  disc(img, 30, 30, 1.5, 220, 25, 30);  // a red speck below the size threshold
+  FeatureDetectors d;
+  const auto targets = d.colour_targets(img);
+  ASSERT_EQ(targets.size(), 2u);
+  EXPECT_EQ(targets[0].colour, 0);  // red, the larger
+  EXPECT_EQ(targets[0].area_px, red.pixels);
+  EXPECT_LT((targets[0].retina_px - red.centroid).norm(), kExact);
+  EXPECT_LT((targets[0].retina - Eigen::Vector2d(80.5 / 160, -59.5 / 120)).norm(), 1e-2);
+  EXPECT_LT((targets[0].mean_rgb - Eigen::Vector3d(220, 25, 30)).norm(), kExact);
+  EXPECT_NEAR(targets[0].mean_value, 220 / 255.0, kExact);
+  EXPECT_EQ(targets[1].colour, 3);  // blue
+  EXPECT_EQ(targets[1].area_px, blue.pixels);
+  EXPECT_LT((targets[1].retina_px - blue.centroid).norm(), kExact);
+  EXPECT_NEAR(targets[1].mean_hue_deg, 60 * ((20 - 70) / 210.0 + 4), 1e-9);
+}
+
+TEST(FeatureDetectors, BrightTargetsAboveTheValueThreshold) {
+  body::ImageRGB img = flat(320, 240, 120);
+  rect(img, 200, 100, 20, 15, 255);  // 300 px
+  rect(img, 50, 50, 10, 10, 230);    // bright-ish but below 0.95 * 255 = 242.25
+  rect(img, 10, 200, 3, 3, 255);     // 9 px: noise
+  FeatureDetectors d;
+  const auto targets = d.bright_targets(img);
+  ASSERT_EQ(targets.size(), 1u);
+  EXPECT_EQ(targets[0].area_px, 300);
+  EXPECT_LT((targets[0].retina_px - Eigen::Vector2d(210, 107.5)).norm(), kExact);
+  EXPECT_NEAR(targets[0].mean_value, 1.0, kExact);
+  EXPECT_NEAR(targets[0].retina.x(), 50.0 / 160, kExact);
+}
+
+TEST(FeatureDetectors, RectangleEdgeShapeHasItsPerimeterAndExtents) {
+  body::ImageRGB img = flat(320, 240, 200);
+  rect(img, 100, 80, 60, 40, 40);  // dark 60 x 40 rectangle
+  rect(img, 250, 30, 6, 6, 40);    // 6 x 6: hull area below the threshold
+  // An open curve (an L of thin lines) closes around nothing.
+  for (int x = 20; x < 120; ++x) put(img, x, 220, 0, 0, 0);
+  for (int y = 150; y < 220; ++y) put(img, 20, y, 0, 0, 0);
+  FeatureDetectors d;
+  const auto shapes = d.edge_shapes(img);
+  ASSERT_EQ(shapes.size(), 1u);
+  const EdgeShape& e = shapes[0];
+  std::cout << "rectangle 60x40: perimeter " << e.perimeter_px << ", horizontal " << e.horizontal_px
+            << ", vertical " << e.vertical_px << ", at " << e.retina_px.transpose() << "\n";
+  EXPECT_NEAR(e.perimeter_px, 2 * (60 + 40), 4 * kEdgePx);
+  EXPECT_NEAR(e.horizontal_px, 60, kEdgePx);
+  EXPECT_NEAR(e.vertical_px, 40, kEdgePx);
+  EXPECT_LT((e.retina_px - Eigen::Vector2d(130, 100)).norm(), 1.0);
+}
+
+TEST(FeatureDetectors, DiamondExtremePointsAreItsDiagonals) {
+  body::ImageRGB img = flat(320, 240, 40);
+  const double cx = 160, cy = 120, a = 30, b = 20;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      if (std::abs(x + 0.5 - cx) / a + std::abs(y + 0.5 - cy) / b <= 1) put(img, x, y, 230, 230, 0);
+    }
+  }
+  FeatureDetectors d;
+  const auto shapes = d.edge_shapes(img);
+  ASSERT_EQ(shapes.size(), 1u);
+  EXPECT_NEAR(shapes[0].horizontal_px, 2 * a, kEdgePx);
+  EXPECT_NEAR(shapes[0].vertical_px, 2 * b, kEdgePx);
+  EXPECT_NEAR(shapes[0].perimeter_px, 4 * std::hypot(a, b), 4 * kEdgePx);
+  EXPECT_LT(shapes[0].retina.norm(), 0.02);
+}
+
+// The field's rim in a developed image (blank outside, scene inside) is not an edge shape.
+TEST(FeatureDetectors, FieldRimIsNotAShape) {
+  body::CameraIntrinsics k{320, 240, 257.3, 257.3, 160, 120};
+  DevelopingVision vision(VisionTable::infant(), k);
+  const DevelopedImage dev = vision.apply(3, flat(320, 240, 200));
+  FeatureDetectors d;
+  EXPECT_TRUE(d.edge_shapes(dev.image, &dev.field_mask).empty());
+  EXPECT_TRUE(d.detect(dev).edges.empty());
+}
+
+TEST(FeatureDetectors, MovedDiscGivesItsShiftAndDirection) {
+  body::ImageRGB before = flat(320, 240, 90), after = flat(320, 240, 90);
+  disc(before, 100, 100, 10, 240, 240, 240);
+  const Region now = disc(after, 106, 97, 10, 240, 240, 240);
+  // Sparse single-pixel noise in the new frame: below the motion size threshold.
+  std::mt19937_64 rng(3);
+  for (int i = 0; i < 40; ++i) {
+    const int x = std::uniform_int_distribution<>(150, 310)(rng);
+    const int y = std::uniform_int_distribution<>(10, 230)(rng);
+    put(after, x, y, 200, 200, 200);
+  }
+  FeatureDetectors d;
+  const auto moving = d.motion_targets(before, after);
+  ASSERT_EQ(moving.size(), 1u);
+  const MotionTarget& m = moving[0];
+  std::cout << "moved disc: shift " << m.shift_px.transpose() << ", at " << m.retina_px.transpose()
+            << ", " << m.area_px << " px changed\n";
+  EXPECT_LT((m.shift_px - Eigen::Vector2d(6, -3)).norm(), kShiftPx);
+  EXPECT_LT((m.direction - Eigen::Vector2d(6, -3).normalized()).norm(), 0.05);
+  EXPECT_LT((m.retina_px - now.centroid).norm(), kMovedAtPx);
+  EXPECT_GT(m.area_px, 0.5 * now.pixels);
+}
+
+TEST(FeatureDetectors, DetectKeepsThePreviousFrameForMotion) {
+  body::ImageRGB a = flat(160, 120, 90), b = flat(160, 120, 90);
+  disc(a, 60, 60, 8, 230, 20, 20);
+  disc(b, 52, 60, 8, 230, 20, 20);  // moved left
+  FeatureDetectors d;
+  const Features first = d.detect(a);
+  EXPECT_TRUE(first.motion.empty());
+  ASSERT_EQ(first.colour.size(), 1u);
+  const Features second = d.detect(b);
+  ASSERT_EQ(second.motion.size(), 1u);
+  EXPECT_LT((second.motion[0].direction - Eigen::Vector2d(-1, 0)).norm(), 0.05);
+  EXPECT_TRUE(d.detect(b).motion.empty());  // nothing moved since
+  d.reset();
+  EXPECT_TRUE(d.detect(a).motion.empty());                 // the previous frame is forgotten
+  EXPECT_TRUE(d.detect(body::ImageRGB()).colour.empty());  // a dropped frame
+  EXPECT_TRUE(d.detect(b).motion.empty());
+}
+
+TEST(FeatureDetectors, BadInputIsAClearError) {
+  FeatureOptions o;
+  o.bright_value = 2;
+  EXPECT_THAT(o.validate(), HasSubstr("bright_value"));
+  EXPECT_THROW(FeatureDetectors{o}, std::invalid_argument);
+  o = {};
+  o.colours[1].s_min = 0.9;
+  o.colours[1].s_max = 0.5;
+  EXPECT_THAT(o.validate(), HasSubstr("colours[1]"));
+  FeatureDetectors d;
+  const std::vector<std::uint8_t> small_mask(10, 255);
+  EXPECT_THROW(d.detect(flat(32, 24, 0), &small_mask), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ontogeny::perception
