@@ -12,3 +12,8 @@ ontogeny_target_options(ontogeny_bench_vision)
 add_executable(ontogeny_bench_mtrnn bench_mtrnn.cc)
 target_link_libraries(ontogeny_bench_mtrnn PRIVATE ontogeny_learning benchmark::benchmark)
 ontogeny_target_options(ontogeny_bench_mtrnn)
+
+add_executable(ontogeny_bench_icub_vision bench_icub_vision.cc)
+target_link_libraries(ontogeny_bench_icub_vision PRIVATE ontogeny_sim ontogeny_perception
+  benchmark::benchmark)
+ontogeny_target_options(ontogeny_bench_icub_vision)

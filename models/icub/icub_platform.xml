@@ -81,8 +81,10 @@
   radius 9.5 mm around the tip, the finger is 6 mm thick) and one per palm face.
   Sites are in group 3 so that the cameras (groups 0-2) do not render them; so are the eyeballs.
   Colours: toy_0 red ball (hue ~0), toy_1 two-coloured cube (yellow hue ~55 / blue hue ~220),
-  toy_2 bright white cylinder (the brightest thing in view), toy_3 black box with two white bands
-  (strong edges); robot light grey, table and room neutral greys (saturation < 0.1).
+  toy_2 bright white cylinder (emissive: the only thing in view with Value >= 0.95), toy_3 black
+  box with two light bands (strong edges); robot light grey, table and room neutral greys
+  (saturation < 0.1). The coloured toys are dark enough (max channel <= 0.78) that lit faces stay
+  below Value 0.95, so brightness targets and colour targets are different things.
 -->
 <mujoco model="icub_platform">
   <compiler angle="degree" inertiafromgeom="auto"/>
@@ -93,7 +95,10 @@
   <visual>
     <global offwidth="640" offheight="480"/>
     <headlight ambient="0.35 0.35 0.35" diffuse="0.4 0.4 0.4" specular="0 0 0"/>
-    <quality shadowsize="0"/>
+    <!-- Speed (issue 5: a stereo vision frame at >= 60 Hz on two cores with software GL): no
+         multisampling (offsamples 0 more than doubles the render rate under llvmpipe) and
+         coarser spheres and capsules (16 slices, 8 stacks). -->
+    <quality shadowsize="0" offsamples="0" numslices="16" numstacks="8"/>
   </visual>
 
   <asset>
@@ -103,13 +108,13 @@
     <material name="floor" rgba="0.4 0.4 0.4 1" specular="0" shininess="0" reflectance="0"/>
     <material name="wall" rgba="0.55 0.55 0.55 1" specular="0" shininess="0" reflectance="0"/>
     <material name="table" rgba="0.42 0.41 0.4 1" specular="0" shininess="0" reflectance="0"/>
-    <material name="red" rgba="0.9 0.08 0.08 1" specular="0" shininess="0" reflectance="0"/>
-    <material name="yellow" rgba="0.95 0.85 0.1 1" specular="0" shininess="0" reflectance="0"/>
-    <material name="blue" rgba="0.1 0.3 0.95 1" specular="0" shininess="0" reflectance="0"/>
+    <material name="red" rgba="0.75 0.06 0.06 1" specular="0" shininess="0" reflectance="0"/>
+    <material name="yellow" rgba="0.78 0.7 0.08 1" specular="0" shininess="0" reflectance="0"/>
+    <material name="blue" rgba="0.08 0.24 0.78 1" specular="0" shininess="0" reflectance="0"/>
     <material name="bright" rgba="1 1 1 1" emission="0.6" specular="0" shininess="0"
               reflectance="0"/>
     <material name="black" rgba="0.05 0.05 0.05 1" specular="0" shininess="0" reflectance="0"/>
-    <material name="white" rgba="0.92 0.92 0.92 1" specular="0" shininess="0" reflectance="0"/>
+    <material name="white" rgba="0.75 0.75 0.75 1" specular="0" shininess="0" reflectance="0"/>
   </asset>
 
   <default>

@@ -230,6 +230,9 @@ std::vector<EdgeShape> edges_from(const FeatureOptions& o, const cv::Mat& grey,
               cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
     cv::bitwise_and(edges, rim_free, edges);
   }
+  // Close one- and two-pixel gaps in the outlines (rendered corners, weak stretches).
+  cv::morphologyEx(edges, edges, cv::MORPH_CLOSE,
+                   cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(edges, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   std::vector<cv::Point> hull;

@@ -79,9 +79,9 @@ struct FeatureOptions {
   int min_bright_area_px = 20;
   double canny_low = 40.0;  // Canny hysteresis thresholds on 8-bit grey gradients
   double canny_high = 120.0;
-  int min_edge_area_px = 80;   // convex hull area
-  double min_solidity = 0.85;  // enclosed area / hull area: closed and (nearly) convex outlines
-  int motion_threshold = 25;   // change (0-255) of any channel that counts as motion
+  int min_edge_area_px = 80;  // convex hull area
+  double min_solidity = 0.8;  // enclosed area / hull area: closed and (nearly) convex outlines
+  int motion_threshold = 25;  // change (0-255) of any channel that counts as motion
   int min_motion_area_px = 20;
 
   // "" or a message naming the first bad field.
