@@ -8,9 +8,12 @@ ontogeny_library(ontogeny_learning
     pas/feature_predictor.cc
     pas/pas.cc
     saccades/saccade_learner.cc
+    scaffolding/gravity_compensation.cc
+    scaffolding/handle_classifier.cc
   PUBLIC_LIBS ontogeny_body ontogeny_perception ontogeny_core)
 
 add_subdirectory(handeye/tests)
 add_subdirectory(mtrnn/tests)
 add_subdirectory(pas/tests)
 add_subdirectory(saccades/tests)
+add_subdirectory(scaffolding/tests)
