@@ -1,0 +1,305 @@
+#include "perception/range_image.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <random>
+
+namespace ontogeny::perception {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kExactSurface = 1e-4;  // m: float depth round-off at about a metre
+
+// The paper's camera: 176x144 pixels at 0.23 deg a pixel.
+body::CameraIntrinsics sr4000() {
+  body::CameraIntrinsics c;
+  c.width = 176;
+  c.height = 144;
+  c.fx = c.fy = 1.0 / std::tan(0.23 * kDeg);
+  c.cx = 88;
+  c.cy = 72;
+  return c;
+}
+
+// A camera at `eye` looking at `target`, robot z up: the optical frame (x right, y down,
+// z forward) in the robot frame.
+Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d z = (target - eye).normalized();
+  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
+  if (x.norm() < 1e-9) x = Eigen::Vector3d::UnitX();  // straight down: image x along robot x
+  x.normalize();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() << x, y, z;
+  X.translation() = eye;
+  return X;
+}
+
+struct Box {
+  Eigen::Vector3d lo, hi;
+  float amplitude = 0.8f;
+  double distance_to_surface(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d c = 0.5 * (lo + hi), h = 0.5 * (hi - lo);
+    const Eigen::Vector3d q = (p - c).cwiseAbs() - h;
+    const double outside = q.cwiseMax(0.0).norm();
+    return outside > 0 ? outside : -q.maxCoeff();
+  }
+};
+
+// A black table (z = 0) with boxes on it, ray-cast exactly.
+struct Scene {
+  std::vector<Box> boxes;
+  float table_amplitude = 0.05f;
+
+  // Ray o + t d; nearest hit: t, amplitude and which box (-1 for the table).
+  std::optional<std::tuple<double, float, int>> cast(const Eigen::Vector3d& o,
+                                                     const Eigen::Vector3d& d) const {
+    double best = std::numeric_limits<double>::infinity();
+    float amp = 0;
+    int which = -2;
+    if (d.z() < 0) {
+      best = -o.z() / d.z();
+      amp = table_amplitude;
+      which = -1;
+    }
+    for (int b = 0; b < static_cast<int>(boxes.size()); ++b) {
+      double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+      bool hit = true;
+      for (int a = 0; a < 3 && hit; ++a) {
+        const double inv = 1.0 / d[a];
+        double ta = (boxes[b].lo[a] - o[a]) * inv, tb = (boxes[b].hi[a] - o[a]) * inv;
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+        hit = t0 <= t1;
+      }
+      if (hit && t0 < best) {
+        best = t0;
+        amp = boxes[b].amplitude;
+        which = b;
+      }
+    }
+    if (which == -2) return std::nullopt;
+    return std::tuple{best, amp, which};
+  }
+
+  // The frame the camera sees, and which box each pixel shows (-1 table, -2 nothing).
+  RangeFrame render(const body::CameraIntrinsics& cam, const Eigen::Isometry3d& X_RC,
+                    std::vector<int>* owner = nullptr) const {
+    RangeFrame f;
+    f.depth.width = cam.width;
+    f.depth.height = cam.height;
+    const auto n = static_cast<std::size_t>(cam.width) * cam.height;
+    f.depth.metres.assign(n, 0.0f);
+    f.amplitude.assign(n, 0.0f);
+    f.confidence.assign(n, 1.0f);
+    if (owner) owner->assign(n, -2);
+    for (int v = 0; v < cam.height; ++v) {
+      for (int u = 0; u < cam.width; ++u) {
+        const Eigen::Vector3d ray_C = back_project(cam, u, v, 1.0);  // unit depth
+        const auto hit = cast(X_RC.translation(), X_RC.linear() * ray_C);
+        if (!hit) continue;
+        const int i = v * cam.width + u;
+        f.depth.metres[i] = static_cast<float>(std::get<0>(*hit));  // t along a unit-depth ray
+        f.amplitude[i] = std::get<1>(*hit);
+        if (owner) (*owner)[i] = std::get<2>(*hit);
+      }
+    }
+    return f;
+  }
+};
+
+RangeSegmentationOptions over_table() {
+  RangeSegmentationOptions o;
+  o.region_of_interest = {Eigen::Vector3d(-0.5, -0.5, 0.005), Eigen::Vector3d(0.5, 0.5, 0.5)};
+  return o;
+}
+
+Box box_at(double x, double y, double size = 0.10, double height = 0.05) {
+  return {{x - size / 2, y - size / 2, 0.0}, {x + size / 2, y + size / 2, height}};
+}
+
+const Eigen::Isometry3d kOverhead = look_at({0.0, 0.0, 1.2}, {0.0, 0.0, 0.0});
+
+TEST(RangeImage, BackProjectionUsesPixelCentres) {
+  const body::CameraIntrinsics c = sr4000();
+  EXPECT_TRUE(back_project(c, 87.5, 71.5, 2.0).isApprox(Eigen::Vector3d(0, 0, 2.0)));
+  const Eigen::Vector3d p = back_project(c, 87.5 + c.fx * 0.1, 71.5, 1.0);
+  EXPECT_NEAR(p.x(), 0.1, 1e-12);
+}
+
+// Two boxes on the black table seen from above: two clouds, centred on the boxes' tops.
+TEST(RangeImage, TwoBoxesGiveTwoCloudsWithTheRightCentroids) {
+  Scene scene;
+  scene.boxes = {box_at(-0.10, 0.05), box_at(0.12, -0.06, 0.08, 0.07)};
+  const RangeSegmentation seg =
+      segment_range_image(scene.render(sr4000(), kOverhead), sr4000(), kOverhead, over_table());
+  ASSERT_EQ(seg.objects.size(), 2u);
+  // Largest first: the 10 cm box covers more pixels than the 8 cm one.
+  const ObjectCloud& a = seg.objects[0];
+  const ObjectCloud& b = seg.objects[1];
+  EXPECT_NEAR(a.centroid_R.x(), -0.10, 0.005);
+  EXPECT_NEAR(a.centroid_R.y(), 0.05, 0.005);
+  EXPECT_NEAR(a.centroid_R.z(), 0.05, 0.005);
+  EXPECT_NEAR(b.centroid_R.x(), 0.12, 0.005);
+  EXPECT_NEAR(b.centroid_R.y(), -0.06, 0.005);
+  EXPECT_NEAR(b.centroid_R.z(), 0.07, 0.005);
+  // Every point lies on its box (the table is dark and under the region of interest).
+  for (int k = 0; k < 2; ++k) {
+    for (const auto& p : seg.objects[k].points_R) {
+      ASSERT_LT(std::abs(scene.boxes[k].distance_to_surface(p)), kExactSurface);
+    }
+  }
+  EXPECT_GT(seg.outside_roi + seg.dark, 0);
+  EXPECT_GT(seg.boundary, 0);
+  // Labels agree with the clouds.
+  for (int k = 0; k < 2; ++k) {
+    for (const auto& px : seg.objects[k].pixels) EXPECT_EQ(seg.labels[px.y() * 176 + px.x()], k);
+  }
+}
+
+// From the top right at an angle (the paper's camera placement) the frames must still agree.
+// Without the filters every point lies on its box (the exact check of back-projection and
+// pose); with them, points move where a 5x5 window spans two faces (near the edges, a good
+// share of a small object seen at 1.2 m), by millimetres.
+TEST(RangeImage, TiltedCameraPutsPointsOnTheBoxesInTheRobotFrame) {
+  Scene scene;
+  scene.boxes = {box_at(-0.05, 0.08), box_at(0.10, -0.05)};
+  const Eigen::Isometry3d X_RC = look_at({0.5, -0.6, 0.9}, {0.0, 0.0, 0.0});
+  const RangeFrame f = scene.render(sr4000(), X_RC);
+  RangeSegmentationOptions unfiltered = over_table();
+  unfiltered.median_window = unfiltered.gaussian_window = 1;
+  for (const auto& options : {unfiltered, over_table()}) {
+    const bool filtered = options.median_window > 1;
+    const RangeSegmentation seg = segment_range_image(f, sr4000(), X_RC, options);
+    ASSERT_EQ(seg.objects.size(), 2u);
+    for (const ObjectCloud& o : seg.objects) {
+      const int k = o.centroid_R.x() < 0 ? 0 : 1;
+      std::vector<double> d;
+      for (const auto& p : o.points_R) d.push_back(std::abs(scene.boxes[k].distance_to_surface(p)));
+      std::sort(d.begin(), d.end());
+      const double p50 = d[d.size() / 2], worst = d.back();
+      if (filtered) {
+        EXPECT_LT(p50, 0.002) << "box " << k;
+        EXPECT_LT(worst, 0.01) << "box " << k;
+      } else {
+        EXPECT_LT(worst, kExactSurface) << "box " << k;
+      }
+      const Eigen::Vector3d c = 0.5 * (scene.boxes[k].lo + scene.boxes[k].hi);
+      EXPECT_LT((o.centroid_R.head<2>() - c.head<2>()).norm(), 0.03) << "box " << k;
+    }
+  }
+}
+
+TEST(RangeImage, LowConfidenceAndDarkPixelsAreRemoved) {
+  Scene scene;
+  scene.boxes = {box_at(-0.10, 0.05), box_at(0.12, -0.06)};
+  scene.boxes[1].amplitude = 0.05f;  // a black box: all dark pixels
+  std::vector<int> owner;
+  RangeFrame f = scene.render(sr4000(), kOverhead, &owner);
+  // Low confidence over the left half of the image.
+  int low_on_box = 0;
+  for (int v = 0; v < 144; ++v) {
+    for (int u = 0; u < 60; ++u) {
+      f.confidence[v * 176 + u] = 0.1f;
+      low_on_box += owner[v * 176 + u] == 0;
+    }
+  }
+  ASSERT_GT(low_on_box, 50);  // the confidence patch covers part of box 0
+  const RangeSegmentation seg = segment_range_image(f, sr4000(), kOverhead, over_table());
+  EXPECT_EQ(seg.low_confidence, 60 * 144);
+  ASSERT_EQ(seg.objects.size(), 1u);  // the black box is gone
+  for (const auto& px : seg.objects[0].pixels) {
+    EXPECT_GE(px.x(), 60);
+    EXPECT_EQ(owner[px.y() * 176 + px.x()], 0);
+  }
+  int black_box_pixels = 0;
+  for (int v = 0; v < 144; ++v) {
+    for (int u = 60; u < 176; ++u) black_box_pixels += owner[v * 176 + u] == 1;
+  }
+  EXPECT_GE(seg.dark, black_box_pixels);
+}
+
+// Objects closer than 2 cm are one component; further apart, two.
+TEST(RangeImage, ComponentsSplitAtGapsAboveTwoCentimetres) {
+  for (const auto& [gap, expected] : {std::pair{0.01, 1u}, std::pair{0.035, 2u}}) {
+    Scene scene;
+    scene.boxes = {box_at(-0.05 - gap / 2, 0.0), box_at(0.05 + gap / 2, 0.0)};
+    const RangeSegmentation seg =
+        segment_range_image(scene.render(sr4000(), kOverhead), sr4000(), kOverhead, over_table());
+    EXPECT_EQ(seg.objects.size(), expected) << "gap " << gap;
+  }
+}
+
+TEST(RangeImage, SpecksBelowMinPixelsAreDropped) {
+  Scene scene;
+  scene.boxes = {box_at(-0.10, 0.05), box_at(0.15, 0.1, 0.015, 0.03)};  // a 1.5 cm block
+  const RangeSegmentation seg =
+      segment_range_image(scene.render(sr4000(), kOverhead), sr4000(), kOverhead, over_table());
+  EXPECT_EQ(seg.objects.size(), 1u);
+  EXPECT_GT(seg.small_component, 0);
+}
+
+// With 1 cm depth noise (the SR-4000's accuracy) the filters tighten the top face: its height
+// spread falls well below the noise, and the centroid stays on the box.
+TEST(RangeImage, MedianAndGaussianFiltersReduceDepthNoise) {
+  Scene scene;
+  scene.boxes = {box_at(0.0, 0.0, 0.16, 0.05)};
+  RangeFrame f = scene.render(sr4000(), kOverhead);
+  std::mt19937_64 rng(4);
+  std::normal_distribution<float> noise(0.0f, 0.01f);
+  for (float& z : f.depth.metres) {
+    if (z > 0) z += noise(rng);
+  }
+  auto spread = [](const ObjectCloud& o) {
+    double s = 0, s2 = 0;
+    for (const auto& p : o.points_R) {
+      s += p.z();
+      s2 += p.z() * p.z();
+    }
+    const double m = s / o.size();
+    return std::sqrt(s2 / o.size() - m * m);
+  };
+  RangeSegmentationOptions raw = over_table();
+  raw.median_window = raw.gaussian_window = 1;
+  raw.region_of_interest.min().z() = 0.02;  // well above the table's noisy returns
+  RangeSegmentationOptions filtered = raw;
+  filtered.median_window = filtered.gaussian_window = 5;
+  const RangeSegmentation a = segment_range_image(f, sr4000(), kOverhead, raw);
+  const RangeSegmentation b = segment_range_image(f, sr4000(), kOverhead, filtered);
+  ASSERT_EQ(a.objects.size(), 1u);
+  ASSERT_EQ(b.objects.size(), 1u);
+  EXPECT_GT(spread(a.objects[0]), 0.008);
+  EXPECT_LT(spread(b.objects[0]), 0.4 * spread(a.objects[0]));
+  EXPECT_NEAR(b.objects[0].centroid_R.z(), 0.05, 0.005);
+  EXPECT_NEAR(b.objects[0].centroid_R.x(), 0.0, 0.005);
+}
+
+TEST(RangeImage, RejectsMismatchedChannelsAndBadOptions) {
+  RangeFrame f;
+  f.depth.width = 176;
+  f.depth.height = 144;
+  f.depth.metres.assign(176 * 144, 1.0f);
+  f.confidence.assign(10, 1.0f);
+  try {
+    segment_range_image(f, sr4000(), kOverhead, over_table());
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "segment_range_image: confidence has 10 values, expected 25344");
+  }
+  RangeSegmentationOptions o = over_table();
+  o.median_window = 4;
+  EXPECT_EQ(o.validate(), "RangeSegmentationOptions: median_window must be odd and >= 1, got 4");
+  EXPECT_EQ(RangeSegmentationOptions{}.validate(),
+            "RangeSegmentationOptions: region_of_interest must be a finite box with min < max on "
+            "every axis");
+  // A dropped frame is an expected outcome: no objects, no error.
+  EXPECT_TRUE(segment_range_image(RangeFrame{}, sr4000(), kOverhead, over_table()).objects.empty());
+}
+
+}  // namespace
+}  // namespace ontogeny::perception
