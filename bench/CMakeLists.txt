@@ -12,3 +12,7 @@ ontogeny_target_options(ontogeny_bench_vision)
 add_executable(ontogeny_bench_mtrnn bench_mtrnn.cc)
 target_link_libraries(ontogeny_bench_mtrnn PRIVATE ontogeny_learning benchmark::benchmark)
 ontogeny_target_options(ontogeny_bench_mtrnn)
+
+add_executable(ontogeny_bench_scaffolding bench_scaffolding.cc)
+target_link_libraries(ontogeny_bench_scaffolding PRIVATE ontogeny_learning benchmark::benchmark)
+ontogeny_target_options(ontogeny_bench_scaffolding)
