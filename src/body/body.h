@@ -38,6 +38,15 @@ class UnknownNameError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+// A six-axis force/torque reading: what the sensor reports, in its own frame, and the sensor
+// frame's orientation in the body's base frame as forward kinematics gives it (a real arm knows
+// it from its encoders). Paper 003's wrist sensor between arm and hand.
+struct ForceTorqueReading {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // N, sensor frame
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // N m, sensor frame
+  Eigen::Matrix3d R_BS = Eigen::Matrix3d::Identity();
+};
+
 class Body {
  public:
   virtual ~Body() = default;
@@ -66,6 +75,15 @@ class Body {
   virtual std::vector<std::string> touch_sensor_names() const = 0;
   // Normal contact force on the sensor, newtons; 0 when nothing touches it.
   virtual double touch(std::string_view sensor) const = 0;
+
+  // --- force/torque ---------------------------------------------------------------------------
+  // Bodies without force/torque sensors need not override these.
+  virtual std::vector<std::string> force_torque_sensor_names() const { return {}; }
+  // Throws UnknownNameError for a sensor the body lacks.
+  virtual ForceTorqueReading force_torque(std::string_view sensor) const {
+    throw UnknownNameError("no force/torque sensor '" + std::string(sensor) +
+                           "'; this body has none");
+  }
 
   // --- time -------------------------------------------------------------------------------------
   // Seconds of body time since the last reset.

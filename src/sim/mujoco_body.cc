@@ -106,6 +106,12 @@ struct Sensor {
   int adr = -1;
 };
 
+struct ForceTorque {
+  std::string name;
+  int force_adr = -1, torque_adr = -1;
+  int site = -1;
+};
+
 }  // namespace
 
 struct MujocoBody::Impl {
@@ -115,6 +121,7 @@ struct MujocoBody::Impl {
   std::vector<Group> groups;
   std::vector<Camera> cameras;
   std::vector<Sensor> sensors;
+  std::vector<ForceTorque> force_torques;
   std::unique_ptr<OffscreenRenderer> renderer;
   std::uint64_t steps = 0;
   int warnings_seen[mjNWARNING] = {};
@@ -142,6 +149,7 @@ struct MujocoBody::Impl {
   static const std::string& name_of(const Group& g) { return g.info.name; }
   static const std::string& name_of(const Camera& c) { return c.spec.name; }
   static const std::string& name_of(const Sensor& s) { return s.name; }
+  static const std::string& name_of(const ForceTorque& s) { return s.name; }
 
   // Id of a model object by name, or UnknownNameError listing those of that kind.
   int id(mjtObj type, std::string_view name, const char* kind) const {
@@ -332,6 +340,30 @@ std::unique_ptr<MujocoBody> MujocoBody::from_xml(const std::string& mjcf, const 
     impl->sensors.push_back({sn, m->sensor_adr[sid]});
   }
 
+  // A force/torque sensor: a <force> and a <torque> sensor on one site.
+  for (const auto& fs : spec.force_torque_sensors) {
+    auto sensor = [&](const std::string& sn, int type, const char* tag) {
+      const int sid = mj_name2id(m, mjOBJ_SENSOR, sn.c_str());
+      if (sid < 0) {
+        throw ModelError("force/torque sensor '" + fs.name + "': the model has no sensor '" + sn +
+                         "'; it has: " + join(model_names(m, mjOBJ_SENSOR, m->nsensor)));
+      }
+      if (m->sensor_type[sid] != type) {
+        throw ModelError("force/torque sensor '" + fs.name + "': sensor '" + sn + "' is not a <" +
+                         tag + "> sensor");
+      }
+      return sid;
+    };
+    const int f = sensor(fs.force_sensor, mjSENS_FORCE, "force");
+    const int t = sensor(fs.torque_sensor, mjSENS_TORQUE, "torque");
+    if (m->sensor_objid[f] != m->sensor_objid[t]) {
+      throw ModelError("force/torque sensor '" + fs.name + "': sensors '" + fs.force_sensor +
+                       "' and '" + fs.torque_sensor + "' are on different sites");
+    }
+    impl->force_torques.push_back(
+        {fs.name, m->sensor_adr[f], m->sensor_adr[t], m->sensor_objid[f]});
+  }
+
   impl->reset_state();
   return std::unique_ptr<MujocoBody>(new MujocoBody(std::move(impl)));
 }
@@ -448,6 +480,25 @@ std::vector<std::string> MujocoBody::touch_sensor_names() const {
 
 double MujocoBody::touch(std::string_view sensor) const {
   return impl_->d->sensordata[impl_->find(impl_->sensors, sensor, "touch sensor").adr];
+}
+
+// --- force/torque --------------------------------------------------------------------------------
+
+std::vector<std::string> MujocoBody::force_torque_sensor_names() const {
+  std::vector<std::string> names;
+  for (const auto& s : impl_->force_torques) names.push_back(s.name);
+  return names;
+}
+
+body::ForceTorqueReading MujocoBody::force_torque(std::string_view sensor) const {
+  const ForceTorque& s = impl_->find(impl_->force_torques, sensor, "force/torque sensor");
+  const mjData* d = impl_->d;
+  body::ForceTorqueReading r;
+  r.force = Eigen::Map<const Eigen::Vector3d>(d->sensordata + s.force_adr);
+  r.moment = Eigen::Map<const Eigen::Vector3d>(d->sensordata + s.torque_adr);
+  r.R_BS =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * s.site);
+  return r;
 }
 
 // --- time ----------------------------------------------------------------------------------------

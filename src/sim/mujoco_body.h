@@ -32,12 +32,20 @@ struct CameraSpec {
   int height = 240;
 };
 
+// A Body force/torque sensor: an MJCF <force> and a <torque> sensor on the same site.
+struct ForceTorqueSpec {
+  std::string name;
+  std::string force_sensor;
+  std::string torque_sensor;
+};
+
 // What of the MJCF model the Body exposes.
 struct BodySpec {
   std::vector<JointGroupSpec> groups;
   std::vector<CameraSpec> cameras;
   std::vector<std::string> touch_sensors;  // MJCF <touch> sensor names
-  double control_period = 0.01;            // s; a multiple of the model's timestep
+  std::vector<ForceTorqueSpec> force_torque_sensors;
+  double control_period = 0.01;  // s; a multiple of the model's timestep
 };
 
 class MujocoBody final : public body::Body {
@@ -73,6 +81,11 @@ class MujocoBody final : public body::Body {
 
   std::vector<std::string> touch_sensor_names() const override;
   double touch(std::string_view sensor) const override;
+
+  std::vector<std::string> force_torque_sensor_names() const override;
+  // MuJoCo's interaction force and torque between the site's body and its parent, in the site
+  // frame; R_BS is the site's orientation in the world frame. Throws UnknownNameError.
+  body::ForceTorqueReading force_torque(std::string_view sensor) const override;
 
   double time() const override;
   // Steps round(seconds / timestep()) times. Throws body::PhysicsError (with the time and step)

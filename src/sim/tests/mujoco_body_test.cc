@@ -236,5 +236,61 @@ TEST(MujocoBody, DepthOfFloorMatchesClosedForm) {
   EXPECT_NEAR(centre, 0.8 - 0.02, 5e-3);  // top of the 0.02-radius capsule
 }
 
+// A 1 kg hand on a vertical hinge below a tilted wrist site: at rest the force/torque sensor
+// carries its weight, m g, and the moment of the weight about the site, c x f (closed form).
+TEST(MujocoBodyForceTorque, ReadsTheHandsWeightInTheSensorFrame) {
+  const char* model = R"(
+<mujoco>
+  <compiler angle="degree"/>
+  <option timestep="0.002"/>
+  <worldbody>
+    <body name="wrist" pos="0 0 1">
+      <joint name="yaw" type="hinge" axis="0 0 1" range="-90 90" limited="true"
+             damping="5"/>
+      <geom type="sphere" size="0.01" mass="0.1" contype="0" conaffinity="0"/>
+      <body name="hand" pos="0 0 -0.05" euler="30 0 0">
+        <site name="ft" pos="0 0 0"/>
+        <geom type="sphere" pos="0.05 0 0" size="0.02" mass="1" contype="0" conaffinity="0"/>
+      </body>
+    </body>
+  </worldbody>
+  <actuator><position joint="yaw" kp="50"/></actuator>
+  <sensor>
+    <force name="ft_force" site="ft"/>
+    <torque name="ft_torque" site="ft"/>
+    <touch name="ft_touch" site="ft"/>
+  </sensor>
+</mujoco>)";
+  BodySpec spec;
+  spec.groups = {{"arm", {"yaw"}}};
+  spec.force_torque_sensors = {{"wrist_ft", "ft_force", "ft_torque"}};
+  auto body = MujocoBody::from_xml(model, spec);
+  EXPECT_EQ(body->force_torque_sensor_names(), std::vector<std::string>{"wrist_ft"});
+  body->advance(0.5);
+  const body::ForceTorqueReading r = body->force_torque("wrist_ft");
+  const double mg = 1.0 * 9.81;
+  // In the world frame the force is vertical with the weight's magnitude.
+  const Eigen::Vector3d f_W = r.R_BS * r.force;
+  EXPECT_NEAR(f_W.norm(), mg, 1e-3);
+  EXPECT_NEAR(std::abs(f_W.z()), mg, 1e-3);
+  // The site is tilted 30 deg about x, so the sensor sees gravity off its axes.
+  EXPECT_NEAR(std::abs(r.force.y()), mg * std::sin(M_PI / 6), 1e-3);
+  // The moment of the weight: |c x f| with c = (0.05, 0, 0) perpendicular to gravity.
+  EXPECT_NEAR(r.moment.norm(), 0.05 * mg, 1e-3);
+  EXPECT_NEAR(r.moment.dot(r.force), 0.0, 1e-6);
+  EXPECT_THROW(body->force_torque("nope"), body::UnknownNameError);
+
+  spec.force_torque_sensors = {{"wrist_ft", "ft_touch", "ft_torque"}};
+  EXPECT_THAT([&] { MujocoBody::from_xml(model, spec); },
+              ::testing::ThrowsMessage<ModelError>(HasSubstr("is not a <force> sensor")));
+}
+
+// Bodies that have no force/torque sensor still compile and say so.
+TEST(MujocoBodyForceTorque, DefaultBodyHasNone) {
+  auto body = MujocoBody::from_xml(kModel, good_spec());
+  EXPECT_TRUE(body->force_torque_sensor_names().empty());
+  EXPECT_THROW(body->force_torque("wrist"), body::UnknownNameError);
+}
+
 }  // namespace
 }  // namespace ontogeny::sim
