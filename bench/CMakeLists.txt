@@ -17,3 +17,7 @@ add_executable(ontogeny_bench_icub_vision bench_icub_vision.cc)
 target_link_libraries(ontogeny_bench_icub_vision PRIVATE ontogeny_sim ontogeny_perception
   benchmark::benchmark)
 ontogeny_target_options(ontogeny_bench_icub_vision)
+
+add_executable(ontogeny_bench_scaffolding bench_scaffolding.cc)
+target_link_libraries(ontogeny_bench_scaffolding PRIVATE ontogeny_learning benchmark::benchmark)
+ontogeny_target_options(ontogeny_bench_scaffolding)
