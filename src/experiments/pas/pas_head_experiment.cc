@@ -38,6 +38,10 @@ core::ConfigSchema PasHeadExperiment::schema() const {
                   "prediction length factor (paper: 15 for the head)")
       .add_double("tracking.seconds", 30.0, 2.0, 600.0, "length of the tracking phase, s")
       .add_double("evading.seconds", 8.0, 1.0, 600.0, "length of the evading phase, s")
+      .add_double("tracking.lead_steps", 4.0, 0.0, 20.0,
+                  "act on the cup where its own motion puts it this many 20 Hz cycles ahead "
+                  "(0: the paper's PAS, which acts on where the cup is; 4 from held-out seeds "
+                  "11-15: 5 and more trade the residual error for speed, 8 oscillates)")
       .add_double("tracking.settle_seconds", 0.5, 0.0, 5.0,
                   "a rest counts toward the residual error after this long, s");
   return s;
@@ -196,6 +200,13 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
       std::min(c.get_double("tracking.seconds"), script.total_duration());
   const double evading_seconds = c.get_double("evading.seconds");
   const double settle = c.get_double("tracking.settle_seconds");
+  const double lead_steps = c.get_double("tracking.lead_steps");
+  constexpr double kMotionSmoothing = 0.5;   // exponential smoothing of the cup's own motion
+  constexpr double kMotionDeadZone = 0.005;  // normalised image units per 20 Hz cycle
+  // The SMP's prediction of the cup after the last move, if the cup was seen then.
+  bool have_prediction = false;
+  Eigen::Vector2d last_prediction = Eigen::Vector2d::Zero();
+  Eigen::Vector2d own_motion = Eigen::Vector2d::Zero();
   core::Progress progress("pas-head", static_cast<int>((tracking_seconds + evading_seconds) / dt),
                           ctx.show_progress);
   learning::mtrnn::Sequence history;
@@ -225,6 +236,18 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
     Eigen::Vector2d v_f;
     if (seen) {
       v_f = *seen;
+      // The cup's own motion: what was seen minus what the SMP predicted the head's last move
+      // would make of it (eq. 9-10). Acting on where it will be lead_steps cycles on takes
+      // out the lag that following a moving cup with the PAS alone leaves.
+      if (have_prediction) {
+        own_motion =
+            (1.0 - kMotionSmoothing) * own_motion + kMotionSmoothing * (*seen - last_prediction);
+      } else {
+        own_motion.setZero();
+      }
+      // Below kMotionDeadZone per cycle the "motion" is the SMP's own prediction error (the
+      // cup rests): leading on it would only amplify that error.
+      if (own_motion.norm() > kMotionDeadZone) v_f += lead_steps * own_motion;
       history.push_back(*seen);
       if (history.size() > 10) history.erase(history.begin());
       if (hidden_steps > 0) {
@@ -260,6 +283,8 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
                     body->joint_group(head).size() > 1 ? body->joint_positions(head)[1] : NAN});
     const auto& norm = exploration.normaliser;
     const auto decision = pas.select(goal, v_f, norm.normalise(body->joint_positions(head)));
+    have_prediction = seen.has_value();
+    if (seen) last_prediction = decision.v_f_predicted - (v_f - *seen);
     body->command_positions(head, norm.joints(decision.p_out));
     body->advance(dt);
     progress.update(step, fmt::format("t {:.1f}s error {:.3f}", t, e_true));
