@@ -6,6 +6,10 @@ ontogeny_library(ontogeny_experiments
     handeye/handeye_report.cc
     handeye/handeye_results.cc
     pas/pas_head_experiment.cc
+    saccades/saccades_experiment.cc
+    saccades/saccades_report.cc
+    saccades/saccades_results.cc
+    saccades/saccades_world.cc
   PUBLIC_LIBS ontogeny_core
   PRIVATE_LIBS ontogeny_learning ontogeny_sim ontogeny_perception ontogeny_report fmt::fmt)
 target_compile_definitions(ontogeny_experiments PRIVATE ONTOGENY_VERSION="${PROJECT_VERSION}")

@@ -7,6 +7,7 @@
 
 #include "experiments/handeye/handeye_experiment.h"
 #include "experiments/pas/pas_head_experiment.h"
+#include "experiments/saccades/saccades_experiment.h"
 #include "report/report.h"
 
 #ifndef ONTOGENY_VERSION
@@ -19,6 +20,7 @@ std::vector<std::unique_ptr<Experiment>> all_experiments() {
   std::vector<std::unique_ptr<Experiment>> out;
   out.push_back(std::make_unique<HandEyeExperiment>());
   out.push_back(std::make_unique<PasHeadExperiment>());
+  out.push_back(std::make_unique<SaccadesExperiment>());
   return out;
 }
 
