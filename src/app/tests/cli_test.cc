@@ -226,3 +226,73 @@ TEST(Cli, PasHeadRejectsAJointThatDoesNotExist) {
 }
 
 }  // namespace
+
+namespace {
+
+// A short `saccades` run: vision stages 8-10 only, fewer fixations and test targets.
+const std::string kShortSaccades =
+    " --quiet --set lcas.first_stage=8 --set lcas.max_fixations=120 --set lcas.window=30"
+    " --set test.stage_targets=12 --set test.final_targets=24 --set stimuli.kinds=colour,bright";
+
+TEST(Cli, SaccadesLearnAcrossVisionStagesAndWriteTheRunFolder) {
+  const fs::path out = scratch("saccades");
+  const Result r = run("run saccades --seed 2 --out " + out.string() + kShortSaccades);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["experiment"], "saccades");
+  EXPECT_EQ(s["complete"], true);
+  ASSERT_EQ(s["stages"].size(), 3u);
+  EXPECT_EQ(s["stage_transitions"].size(), 2u);
+  for (const auto& t : s["stage_transitions"]) EXPECT_FALSE(t["reason"].get<std::string>().empty());
+  // The maps grow as the field widens; the saccades improve with learning.
+  const auto& fields = s["fields_per_stage"];
+  EXPECT_GT(fields[2].get<int>(), fields[0].get<int>());
+  // The learner's own error after one movement: babbling at first (no saccade yet), learned
+  // saccades by the last stage.
+  const auto& learning = s["learning_error_px_per_stage"];
+  EXPECT_LT(learning[2].get<double>(), learning[0].get<double>());
+  ASSERT_FALSE(s["fixation_success_rate_final"].is_null());
+  EXPECT_GT(s["fixation_success_rate_final"].get<double>(), 0.5);
+  EXPECT_TRUE(fs::exists(out / "series.csv"));
+  std::ifstream report(out / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(report)), {});
+  EXPECT_THAT(html, HasSubstr("Fig. 2"));
+  EXPECT_THAT(html, HasSubstr("Retina map"));
+}
+
+TEST(Cli, SaccadesSameSeedSameSummary) {
+  const fs::path a = scratch("saccades_a"), b = scratch("saccades_b");
+  const std::string tiny =
+      " --quiet --set lcas.first_stage=9 --set lcas.max_fixations=25 --set test.stage_targets=4"
+      " --set test.final_targets=4 --set camera.dropout_rate=0.05";
+  ASSERT_EQ(run("run saccades --seed 5 --out " + a.string() + tiny).exit_code, 0);
+  ASSERT_EQ(
+      run("run saccades --quiet --config " + (a / "config.json").string() + " --out " + b.string())
+          .exit_code,
+      0);
+  nlohmann::json sa = read_json(a / "summary.json"), sb = read_json(b / "summary.json");
+  EXPECT_GT(sa["camera_frames_dropped"].get<int>(), 0);  // survived camera outages
+  for (auto* s : {&sa, &sb}) {
+    s->erase("wall_seconds");
+    s->erase("real_time_factor");
+  }
+  EXPECT_EQ(sa, sb);
+}
+
+TEST(Cli, SaccadesRejectABadStageOrVisionTable) {
+  const fs::path out = scratch("saccades_bad");
+  Result r = run("run saccades --out " + out.string() + " --set lcas.first_stage=11");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("lcas.first_stage"));
+  EXPECT_THAT(r.output, HasSubstr("[1, 10]"));
+  r = run("run saccades --out " + out.string() +
+          " --set vision.field_deg=30,45,60,70,80,60,105,125,150,180");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("stage 6 field_deg = 60 is below stage 5's 80"));
+  r = run("run saccades --out " + out.string() + " --set vision.acuity_cpd=1,2,3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("expected 10 numbers (stages 1-10), got 3"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace

@@ -69,9 +69,9 @@ core::ConfigSchema SaccadesExperiment::schema() const {
       .add_int("lcas.last_stage", 10, 1, 10, "last vision stage of the schedule")
       .add_int("lcas.neck_free_stage", 1, 1, 11,
                "the neck is locked (eyes only) before this stage; 11: locked throughout")
-      .add_int("lcas.window", 40, 1, 100000,
+      .add_int("lcas.window", 100, 1, 100000,
                "progress reports without progress that mean saturation (one per fixation)")
-      .add_double("lcas.threshold_px", 0.5, 0.0, 100.0,
+      .add_double("lcas.threshold_px", 0.25, 0.0, 100.0,
                   "least fall of the progress measure over the window that counts as progress, "
                   "px")
       .add_int("lcas.max_fixations", 300, 1, 1000000,
