@@ -8,6 +8,10 @@ ontogeny_library(ontogeny_experiments
     pas/nao_world.cc
     pas/pas_arm_experiment.cc
     pas/pas_head_experiment.cc
+    saccades/saccades_experiment.cc
+    saccades/saccades_report.cc
+    saccades/saccades_results.cc
+    saccades/saccades_world.cc
   PUBLIC_LIBS ontogeny_core
   PRIVATE_LIBS ontogeny_learning ontogeny_sim ontogeny_perception ontogeny_report fmt::fmt)
 target_compile_definitions(ontogeny_experiments PRIVATE ONTOGENY_VERSION="${PROJECT_VERSION}")
