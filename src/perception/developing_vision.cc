@@ -9,6 +9,12 @@
 namespace ontogeny::perception {
 
 namespace {
+// Above this blur (pixels), apply() blurs a downsampled copy (same result within a few percent
+// of contrast, several times faster; the grating tests hold either way).
+constexpr double kDownsampledBlurSigma = 3.0;
+}  // namespace
+
+namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegPerRad = 180.0 / kPi;
@@ -216,7 +222,18 @@ void DevelopingVision::apply(int stage, const body::ImageRGB& in, DevelopedImage
   const cv::Mat src(in.height, in.width, CV_8UC3, const_cast<std::uint8_t*>(in.pixels.data()));
   cv::Mat dst(in.height, in.width, CV_8UC3, out->image.pixels.data());
   // Acuity: remove detail finer than the stage's cutoff.
-  if (fl.blur_sigma_px > 0) {
+  if (fl.blur_sigma_px > kDownsampledBlurSigma) {
+    // A wide blur is cheaper on a smaller image: area-downsample by k (a box of width k), blur
+    // there, upsample bilinearly (a triangle of width 2k); the two add about k^2 / 4 to the
+    // variance, taken off the blur so the whole keeps the stage's sigma.
+    const int k = std::min(4, static_cast<int>(fl.blur_sigma_px / 1.5));
+    const double sigma_small = std::sqrt(fl.blur_sigma_px * fl.blur_sigma_px - k * k / 4.0) / k;
+    cv::Mat small;
+    cv::resize(src, small, cv::Size((in.width + k - 1) / k, (in.height + k - 1) / k), 0, 0,
+               cv::INTER_AREA);
+    cv::GaussianBlur(small, small, cv::Size(0, 0), sigma_small, sigma_small, cv::BORDER_REFLECT);
+    cv::resize(small, dst, dst.size(), 0, 0, cv::INTER_LINEAR);
+  } else if (fl.blur_sigma_px > 0) {
     cv::GaussianBlur(src, dst, cv::Size(0, 0), fl.blur_sigma_px, fl.blur_sigma_px,
                      cv::BORDER_REFLECT);
   } else {

@@ -204,6 +204,25 @@ TEST(DevelopingVision, GratingsFinerThanTheAcuityLoseTheirContrast) {
   EXPECT_EQ(v.apply(10, fine).image.pixels, fine.pixels);
 }
 
+// Relative scaling blurs the early stages widely (sigma > 3 px), which apply() does on a
+// downsampled copy: the grating oracle must hold there as well.
+TEST(DevelopingVision, WideBlursKeepTheGaussianTransfer) {
+  const auto k = icub_camera();
+  DevelopingVisionOptions o;
+  o.scaling = VisionScaling::kRelativeToMature;
+  DevelopingVision v(VisionTable::infant(), k, o);
+  const StageFilter& f = v.filter(1);
+  ASSERT_GT(f.blur_sigma_px, 3.0);
+  for (double factor : {0.5, 1.0, 1.5}) {
+    const double freq = factor * f.cutoff_cycles_per_px;
+    const double kept = amplitude(v.apply(1, grating(k, freq)).image, freq) / 100.0;
+    const double mtf = std::pow(0.1, factor * factor);
+    std::cout << "relative stage 1 (sigma " << f.blur_sigma_px << " px): grating at " << factor
+              << " x cutoff keeps " << kept << " (Gaussian MTF: " << mtf << ")\n";
+    EXPECT_NEAR(kept, mtf, 0.05) << factor;
+  }
+}
+
 TEST(DevelopingVision, FiltersImproveWithStage) {
   for (auto scaling : {VisionScaling::kPhysical, VisionScaling::kRelativeToMature}) {
     DevelopingVisionOptions o;
