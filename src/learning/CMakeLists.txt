@@ -8,6 +8,8 @@ ontogeny_library(ontogeny_learning
     pas/feature_predictor.cc
     pas/pas.cc
     saccades/saccade_learner.cc
+    scaffolding/first_touch.cc
+    scaffolding/force_guidance.cc
     scaffolding/gravity_compensation.cc
     scaffolding/handle_classifier.cc
   PUBLIC_LIBS ontogeny_body ontogeny_perception ontogeny_core)

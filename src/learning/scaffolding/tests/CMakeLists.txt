@@ -1,3 +1,4 @@
 ontogeny_test(scaffolding_tests
-  SOURCES gravity_compensation_test.cc handle_classifier_test.cc
+  SOURCES first_touch_test.cc force_guidance_test.cc gravity_compensation_test.cc
+    handle_classifier_test.cc
   LIBS ontogeny_learning)
