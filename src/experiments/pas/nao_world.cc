@@ -34,6 +34,25 @@ bool looks_whole(const perception::Blob& b, double fill) {
   return b.area >= fill * M_PI / 4.0 * d * d;
 }
 
+learning::mtrnn::MtrnnConfig table_one_network(int io, int fast_context, int slow_context) {
+  learning::mtrnn::MtrnnConfig cfg;
+  cfg.io = io;
+  cfg.fast_context = fast_context;
+  cfg.slow_context = slow_context;
+  cfg.tau_io = 7;
+  cfg.tau_fast = 20;
+  cfg.tau_slow = 20;
+  return cfg;
+}
+
+learning::mtrnn::TrainingOptions training_options(const core::Config& c,
+                                                  const std::string& prefix) {
+  learning::mtrnn::TrainingOptions t;
+  t.epochs = static_cast<int>(c.get_int(prefix + ".epochs"));
+  t.learning_rate = c.get_double(prefix + ".learning_rate");
+  return t;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

@@ -6,9 +6,11 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/config.h"
+#include "learning/mtrnn/mtrnn.h"
 #include "perception/color_blobs.h"
 #include "sim/nao_platform.h"
 
@@ -34,6 +36,13 @@ Eigen::VectorXd blob_feature(const perception::Blob& blob, int width, int height
 // True if `blob` looks like a whole disc (a spherical marker not cut by anything in front of
 // it): its area is at least `fill` of the disc its extent spans.
 bool looks_whole(const perception::Blob& blob, double fill = 0.8);
+
+// An MTRNN of paper 002's Table I: io / fast / slow context neurons; every network there has
+// time constants 7 (io), 20 (fast) and 20 (slow).
+learning::mtrnn::MtrnnConfig table_one_network(int io, int fast_context, int slow_context);
+// Training options from the experiment's `prefix`.epochs and `prefix`.learning_rate keys.
+learning::mtrnn::TrainingOptions training_options(const core::Config& config,
+                                                  const std::string& prefix);
 
 double seconds_since(std::chrono::steady_clock::time_point t0);
 // Mean of `values`, null when empty.

@@ -185,16 +185,9 @@ bool PasArmExperiment::run(const RunContext& ctx) {
   explore.feature_dims = 3;
   const auto exploration = learning::pas::explore_constrained(
       *body, arm, home, [&] { return observe(*body).tip; }, explore);
-  learning::mtrnn::MtrnnConfig smp_cfg;  // Table I, SMP arm: N_IO = 3 + N, 15, 5; tau 7, 20, 20
-  smp_cfg.io = 3 + dofs;
-  smp_cfg.fast_context = 15;
-  smp_cfg.slow_context = 5;
-  smp_cfg.tau_io = 7;
-  smp_cfg.tau_fast = 20;
-  smp_cfg.tau_slow = 20;
-  learning::mtrnn::TrainingOptions smp_train;
-  smp_train.epochs = static_cast<int>(c.get_int("smp.epochs"));
-  smp_train.learning_rate = c.get_double("smp.learning_rate");
+  // Table I, SMP arm: N_IO = 3 + N, 15, 5; tau 7, 20, 20.
+  const auto smp_cfg = nao_world::table_one_network(3 + dofs, 15, 5);
+  const auto smp_train = nao_world::training_options(c, "smp");
   learning::pas::PasOptions pas_options;
   pas_options.kappa = c.get_double("pas.kappa");
   const auto t_smp = std::chrono::steady_clock::now();

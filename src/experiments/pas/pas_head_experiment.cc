@@ -130,16 +130,9 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
   explore.steps = static_cast<int>(c.get_int("exploration.steps"));
   const auto exploration = learning::pas::explore_constrained(*body, head, home, observe, explore);
 
-  learning::mtrnn::MtrnnConfig smp_cfg;  // Table I, SMP head: N_IO = 2 + N, 5, 5; tau 7, 20, 20
-  smp_cfg.io = 2 + body->joint_group(head).size();
-  smp_cfg.fast_context = 5;
-  smp_cfg.slow_context = 5;
-  smp_cfg.tau_io = 7;
-  smp_cfg.tau_fast = 20;
-  smp_cfg.tau_slow = 20;
-  learning::mtrnn::TrainingOptions smp_train;
-  smp_train.epochs = static_cast<int>(c.get_int("smp.epochs"));
-  smp_train.learning_rate = c.get_double("smp.learning_rate");
+  // Table I, SMP head: N_IO = 2 + N, 5, 5; tau 7, 20, 20.
+  const auto smp_cfg = nao_world::table_one_network(2 + body->joint_group(head).size(), 5, 5);
+  const auto smp_train = nao_world::training_options(c, "smp");
   const auto t_smp = std::chrono::steady_clock::now();
   learning::pas::PasOptions pas_options;
   pas_options.kappa = c.get_double("pas.kappa");
