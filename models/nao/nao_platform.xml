@@ -10,6 +10,7 @@
     J_kp         servo gain of J's position actuator, 9 N m/rad; 0 when J is locked
     J_stiffness  joint spring toward J_home, 0; 9 N m/rad when J is locked (the locked joint's
                  servo, holding it at J_home whatever the actuator's ctrl says)
+  arm_tip_material: green, or robot (the marker painted over: a feature the robot never sees).
   Arm lengths (NAO V5 values times arm_link_scale, metres): upper_arm_length 0.105,
   elbow_offset_y -0.015, forearm_length 0.05595, hand_length 0.05775, arm_tip_offset 0.03.
 
@@ -162,7 +163,7 @@
                       pos="${hand_length} 0 0"/>
                 <!-- Green arm-tip marker, visual only, between the wrist and the fingers. -->
                 <geom name="arm_tip_marker" type="sphere" size="0.02" pos="${arm_tip_offset} 0 0"
-                      material="green"/>
+                      material="${arm_tip_material}"/>
                 <site name="arm_tip" pos="${arm_tip_offset} 0 0" size="0.005"/>
               </body>
             </body>

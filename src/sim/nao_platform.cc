@@ -62,6 +62,7 @@ std::unique_ptr<MujocoBody> make_nao_platform(const NaoPlatformParams& p) {
       {"forearm_length", template_number(s * kNaoForearmLength)},
       {"hand_length", template_number(s * kNaoHandLength)},
       {"arm_tip_offset", template_number(s * kNaoArmTipOffset)},
+      {"arm_tip_material", p.arm_tip_marker_visible ? "green" : "robot"},
   };
   // Per joint: home angle, and the servo either in the actuator (free) or in a joint spring
   // toward home (locked: the actuator's ctrl then has no effect).

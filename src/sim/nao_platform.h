@@ -83,6 +83,9 @@ struct NaoPlatformParams {
   // Joints held at their home angle by their servo and left out of their group: the learner
   // cannot see or move them. Names as in nao_names (e.g. "RElbowYaw").
   std::vector<std::string> locked_joints;
+  // false paints the green arm-tip marker over in the robot's white: the arm's feature is never
+  // seen (the fault case of a marker that stays hidden).
+  bool arm_tip_marker_visible = true;
   int image_width = 320;  // top_camera image, pixels (NAO top camera at 320x240)
   int image_height = 240;
   double control_period = 0.01;  // s, a multiple of the 0.002 s timestep

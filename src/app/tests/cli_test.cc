@@ -369,3 +369,31 @@ TEST(Cli, SaccadesRejectABadStageOrVisionTable) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, PasArmWithAMarkerThatIsNeverSeenDegradesAndSaysSo) {
+  // The green tip painted over: the exploration is blind, the SMP predicts no effect of any
+  // move, and the PAS keeps the arm still rather than moving on recall noise.
+  const fs::path out = scratch("pas_arm_blind");
+  const Result r = run("run pas-arm --quiet --seed 2 --out " + out.string() +
+                       " --set world.arm_tip_marker=false --set reaching.trials=2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["complete"], true);
+  EXPECT_EQ(s["arm_tip_ever_seen"], false);
+  EXPECT_EQ(s["exploration_feature_missing"], s["exploration_samples"]);
+  EXPECT_EQ(s["tip_hidden_fraction"], 1.0);
+  EXPECT_EQ(s["reach_success_rate"], 0.0);
+  EXPECT_NEAR(s["reach_final_visual_error"].get<double>(),
+              s["reach_initial_visual_error"].get<double>(), 1e-3);
+  // No goal shown: nothing to reach for, reported as such.
+  const fs::path out2 = scratch("pas_arm_no_goal");
+  ASSERT_EQ(run("run pas-arm --quiet --seed 2 --out " + out2.string() +
+                " --set world.person_marker=false --set reaching.trials=1")
+                .exit_code,
+            0);
+  EXPECT_EQ(read_json(out2 / "summary.json")["person_marker_ever_seen"], false);
+}
+
+}  // namespace

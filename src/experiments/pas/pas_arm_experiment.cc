@@ -43,6 +43,11 @@ core::ConfigSchema PasArmExperiment::schema() const {
                   "visual error) from the resting arm tip")
       .add_bool("reaching.rest_between", true,
                 "the arm goes back to its resting (home) posture before each reach")
+      .add_bool("world.arm_tip_marker", true,
+                "false paints the green arm-tip marker over: the tip is never seen, and the PAS "
+                "acts on its predictions alone")
+      .add_bool("world.person_marker", true,
+                "false: the person never shows the blue marker (no goal is ever seen)")
       .add_double("reaching.success_error", 0.2, 0.01, 1.0,
                   "a trial succeeds when its final normalised visual error is at most this "
                   "(paper: about 0.2 when the markers are next to each other)");
@@ -166,7 +171,9 @@ bool PasArmExperiment::run(const RunContext& ctx) {
   require_plotting_library();  // fail before simulating, not after
   ctx.folder.remove_stale({"summary.json", "series.csv", "reach_trials.csv", "report.html"});
   std::mt19937_64 rng(static_cast<std::uint64_t>(c.get_int("seed")));
-  const sim::NaoPlatformParams params = nao_world::platform_params(c);
+  sim::NaoPlatformParams params = nao_world::platform_params(c);
+  params.arm_tip_marker_visible = c.get_bool("world.arm_tip_marker");
+  const bool show_goal = c.get_bool("world.person_marker");
   auto body = sim::make_nao_platform(params);
   const std::string arm = names::kRightArm;
   const std::string head = names::kHead;
@@ -245,6 +252,7 @@ bool PasArmExperiment::run(const RunContext& ctx) {
   std::vector<bool> moved;
   std::vector<std::optional<Eigen::VectorXd>> seen_tip;
   std::vector<double> final_errors, initial_errors;
+  bool goal_ever_seen = false;
   std::vector<double> hidden_prediction_errors;  // |predicted - true tip| while the tip is unseen
   int successes = 0, hidden_steps_total = 0, step = 0;
   const double nan = std::nan("");
@@ -266,9 +274,12 @@ bool PasArmExperiment::run(const RunContext& ctx) {
     }
     for (int k = 0; k < steps_per_trial && !ctx.stop_requested; ++k, ++step) {
       const double t = step * kDt;
-      person.apply(*body, names::kPersonMarkerBody, t);
+      // Where the person holds the marker (scored against even when it is not shown).
+      const Eigen::Vector3d marker_W = person.position_at(t);
+      if (show_goal) body->set_mocap_position(names::kPersonMarkerBody, marker_W);
       const MarkerView view = observe(*body);
       if (view.goal) v_g = view.goal;
+      goal_ever_seen = goal_ever_seen || view.goal_seen;
       if (view.tip) {
         v_f = *view.tip;
       } else {
@@ -277,8 +288,7 @@ bool PasArmExperiment::run(const RunContext& ctx) {
       seen_tip.push_back(view.tip);
       const auto true_tip =
           true_feature(*body, body->site_position(names::kArmTipSite), sim::kNaoArmTipMarkerRadius);
-      const auto true_goal = true_feature(*body, body->body_position(names::kPersonMarkerBody),
-                                          sim::kNaoPersonMarkerRadius);
+      const auto true_goal = true_feature(*body, marker_W, sim::kNaoPersonMarkerRadius);
       const double e_true = true_tip && true_goal ? (*true_tip - *true_goal).norm() : nan;
       if (!view.tip && true_tip) hidden_prediction_errors.push_back((v_f - *true_tip).norm());
       errors.push_back(e_true);
@@ -365,6 +375,7 @@ bool PasArmExperiment::run(const RunContext& ctx) {
   nlohmann::json out = clock.summary_header("pas-arm", c.get_int("seed"), complete, body->time());
   out.update(summary);
   out["reach_targets_found"] = targets.size();
+  out["person_marker_ever_seen"] = goal_ever_seen;
   out["reach_trials"] = finished_trials;
   out["reach_successes"] = successes;
   out["reach_success_rate"] =

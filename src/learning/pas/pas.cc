@@ -70,7 +70,9 @@ PasStep PredictiveActionSelector::select(const Eigen::VectorXd& v_g, const Eigen
                                std::min(options_.min_prediction_length, len - 1), len - 1);
       const Eigen::VectorXd dv = seq[static_cast<std::size_t>(m)].head(k) - seq[0].head(k);  // (3)
       const double value = (v_g + options_.a_f * v_f + options_.a_s * dv).norm();            // (2)
-      if (value < best_value) {                                                              // (6)
+      // A move must beat staying (the idle candidate, tried first) by min_improvement.
+      const bool best_is_idle = best >= 0 && exploration_.dof[static_cast<std::size_t>(best)] == -1;
+      if (value < best_value - (best_is_idle ? options_.min_improvement : 0.0)) {  // (6)
         best_value = value;
         best = static_cast<int>(c);
         best_m = m;

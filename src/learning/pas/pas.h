@@ -33,6 +33,10 @@ struct PasOptions {
   double a_f = -1.0;
   double a_s = -1.0;  // a_f = a_s = -1 tracking / reaching; a_f = a_s = +1 evading
   int min_prediction_length = 1;
+  // A move wins over staying only if it lowers V (eq. 2) by more than this. Without it, a DOF
+  // whose recalled dv is all but zero (a feature the exploration never saw) would move on the
+  // SMP's recall noise (~1e-6), which is no prediction at all.
+  double min_improvement = 1e-4;
 };
 
 struct PasStep {
