@@ -53,6 +53,35 @@ learning::mtrnn::TrainingOptions training_options(const core::Config& c,
   return t;
 }
 
+PredictionLags prediction_lags(const std::vector<Eigen::VectorXd>& predicted,
+                               const std::vector<bool>& counted,
+                               const std::vector<std::optional<Eigen::VectorXd>>& seen,
+                               int max_lag) {
+  std::vector<double> sum(static_cast<std::size_t>(max_lag) + 1, 0.0);
+  std::vector<int> count(sum.size(), 0);
+  for (std::size_t i = 0; i < predicted.size() && i < counted.size(); ++i) {
+    if (!counted[i]) continue;
+    for (std::size_t lag = 0; lag < sum.size() && i + lag < seen.size(); ++lag) {
+      if (!seen[i + lag]) continue;
+      sum[lag] += (predicted[i] - *seen[i + lag]).norm();
+      ++count[lag];
+    }
+  }
+  PredictionLags out;
+  for (std::size_t lag = 0; lag < sum.size(); ++lag) {
+    if (count[lag] == 0) {
+      out.error.emplace_back();
+      continue;
+    }
+    out.error.emplace_back(sum[lag] / count[lag]);
+    const auto best = static_cast<std::size_t>(out.best_lag);
+    if (lag >= 1 && (out.best_lag < 0 || *out.error[lag] < *out.error[best])) {
+      out.best_lag = static_cast<int>(lag);
+    }
+  }
+  return out;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

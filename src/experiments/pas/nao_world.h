@@ -44,6 +44,19 @@ learning::mtrnn::MtrnnConfig table_one_network(int io, int fast_context, int slo
 learning::mtrnn::TrainingOptions training_options(const core::Config& config,
                                                   const std::string& prefix);
 
+// How far ahead a prediction holds: predicted[i] (made at step i) against seen[i + lag] for lag
+// 0..max_lag, over the steps where counted[i] and the later frame saw the feature. error[lag]
+// is the mean distance (nullopt where nothing was compared); best_lag the lag >= 1 of smallest
+// error (-1 if none).
+struct PredictionLags {
+  std::vector<std::optional<double>> error;
+  int best_lag = -1;
+};
+PredictionLags prediction_lags(const std::vector<Eigen::VectorXd>& predicted,
+                               const std::vector<bool>& counted,
+                               const std::vector<std::optional<Eigen::VectorXd>>& seen,
+                               int max_lag);
+
 double seconds_since(std::chrono::steady_clock::time_point t0);
 // Mean of `values`, null when empty.
 nlohmann::json mean_or_null(const std::vector<double>& values);

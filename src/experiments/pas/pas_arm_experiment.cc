@@ -350,27 +350,12 @@ bool PasArmExperiment::run(const RunContext& ctx) {
   // How far ahead the PAS's tip prediction is best: its predicted tip after a move, against the
   // tip seen 1..8 cycles (50..400 ms) later; lag 0 is the tip seen when the move was chosen.
   constexpr int kMaxLag = 8;
-  std::vector<double> lag_error(kMaxLag + 1, 0.0);
-  std::vector<int> lag_count(kMaxLag + 1, 0);
-  for (std::size_t i = 0; i < predicted.size(); ++i) {
-    if (!moved[i]) continue;
-    for (int lag = 0; lag <= kMaxLag && i + lag < seen_tip.size(); ++lag) {
-      if (!seen_tip[i + lag]) continue;
-      lag_error[lag] += (predicted[i] - *seen_tip[i + lag]).norm();
-      ++lag_count[lag];
-    }
-  }
-  int best_lag = -1;
+  const nao_world::PredictionLags lags =
+      nao_world::prediction_lags(predicted, moved, seen_tip, kMaxLag);
+  const int best_lag = lags.best_lag;
   nlohmann::json by_lag = nlohmann::json::array();
-  for (int lag = 0; lag <= kMaxLag; ++lag) {
-    if (lag_count[lag] == 0) {
-      by_lag.push_back(nullptr);
-      continue;
-    }
-    lag_error[lag] /= lag_count[lag];
-    by_lag.push_back(lag_error[lag]);
-    if (lag >= 1 && (best_lag < 0 || lag_error[lag] < lag_error[best_lag])) best_lag = lag;
-  }
+  for (const auto& e : lags.error)
+    by_lag.push_back(e ? nlohmann::json(*e) : nlohmann::json(nullptr));
 
   nlohmann::json out = clock.summary_header("pas-arm", c.get_int("seed"), complete, body->time());
   out.update(summary);
@@ -388,7 +373,8 @@ bool PasArmExperiment::run(const RunContext& ctx) {
                                    : nullptr;
   out["tip_prediction_horizon_ms"] =
       best_lag > 0 ? nlohmann::json(std::lround(best_lag * kDt * 1000.0)) : nullptr;
-  out["tip_prediction_error"] = best_lag > 0 ? nlohmann::json(lag_error[best_lag]) : nullptr;
+  out["tip_prediction_error"] =
+      best_lag > 0 ? nlohmann::json(*lags.error[static_cast<std::size_t>(best_lag)]) : nullptr;
   out["tip_prediction_error_by_lag"] = by_lag;
   out["tip_prediction_error_hidden"] = nao_world::mean_or_null(hidden_prediction_errors);
   ctx.folder.write_json("summary.json", out);
@@ -439,15 +425,15 @@ bool PasArmExperiment::run(const RunContext& ctx) {
         .y = {success_error, success_error},
         .dashed = true}},
       fmt::format("A new place every {:.0f} s. Paper: about 0.2 when reached.", trial_seconds));
-  std::vector<double> lags, lag_values;
-  for (int lag = 0; lag <= kMaxLag; ++lag) {
-    if (lag_count[lag] == 0) continue;
-    lags.push_back(lag * kDt * 1000.0);
-    lag_values.push_back(lag_error[lag]);
+  std::vector<double> lag_ms, lag_values;
+  for (std::size_t lag = 0; lag < lags.error.size(); ++lag) {
+    if (!lags.error[lag]) continue;
+    lag_ms.push_back(static_cast<double>(lag) * kDt * 1000.0);
+    lag_values.push_back(*lags.error[lag]);
   }
   r.add_line_chart("Tip prediction against the tip seen later", {.label = "lag, ms"},
                    {.label = "mean error", .min = 0.0},
-                   {{.label = "|predicted - seen|", .x = lags, .y = lag_values}},
+                   {{.label = "|predicted - seen|", .x = lag_ms, .y = lag_values}},
                    "Paper: the best prediction was 150 ms ahead.");
   r.end_row();
   r.write(ctx.folder.file("report.html"));

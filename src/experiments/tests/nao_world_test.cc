@@ -49,3 +49,39 @@ TEST(NaoWorld, MedianAndMeanOfNothingAreNull) {
 
 }  // namespace
 }  // namespace ontogeny::experiments::nao_world
+
+namespace ontogeny::experiments::nao_world {
+namespace {
+
+TEST(NaoWorld, PredictionLagsFindTheShiftBetweenPredictionAndSighting) {
+  // The feature follows a sine; each prediction is where it will be 3 steps later. Lag 3 must
+  // match exactly and be the best; steps not counted, and frames that saw nothing, are skipped.
+  const int n = 200, shift = 3;
+  auto f = [](int t) {
+    Eigen::VectorXd v(2);
+    v << std::sin(0.1 * t), std::cos(0.07 * t);
+    return v;
+  };
+  std::vector<Eigen::VectorXd> predicted;
+  std::vector<bool> counted;
+  std::vector<std::optional<Eigen::VectorXd>> seen;
+  for (int t = 0; t < n; ++t) {
+    predicted.push_back(f(t + shift));
+    counted.push_back(t % 5 != 0);
+    seen.push_back(t % 7 == 0 ? std::nullopt : std::optional<Eigen::VectorXd>(f(t)));
+  }
+  const PredictionLags lags = prediction_lags(predicted, counted, seen, 6);
+  ASSERT_EQ(lags.error.size(), 7u);
+  EXPECT_EQ(lags.best_lag, shift);
+  EXPECT_NEAR(*lags.error[shift], 0.0, 1e-12);
+  EXPECT_GT(*lags.error[0], *lags.error[1]);
+  EXPECT_GT(*lags.error[6], *lags.error[5]);
+  // Nothing seen: no lag is best.
+  const PredictionLags blind =
+      prediction_lags(predicted, counted, std::vector<std::optional<Eigen::VectorXd>>(n), 6);
+  EXPECT_EQ(blind.best_lag, -1);
+  EXPECT_FALSE(blind.error[1].has_value());
+}
+
+}  // namespace
+}  // namespace ontogeny::experiments::nao_world
