@@ -351,16 +351,22 @@ SaccadeResult SaccadeLearner::saccade(const TargetLocator& locate) {
   out.after = *r;
   if (!options_.learn_online) return out;
   if (in_fovea(*r)) link_success(out.before, eye_made, out.neck_delta);
+  // The movement is itself a sample, as a babbling one: it shifted the target from x to r, so it
+  // would have centred a stimulus at x - r. This sample depends on no other field's value, so it
+  // corrects an error that all the central fields share (a common offset, learned under an early
+  // stage's blur and carried outwards): the refinement below cannot see one, because the
+  // correction read at the residual carries the same offset, and a saccade that halves the error
+  // never raised the used field's estimate.
+  const double residual = r->norm();
+  if (eye_made.norm() > 0.0) offer(retina_eye_, *x - *r, eye_made, residual);
   // The residual refines the field the eyes used: motor + the map's value at the residual is a
   // better value for x. A saccade that left more than half the error shows the value is poorer
   // than its estimate.
   const int f = retina_eye_.map().nearest(*x);
-  if (r->norm() > 0.5 * x->norm()) {
-    retina_eye_.raise_error(f, r->norm());
+  if (residual > 0.5 * x->norm()) {
+    retina_eye_.raise_error(f, residual);
   } else if (const auto correction = eye_motor(*r)) {
-    offer(retina_eye_, *x, eye_made + *correction, 0.2 * r->norm());
-  } else if (in_fovea(*r)) {
-    offer(retina_eye_, *x, eye_made, r->norm());
+    offer(retina_eye_, *x, eye_made + *correction, 0.2 * residual);
   }
   return out;
 }

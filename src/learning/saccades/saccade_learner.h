@@ -19,8 +19,9 @@
 // make (by the neck motor value of the same retina area). A stimulus in an unlearned area gets a
 // babbling movement instead. Every movement teaches: a stimulus seen at b before a movement m and
 // at a after it says that m would centre a stimulus at b - a, the more exactly the nearer a is to
-// the centre (|a| is the sample's error estimate, as in handeye's VisualSystem); a learned saccade
-// that leaves a residual r is corrected by the map's value at r.
+// the centre (|a| is the sample's error estimate, as in handeye's VisualSystem); learned saccades
+// teach so too, and a learned saccade that leaves a residual r is also corrected by the map's
+// value at r.
 //
 // Frames and units. The caller (a feature detector) supplies the target's pixel in an image of
 // known size, (0,0) the top-left corner, x right, y down. The learner works in "retina px":
