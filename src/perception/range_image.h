@@ -29,16 +29,13 @@
 #include <vector>
 
 #include "body/image.h"
+#include "body/range_frame.h"
 
 namespace ontogeny::perception {
 
-// One frame of a range camera: depth plus the two per-pixel channels a time-of-flight camera
-// also delivers. All three are width x height, row-major, top row first.
-struct RangeFrame {
-  body::DepthImage depth;         // metres along the optical axis; 0 (or non-finite): no reading
-  std::vector<float> confidence;  // [0, 1]; empty: every reading is trusted
-  std::vector<float> amplitude;   // brightness in [0, 1]; empty: no dark-pixel removal
-};
+// One frame of a range camera (body/range_frame.h: depth, confidence, amplitude). The type lives
+// in body/ so that sim/ can produce frames without depending on perception/.
+using RangeFrame = body::RangeFrame;
 
 struct RangeSegmentationOptions {
   // Confidence below this drops the pixel. The paper's threshold is "empirically selected"; 0.5

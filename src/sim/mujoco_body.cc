@@ -106,6 +106,12 @@ struct Sensor {
   int adr = -1;
 };
 
+struct Wrench {
+  std::string label;
+  int body = -1;
+  Eigen::Vector3d f_W, m_W, p_B;
+};
+
 struct ForceTorque {
   std::string name;
   int force_adr = -1, torque_adr = -1;
@@ -122,6 +128,7 @@ struct MujocoBody::Impl {
   std::vector<Camera> cameras;
   std::vector<Sensor> sensors;
   std::vector<ForceTorque> force_torques;
+  std::vector<Wrench> wrenches;
   std::unique_ptr<OffscreenRenderer> renderer;
   std::uint64_t steps = 0;
   int warnings_seen[mjNWARNING] = {};
@@ -168,6 +175,33 @@ struct MujocoBody::Impl {
     }
   }
 
+  // Writes the persistent wrenches into xfrc_applied (which they own entirely), from the current
+  // body poses (xpos, xmat, xipos).
+  void apply_wrenches() {
+    mju_zero(d->xfrc_applied, 6 * m->nbody);
+    for (const Wrench& w : wrenches) {
+      const Eigen::Map<const Eigen::Vector3d> p_WB(d->xpos + 3 * w.body);
+      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WB(d->xmat +
+                                                                                9 * w.body);
+      const Eigen::Map<const Eigen::Vector3d> p_WCom(d->xipos + 3 * w.body);
+      const Eigen::Vector3d p_W = p_WB + R_WB * w.p_B;
+      // xfrc_applied's torque is about the body's centre of mass.
+      const Eigen::Vector3d torque = w.m_W + (p_W - p_WCom).cross(w.f_W);
+      for (int k = 0; k < 3; ++k) {
+        d->xfrc_applied[6 * w.body + k] += w.f_W[k];
+        d->xfrc_applied[6 * w.body + 3 + k] += torque[k];
+      }
+    }
+  }
+
+  // Kinematics, then the wrenches at the new poses, then everything else.
+  void forward() {
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    apply_wrenches();
+    mj_forward(m, d);
+  }
+
   void reset_state() {
     mj_resetData(m, d);
     for (auto& g : groups) {
@@ -177,7 +211,7 @@ struct MujocoBody::Impl {
       g.rate.setZero();
     }
     apply_setpoints();
-    mj_forward(m, d);
+    forward();
     for (int i = 0; i < mjNWARNING; ++i) warnings_seen[i] = d->warning[i].number;
   }
 
@@ -453,21 +487,30 @@ body::ImageRGB MujocoBody::capture_rgb(std::string_view camera) {
 }
 
 body::DepthImage MujocoBody::capture_depth(std::string_view camera) {
+  body::DepthImage depth;
+  capture_rgb_depth(camera, nullptr, &depth);
+  return depth;
+}
+
+void MujocoBody::capture_rgb_depth(std::string_view camera, body::ImageRGB* rgb_out,
+                                   body::DepthImage* depth_out) {
   const Camera& c = impl_->find(impl_->cameras, camera, "camera");
   OffscreenRenderer& r = impl_->get_renderer();
-  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(c.spec.width) * c.spec.height * 3);
+  body::ImageRGB rgb(c.spec.width, c.spec.height);
   body::DepthImage depth;
   depth.width = c.spec.width;
   depth.height = c.spec.height;
   depth.metres.resize(static_cast<std::size_t>(c.spec.width) * c.spec.height);
-  r.render(impl_->m, impl_->d, c.id, c.spec.width, c.spec.height, rgb.data(), depth.metres.data());
+  r.render(impl_->m, impl_->d, c.id, c.spec.width, c.spec.height, rgb.pixels.data(),
+           depth.metres.data());
   // The depth buffer holds window z in [0,1], hyperbolic in distance; invert the perspective
   // projection: z = n / (1 - b (1 - n/f)). b = 1 is the far plane: nothing there.
   const double n = r.znear(), f = r.zfar();
   for (float& b : depth.metres) {
     b = b >= 1.0f ? 0.0f : static_cast<float>(n / (1.0 - b * (1.0 - n / f)));
   }
-  return depth;
+  if (rgb_out) *rgb_out = std::move(rgb);
+  if (depth_out) *depth_out = std::move(depth);
 }
 
 // --- touch ---------------------------------------------------------------------------------------
@@ -527,6 +570,7 @@ void MujocoBody::advance(double seconds) {
     }
     s.apply_setpoints();
     const double t_before = s.d->time;
+    if (!s.wrenches.empty()) s.apply_wrenches();
     mj_step2(s.m, s.d);
     mj_step1(s.m, s.d);
     ++s.steps;
@@ -547,7 +591,7 @@ void MujocoBody::set_mocap_position(std::string_view body_name, const Eigen::Vec
   if (!p_W.allFinite()) throw std::invalid_argument("set_mocap_position: non-finite position");
   for (int k = 0; k < 3; ++k) impl_->d->mocap_pos[3 * mocap + k] = p_W[k];
   // Recompute positions, contacts and sensors so readers and the next step see the new pose.
-  mj_forward(impl_->m, impl_->d);
+  impl_->forward();
 }
 
 Eigen::Vector3d MujocoBody::site_position(std::string_view site_name) const {
@@ -568,6 +612,140 @@ bool MujocoBody::in_contact(std::string_view geom_a, std::string_view geom_b) co
     if ((c.geom1 == a && c.geom2 == b) || (c.geom1 == b && c.geom2 == a)) return true;
   }
   return false;
+}
+
+std::vector<MujocoBody::Contact> MujocoBody::contacts() const {
+  const mjModel* m = impl_->m;
+  const mjData* d = impl_->d;
+  auto name = [&](mjtObj type, int id) {
+    const char* n = mj_id2name(m, type, id);
+    return std::string(n ? n : "");
+  };
+  std::vector<Contact> out;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    Contact k;
+    k.geom1 = name(mjOBJ_GEOM, c.geom1);
+    k.geom2 = name(mjOBJ_GEOM, c.geom2);
+    k.body1 = name(mjOBJ_BODY, m->geom_bodyid[c.geom1]);
+    k.body2 = name(mjOBJ_BODY, m->geom_bodyid[c.geom2]);
+    k.p_W = Eigen::Map<const Eigen::Vector3d>(c.pos);
+    mjtNum wrench[6];
+    mj_contactForce(m, d, i, wrench);
+    k.normal_force = std::max(0.0, static_cast<double>(wrench[0]));
+    out.push_back(std::move(k));
+  }
+  return out;
+}
+
+Eigen::Matrix3d MujocoBody::site_rotation(std::string_view site_name) const {
+  const int i = impl_->id(mjOBJ_SITE, site_name, "site");
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(impl_->d->site_xmat +
+                                                                        9 * i);
+}
+
+Eigen::MatrixXd MujocoBody::site_jacobian(std::string_view site_name,
+                                          std::string_view group) const {
+  const int i = impl_->id(mjOBJ_SITE, site_name, "site");
+  const Group& g = impl_->find(impl_->groups, group, "joint group");
+  const int nv = impl_->m->nv;
+  std::vector<mjtNum> jacp(3 * nv), jacr(3 * nv);
+  mj_jacSite(impl_->m, impl_->d, jacp.data(), jacr.data(), i);
+  Eigen::MatrixXd J(6, g.info.size());
+  for (int j = 0; j < g.info.size(); ++j) {
+    for (int k = 0; k < 3; ++k) {
+      J(k, j) = jacp[k * nv + g.dof_adr[j]];
+      J(3 + k, j) = jacr[k * nv + g.dof_adr[j]];
+    }
+  }
+  return J;
+}
+
+void MujocoBody::set_joint_positions(std::string_view group, const Eigen::VectorXd& q) {
+  Group& g = impl_->find(impl_->groups, group, "joint group");
+  check_command(g, q, "joint positions");
+  g.setpoint = q.cwiseMax(g.ctrl_lower).cwiseMin(g.ctrl_upper);
+  g.rate.setZero();
+  for (int j = 0; j < g.info.size(); ++j) {
+    impl_->d->qpos[g.qpos_adr[j]] = g.setpoint[j];
+    impl_->d->qvel[g.dof_adr[j]] = 0.0;
+  }
+  impl_->apply_setpoints();
+  impl_->forward();
+}
+
+namespace {
+int free_joint_of(const mjModel* m, int body, std::string_view name) {
+  const int j = m->body_jntadr[body];
+  if (j < 0 || m->jnt_type[j] != mjJNT_FREE) {
+    throw std::invalid_argument("body '" + std::string(name) + "' has no free joint");
+  }
+  return j;
+}
+}  // namespace
+
+Eigen::Isometry3d MujocoBody::free_body_pose(std::string_view body_name) const {
+  const int b = impl_->id(mjOBJ_BODY, body_name, "body");
+  const int adr = impl_->m->jnt_qposadr[free_joint_of(impl_->m, b, body_name)];
+  const mjtNum* q = impl_->d->qpos + adr;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(q[0], q[1], q[2]);
+  X.linear() = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+  return X;
+}
+
+void MujocoBody::set_free_body_pose(std::string_view body_name, const Eigen::Isometry3d& X_WB) {
+  const int b = impl_->id(mjOBJ_BODY, body_name, "body");
+  const int j = free_joint_of(impl_->m, b, body_name);
+  if (!X_WB.matrix().allFinite()) {
+    throw std::invalid_argument("set_free_body_pose: non-finite pose for '" +
+                                std::string(body_name) + "'");
+  }
+  mjtNum* q = impl_->d->qpos + impl_->m->jnt_qposadr[j];
+  const Eigen::Quaterniond r(X_WB.rotation());
+  const Eigen::Vector3d p = X_WB.translation();
+  q[0] = p.x();
+  q[1] = p.y();
+  q[2] = p.z();
+  q[3] = r.w();
+  q[4] = r.x();
+  q[5] = r.y();
+  q[6] = r.z();
+  for (int k = 0; k < 6; ++k) impl_->d->qvel[impl_->m->jnt_dofadr[j] + k] = 0.0;
+  impl_->forward();
+}
+
+double MujocoBody::subtree_mass(std::string_view body_name) const {
+  return impl_->m->body_subtreemass[impl_->id(mjOBJ_BODY, body_name, "body")];
+}
+
+Eigen::Vector3d MujocoBody::subtree_com(std::string_view body_name) const {
+  const int b = impl_->id(mjOBJ_BODY, body_name, "body");
+  return Eigen::Map<const Eigen::Vector3d>(impl_->d->subtree_com + 3 * b);
+}
+
+void MujocoBody::set_body_wrench(std::string_view label, std::string_view body_name,
+                                 const Eigen::Vector3d& f_W, const Eigen::Vector3d& m_W,
+                                 const Eigen::Vector3d& p_B) {
+  const int b = impl_->id(mjOBJ_BODY, body_name, "body");
+  if (!f_W.allFinite() || !m_W.allFinite() || !p_B.allFinite()) {
+    throw std::invalid_argument("set_body_wrench '" + std::string(label) +
+                                "': non-finite force, moment or point");
+  }
+  Wrench w{std::string(label), b, f_W, m_W, p_B};
+  auto it = std::find_if(impl_->wrenches.begin(), impl_->wrenches.end(),
+                         [&](const Wrench& x) { return x.label == label; });
+  if (it == impl_->wrenches.end()) {
+    impl_->wrenches.push_back(std::move(w));
+  } else {
+    *it = std::move(w);
+  }
+  impl_->forward();
+}
+
+void MujocoBody::clear_body_wrench(std::string_view label) {
+  std::erase_if(impl_->wrenches, [&](const Wrench& x) { return x.label == label; });
+  impl_->forward();
 }
 
 std::optional<Eigen::Vector2d> MujocoBody::project_to_pixels(std::string_view camera,

@@ -6,6 +6,7 @@
 // (for the hand-eye platform: z up, table top at z = 0).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -105,6 +106,42 @@ class MujocoBody final : public body::Body {
   Eigen::Vector3d body_position(std::string_view body_name) const;
   // True if the current contact list holds a contact between the two named geoms.
   bool in_contact(std::string_view geom_a, std::string_view geom_b) const;
+  // One contact of the current contact list: the two geoms (names, "" for an unnamed geom), their
+  // bodies, the contact point p_W and the normal force, newtons (>= 0).
+  struct Contact {
+    std::string geom1, geom2;
+    std::string body1, body2;
+    Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+    double normal_force = 0.0;
+  };
+  std::vector<Contact> contacts() const;
+  // A site's orientation: its axes as the columns of R_WS.
+  Eigen::Matrix3d site_rotation(std::string_view site_name) const;
+  // The site's Jacobian with respect to the joints of `group`, in the world frame: rows 0-2
+  // d p_W / d q, rows 3-5 the angular velocity per joint rate. 6 x group size.
+  Eigen::MatrixXd site_jacobian(std::string_view site_name, std::string_view group) const;
+  // Teleports the joints of `group` to q (clamped to the limits) with zero velocity, sets their
+  // servo set-points there, and updates kinematics at once (mj_forward). For scripted setup (a
+  // scan posture, a test), not for control. Throws std::invalid_argument on a wrong size.
+  void set_joint_positions(std::string_view group, const Eigen::VectorXd& q);
+  // The pose of a body with a free joint (an object): position and orientation in the world.
+  // Throws std::invalid_argument if the body has no free joint as its first joint.
+  Eigen::Isometry3d free_body_pose(std::string_view body_name) const;
+  // Moves a free body to X_WB with zero velocity; kinematics, contacts and sensors are updated.
+  void set_free_body_pose(std::string_view body_name, const Eigen::Isometry3d& X_WB);
+  // The total mass of a body and its descendants, kg, and their centre of mass, world frame.
+  double subtree_mass(std::string_view body_name) const;
+  Eigen::Vector3d subtree_com(std::string_view body_name) const;
+  // An external wrench that persists across steps until replaced or cleared, under `label` (one
+  // wrench per label; e.g. "cable", "caregiver"). Before every physics step the force f_W (N,
+  // world frame) acts at the body-fixed point p_B (m, body frame) and the moment m_W (N m, world
+  // frame) is added; all labels on a body sum (MuJoCo's xfrc_applied). reset() keeps them.
+  void set_body_wrench(std::string_view label, std::string_view body_name,
+                       const Eigen::Vector3d& f_W, const Eigen::Vector3d& m_W,
+                       const Eigen::Vector3d& p_B = Eigen::Vector3d::Zero());
+  void clear_body_wrench(std::string_view label);
+  // One render that yields both the RGB image and the metric depth of capture_depth().
+  void capture_rgb_depth(std::string_view camera, body::ImageRGB* rgb, body::DepthImage* depth);
   // Where p_W appears in capture_rgb(camera), pixels (top-left origin, y down, convention as in
   // camera_intrinsics); nullopt if p_W is not in front of the camera. May lie outside the image.
   std::optional<Eigen::Vector2d> project_to_pixels(std::string_view camera,
