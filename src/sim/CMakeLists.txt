@@ -7,7 +7,10 @@ ontogeny_library(ontogeny_sim
     model_template.cc
     mujoco_body.cc
     nao_platform.cc
+    object_file.cc
     offscreen_renderer.cc
+    range_camera.cc
+    scaffolding_platform.cc
     scripted_person.cc
   PUBLIC_LIBS ontogeny_body
   # libEGL is dlopen'ed only when ONTOGENY_GL=egl (see offscreen_renderer.cc): linking it would

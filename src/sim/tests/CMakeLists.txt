@@ -5,5 +5,6 @@ ontogeny_test(sim_tests
     model_template_test.cc
     mujoco_body_test.cc
     nao_platform_test.cc
+    scaffolding_platform_test.cc
     scripted_person_test.cc
   LIBS ontogeny_sim ontogeny_sim_testing)
