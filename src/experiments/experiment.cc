@@ -8,6 +8,7 @@
 #include "experiments/handeye/handeye_experiment.h"
 #include "experiments/pas/pas_arm_experiment.h"
 #include "experiments/pas/pas_head_experiment.h"
+#include "experiments/saccades/saccades_experiment.h"
 #include "report/report.h"
 
 #ifndef ONTOGENY_VERSION
@@ -21,6 +22,7 @@ std::vector<std::unique_ptr<Experiment>> all_experiments() {
   out.push_back(std::make_unique<HandEyeExperiment>());
   out.push_back(std::make_unique<PasHeadExperiment>());
   out.push_back(std::make_unique<PasArmExperiment>());
+  out.push_back(std::make_unique<SaccadesExperiment>());
   return out;
 }
 
