@@ -56,16 +56,21 @@
                       finger presses with ~5-10 N, enough to hold a 0.3 kg mug by friction.
   Masses: upper arm 2.0 kg, forearm 1.5, wrist 0.4, hand (sensor housing, palm, fingers) 1.05 kg.
 
-  Contacts: only the hand touches (palm and fingers: contype 1, conaffinity 0; condim 4 with
-  torsional friction, friction 1.2), the table (contype 0, conaffinity 1) and objects (contype 1,
-  conaffinity 1: they rest on the table and each other); the arm and the bar never collide.
-  Elliptic friction cones with impratio 4 keep grasped objects from creeping.
+  Contacts: only the hand touches (palm and fingers: contype 1, conaffinity 0; condim 6 with
+  torsional and rolling friction, friction 1.5, stiffer contacts solref 0.01), the table (contype
+  0, conaffinity 1) and objects (contype 1, conaffinity 1: they rest on the table and each other);
+  the arm and the bar never collide. Elliptic friction cones with impratio 10 and 4 no-slip
+  iterations keep grasped objects from creeping (without them a held mug crept ~7 mm/s in the
+  hand; with them < 2.5 mm in the test's 1 s hold).
+  The palm is 0.08 m across (fingers at +-0.03 m with 9 mm capsules) and the thumb's base sits at
+  its edge: a wider palm touched the table in a side grasp of a 0.1 m mug while the thumb closed
+  over the rim, so that the grasp held only within a millimetre or two of one height.
   Colours: table black (the SR-4000's range readings on black are noisy, Sec. II-C), robot light
   grey, floor mid grey; objects choose their own (default white).
 -->
 <mujoco model="scaffolding_platform">
   <compiler angle="degree" inertiafromgeom="auto"/>
-  <option timestep="${timestep}" gravity="0 0 -9.81" cone="elliptic" impratio="4"/>
+  <option timestep="${timestep}" gravity="0 0 -9.81" cone="elliptic" impratio="10" noslip_iterations="4"/>
   <size nconmax="400" njmax="1500"/>
   <statistic extent="2" center="0.4 0 0.9"/>
 
@@ -107,13 +112,14 @@
     </default>
     <default class="finger">
       <joint type="hinge" limited="true" damping="0.05" armature="0.002"/>
-      <geom type="capsule" size="0.009" contype="1" conaffinity="0" condim="4"
-            friction="1.2 0.02 0.001" material="hand" mass="0.03"/>
+      <geom type="capsule" size="0.009" contype="1" conaffinity="0" condim="6"
+            friction="1.5 0.02 0.002" material="hand" mass="0.03" solref="0.01 1"
+            solimp="0.9 0.95 0.002"/>
       <position kp="1.2" forcelimited="true" forcerange="-0.5 0.5"/>
     </default>
     <default class="palm">
-      <geom type="box" contype="1" conaffinity="0" condim="4" friction="1.2 0.02 0.001"
-            material="hand"/>
+      <geom type="box" contype="1" conaffinity="0" condim="6" friction="1.5 0.02 0.002"
+            solref="0.01 1" material="hand"/>
     </default>
     <default class="object">
       <geom contype="1" conaffinity="1" condim="4" friction="1 0.01 0.001" material="object"
@@ -162,7 +168,7 @@
                     <site name="wrist_ft" xyaxes="0 1 0 1 0 0"/>
                     <geom name="ft_housing" type="cylinder" fromto="0 0 0.01 0 0 -0.01"
                           size="0.04" material="joint" mass="0.15"/>
-                    <geom name="palm" class="palm" pos="0 0 -0.065" size="0.016 0.046 0.055"
+                    <geom name="palm" class="palm" pos="0 0 -0.065" size="0.016 0.04 0.055"
                           mass="0.5"/>
                     <site name="palm_centre" pos="0.016 0 -0.075"/>
                     <body name="index_base" pos="0 -0.03 -0.12">
@@ -214,7 +220,7 @@
                       </body>
                     </body>
                     <!-- Thumb: base beside the palm near the wrist, on the robot's right. -->
-                    <body name="thumb_base" pos="0.005 -0.046 -0.04">
+                    <body name="thumb_base" pos="0.005 -0.04 -0.04">
                       <joint name="thumb_opposition" class="finger" axis="0 0 1" range="0 100"/>
                       <geom name="thumb_meta" class="finger" fromto="0 0 0 0 -0.021 -0.021"/>
                       <body name="thumb_prox_link" pos="0 -0.021 -0.021" euler="-45 0 0">

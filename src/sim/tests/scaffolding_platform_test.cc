@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iostream>
 #include <random>
+#include <sstream>
 
 #include "sim/model_template.h"
 #include "sim/testing/conformance.h"
@@ -190,14 +191,16 @@ Eigen::VectorXd solve_arm(MujocoBody& body, const Eigen::Vector3d& p, const Eige
 
 struct LiftResult {
   double rise = 0.0;         // m, object height gained
-  double slip = 0.0;         // m, object drift relative to the palm during the hold
+  double slip = 0.0;         // m, object drift in the hand's frame during the hold
   double load_change = 0.0;  // N, the sensor's force magnitude gained
   int contacts = 0;          // hand-object contacts when closed
 };
 
 // Side power grasp: the hand horizontal pointing +x, palm facing the mug's side (+y), thumb up;
 // the mug is set beside the palm, the fingers close around its body, the arm lifts 0.15 m.
-LiftResult grasp_and_lift(const std::string& object, double yaw_deg, double timestep) {
+LiftResult grasp_and_lift(const std::string& object, double yaw_deg, double timestep,
+                          const Eigen::Vector3d& offset = Eigen::Vector3d::Zero(),
+                          double tilt_deg = 0.0) {
   ScaffoldingPlatformParams p;
   p.timestep = timestep;
   const Eigen::Vector3d mug_at(0.55, 0.0, kTableTop);
@@ -210,12 +213,13 @@ LiftResult grasp_and_lift(const std::string& object, double yaw_deg, double time
   R.col(0) = -Eigen::Vector3d::UnitZ();
   R.col(1) = Eigen::Vector3d::UnitY();
   R.col(2) = Eigen::Vector3d::UnitX();
+  R = Eigen::AngleAxisd(tilt_deg * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix() * R;
   const double radius = object == "mug_large" ? 0.047 : 0.04;
   const double height = object == "mug_large" ? 0.115 : 0.1;
   // The palm is 0.092 m across with the thumb on top: its centre 0.05 m below the rim, so the
   // thumb closes on the mug's side rather than over the rim (which pins the mug to the table).
   const Eigen::Vector3d palm =
-      mug_at + Eigen::Vector3d(-0.03, -(radius + 0.006), std::max(0.05, height - 0.05));
+      mug_at + Eigen::Vector3d(-0.03, -(radius + 0.006), std::max(0.05, height - 0.05)) + offset;
   const Eigen::VectorXd seed = deg({40, 0, 0, -50, 0, 0, 90});
   const Eigen::VectorXd q_lift = solve_arm(*body, palm + Eigen::Vector3d(0, 0, 0.15), R, seed);
   const Eigen::VectorXd q_grasp = solve_arm(*body, palm, R, q_lift);
@@ -262,10 +266,12 @@ LiftResult grasp_and_lift(const std::string& object, double yaw_deg, double time
   }
   body->advance(0.2);
   const Eigen::Vector3d rel0 =
-      body->free_body_pose(model.name).translation() - body->site_position(n::kPalmSite);
+      body->site_rotation(n::kWristFtSite).transpose() *
+      (body->free_body_pose(model.name).translation() - body->site_position(n::kPalmSite));
   body->advance(1.0);
   const Eigen::Vector3d rel1 =
-      body->free_body_pose(model.name).translation() - body->site_position(n::kPalmSite);
+      body->site_rotation(n::kWristFtSite).transpose() *
+      (body->free_body_pose(model.name).translation() - body->site_position(n::kPalmSite));
   out.rise = body->free_body_pose(model.name).translation().z() - z0;
   out.slip = (rel1 - rel0).norm();
   out.load_change = vertical_load() - load_before;
@@ -273,6 +279,12 @@ LiftResult grasp_and_lift(const std::string& object, double yaw_deg, double time
     for (const auto& c : hand_object_contacts(*body, model.name)) {
       std::cout << "  contact " << c.geom1 << " - " << c.geom2 << " " << c.normal_force << " N\n";
     }
+    for (const auto& c : body->contacts()) {
+      std::cout << "  after " << c.geom1 << " - " << c.geom2 << " " << c.normal_force << " N\n";
+    }
+    std::cout << "  mug " << body->free_body_pose(model.name).translation().transpose() << " up "
+              << body->free_body_pose(model.name).linear().col(2).transpose() << " palm "
+              << body->site_position(n::kPalmSite).transpose() << "\n";
   }
   return out;
 }
@@ -284,17 +296,27 @@ constexpr double kMaxSlip = 0.01;     // m in the 1 s hold
 TEST(ScaffoldingGrasp, ClosingAroundTheMugAndLiftingRaisesIt) {
   // mug_small (0.085 m tall) is lower than this hand is wide: the side grasp puts the thumb over
   // its rim; it needs another grasp (the handle, or a tilted hand), not tested here.
+  // The grasp must not hinge on millimetres: the palm is placed off the nominal point by up to
+  // 5 mm along each axis (x along the fingers, y away from the mug, z up).
+  const std::vector<Eigen::Vector3d> offsets = {{0, 0, 0},     {0, 0, 0.005},  {0, 0, -0.005},
+                                                {0.005, 0, 0}, {-0.005, 0, 0}, {0, -0.003, 0},
+                                                {0, 0, 0.01}};
   for (const char* object : {"mug_medium", "mug_large"}) {
     for (double timestep : {0.002, 0.001}) {
-      SCOPED_TRACE(std::string(object) + " dt " + std::to_string(timestep));
-      const LiftResult r = grasp_and_lift(object, 90.0, timestep);
-      std::cout << "[grasp] " << object << " dt=" << timestep << " contacts=" << r.contacts
-                << " rise=" << r.rise << " m (arm lift " << kLiftHeight << ") slip=" << r.slip
-                << " m load change=" << r.load_change << " N\n";
-      EXPECT_GE(r.contacts, 3);
-      EXPECT_GT(r.rise, kMinRise);
-      EXPECT_LT(r.slip, kMaxSlip);
-      EXPECT_GT(r.load_change, 1.0);  // N: a 0.15-0.4 kg mug
+      for (const Eigen::Vector3d& offset : offsets) {
+        if (timestep == 0.001 && offset.norm() > 0) continue;  // offsets at the default dt
+        std::ostringstream trace;
+        trace << object << " dt " << timestep << " offset " << offset.transpose();
+        SCOPED_TRACE(trace.str());
+        const LiftResult r = grasp_and_lift(object, 90.0, timestep, offset);
+        std::cout << "[grasp] " << trace.str() << " contacts=" << r.contacts << " rise=" << r.rise
+                  << " m (arm lift " << kLiftHeight << ") slip=" << r.slip
+                  << " m load change=" << r.load_change << " N\n";
+        EXPECT_GE(r.contacts, 3);
+        EXPECT_GT(r.rise, kMinRise);
+        EXPECT_LT(r.slip, kMaxSlip);
+        EXPECT_GT(r.load_change, 1.0);  // N: a 0.15-0.4 kg mug
+      }
     }
   }
 }
