@@ -9,6 +9,7 @@
 #include "experiments/pas/pas_arm_experiment.h"
 #include "experiments/pas/pas_head_experiment.h"
 #include "experiments/saccades/saccades_experiment.h"
+#include "experiments/scaffolding/scaffolding_experiment.h"
 #include "report/report.h"
 
 #ifndef ONTOGENY_VERSION
@@ -23,6 +24,7 @@ std::vector<std::unique_ptr<Experiment>> all_experiments() {
   out.push_back(std::make_unique<PasHeadExperiment>());
   out.push_back(std::make_unique<PasArmExperiment>());
   out.push_back(std::make_unique<SaccadesExperiment>());
+  out.push_back(std::make_unique<ScaffoldingExperiment>());
   return out;
 }
 
