@@ -13,6 +13,7 @@ ontogeny_library(ontogeny_experiments
     saccades/saccades_results.cc
     saccades/saccades_world.cc
     scaffolding/scaffolding_experiment.cc
+    scaffolding/scaffolding_trial.cc
   PUBLIC_LIBS ontogeny_core
   PRIVATE_LIBS ontogeny_learning ontogeny_sim ontogeny_perception ontogeny_report fmt::fmt)
 target_compile_definitions(ontogeny_experiments PRIVATE ONTOGENY_VERSION="${PROJECT_VERSION}")

@@ -604,6 +604,23 @@ Eigen::Vector3d MujocoBody::body_position(std::string_view body_name) const {
   return Eigen::Map<const Eigen::Vector3d>(impl_->d->xpos + 3 * i);
 }
 
+Eigen::Vector3d MujocoBody::geom_position(std::string_view geom_name) const {
+  const int i = impl_->id(mjOBJ_GEOM, geom_name, "geom");
+  return Eigen::Map<const Eigen::Vector3d>(impl_->d->geom_xpos + 3 * i);
+}
+
+std::optional<std::string> MujocoBody::ray_geom(const Eigen::Vector3d& p_W,
+                                                const Eigen::Vector3d& dir_W) const {
+  const mjtNum pnt[3] = {p_W.x(), p_W.y(), p_W.z()};
+  const mjtNum vec[3] = {dir_W.x(), dir_W.y(), dir_W.z()};
+  int geom = -1;
+  if (mj_ray(impl_->m, impl_->d, pnt, vec, nullptr, 1, -1, &geom) < 0 || geom < 0) {
+    return std::nullopt;
+  }
+  const char* name = mj_id2name(impl_->m, mjOBJ_GEOM, geom);
+  return std::string(name ? name : "");
+}
+
 bool MujocoBody::in_contact(std::string_view geom_a, std::string_view geom_b) const {
   const int a = impl_->id(mjOBJ_GEOM, geom_a, "geom");
   const int b = impl_->id(mjOBJ_GEOM, geom_b, "geom");

@@ -104,6 +104,13 @@ class MujocoBody final : public body::Body {
   void set_mocap_position(std::string_view body_name, const Eigen::Vector3d& p_W);
   Eigen::Vector3d site_position(std::string_view site_name) const;
   Eigen::Vector3d body_position(std::string_view body_name) const;
+  // A geom's centre, world frame (ground truth for scripted actors and scoring).
+  Eigen::Vector3d geom_position(std::string_view geom_name) const;
+  // The name of the first geom the ray from p_W along dir_W hits ("" for an unnamed geom), or
+  // nullopt if it hits nothing (MuJoCo's mj_ray over every geom group; site and camera geometry
+  // are not geoms). For scoring: which geom a range pixel sees.
+  std::optional<std::string> ray_geom(const Eigen::Vector3d& p_W,
+                                      const Eigen::Vector3d& dir_W) const;
   // True if the current contact list holds a contact between the two named geoms.
   bool in_contact(std::string_view geom_a, std::string_view geom_b) const;
   // One contact of the current contact list: the two geoms (names, "" for an unnamed geom), their

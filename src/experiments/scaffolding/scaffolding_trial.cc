@@ -1,0 +1,389 @@
+#include "experiments/scaffolding/scaffolding_trial.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "body/body.h"
+#include "sim/scaffolding_platform.h"
+
+namespace ontogeny::experiments::scaffolding {
+
+namespace n = sim::scaffolding_names;
+namespace gc = learning::scaffolding;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// The side-grasp hand frame whose palm normal h_y is `normal` (horizontal): fingers h_z =
+// h_y x z, thumb up (h_x = h_y x h_z points down). With normal +y: fingers +x, the posture of the
+// platform's grasp test.
+Eigen::Matrix3d hand_facing(const Eigen::Vector3d& normal) {
+  Eigen::Matrix3d R;
+  R.col(1) = normal.normalized();
+  R.col(2) = R.col(1).cross(Eigen::Vector3d::UnitZ()).normalized();
+  R.col(0) = R.col(1).cross(R.col(2));
+  return R;
+}
+
+// Rotation vector taking R to R_goal (world frame), small-angle form.
+Eigen::Vector3d orientation_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_goal) {
+  return 0.5 * (R.col(0).cross(R_goal.col(0)) + R.col(1).cross(R_goal.col(1)) +
+                R.col(2).cross(R_goal.col(2)));
+}
+
+Eigen::Vector3d clip(const Eigen::Vector3d& v, double max) {
+  const double norm = v.norm();
+  return norm > max ? Eigen::Vector3d(v * (max / norm)) : v;
+}
+
+// Soft deadband: readings below `band` are zero, larger ones lose `band` of their magnitude.
+Eigen::Vector3d deadband(const Eigen::Vector3d& v, double band) {
+  const double norm = v.norm();
+  return norm <= band ? Eigen::Vector3d::Zero() : Eigen::Vector3d(v * (1.0 - band / norm));
+}
+
+// One damped-least-squares step of the palm towards p_goal and the hand towards R_goal.
+Eigen::VectorXd reach_step(const sim::MujocoBody& body, const Eigen::Vector3d& p_goal,
+                           const Eigen::Matrix3d& R_goal, double max_move, double max_turn) {
+  Eigen::Matrix<double, 6, 1> e;
+  e.head<3>() = clip(p_goal - body.site_position(n::kPalmSite), max_move);
+  e.tail<3>() = clip(orientation_error(body.site_rotation(n::kWristFtSite), R_goal), max_turn);
+  const Eigen::MatrixXd J = body.site_jacobian(n::kPalmSite, n::kArm);
+  const Eigen::MatrixXd A = J * J.transpose() + 1e-3 * Eigen::MatrixXd::Identity(6, 6);
+  return J.transpose() * A.ldlt().solve(e);
+}
+
+// Scripted setup: teleports the arm so that the palm is at p with the hand at R.
+// Returns the arm's set-points there.
+Eigen::VectorXd place_arm(sim::MujocoBody& body, const Eigen::Vector3d& p,
+                          const Eigen::Matrix3d& R) {
+  Eigen::VectorXd q(7);
+  q << 40, 0, 0, -50, 0, 0, 90;
+  q *= kDeg;
+  for (int it = 0; it < 300; ++it) {
+    body.set_joint_positions(n::kArm, q);
+    q = body.joint_positions(n::kArm);
+    const Eigen::VectorXd dq = reach_step(body, p, R, 0.05, 0.2);
+    if (dq.norm() < 1e-7) break;
+    q += dq;
+  }
+  body.set_joint_positions(n::kArm, q);
+  return body.joint_positions(n::kArm);
+}
+
+Eigen::VectorXd clamp_to_limits(const sim::MujocoBody& body, Eigen::VectorXd q) {
+  const auto& info = body.joint_group(n::kArm);
+  return q.cwiseMax(info.lower).cwiseMin(info.upper);
+}
+
+// The closed hand: thumb in opposition and curled, fingers curled (the grasp test's posture).
+Eigen::VectorXd closed_hand() {
+  Eigen::VectorXd q(16);
+  q << 90, 10, 50, 50, 0, 90, 95, 0, 90, 95, 0, 90, 95, 0, 90, 95;
+  return q * kDeg;
+}
+
+struct Perceived {
+  body::RangeFrame frame;
+  perception::RangeSegmentation seg;
+  int object = -1;  // index into seg.objects, -1: not seen
+};
+
+// The object is the largest segment whose centroid is clear of the hand (the robot knows where
+// its hand is from its kinematics).
+Perceived perceive(sim::MujocoBody& body, const Eigen::Isometry3d& X_RC,
+                   const perception::RangeSegmentationOptions& options, std::mt19937_64& rng) {
+  Perceived out;
+  out.frame = sim::capture_range(body, n::kRangeCamera, sim::RangeCameraOptions{}, rng);
+  out.seg = perception::segment_range_image(out.frame, body.camera_intrinsics(n::kRangeCamera),
+                                            X_RC, options);
+  const Eigen::Vector3d palm = body.site_position(n::kPalmSite);
+  for (std::size_t i = 0; i < out.seg.objects.size(); ++i) {
+    if ((out.seg.objects[i].centroid_R - palm).norm() > 0.15) {
+      out.object = static_cast<int>(i);
+      break;
+    }
+  }
+  return out;
+}
+
+// The sensor's gravity-compensated vertical load, N (positive: the hand is pulled down, so the
+// wrist holds it up harder).
+double vertical_load(const sim::MujocoBody& body, const gc::GravityModel& gravity) {
+  const body::ForceTorqueReading r = body.force_torque(n::kWristForceTorque);
+  return (r.R_BS * gravity.external_force(r.R_BS, r.force)).z();
+}
+
+}  // namespace
+
+Eigen::Isometry3d range_camera_pose() {
+  const sim::ScaffoldingPlatformParams p;
+  const Eigen::Vector3d forward = (p.camera_target - p.camera_position).normalized();
+  const Eigen::Vector3d x = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear().col(0) = x;
+  X.linear().col(1) = -x.cross(forward);
+  X.linear().col(2) = forward;
+  X.translation() = p.camera_position;
+  return X;
+}
+
+body::ImageRGB draw_range(const body::RangeFrame& frame, const std::vector<Eigen::Vector2i>& red,
+                          const std::vector<Eigen::Vector2i>& yellow) {
+  const int w = frame.depth.width, h = frame.depth.height;
+  body::ImageRGB img(w, h);
+  float lo = 1e9f, hi = 0.0f;
+  for (float d : frame.depth.metres) {
+    if (d > 0.0f && std::isfinite(d)) lo = std::min(lo, d), hi = std::max(hi, d);
+  }
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const float d = frame.depth.metres[static_cast<std::size_t>(v) * w + u];
+      const double g = d > 0.0f && hi > lo ? 230.0 * (hi - d) / (hi - lo) + 20.0 : 0.0;
+      std::uint8_t* px = img.at(u, v);
+      px[0] = px[1] = px[2] = static_cast<std::uint8_t>(std::clamp(g, 0.0, 255.0));
+    }
+  }
+  for (const auto& p : red) {
+    std::uint8_t* px = img.at(p.x(), p.y());
+    px[0] = 220, px[1] = 30, px[2] = 30;
+  }
+  for (const auto& p : yellow) {
+    std::uint8_t* px = img.at(p.x(), p.y());
+    px[0] = 250, px[1] = 220, px[2] = 0;
+  }
+  return img;
+}
+
+TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
+                      const gc::GravityModel& gravity, std::mt19937_64& rng) {
+  TrialResult out;
+  sim::ScaffoldingPlatformParams params;
+  params.objects = {{*setup.object, setup.at, setup.yaw_deg}};
+  auto body = sim::make_scaffolding_platform(params);
+  const std::string& name = setup.object->name;
+  const double dt = body->control_period();
+  const Eigen::Isometry3d X_RC = range_camera_pose();
+  const Eigen::Matrix3d R0 = hand_facing(Eigen::Vector3d::UnitY());  // the fixed orientation
+  // Draws of the caregiver, made whether or not it guides, so that a trial's perception noise
+  // does not depend on the condition.
+  std::normal_distribution<double> aim(0.0, o.caregiver.aim_noise);
+  std::normal_distribution<double> aim_deg(0.0, o.caregiver.aim_noise_deg);
+  const Eigen::Vector3d aim_offset(aim(rng), aim(rng), aim(rng));
+  const double aim_turn = aim_deg(rng) * kDeg;
+  std::bernoulli_distribution helps(o.caregiver.help_probability);
+  std::mt19937_64 care_rng(rng());
+
+  try {
+    // Start: the hand open, back and above the table's front, clear of the camera's view of the
+    // object; a moment for the object to settle.
+    const Eigen::VectorXd q_start =
+        place_arm(*body, setup.at + Eigen::Vector3d(-0.25, -0.15, 0.2), R0);
+    body->advance(0.3);
+    const Perceived before = perceive(*body, X_RC, o.segmentation, rng);
+    if (before.object < 0) {
+      out.note = "not seen";
+      out.sim_seconds = body->time();
+      return out;
+    }
+    out.seen = true;
+    const perception::ObjectCloud& cloud = before.seg.objects[before.object];
+    out.points = cloud.points_R;
+    out.centroid = cloud.centroid_R;
+    // Ground truth per pixel: the geom its ray meets first.
+    const std::set<std::string> handles(setup.object->handle_geoms.begin(),
+                                        setup.object->handle_geoms.end());
+    const auto cam = body->camera_intrinsics(n::kRangeCamera);
+    for (const Eigen::Vector2i& px : cloud.pixels) {
+      const Eigen::Vector3d ray_C((px.x() + 0.5 - cam.cx) / cam.fx,
+                                  (px.y() + 0.5 - cam.cy) / cam.fy, 1.0);
+      const auto geom = body->ray_geom(X_RC.translation(), X_RC.linear() * ray_C);
+      out.true_handle.push_back(geom && handles.count(*geom) > 0);
+    }
+    if (setup.perceive_only) {
+      out.before = draw_range(before.frame, cloud.pixels, {});
+      out.sim_seconds = body->time();
+      return out;
+    }
+    const double load_before = vertical_load(*body, gravity);
+    const double z0 = body->free_body_pose(name).translation().z();
+
+    // The caregiver's target: the palm outside the handle's bar, the fingers along it.
+    Eigen::Vector3d p_care = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d R_care = R0;
+    if (setup.object->has_handle()) {
+      Eigen::Vector3d bar = Eigen::Vector3d::Zero();
+      for (const auto& g : setup.object->handle_geoms) bar += body->geom_position(g);
+      bar /= static_cast<double>(setup.object->handle_geoms.size());
+      Eigen::Vector3d d = bar - body->free_body_pose(name).translation();
+      d.z() = 0.0;
+      d = Eigen::AngleAxisd(aim_turn, Eigen::Vector3d::UnitZ()) * d.normalized();
+      R_care = hand_facing(-d);
+      p_care = bar + o.caregiver.grasp_out * d - o.caregiver.grasp_back * R_care.col(2) +
+               Eigen::Vector3d(0, 0, o.caregiver.grasp_height) + aim_offset;
+    }
+    const bool guided = setup.guided && setup.object->has_handle();
+
+    // The reach (or a replayed trajectory) until the first touch.
+    gc::FirstTouchDetector touch(o.touch);
+    Eigen::VectorXd q_cmd = q_start;  // the servos' set-points (the arm sags a little below)
+    // The default reach: a smooth straight path of the palm from where it is to the object's
+    // centre in path_seconds, then a wait; guidance shifts the whole path (p_shift) and turns
+    // the hand (R_goal), and the shift stays when the caregiver lets go.
+    const Eigen::Vector3d p_start = body->site_position(n::kPalmSite);
+    Eigen::Vector3d p_shift = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d R_goal = R0;
+    const int reach_steps = static_cast<int>(std::lround(o.reach_seconds / dt));
+    const bool replay = setup.replay != nullptr;
+    const int steps = replay ? setup.replay_close_step : reach_steps;
+    bool helping = false;
+    int window = -1;
+    Eigen::Vector3d f_ext = Eigen::Vector3d::Zero(), m_ext = Eigen::Vector3d::Zero();
+    for (int k = 0; k < steps; ++k) {
+      const double t = k * dt;
+      if (guided) {
+        const int w = static_cast<int>(t / o.caregiver.help_window);
+        if (w != window) window = w, helping = helps(care_rng);
+        if (helping) {
+          const Eigen::Vector3d f =
+              clip(o.caregiver.force_gain * (p_care - body->site_position(n::kPalmSite)),
+                   o.caregiver.max_force);
+          const Eigen::Vector3d m =
+              clip(o.caregiver.moment_gain *
+                       orientation_error(body->site_rotation(n::kWristFtSite), R_care),
+                   o.caregiver.max_moment);
+          sim::set_caregiver_wrench(*body, f, m);
+        } else {
+          sim::clear_caregiver_wrench(*body);
+        }
+      }
+      if (replay) {
+        q_cmd = (*setup.replay)[static_cast<std::size_t>(k)];
+      } else {
+        // The robot: its own reach plus what the compensated sensor reading asks for.
+        const body::ForceTorqueReading r = body->force_torque(n::kWristForceTorque);
+        // MuJoCo's sensor reads the wrist's force on the hand: a push on the hand reads as its
+        // opposite, so the applied force and moment are minus the compensated reading.
+        const Eigen::Vector3d f_raw = -gravity.external_force(r.R_BS, r.force);
+        const Eigen::Vector3d m_raw = -gravity.external_moment(r.R_BS, r.moment);
+        // A low-pass filter: the arm's own accelerations load the sensor too, and following
+        // them would feed back into more acceleration.
+        const double alpha = std::min(1.0, dt / o.filter_seconds);
+        if (k == 0) f_ext = f_raw, m_ext = m_raw;
+        f_ext += alpha * (f_raw - f_ext);
+        m_ext += alpha * (m_raw - m_ext);
+        if (f_ext.norm() > o.safety_force) {
+          q_cmd = body->joint_positions(n::kArm);
+          body->command_positions(n::kArm, q_cmd);
+          sim::clear_caregiver_wrench(*body);
+          out.aborted = true;
+          out.note = "caregiver force beyond the safety limit";
+          break;
+        }
+        const gc::HandMotion motion = gc::hand_motion(
+            r.R_BS, deadband(f_ext, o.force_deadband),
+            deadband(m_ext, o.moment_deadband), o.gains);
+        const Eigen::MatrixXd J = body->site_jacobian(n::kWristFtSite, n::kArm);
+        Eigen::MatrixXd J_hz(3, J.cols());
+        for (int j = 0; j < J.cols(); ++j) {
+          J_hz.col(j) = J.block<3, 1>(3, j).cross(r.R_BS.col(2));
+        }
+        q_cmd += gc::joint_step(J.topRows(3), J_hz, motion, o.gains);
+        p_shift += motion.dp;
+        R_goal = R_goal * gc::rotation_xyz(motion.dtheta);
+        const double tau = std::min(1.0, t / o.path_seconds);
+        const Eigen::Vector3d p_goal =
+            p_start + (out.centroid - p_start) * (tau * tau * (3.0 - 2.0 * tau)) + p_shift;
+        q_cmd += reach_step(*body, p_goal, R_goal, o.reach_speed * dt, o.turn_speed * dt);
+      }
+      q_cmd = clamp_to_limits(*body, q_cmd);
+      body->command_positions(n::kArm, q_cmd);
+      out.trajectory.push_back(q_cmd);
+      body->advance(dt);
+      if (touch.update(body->time(), out.points, sim::finger_site_positions(*body))) {
+        out.touched = true;
+        if (!replay) break;
+      }
+    }
+    sim::clear_caregiver_wrench(*body);
+    out.first_touch.assign(out.points.size(), false);
+    if (touch.touched()) {
+      for (int i : touch.touched_points()) out.first_touch[static_cast<std::size_t>(i)] = true;
+    }
+    if (out.aborted) {
+      out.sim_seconds = body->time();
+      out.before = draw_range(before.frame, cloud.pixels, {});
+      return out;
+    }
+
+    // Close the fingers, then lift.
+    out.close_step = static_cast<int>(out.trajectory.size());
+    const Eigen::VectorXd open = body->joint_positions(n::kHand);
+    const int close_steps = std::max(1, static_cast<int>(std::lround(o.close_seconds / dt)));
+    for (int i = 1; i <= close_steps; ++i) {
+      body->command_positions(n::kHand, open + (closed_hand() - open) * (double(i) / close_steps));
+      body->advance(dt);
+    }
+    body->advance(0.2);
+    const int lift_steps = std::max(1, static_cast<int>(std::lround(o.lift_seconds / dt)));
+    if (replay) {
+      for (std::size_t k = setup.replay_close_step; k < setup.replay->size(); ++k) {
+        q_cmd = (*setup.replay)[k];
+        body->command_positions(n::kArm, q_cmd);
+        out.trajectory.push_back(q_cmd);
+        body->advance(dt);
+      }
+    } else {
+      const Eigen::Vector3d p_lift0 = body->site_position(n::kPalmSite);
+      const Eigen::Matrix3d R_hold = body->site_rotation(n::kWristFtSite);
+      for (int i = 1; i <= lift_steps; ++i) {
+        const Eigen::Vector3d goal =
+            p_lift0 + Eigen::Vector3d(0, 0, o.lift_height * double(i) / lift_steps);
+        q_cmd = clamp_to_limits(*body, q_cmd + reach_step(*body, goal, R_hold, 0.01, 0.02));
+        body->command_positions(n::kArm, q_cmd);
+        out.trajectory.push_back(q_cmd);
+        body->advance(dt);
+      }
+    }
+    body->advance(o.hold_seconds);
+
+    // Success: the table seen again where the object stood, and the load on the sensor.
+    out.load_gain = vertical_load(*body, gravity) - load_before;
+    const Perceived after = perceive(*body, X_RC, o.segmentation, rng);
+    int table = 0;
+    for (const Eigen::Vector2i& px : cloud.pixels) {
+      const std::size_t i = static_cast<std::size_t>(px.y()) * after.frame.depth.width + px.x();
+      const float d0 = before.frame.depth.metres[i], d1 = after.frame.depth.metres[i];
+      const bool dark =
+          !after.frame.amplitude.empty() && after.frame.amplitude[i] < o.segmentation.min_amplitude;
+      if (dark || d1 <= 0.0f || d1 > d0 + 0.03f) ++table;
+    }
+    out.table_seen = cloud.pixels.empty() ? 0.0 : double(table) / cloud.pixels.size();
+    out.lifted = out.table_seen >= o.min_table_seen && out.load_gain >= o.min_load;
+    out.rise_true = body->free_body_pose(name).translation().z() - z0;
+    std::vector<Eigen::Vector2i> touched_px;
+    for (std::size_t i = 0; i < out.points.size(); ++i) {
+      if (out.first_touch[i]) touched_px.push_back(cloud.pixels[i]);
+    }
+    out.before = draw_range(before.frame, cloud.pixels, touched_px);
+    std::vector<Eigen::Vector2i> after_px;
+    for (const auto& obj : after.seg.objects) {
+      after_px.insert(after_px.end(), obj.pixels.begin(), obj.pixels.end());
+    }
+    out.after = draw_range(after.frame, after_px, {});
+    if (!out.trajectory.empty() && !out.trajectory.back().allFinite()) {
+      out.physics_failed = true;
+      out.lifted = false;
+    }
+  } catch (const body::PhysicsError& e) {
+    out.physics_failed = true;
+    out.lifted = false;
+    out.note = std::string("physics: ") + e.what();
+  }
+  out.sim_seconds = body->time();
+  return out;
+}
+
+}  // namespace ontogeny::experiments::scaffolding

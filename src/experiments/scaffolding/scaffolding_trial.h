@@ -1,0 +1,113 @@
+#pragma once
+// One reach-grasp-lift trial of experiment `scaffolding` (paper 003, Sec. II and III-A, C): the
+// robot perceives the object in its range image, reaches for it (its default: the object's centre
+// with a fixed hand orientation), yields to the wrist force/torque sensor's gravity-compensated
+// reading (force-guided motion, Sec. II-B.1), closes the fingers on the first touch (Sec. II-C)
+// and lifts; success is judged by perception (the table is seen again where the object stood)
+// and the sensor's load. A simulated caregiver (scripted, sim side: it knows where the handle is)
+// pushes and twists the wrist towards a handle grasp, only at some moments and with a noisy aim.
+// A stored trajectory can be replayed instead of reaching (the autonomous lifts, Sec. III-C).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "body/image.h"
+#include "learning/scaffolding/first_touch.h"
+#include "learning/scaffolding/force_guidance.h"
+#include "learning/scaffolding/gravity_compensation.h"
+#include "perception/range_image.h"
+#include "sim/object_file.h"
+#include "sim/range_camera.h"
+
+namespace ontogeny::experiments::scaffolding {
+
+// The caregiver's behaviour. The paper says only that a human guided partially; these are ours.
+struct CaregiverOptions {
+  double help_probability = 0.6;  // chance that it pushes during each window
+  double help_window = 0.2;       // s
+  double aim_noise = 0.004;       // m, per axis, drawn once per trial
+  double aim_noise_deg = 5.0;     // deg, its idea of the handle's direction
+  double force_gain = 250.0;      // N per m of palm error
+  double max_force = 8.0;         // N
+  double moment_gain = 1.5;       // N m per rad of orientation error
+  double max_moment = 0.6;        // N m
+  // The handle grasp it aims for: the palm this far outside the handle's bar and this far back
+  // along the fingers from it (so the fingers wrap the bar through the handle's opening).
+  double grasp_out = 0.017;   // m
+  double grasp_back = 0.07;   // m
+  double grasp_height = 0.0;  // m above the handle's middle
+};
+
+struct TrialOptions {
+  learning::scaffolding::GuidanceGains gains;
+  double force_deadband = 1.0;    // N: compensated readings below this are noise, not a push
+  double moment_deadband = 0.3;   // N m
+  double filter_seconds = 0.1;    // time constant of the low-pass filter on the reading
+  double path_seconds = 3.0;      // the default reach's path to the object's centre
+  double reach_speed = 0.3;       // m/s: the palm's fastest tracking of its path
+  double turn_speed = 0.8;        // rad/s of the hand towards its goal orientation
+  double reach_seconds = 5.0;     // the reach gives up (and closes) after this
+  double close_seconds = 0.8;
+  double lift_height = 0.15;  // m
+  double lift_seconds = 1.5;
+  double hold_seconds = 0.5;
+  double safety_force = 40.0;   // N: a caregiver push beyond this stops the arm
+  double min_load = 0.8;        // N of vertical load gained for "lifted" (a mug is 1.5-4 N)
+  double min_table_seen = 0.5;  // share of the object's former pixels that now show the table
+  learning::scaffolding::FirstTouchOptions touch;
+  perception::RangeSegmentationOptions segmentation;
+  CaregiverOptions caregiver;
+};
+
+// What one trial needs from outside: the object and its placement, the learned gravity model.
+struct TrialSetup {
+  const sim::ObjectModel* object = nullptr;
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();  // base centre on the table
+  double yaw_deg = 0.0;
+  bool guided = false;
+  bool perceive_only = false;  // stop after perception and ground truth (the novel objects)
+  // Replayed instead of reaching (autonomous lifts): arm set-points every control period, and the
+  // index at which the fingers close.
+  const std::vector<Eigen::VectorXd>* replay = nullptr;
+  int replay_close_step = -1;
+};
+
+struct TrialResult {
+  bool seen = false;            // the object was found in the range image
+  bool aborted = false;         // the caregiver pushed beyond the safety limit
+  bool physics_failed = false;  // PhysicsError or NaN: recorded as a failure
+  bool touched = false;         // the first touch was detected before the fingers closed
+  bool lifted = false;          // table seen again and load gained
+  double table_seen = 0.0;      // share of the object's former pixels now seeing the table
+  double load_gain = 0.0;       // N
+  double rise_true = 0.0;       // m, the object's true rise (ground truth, for the series)
+  double sim_seconds = 0.0;
+  // The object as perceived before the reach: points (robot frame), which the fingers touched
+  // first, and which lie on a handle geom (ground truth by a ray per pixel).
+  std::vector<Eigen::Vector3d> points;
+  std::vector<bool> first_touch;
+  std::vector<bool> true_handle;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  // The arm's set-points, every control period, and when the fingers closed.
+  std::vector<Eigen::VectorXd> trajectory;
+  int close_step = -1;
+  body::ImageRGB before, after;  // range images, object pixels red, first touch yellow
+  std::string note;
+};
+
+// Runs one trial on a fresh platform. Never throws for physics trouble (recorded instead).
+TrialResult run_trial(const TrialSetup& setup, const TrialOptions& options,
+                      const learning::scaffolding::GravityModel& gravity, std::mt19937_64& rng);
+
+// The range camera's optical frame in the robot (world) frame for the default platform.
+Eigen::Isometry3d range_camera_pose();
+
+// The range image as grey levels by depth, `red` pixels red and `yellow` pixels yellow (pixel
+// lists (u, v)).
+body::ImageRGB draw_range(const body::RangeFrame& frame, const std::vector<Eigen::Vector2i>& red,
+                          const std::vector<Eigen::Vector2i>& yellow);
+
+}  // namespace ontogeny::experiments::scaffolding
