@@ -54,7 +54,7 @@ core::ConfigSchema ScaffoldingExperiment::schema() const {
                   "each object's turn about the vertical, degrees")
       .add_double("perception.min_confidence", 0.5, 0.0, 1.0,
                   "range pixels below this confidence are dropped (paper: empirical)")
-      .add_int("guided.trials", 10, 0, 1000,
+      .add_int("guided.trials", 30, 0, 1000,
                "guided reach-grasp-lift trials (and as many unguided)")
       .add_double("guided.yaw_min", -130.0, -180.0, 180.0,
                   "the mugs' orientations are drawn in [yaw_min, yaw_max], degrees (-90: the "
@@ -74,6 +74,13 @@ core::ConfigSchema ScaffoldingExperiment::schema() const {
       .add_double("caregiver.max_force", 8.0, 0.0, 500.0, "the caregiver's strongest push, N")
       .add_double("caregiver.force_gain", 250.0, 0.0, 100000.0,
                   "the caregiver's push per m of the palm's distance from its target, N/m")
+      .add_double("caregiver.grasp_out", 0.022, -0.1, 0.2,
+                  "the caregiver's handle grasp: the palm this far outside the handle's bar, m")
+      .add_double("caregiver.grasp_back", 0.06, -0.1, 0.3,
+                  "the caregiver's handle grasp: the palm this far back from the bar along the "
+                  "fingers, m")
+      .add_double("caregiver.grasp_height", 0.0, -0.1, 0.1,
+                  "the caregiver's handle grasp: the palm this far above the handle's middle, m")
       .add_double("robot.safety_force", 40.0, 1.0, 1000.0,
                   "a compensated sensor force beyond this stops the arm; the trial is aborted, N")
       .add_double("classifier.voxel", 0.005, 0.001, 0.05, "voxel size, m")
@@ -204,6 +211,9 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
   topt.caregiver.aim_noise = c.get_double("caregiver.aim_noise");
   topt.caregiver.max_force = c.get_double("caregiver.max_force");
   topt.caregiver.force_gain = c.get_double("caregiver.force_gain");
+  topt.caregiver.grasp_out = c.get_double("caregiver.grasp_out");
+  topt.caregiver.grasp_back = c.get_double("caregiver.grasp_back");
+  topt.caregiver.grasp_height = c.get_double("caregiver.grasp_height");
   const gc::GravityModel gravity = samples.empty()
                                        ? gc::GravityModel::fit({gc::GravitySample{}}, cv.fit)
                                        : gc::GravityModel::fit(samples, cv.fit);

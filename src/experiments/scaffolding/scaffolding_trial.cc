@@ -282,9 +282,8 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
           out.note = "caregiver force beyond the safety limit";
           break;
         }
-        const gc::HandMotion motion = gc::hand_motion(
-            r.R_BS, deadband(f_ext, o.force_deadband),
-            deadband(m_ext, o.moment_deadband), o.gains);
+        const gc::HandMotion motion = gc::hand_motion(r.R_BS, deadband(f_ext, o.force_deadband),
+                                                      deadband(m_ext, o.moment_deadband), o.gains);
         const Eigen::MatrixXd J = body->site_jacobian(n::kWristFtSite, n::kArm);
         Eigen::MatrixXd J_hz(3, J.cols());
         for (int j = 0; j < J.cols(); ++j) {

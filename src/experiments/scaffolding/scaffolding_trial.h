@@ -36,20 +36,20 @@ struct CaregiverOptions {
   double max_moment = 0.6;        // N m
   // The handle grasp it aims for: the palm this far outside the handle's bar and this far back
   // along the fingers from it (so the fingers wrap the bar through the handle's opening).
-  double grasp_out = 0.017;   // m
-  double grasp_back = 0.07;   // m
+  double grasp_out = 0.022;   // m
+  double grasp_back = 0.06;   // m
   double grasp_height = 0.0;  // m above the handle's middle
 };
 
 struct TrialOptions {
   learning::scaffolding::GuidanceGains gains;
-  double force_deadband = 1.0;    // N: compensated readings below this are noise, not a push
-  double moment_deadband = 0.3;   // N m
-  double filter_seconds = 0.1;    // time constant of the low-pass filter on the reading
-  double path_seconds = 3.0;      // the default reach's path to the object's centre
-  double reach_speed = 0.3;       // m/s: the palm's fastest tracking of its path
-  double turn_speed = 0.8;        // rad/s of the hand towards its goal orientation
-  double reach_seconds = 5.0;     // the reach gives up (and closes) after this
+  double force_deadband = 1.0;   // N: compensated readings below this are noise, not a push
+  double moment_deadband = 0.3;  // N m
+  double filter_seconds = 0.1;   // time constant of the low-pass filter on the reading
+  double path_seconds = 3.0;     // the default reach's path to the object's centre
+  double reach_speed = 0.3;      // m/s: the palm's fastest tracking of its path
+  double turn_speed = 0.8;       // rad/s of the hand towards its goal orientation
+  double reach_seconds = 5.0;    // the reach gives up (and closes) after this
   double close_seconds = 0.8;
   double lift_height = 0.15;  // m
   double lift_seconds = 1.5;
