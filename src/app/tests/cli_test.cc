@@ -369,3 +369,91 @@ TEST(Cli, SaccadesRejectABadStageOrVisionTable) {
 }
 
 }  // namespace
+
+namespace {
+
+// A short `scaffolding` run: a coarse gravity scan, few trials.
+const std::string kShortScaffolding =
+    " --quiet --set gravity.step_deg=30 --set gravity.repeats=20 --set guided.trials=10"
+    " --set autonomous.trials=2";
+
+TEST(Cli, ScaffoldingLearnsFromGuidanceAndWritesTheRunFolder) {
+  const fs::path out = scratch("scaffolding");
+  const Result r = run("run scaffolding --seed 2 --out " + out.string() + kShortScaffolding);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["complete"], true);
+  for (const char* key :
+       {"gravity_force_rel_error", "gravity_moment_rel_error", "guided_trials",
+        "guided_lift_success_rate", "unguided_lift_success_rate", "first_touch_on_handle_fraction",
+        "handle_precision_train", "handle_recall_train", "handle_precision_novel",
+        "handle_recall_novel", "false_handle_fraction_no_handle", "autonomous_lift_success",
+        "objects"}) {
+    EXPECT_TRUE(s.contains(key)) << key;
+  }
+  // The learned compensation predicts the hand's load within a few percent.
+  EXPECT_LT(s["gravity_force_rel_error"].get<double>(), 0.1);
+  EXPECT_LT(s["gravity_moment_rel_error"].get<double>(), 0.1);
+  // Guided lifts beat the default centre grasp.
+  EXPECT_EQ(s["guided_trials"], 10);
+  EXPECT_GT(s["guided_lift_success_rate"].get<double>(),
+            s["unguided_lift_success_rate"].get<double>());
+  EXPECT_GE(s["classifier_interactions"].get<int>(), 1);
+  EXPECT_EQ(s["objects"].size(), 6u);  // the novel objects, mug_small first
+  for (const char* file : {"config.json", "series.csv", "trials.csv", "report.html"}) {
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  }
+  std::ifstream report(out / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(report)), {});
+  EXPECT_THAT(html, HasSubstr("Fig. 2"));
+  EXPECT_THAT(html, HasSubstr("image/png"));
+}
+
+TEST(Cli, ScaffoldingSameSeedSameSummary) {
+  const fs::path a = scratch("scaffolding_a"), b = scratch("scaffolding_b");
+  const std::string args = kShortScaffolding + " --seed 4 --set guided.trials=2";
+  ASSERT_EQ(run("run scaffolding --out " + a.string() + args).exit_code, 0);
+  ASSERT_EQ(run("run scaffolding --out " + b.string() + args).exit_code, 0);
+  nlohmann::json sa = read_json(a / "summary.json"), sb = read_json(b / "summary.json");
+  for (auto* s : {&sa, &sb}) {
+    for (const char* wall : {"wall_seconds", "real_time_factor"}) s->erase(wall);
+  }
+  EXPECT_EQ(sa, sb);
+}
+
+TEST(Cli, ScaffoldingMalformedObjectFileNamesTheFile) {
+  const fs::path dir = scratch("scaffolding_objects"), out = scratch("scaffolding_bad");
+  fs::create_directories(dir);
+  std::ofstream(dir / "cup.xml") << "<mujoco><worldbody><body name=\"cup\"><geom type=\"box\"";
+  const Result r = run("run scaffolding --quiet --out " + out.string() +
+                       " --set objects.extra_dir=" + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("cup.xml"));
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+}
+
+TEST(Cli, ScaffoldingObjectOutOfViewIsReportedAndSkipped) {
+  const fs::path out = scratch("scaffolding_away");
+  const Result r = run("run scaffolding --out " + out.string() + kShortScaffolding +
+                       " --set guided.trials=1 --set autonomous.trials=0 --set objects.y=1.5");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("outside the range camera's view"));
+  const nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["guided_trials"], 0);
+  EXPECT_FALSE(s["objects_skipped"].empty());
+}
+
+TEST(Cli, ScaffoldingCaregiverForceBeyondTheSafetyLimitAbortsTheTrial) {
+  const fs::path out = scratch("scaffolding_push");
+  const Result r = run("run scaffolding --out " + out.string() + kShortScaffolding +
+                       " --set guided.trials=1 --set autonomous.trials=0"
+                       " --set caregiver.max_force=200 --set caregiver.force_gain=5000"
+                       " --set caregiver.help_probability=1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["complete"], true);
+  EXPECT_GE(s["trials_aborted"].get<int>(), 1);
+  EXPECT_EQ(s["trials_physics_failed"], 0);
+}
+
+}  // namespace
