@@ -330,13 +330,17 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
     const auto truth = gc::voxel_labels(v, r.true_handle);
     const auto predicted = classifier.handle_labels(v.centres);
     Scored out{name, is_training, has_handle, gc::score_labels(predicted, truth), {}};
+    // Each point's pixel painted by its voxel's labels: handle found (yellow), handle missed
+    // (green), body called handle (magenta), body (red).
     body::ImageRGB img = r.before;
-    // Repaint the object's pixels by the voxel's labels.
-    const auto pixels_of = [&](std::size_t point) -> std::uint8_t* {
-      (void)point;
-      return nullptr;
-    };
-    (void)pixels_of;
+    for (std::size_t i = 0; i < r.points.size() && i < r.pixels.size(); ++i) {
+      const std::size_t k = static_cast<std::size_t>(v.voxel_of[i]);
+      const bool t = truth[k], p = predicted[k];
+      std::uint8_t* px = img.at(r.pixels[i].x(), r.pixels[i].y());
+      const std::uint8_t colour[4][3] = {{200, 40, 40}, {230, 0, 230}, {0, 200, 0}, {250, 220, 0}};
+      const int label = (t ? 2 : 0) + (p ? 1 : 0);
+      px[0] = colour[label][0], px[1] = colour[label][1], px[2] = colour[label][2];
+    }
     out.png = perception::encode_png(img);
     return out;
   };
@@ -551,6 +555,11 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
     r.add_table({"object", "set", "handle", "precision", "recall", "false handle fraction"}, rows,
                 "Fig. 6: voxels called handle against the handle geoms (ground truth by a ray "
                 "per range pixel).");
+    r.add_heading(
+        "Fig. 6: handle voxels found (yellow), missed (green), false (magenta), body (red)");
+    r.begin_row();
+    for (const Scored& s : scored) r.add_image(s.name, s.png, "image/png");
+    r.end_row();
   }
   r.add_paragraph(
       fmt::format("Fig. 7: {} of {} autonomous lifts with the lookup table ({} "

@@ -191,6 +191,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
     out.seen = true;
     const perception::ObjectCloud& cloud = before.seg.objects[before.object];
     out.points = cloud.points_R;
+    out.pixels = cloud.pixels;
     out.centroid = cloud.centroid_R;
     // Ground truth per pixel: the geom its ray meets first.
     const std::set<std::string> handles(setup.object->handle_geoms.begin(),

@@ -88,6 +88,7 @@ struct TrialResult {
   // The object as perceived before the reach: points (robot frame), which the fingers touched
   // first, and which lie on a handle geom (ground truth by a ray per pixel).
   std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector2i> pixels;  // each point's range pixel (u, v)
   std::vector<bool> first_touch;
   std::vector<bool> true_handle;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
