@@ -198,9 +198,16 @@ struct LiftResult {
 
 // Side power grasp: the hand horizontal pointing +x, palm facing the mug's side (+y), thumb up;
 // the mug is set beside the palm, the fingers close around its body, the arm lifts 0.15 m.
+// With `handle`, the palm goes instead beside the handle's bar (the mug turned so that the handle
+// points at the palm, -y): 16 mm outside it, 45 mm back along the fingers and 3 mm below its
+// middle, so that the fingers wrap the bar through the handle's opening. Chosen from a grid of
+// 3 x 3 x 3 placements (back 35-75 mm, out 12-22 mm, height -10..+5 mm): the middle of the region
+// where every offset below lifts. (The experiment's caregiver aims elsewhere by default, 60 / 22
+// / 0 mm: it reaches its target only within its aim noise and deadband, and aiming here lifted
+// fewer of its guided trials; see README, scaffolding.)
 LiftResult grasp_and_lift(const std::string& object, double yaw_deg, double timestep,
                           const Eigen::Vector3d& offset = Eigen::Vector3d::Zero(),
-                          double tilt_deg = 0.0) {
+                          bool handle = false) {
   ScaffoldingPlatformParams p;
   p.timestep = timestep;
   const Eigen::Vector3d mug_at(0.55, 0.0, kTableTop);
@@ -213,13 +220,18 @@ LiftResult grasp_and_lift(const std::string& object, double yaw_deg, double time
   R.col(0) = -Eigen::Vector3d::UnitZ();
   R.col(1) = Eigen::Vector3d::UnitY();
   R.col(2) = Eigen::Vector3d::UnitX();
-  R = Eigen::AngleAxisd(tilt_deg * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix() * R;
   const double radius = object == "mug_large" ? 0.047 : 0.04;
   const double height = object == "mug_large" ? 0.115 : 0.1;
-  // The palm is 0.092 m across with the thumb on top: its centre 0.05 m below the rim, so the
+  // The palm is 0.08 m across with the thumb on top: its centre 0.05 m below the rim, so the
   // thumb closes on the mug's side rather than over the rim (which pins the mug to the table).
-  const Eigen::Vector3d palm =
+  Eigen::Vector3d palm =
       mug_at + Eigen::Vector3d(-0.03, -(radius + 0.006), std::max(0.05, height - 0.05)) + offset;
+  if (handle) {
+    Eigen::Vector3d bar = Eigen::Vector3d::Zero();
+    for (const auto& g : model.handle_geoms) bar += body->geom_position(g);
+    bar = bar / static_cast<double>(model.handle_geoms.size()) - Eigen::Vector3d(0, 0.3, 0);
+    palm = bar + Eigen::Vector3d(-0.045, -0.016, -0.003) + offset;
+  }
   const Eigen::VectorXd seed = deg({40, 0, 0, -50, 0, 0, 90});
   const Eigen::VectorXd q_lift = solve_arm(*body, palm + Eigen::Vector3d(0, 0, 0.15), R, seed);
   const Eigen::VectorXd q_grasp = solve_arm(*body, palm, R, q_lift);
@@ -317,6 +329,27 @@ TEST(ScaffoldingGrasp, ClosingAroundTheMugAndLiftingRaisesIt) {
         EXPECT_LT(r.slip, kMaxSlip);
         EXPECT_GT(r.load_change, 1.0);  // N: a 0.15-0.4 kg mug
       }
+    }
+  }
+}
+
+TEST(ScaffoldingGrasp, FingersAroundTheHandleLiftTheMug) {
+  // The handle grasp the guided trials aim for, placed exactly (the experiment's caregiver gets
+  // there only within its aim noise and deadband): offsets of a few mm along each axis.
+  const std::vector<Eigen::Vector3d> offsets = {{0, 0, 0},     {0, 0, 0.005},  {0, 0, -0.005},
+                                                {0.005, 0, 0}, {-0.005, 0, 0}, {0, -0.004, 0}};
+  for (const char* object : {"mug_medium", "mug_large"}) {
+    for (const Eigen::Vector3d& offset : offsets) {
+      std::ostringstream trace;
+      trace << object << " handle offset " << offset.transpose();
+      SCOPED_TRACE(trace.str());
+      const LiftResult r = grasp_and_lift(object, -90.0, 0.002, offset, true);
+      std::cout << "[grasp] " << trace.str() << " contacts=" << r.contacts << " rise=" << r.rise
+                << " m slip=" << r.slip << " m load change=" << r.load_change << " N\n";
+      EXPECT_GE(r.contacts, 2);
+      EXPECT_GT(r.rise, kMinRise);
+      EXPECT_LT(r.slip, kMaxSlip);
+      EXPECT_GT(r.load_change, 1.0);
     }
   }
 }
