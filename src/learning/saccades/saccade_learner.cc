@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -68,6 +70,10 @@ void SaccadeOptions::validate() const {
        fmt::format("need 0 <= eye_range_margin <= neck_recentre_margin, got {} and {}",
                    eye_range_margin, neck_recentre_margin));
   need(move_tolerance > 0.0 && move_timeout > 0.0, "move_tolerance and move_timeout must be > 0");
+  need(extrapolate_min_fields >= 0,
+       fmt::format("extrapolate_min_fields must be >= 0, got {}", extrapolate_min_fields));
+  need(extrapolate_scale_px > 0.0,
+       fmt::format("extrapolate_scale_px must be > 0, got {}", extrapolate_scale_px));
   need(progress_window >= 1, fmt::format("progress_window must be >= 1, got {}", progress_window));
 }
 
@@ -227,6 +233,32 @@ std::optional<Eigen::Vector2d> SaccadeLearner::neck_motor(const Eigen::Vector2d&
   return Eigen::Vector2d(*m);
 }
 
+std::optional<Eigen::Vector2d> SaccadeLearner::extrapolated_motor(
+    const core::SampledFieldMap& map, const Eigen::Vector2d& retina) const {
+  if (options_.extrapolate_min_fields <= 0) return std::nullopt;
+  // Weighted normal equations of motor = B p over the learned fields in view: B = C A^-1 with
+  // A = sum w p p^T and C = sum w m p^T.
+  Eigen::Matrix2d A = Eigen::Matrix2d::Zero(), C = Eigen::Matrix2d::Zero();
+  int n = 0;
+  for (int i = 0; i < map.map().capacity(); ++i) {
+    const core::Field& f = map.map().field(i);
+    if (!f.learned || !field_in_view_[static_cast<std::size_t>(i)]) continue;
+    const Eigen::Vector2d p = map.sample_at(i);
+    const Eigen::Vector2d m = f.motor;
+    const double d = (p - retina).norm() / options_.extrapolate_scale_px;
+    const double w = 1.0 / (1.0 + d * d);
+    A += w * p * p.transpose();
+    C += w * m * p.transpose();
+    ++n;
+  }
+  if (n < options_.extrapolate_min_fields) return std::nullopt;
+  // The positions must span the plane, or B is unknown across them.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(A);
+  const Eigen::Vector2d ev = eig.eigenvalues();  // ascending
+  if (!(ev.x() > 1e-3 * ev.y())) return std::nullopt;
+  return Eigen::Vector2d(C * A.inverse() * retina);
+}
+
 void SaccadeLearner::link_success(const Eigen::Vector2d& retina, const Eigen::Vector2d& eye,
                                   const Eigen::Vector2d& neck) {
   // The saccade centred the target: activate the motor fields of the movement made and link the
@@ -307,14 +339,21 @@ SaccadeResult SaccadeLearner::saccade(const TargetLocator& locate) {
   out.before = *x;
   out.after = *x;
   if (in_fovea(*x)) return out;
-  auto eye = eye_motor(*x);
+  // Where no learned field is near (the rim, learned least), the value extrapolated from the
+  // learned ones still brings the target near the centre; a babbling movement would not.
+  auto eye_value = [&](const Eigen::Vector2d& at) {
+    auto m = eye_motor(at);
+    return m ? m : extrapolated_motor(retina_eye_, at);
+  };
+  auto eye = eye_value(*x);
 
   // When the eyes would pass their range the neck joins first, taking the share of the shift the
   // eyes cannot make (and a margin more, so the eyes land inside their range); the eyes then make
   // the rest from where the target went, by their own map.
   if (!eye) return out;
   if (neck_free() && neck_share(*eye, options_.eye_range_margin) > 0.0) {
-    const auto neck = neck_motor(*x);
+    auto neck = neck_motor(*x);
+    if (!neck) neck = extrapolated_motor(retina_neck_, *x);
     if (!neck) {
       out.needs_neck = true;  // the neck must join but does not know this area yet
       return out;
@@ -336,7 +375,7 @@ SaccadeResult SaccadeLearner::saccade(const TargetLocator& locate) {
     out.after = *moved;
     if (in_fovea(*moved)) return out;
     x = moved;
-    eye = eye_motor(*x);
+    eye = eye_value(*x);
   }
   if (!eye) return out;
 

@@ -17,7 +17,8 @@
 // A saccade to a stimulus in a learned area of the retina uses the eye motor value there; when the
 // eyes would go past their range, the neck joins and takes the share of the shift the eyes cannot
 // make (by the neck motor value of the same retina area). A stimulus in an unlearned area gets a
-// babbling movement instead. Every movement teaches: a stimulus seen at b before a movement m and
+// saccade extrapolated from the learned fields (extrapolated_motor), or, before any are learned,
+// a babbling movement. Every movement teaches: a stimulus seen at b before a movement m and
 // at a after it says that m would centre a stimulus at b - a, the more exactly the nearer a is to
 // the centre (|a| is the sample's error estimate, as in handeye's VisualSystem); learned saccades
 // teach so too, and a learned saccade that leaves a residual r is also corrected by the map's
@@ -85,6 +86,11 @@ struct SaccadeOptions {
   double move_tolerance = 0.002;       // rad
   double move_timeout = 2.0;           // s of body time per movement
   bool learn_online = true;            // every movement teaches the maps
+  // A target in an area without learned fields (the rim, learned least) gets a saccade
+  // extrapolated from the learned fields (extrapolated_motor) instead of a babbling movement,
+  // when at least this many are learned; 0 babbles there instead.
+  int extrapolate_min_fields = 3;
+  double extrapolate_scale_px = 40.0;  // fields this far from the target weigh half as much
   int progress_window = 30;            // fixations in the rolling error of progress_measure()
 
   // Throws std::invalid_argument naming the first bad option.
@@ -160,6 +166,13 @@ class SaccadeLearner {
   // `retina` px; nullopt if no learned field in view is near.
   std::optional<Eigen::Vector2d> eye_motor(const Eigen::Vector2d& retina) const;
   std::optional<Eigen::Vector2d> neck_motor(const Eigen::Vector2d& retina) const;
+  // For an area without learned fields: the linear map motor = B retina (no movement centres a
+  // target already at the centre) fitted by weighted least squares to the learned fields in view
+  // (their sample positions and values), each weighted 1 / (1 + (d / extrapolate_scale_px)^2) by
+  // its sample's distance d from `retina`, so the nearest fields dominate. nullopt when fewer
+  // than extrapolate_min_fields are learned or their positions do not span the plane.
+  std::optional<Eigen::Vector2d> extrapolated_motor(const core::SampledFieldMap& map,
+                                                    const Eigen::Vector2d& retina) const;
   const core::FieldMap& retina_eye_map() const { return retina_eye_.map(); }
   const core::FieldMap& retina_neck_map() const { return retina_neck_.map(); }
   const core::FieldMap& eye_motor_map() const { return eye_map_; }

@@ -228,6 +228,46 @@ TEST(SaccadeLearner, RetinaCoordinatesAreReferencePixelsFromTheCentre) {
   EXPECT_EQ(learner.to_retina({{640, 120}, 640, 480}), Eigen::Vector2d(160, -60));
 }
 
+TEST(SaccadeLearner, TheRimGetsASaccadeExtrapolatedFromTheLearnedFields) {
+  // Learned at a narrow field of view, then shown targets at the rim of the whole image, where no
+  // field is learned: with extrapolation a learned saccade brings them near the centre; without
+  // it there is no learned saccade there (babbling would follow).
+  auto rim_errors = [](int min_fields) {
+    FakeHead head;
+    SaccadeOptions o;
+    o.extrapolate_min_fields = min_fields;
+    SaccadeLearner learner(head, o);
+    learner.set_field_of_view(160, 120);
+    std::mt19937_64 rng(31);
+    learn(head, learner, 300, rng);
+    learner.set_field_of_view(320, 240);
+    learner.set_online_learning(false);
+    std::uniform_real_distribution<double> ux(120.0, 155.0), uy(-80.0, 80.0), depth(0.4, 1.2);
+    std::vector<double> ratios;
+    int made = 0;
+    for (int t = 0; t < 30; ++t) {
+      learner.rest();
+      const double side = t % 2 == 0 ? 1.0 : -1.0;
+      const Eigen::Vector2d centre(FakeHead::kWidth / 2.0, FakeHead::kHeight / 2.0);
+      head.place_target_at(centre + Eigen::Vector2d(side * ux(rng), uy(rng)), depth(rng));
+      const SaccadeResult s = learner.saccade(locator(head));
+      if (!s.made || s.lost) continue;
+      ++made;
+      EXPECT_TRUE(s.learned);
+      ratios.push_back(s.after.norm() / s.before.norm());
+    }
+    std::sort(ratios.begin(), ratios.end());
+    return std::make_pair(made, ratios.empty() ? 1.0 : ratios[ratios.size() / 2]);
+  };
+  const auto [made, ratio] = rim_errors(3);
+  const auto [made_without, ratio_without] = rim_errors(0);
+  std::printf("rim: %d of 30 learned saccades, median error ratio %.3f; without extrapolation %d\n",
+              made, ratio, made_without);
+  EXPECT_EQ(made, 30);
+  EXPECT_LT(ratio, 0.15);  // the rim's gain is a little below the centre's (tan), so not exact
+  EXPECT_LT(made_without, 10);
+}
+
 TEST(SaccadeLearner, StageControllerAdvancesWhenSaccadesSaturate) {
   // LCAS over three vision stages: each widens the field of view; the learner's rolling error is
   // its progress measure. Once it stops improving, the next stage begins.
