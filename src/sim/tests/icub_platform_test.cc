@@ -16,6 +16,7 @@
 
 #include "sim/model_template.h"
 #include "sim/testing/conformance.h"
+#include "sim/testing/pixels.h"
 
 namespace ontogeny::sim {
 namespace {
@@ -365,23 +366,6 @@ TEST(IcubPlatform, TouchSensorsRegisterContacts) {
   }
 }
 
-// Hue and saturation of an RGB pixel, degrees [0, 360) and [0, 1].
-void hue_sat(const std::uint8_t* px, double* hue, double* sat, double* value) {
-  const double r = px[0] / 255.0, g = px[1] / 255.0, b = px[2] / 255.0;
-  const double mx = std::max({r, g, b}), mn = std::min({r, g, b}), c = mx - mn;
-  *value = mx;
-  *sat = mx > 0 ? c / mx : 0;
-  if (c <= 0) {
-    *hue = 0;
-  } else if (mx == r) {
-    *hue = 60 * std::fmod((g - b) / c + 6, 6);
-  } else if (mx == g) {
-    *hue = 60 * ((b - r) / c + 2);
-  } else {
-    *hue = 60 * ((r - g) / c + 4);
-  }
-}
-
 // Centroid (pixel-centre convention) of pixels passing `keep`, and their count.
 template <class Keep>
 std::optional<std::pair<Eigen::Vector2d, int>> centroid(const body::ImageRGB& img, Keep keep) {
@@ -390,7 +374,7 @@ std::optional<std::pair<Eigen::Vector2d, int>> centroid(const body::ImageRGB& im
   for (int y = 0; y < img.height; ++y) {
     for (int x = 0; x < img.width; ++x) {
       double h, s, v;
-      hue_sat(img.at(x, y), &h, &s, &v);
+      sim::testing::hue_sat(img.at(x, y), &h, &s, &v);
       if (keep(h, s, v)) {
         sum += Eigen::Vector2d(x + 0.5, y + 0.5);
         ++count;

@@ -15,6 +15,7 @@
 
 #include "sim/model_template.h"
 #include "sim/testing/conformance.h"
+#include "sim/testing/pixels.h"
 
 namespace ontogeny::sim {
 namespace {
@@ -94,23 +95,6 @@ Eigen::Vector3d camera_fk(double yaw, double pitch) {
                                                     Eigen::Vector3d(0.05871, 0, 0.06364);
 }
 
-// Hue in degrees [0, 360) and saturation of an RGB pixel.
-void hue_sat(const std::uint8_t* px, double* hue, double* sat, double* value) {
-  const double r = px[0] / 255.0, g = px[1] / 255.0, b = px[2] / 255.0;
-  const double mx = std::max({r, g, b}), mn = std::min({r, g, b}), c = mx - mn;
-  *value = mx;
-  *sat = mx > 0 ? c / mx : 0;
-  if (c <= 0) {
-    *hue = 0;
-  } else if (mx == r) {
-    *hue = 60 * std::fmod((g - b) / c + 6, 6);
-  } else if (mx == g) {
-    *hue = 60 * ((b - r) / c + 2);
-  } else {
-    *hue = 60 * ((r - g) / c + 4);
-  }
-}
-
 // Centroid (pixel-centre convention) of saturated pixels with hue in [lo, hi] degrees, and the
 // mean hue of those pixels.
 struct Blob {
@@ -125,7 +109,7 @@ std::optional<Blob> hue_blob(const body::ImageRGB& img, double lo, double hi) {
   for (int y = 0; y < img.height; ++y) {
     for (int x = 0; x < img.width; ++x) {
       double h, s, v;
-      hue_sat(img.at(x, y), &h, &s, &v);
+      sim::testing::hue_sat(img.at(x, y), &h, &s, &v);
       if (s > 0.5 && v > 0.2 && h >= lo && h <= hi) {
         sum += Eigen::Vector2d(x + 0.5, y + 0.5);
         hue_sum += h;
