@@ -6,6 +6,7 @@ ontogeny_library(ontogeny_learning
     mtrnn/mtrnn.cc
     pas/exploration.cc
     pas/feature_predictor.cc
+    pas/motion_lead.cc
     pas/pas.cc
     saccades/saccade_learner.cc
     scaffolding/first_touch.cc

@@ -12,6 +12,7 @@
 #include "experiments/pas/nao_world.h"
 #include "learning/pas/exploration.h"
 #include "learning/pas/feature_predictor.h"
+#include "learning/pas/motion_lead.h"
 #include "learning/pas/pas.h"
 #include "perception/color_blobs.h"
 #include "report/report.h"
@@ -193,13 +194,9 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
       std::min(c.get_double("tracking.seconds"), script.total_duration());
   const double evading_seconds = c.get_double("evading.seconds");
   const double settle = c.get_double("tracking.settle_seconds");
-  const double lead_steps = c.get_double("tracking.lead_steps");
-  constexpr double kMotionSmoothing = 0.5;   // exponential smoothing of the cup's own motion
-  constexpr double kMotionDeadZone = 0.005;  // normalised image units per 20 Hz cycle
-  // The SMP's prediction of the cup after the last move, if the cup was seen then.
-  bool have_prediction = false;
-  Eigen::Vector2d last_prediction = Eigen::Vector2d::Zero();
-  Eigen::Vector2d own_motion = Eigen::Vector2d::Zero();
+  learning::pas::MotionLeadOptions lead_options;
+  lead_options.lead_steps = c.get_double("tracking.lead_steps");
+  learning::pas::MotionLead lead(lead_options);
   core::Progress progress("pas-head", static_cast<int>((tracking_seconds + evading_seconds) / dt),
                           ctx.show_progress);
   learning::mtrnn::Sequence history;
@@ -228,19 +225,7 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
     const auto seen = observe();
     Eigen::Vector2d v_f;
     if (seen) {
-      v_f = *seen;
-      // The cup's own motion: what was seen minus what the SMP predicted the head's last move
-      // would make of it (eq. 9-10). Acting on where it will be lead_steps cycles on takes
-      // out the lag that following a moving cup with the PAS alone leaves.
-      if (have_prediction) {
-        own_motion =
-            (1.0 - kMotionSmoothing) * own_motion + kMotionSmoothing * (*seen - last_prediction);
-      } else {
-        own_motion.setZero();
-      }
-      // Below kMotionDeadZone per cycle the "motion" is the SMP's own prediction error (the
-      // cup rests): leading on it would only amplify that error.
-      if (own_motion.norm() > kMotionDeadZone) v_f += lead_steps * own_motion;
+      v_f = lead.lead(*seen);  // where its own motion puts it (learning/pas/motion_lead.h)
       history.push_back(*seen);
       if (history.size() > 10) history.erase(history.begin());
       if (hidden_steps > 0) {
@@ -276,8 +261,11 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
                     body->joint_group(head).size() > 1 ? body->joint_positions(head)[1] : NAN});
     const auto& norm = exploration.normaliser;
     const auto decision = pas.select(goal, v_f, norm.normalise(body->joint_positions(head)));
-    have_prediction = seen.has_value();
-    if (seen) last_prediction = decision.v_f_predicted - (v_f - *seen);
+    if (seen) {
+      lead.predicted(*seen, v_f, decision.v_f_predicted);
+    } else {
+      lead.lost();
+    }
     body->command_positions(head, norm.joints(decision.p_out));
     body->advance(dt);
     progress.update(step, fmt::format("t {:.1f}s error {:.3f}", t, e_true));

@@ -1,3 +1,3 @@
 ontogeny_test(pas_tests
-  SOURCES pas_test.cc
+  SOURCES motion_lead_test.cc pas_test.cc
   LIBS ontogeny_learning)
