@@ -167,32 +167,53 @@ TEST(Cli, SameSeedAndConfigGiveTheSameSummary) {
   EXPECT_EQ(csv_a, csv_b);
 }
 
-TEST(Cli, CtrlCStopsTheRunAndKeepsWhatWasMeasured) {
-  const fs::path out = scratch("interrupted");
+// Starts `ontogeny run <experiment>` into `out`, interrupts it with SIGINT once it has been
+// simulating for `after`, and returns the exit status (-1 if it did not exit normally).
+int interrupted_run(const std::string& experiment, const fs::path& out,
+                    std::chrono::milliseconds after) {
   const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
+  if (pid < 0) return -1;
   if (pid == 0) {
     const int devnull = open("/dev/null", O_WRONLY);
     dup2(devnull, STDOUT_FILENO);
     dup2(devnull, STDERR_FILENO);
-    execl(ONTOGENY_BINARY, ONTOGENY_BINARY, "run", "handeye", "--quiet", "--out", out.c_str(),
-          nullptr);
+    execl(ONTOGENY_BINARY, ONTOGENY_BINARY, "run", experiment.c_str(), "--quiet", "--out",
+          out.c_str(), nullptr);
     _exit(127);
   }
   // Wait until the run has started simulating (config.json is written first), then interrupt.
   for (int i = 0; i < 100 && !fs::exists(out / "config.json"); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  std::this_thread::sleep_for(after);
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Ctrl-C: exit 130 with what was measured so far, marked incomplete.
+void expect_partial_results(const fs::path& out) {
   const nlohmann::json s = read_json(out / "summary.json");
   EXPECT_EQ(s["complete"], false);
   EXPECT_TRUE(fs::exists(out / "report.html"));
   EXPECT_TRUE(fs::exists(out / "series.csv"));
+}
+
+TEST(Cli, CtrlCStopsTheRunAndKeepsWhatWasMeasured) {
+  const fs::path out = scratch("interrupted");
+  EXPECT_EQ(interrupted_run("handeye", out, std::chrono::milliseconds(2500)), 130);
+  expect_partial_results(out);
+}
+
+TEST(Cli, CtrlCStopsSaccadesAndScaffoldingToo) {
+  for (const std::string experiment : {"saccades", "scaffolding"}) {
+    SCOPED_TRACE(experiment);
+    const fs::path out = scratch("interrupted_" + experiment);
+    // Both runs take well over 4 s by default (saccades ~1 min, scaffolding ~20 s).
+    EXPECT_EQ(interrupted_run(experiment, out, std::chrono::milliseconds(4000)), 130);
+    expect_partial_results(out);
+  }
 }
 
 }  // namespace
