@@ -68,10 +68,12 @@ std::vector<int> euclidean_components(const std::vector<Eigen::Vector3d>& p, dou
 }
 
 // A filter over each object's pixels: out(u, v) from the depths of the same object's pixels in
-// the window around (u, v).
+// the window around (u, v) whose depth is within `edge_depth` of the centre's (the same surface:
+// a handle in front of a mug's wall is not averaged into the wall, nor the wall into it).
 template <typename Reduce>
 std::vector<float> masked_filter(const std::vector<float>& depth, const std::vector<int>& label,
-                                 int width, int height, int window, Reduce&& reduce) {
+                                 int width, int height, int window, double edge_depth,
+                                 Reduce&& reduce) {
   std::vector<float> out = depth;
   if (window <= 1) return out;
   const int r = window / 2;
@@ -86,7 +88,9 @@ std::vector<float> masked_filter(const std::vector<float>& depth, const std::vec
           const int uu = u + du, vv = v + dv;
           if (uu < 0 || vv < 0 || uu >= width || vv >= height) continue;
           const int j = vv * width + uu;
-          if (label[j] == label[i]) values.emplace_back(depth[j], (dv + r) * window + (du + r));
+          if (label[j] == label[i] && std::abs(depth[j] - depth[i]) < edge_depth) {
+            values.emplace_back(depth[j], (dv + r) * window + (du + r));
+          }
         }
       }
       out[i] = reduce(values);
@@ -120,6 +124,9 @@ std::string RangeSegmentationOptions::validate() const {
   }
   if (gaussian_window < 1 || gaussian_window % 2 == 0) {
     return bad("gaussian_window must be odd and >= 1, got " + std::to_string(gaussian_window));
+  }
+  if (!(edge_depth > 0.0)) {
+    return bad("edge_depth must be > 0 metres, got " + std::to_string(edge_depth));
   }
   if (!(gaussian_sigma > 0.0)) {
     return bad("gaussian_sigma must be > 0, got " + std::to_string(gaussian_sigma));
@@ -221,7 +228,7 @@ RangeSegmentation segment_range_image(const RangeFrame& frame, const body::Camer
 
   // Step 6: median, then Gaussian, each over the object's own pixels in the window.
   std::vector<float> z(depth.metres.begin(), depth.metres.end());
-  z = masked_filter(z, label, W, H, options.median_window, [](auto& values) {
+  z = masked_filter(z, label, W, H, options.median_window, options.edge_depth, [](auto& values) {
     const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
     std::nth_element(values.begin(), mid, values.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -241,7 +248,8 @@ RangeSegmentation segment_range_image(const RangeFrame& frame, const body::Camer
           std::exp(-(du * du + dv * dv) / (2.0 * options.gaussian_sigma * options.gaussian_sigma));
     }
   }
-  z = masked_filter(z, label, W, H, options.gaussian_window, [&](const auto& values) {
+  z = masked_filter(z, label, W, H, options.gaussian_window, options.edge_depth,
+                    [&](const auto& values) {
     double sum = 0.0, weight = 0.0;
     for (const auto& [d, k] : values) {
       sum += kernel[k] * d;

@@ -15,7 +15,7 @@
 //  5. boundary removal: the pixels on the rim of each object's image region are dropped (mixed
 //     pixels at depth edges are the noisiest);
 //  6. median then Gaussian filters, 5x5, on the depth of each object, each window using only the
-//     pixels of the same object;
+//     pixels of the same object and the same surface (depth within edge_depth of the centre's);
 //  7. the filtered depths are back-projected into the robot frame.
 //
 // Frames and units. Depth is metres along the optical axis. Pixel (u, v) has its centre at
@@ -51,6 +51,10 @@ struct RangeSegmentationOptions {
   int gaussian_window = 5;      // odd; 1 switches the Gaussian filter off
   // OpenCV's default for a 5x5 kernel: 0.3 ((5 - 1) / 2 - 1) + 0.8.
   double gaussian_sigma = 1.1;
+  // m: a filter window takes only the pixels whose depth is within this of its centre's, so
+  // depth edges inside one object (a handle in front of the body) are kept, not blurred into a
+  // sheet. Ours (the paper does not say); the paper's 2 cm link. Infinity: the whole window.
+  double edge_depth = 0.02;
   // Components with fewer pixels (before boundary removal) are specks, not objects.
   int min_pixels = 30;
   std::string validate() const;  // "" or a message naming the field

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <random>
@@ -279,6 +280,42 @@ TEST(RangeImage, MedianAndGaussianFiltersReduceDepthNoise) {
   EXPECT_NEAR(b.objects[0].centroid_R.x(), 0.0, 0.005);
 }
 
+// A bar 3 cm in front of a wall, joined to it at the top (a mug's handle in front of its body):
+// one object with a depth edge inside it. The 5x5 filters must not pull the bar's pixels back
+// towards the wall (which turns a handle into a sheet spanning the gap). Noise-free depths, so
+// the oracle is the bar's own surface; a window over the whole object is the contrast.
+TEST(RangeImage, FiltersKeepAPartInFrontOfTheBodyOnItsOwnSurface) {
+  Scene scene;
+  const Box wall{{-0.05, 0.0, 0.0}, {0.05, 0.1, 0.1}};
+  const Box bar{{-0.0075, -0.045, 0.0}, {0.0075, -0.03, 0.08}};
+  const Box joint{{-0.0075, -0.03, 0.065}, {0.0075, 0.0, 0.08}};
+  scene.boxes = {wall, bar, joint};
+  const Eigen::Isometry3d X_RC = look_at({0.0, -0.8, 0.7}, {0.0, 0.0, 0.05});
+  std::vector<int> owner;
+  const RangeFrame f = scene.render(sr4000(), X_RC, &owner);
+  // The share of the bar's points pulled more than 5 mm off the bar's surface.
+  auto pulled_off = [&](double edge_depth) {
+    RangeSegmentationOptions o = over_table();
+    o.edge_depth = edge_depth;
+    const RangeSegmentation seg = segment_range_image(f, sr4000(), X_RC, o);
+    EXPECT_EQ(seg.objects.size(), 1u);
+    int on_bar = 0, off = 0;
+    const ObjectCloud& cloud = seg.objects.at(0);
+    for (int i = 0; i < cloud.size(); ++i) {
+      if (owner[cloud.pixels[i].y() * 176 + cloud.pixels[i].x()] != 1) continue;
+      ++on_bar;
+      off += std::abs(bar.distance_to_surface(cloud.points_R[i])) > 0.005 ? 1 : 0;
+    }
+    EXPECT_GT(on_bar, 20);
+    return static_cast<double>(off) / std::max(1, on_bar);
+  };
+  const double edge_aware = pulled_off(0.02), whole_window = pulled_off(10.0);
+  std::printf("bar points pulled off the bar: %.3f edge-aware, %.3f whole window\n", edge_aware,
+              whole_window);
+  EXPECT_EQ(edge_aware, 0.0);
+  EXPECT_GT(whole_window, 0.1);
+}
+
 TEST(RangeImage, RejectsMismatchedChannelsAndBadOptions) {
   RangeFrame f;
   f.depth.width = 176;
@@ -294,6 +331,9 @@ TEST(RangeImage, RejectsMismatchedChannelsAndBadOptions) {
   RangeSegmentationOptions o = over_table();
   o.median_window = 4;
   EXPECT_EQ(o.validate(), "RangeSegmentationOptions: median_window must be odd and >= 1, got 4");
+  o = over_table();
+  o.edge_depth = 0.0;
+  EXPECT_EQ(o.validate(), "RangeSegmentationOptions: edge_depth must be > 0 metres, got 0.000000");
   EXPECT_EQ(RangeSegmentationOptions{}.validate(),
             "RangeSegmentationOptions: region_of_interest must be a finite box with min < max on "
             "every axis");
