@@ -77,10 +77,13 @@ struct HandleClassifierOptions {
   CdfTest test = CdfTest::kKolmogorovSmirnov;
   // 0: each voxel's own histogram p_v, exactly as in the paper. > 0: the counts of the voxels
   // within this radius (metres) are pooled into p_v before the test. The paper notes that the
-  // distribution "changes smoothly as one moves smoothly on the surface"; pooling over about
-  // two voxels averages out the sampling noise of single voxels, which otherwise calls many
-  // body voxels handle (precision about 0.6 instead of 0.95 on the synthetic mugs).
-  double pool_radius = 0.01;
+  // distribution "changes smoothly as one moves smoothly on the surface"; pooling averages out
+  // the sampling noise of single voxels, which otherwise calls many body voxels handle
+  // (precision about 0.6 instead of 0.95 on the synthetic mugs). One delta by default: on the
+  // perceived range views (about 1 cm depth noise) a voxel's own ~40 distances scatter its CDF
+  // by more than p_H and p_B differ; measured on the held-out seeds 11-15 of `scaffolding`
+  // (median precision on the training mugs 0.42 at 1 cm, 0.78 at 2 cm; recall 0.63, 0.57).
+  double pool_radius = 0.02;
   std::string validate() const;  // "" or a message naming the field
 };
 

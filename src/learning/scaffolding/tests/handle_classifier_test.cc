@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <random>
 
 namespace ontogeny::learning::scaffolding {
 namespace {
@@ -234,6 +235,36 @@ TEST(HandleClassifier, PerVoxelTestAsInThePaperIsNoisier) {
   EXPECT_GE(s.precision(), 0.45);
   EXPECT_GE(s.recall(), 0.5);
   std::printf("mug, per-voxel test: precision %.3f recall %.3f\n", s.precision(), s.recall());
+}
+
+// With noise on the points (a few millimetres, what the range filters leave of the camera's
+// 1 cm), single voxels' histograms scatter; pooling over one delta (the default) keeps the
+// precision that pooling over 1 cm loses, for some recall (measured 0.98 / 0.47 against
+// 0.56 / 0.66).
+TEST(HandleClassifier, PoolingOverDeltaKeepsPrecisionOnNoisyViews) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.003);
+  auto noisy = [&](std::vector<SurfacePoint> pts) {
+    for (auto& s : pts) s.p += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    return voxelized(pts);
+  };
+  std::vector<Voxelized> lifts;
+  for (int k = 0; k < 5; ++k) lifts.push_back(noisy(mug(k * 72 * kDeg, {0.4, -0.1 * k, 0.0})));
+  const Voxelized test = noisy(mug(33 * kDeg, {0.1, 0.2, 0.0}));
+  auto score = [&](double pool_radius) {
+    HandleClassifierOptions o;
+    o.pool_radius = pool_radius;
+    HandleClassifier c(o);
+    for (const Voxelized& m : lifts) c.add_interaction({m.voxels, m.touched});
+    return score_labels(c.handle_labels(test.voxels), test.handle);
+  };
+  const LabelScore by_delta = score(HandleClassifierOptions{}.delta), by_cm = score(0.01);
+  std::printf("noisy mug: precision %.3f recall %.3f pooled over delta, %.3f %.3f over 1 cm\n",
+              by_delta.precision(), by_delta.recall(), by_cm.precision(), by_cm.recall());
+  EXPECT_EQ(HandleClassifierOptions{}.pool_radius, HandleClassifierOptions{}.delta);
+  EXPECT_GE(by_delta.precision(), 0.8);
+  EXPECT_GE(by_delta.recall(), 0.4);
+  EXPECT_GT(by_delta.precision(), by_cm.precision() + 0.2);
 }
 
 TEST(HandleClassifier, SignedTestAsPrintedCallsHandleVoxelsBody) {
