@@ -427,6 +427,7 @@ TEST(Cli, ScaffoldingLearnsFromGuidanceAndWritesTheRunFolder) {
   EXPECT_GT(s["guided_lift_success_rate"].get<double>(),
             s["unguided_lift_success_rate"].get<double>());
   EXPECT_GE(s["classifier_interactions"].get<int>(), 1);
+  EXPECT_EQ(s["classifier_labels"], "first_touch");  // the robot's own labels, not the truth
   EXPECT_EQ(s["objects"].size(), 6u);  // the novel objects, mug_small first
   for (const char* file : {"config.json", "series.csv", "trials.csv", "report.html"}) {
     EXPECT_TRUE(fs::exists(out / file)) << file;
@@ -447,6 +448,26 @@ TEST(Cli, ScaffoldingSameSeedSameSummary) {
     for (const char* wall : {"wall_seconds", "real_time_factor"}) s->erase(wall);
   }
   EXPECT_EQ(sa, sb);
+}
+
+// The true-label diagnostic changes what the classifier is trained on and nothing else, and
+// says so in the summary.
+TEST(Cli, ScaffoldingTrueLabelDiagnosticIsLabelledAndLeavesTheTrialsAlone) {
+  const fs::path a = scratch("scaffolding_touch"), b = scratch("scaffolding_truth");
+  const std::string args = kShortScaffolding + " --seed 2 --set autonomous.trials=0";
+  ASSERT_EQ(run("run scaffolding --out " + a.string() + args).exit_code, 0);
+  ASSERT_EQ(run("run scaffolding --out " + b.string() + args +
+                " --set classifier.diagnostic_true_labels=true")
+                .exit_code,
+            0);
+  const nlohmann::json sa = read_json(a / "summary.json"), sb = read_json(b / "summary.json");
+  EXPECT_EQ(sa["classifier_labels"], "first_touch");
+  EXPECT_EQ(sb["classifier_labels"], "true_handle_diagnostic");
+  ASSERT_GE(sa["classifier_interactions"].get<int>(), 1);
+  for (const char* key : {"guided_lifts", "classifier_interactions",
+                          "first_touch_on_handle_fraction", "unguided_lift_success_rate"}) {
+    EXPECT_EQ(sa[key], sb[key]) << key;
+  }
 }
 
 TEST(Cli, ScaffoldingMalformedObjectFileNamesTheFile) {

@@ -54,6 +54,9 @@ core::ConfigSchema ScaffoldingExperiment::schema() const {
                   "each object's turn about the vertical, degrees")
       .add_double("perception.min_confidence", 0.5, 0.0, 1.0,
                   "range pixels below this confidence are dropped (paper: empirical)")
+      .add_double("perception.edge_depth", 0.02, 0.001, 10.0,
+                  "the depth filters average only pixels within this depth of the window's "
+                  "centre, m (ours; 10: the paper's plain 5x5 windows)")
       .add_int("guided.trials", 30, 0, 1000,
                "guided reach-grasp-lift trials (and as many unguided)")
       .add_double("guided.yaw_min", -130.0, -180.0, 180.0,
@@ -86,6 +89,13 @@ core::ConfigSchema ScaffoldingExperiment::schema() const {
       .add_double("classifier.voxel", 0.005, 0.001, 0.05, "voxel size, m")
       .add_double("classifier.delta", 0.02, 0.002, 0.2,
                   "neighbourhood radius delta of the distance histograms, m (not in the paper)")
+      .add_double("classifier.pool_radius", 0.02, 0.0, 0.2,
+                  "each voxel's distance counts are pooled with those of the voxels within this "
+                  "radius before the test, m (ours; 0: the paper's per-voxel histogram)")
+      .add_bool("classifier.diagnostic_true_labels", false,
+                "DIAGNOSTIC, not the robot: train on the true handle labels of the perceived "
+                "views instead of the first-touch labels, to measure the feature's ceiling; "
+                "summary.json says classifier_labels = true_handle_diagnostic")
       .add_int("autonomous.trials", 5, 0, 100,
                "autonomous lifts of the training mug in new orientations (paper: 5)");
   return s;
@@ -119,6 +129,7 @@ std::vector<NamedObject> load_objects(const core::Config& c) {
 perception::RangeSegmentationOptions segmentation_options(const core::Config& c) {
   perception::RangeSegmentationOptions o;
   o.min_confidence = static_cast<float>(c.get_double("perception.min_confidence"));
+  o.edge_depth = c.get_double("perception.edge_depth");
   o.region_of_interest = Eigen::AlignedBox3d(
       Eigen::Vector3d(sim::kTableMinX, -sim::kTableHalfWidth, sim::kTableTop + 0.005),
       Eigen::Vector3d(sim::kTableMaxX, sim::kTableHalfWidth, sim::kTableTop + 0.4));
@@ -310,10 +321,15 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
   // 3. The classifier from the first-touch points of the successful guided lifts (eq. 2).
   gc::HandleClassifierOptions copt;
   copt.delta = c.get_double("classifier.delta");
+  copt.pool_radius = c.get_double("classifier.pool_radius");
   gc::HandleClassifier classifier(copt);
+  // The diagnostic reads the ground truth that is otherwise kept for scoring only.
+  const bool true_labels = c.get_bool("classifier.diagnostic_true_labels");
   for (const Stored& s : guided_ok) {
     const gc::VoxelCloud v = gc::voxelize(s.result.points, voxel);
-    classifier.add_interaction({v.centres, gc::voxel_labels(v, s.result.first_touch)});
+    classifier.add_interaction(
+        {v.centres,
+         gc::voxel_labels(v, true_labels ? s.result.true_handle : s.result.first_touch)});
   }
   struct Scored {
     std::string name;
@@ -467,6 +483,7 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
   out["first_touch_on_handle_fraction"] =
       or_null(touch_total > 0, double(touch_on_handle) / std::max(1, touch_total));
   out["classifier_interactions"] = classifier.interactions();
+  out["classifier_labels"] = true_labels ? "true_handle_diagnostic" : "first_touch";
   out["handle_precision_train"] = or_null(scored_any, train_score.precision());
   out["handle_recall_train"] = or_null(scored_any, train_score.recall());
   out["handle_precision_novel"] = or_null(scored_any, novel_score.precision());
