@@ -558,7 +558,8 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
       return x;
     };
     const auto pH = classifier.p_handle(), pB = classifier.p_body();
-    r.add_line_chart("Fig. 4-5: p_H (first-touch voxels) and p_B (the rest)",
+    r.add_line_chart(true_labels ? "Fig. 4-5: p_H (true handle voxels: the diagnostic) and p_B"
+                                 : "Fig. 4-5: p_H (first-touch voxels) and p_B (the rest)",
                      {.label = "distance / delta"}, {.label = "share", .min = 0.0},
                      {{.label = "p_H", .x = bins(pH), .y = pH, .color = "#d55e00"},
                       {.label = "p_B", .x = bins(pB), .y = pB, .color = "#0072b2"}});

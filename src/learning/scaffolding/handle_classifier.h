@@ -13,7 +13,7 @@
 // over s = distance / delta in [0, 1), pooled over the N interactions, and a voxel v of a new
 // object is a handle voxel when its own histogram p_v is nearer to p_H than to p_B under the
 // cumulative-distribution test:  max_s |F_H(s) - F_v(s)| < max_s |F_B(s) - F_v(s)|.
-// (By default p_v pools the counts of v's immediate neighbours; see pool_radius.)
+// (By default p_v pools the counts of the voxels within delta of v; see pool_radius.)
 //
 // Two readings of the paper, stated here because they change results:
 //  - The printed Omega_H = {||h_i, B||_delta} and Omega_B = {||b_i, H||_delta} pair every handle
