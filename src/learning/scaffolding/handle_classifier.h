@@ -13,7 +13,7 @@
 // over s = distance / delta in [0, 1), pooled over the N interactions, and a voxel v of a new
 // object is a handle voxel when its own histogram p_v is nearer to p_H than to p_B under the
 // cumulative-distribution test:  max_s |F_H(s) - F_v(s)| < max_s |F_B(s) - F_v(s)|.
-// (By default p_v pools the counts of v's immediate neighbours; see pool_radius.)
+// (By default p_v pools the counts of the voxels within delta of v; see pool_radius.)
 //
 // Two readings of the paper, stated here because they change results:
 //  - The printed Omega_H = {||h_i, B||_delta} and Omega_B = {||b_i, H||_delta} pair every handle
@@ -77,10 +77,13 @@ struct HandleClassifierOptions {
   CdfTest test = CdfTest::kKolmogorovSmirnov;
   // 0: each voxel's own histogram p_v, exactly as in the paper. > 0: the counts of the voxels
   // within this radius (metres) are pooled into p_v before the test. The paper notes that the
-  // distribution "changes smoothly as one moves smoothly on the surface"; pooling over about
-  // two voxels averages out the sampling noise of single voxels, which otherwise calls many
-  // body voxels handle (precision about 0.6 instead of 0.95 on the synthetic mugs).
-  double pool_radius = 0.01;
+  // distribution "changes smoothly as one moves smoothly on the surface"; pooling averages out
+  // the sampling noise of single voxels, which otherwise calls many body voxels handle
+  // (precision about 0.6 instead of 0.95 on the synthetic mugs). One delta by default: on the
+  // perceived range views (about 1 cm depth noise) a voxel's own ~40 distances scatter its CDF
+  // by more than p_H and p_B differ; measured on the held-out seeds 11-15 of `scaffolding`
+  // (median precision on the training mugs 0.42 at 1 cm, 0.78 at 2 cm; recall 0.63, 0.57).
+  double pool_radius = 0.02;
   std::string validate() const;  // "" or a message naming the field
 };
 
