@@ -336,16 +336,23 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
         body->advance(dt);
       }
     } else {
-      const Eigen::Vector3d p_lift0 = body->site_position(n::kPalmSite);
+      // Straight up, then back towards the shoulder (horizontally), the hand's orientation held.
       const Eigen::Matrix3d R_hold = body->site_rotation(n::kWristFtSite);
-      for (int i = 1; i <= lift_steps; ++i) {
-        const Eigen::Vector3d goal =
-            p_lift0 + Eigen::Vector3d(0, 0, o.lift_height * double(i) / lift_steps);
-        q_cmd = clamp_to_limits(*body, q_cmd + reach_step(*body, goal, R_hold, 0.01, 0.02));
-        body->command_positions(n::kArm, q_cmd);
-        out.trajectory.push_back(q_cmd);
-        body->advance(dt);
-      }
+      auto move_palm = [&](const Eigen::Vector3d& by, int move_steps) {
+        const Eigen::Vector3d from = body->site_position(n::kPalmSite);
+        for (int i = 1; i <= move_steps; ++i) {
+          const Eigen::Vector3d goal = from + by * (double(i) / move_steps);
+          q_cmd = clamp_to_limits(*body, q_cmd + reach_step(*body, goal, R_hold, 0.01, 0.02));
+          body->command_positions(n::kArm, q_cmd);
+          out.trajectory.push_back(q_cmd);
+          body->advance(dt);
+        }
+      };
+      move_palm(Eigen::Vector3d(0, 0, o.lift_height), lift_steps);
+      Eigen::Vector3d back = -body->site_position(n::kPalmSite);
+      back.z() = 0.0;
+      move_palm(o.carry_back * back.normalized(),
+                std::max(1, static_cast<int>(std::lround(o.carry_seconds / dt))));
     }
     body->advance(o.hold_seconds);
 

@@ -53,6 +53,11 @@ struct TrialOptions {
   double close_seconds = 0.8;
   double lift_height = 0.15;  // m
   double lift_seconds = 1.5;
+  // After the lift the hand carries the object this far back towards the body before the robot
+  // looks at the table: held over its former place, hand and object hid that place from the
+  // range camera at the top right.
+  double carry_back = 0.15;  // m
+  double carry_seconds = 1.0;
   double hold_seconds = 0.5;
   double safety_force = 40.0;   // N: a caregiver push beyond this stops the arm
   double min_load = 0.8;        // N of vertical load gained for "lifted" (a mug is 1.5-4 N)

@@ -407,6 +407,37 @@ TEST(ScaffoldingRangeCamera, NoiseAndConfidenceOnDarkAndBright) {
   EXPECT_GT(mug_conf / mug, 0.6);
 }
 
+// Why the experiment's lifts carry the object back towards the body before the robot looks at
+// the table again: from the camera at the top right, a mug held 0.15 m straight above its place
+// still hides part of that place (the mug alone ~8 %; in a trial the hand beside it, on the
+// camera's side, hides much more); carried 0.15 m back as well it hides none of it. Oracle: the
+// noise-free depth of the empty table at the mug's former pixels.
+TEST(ScaffoldingRangeCamera, ALiftedMugCarriedBackUncoversItsPlace) {
+  const body::DepthImage table = make_scaffolding_platform()->capture_depth(n::kRangeCamera);
+  auto body = make_scaffolding_platform(with_mug());
+  const body::DepthImage before = body->capture_depth(n::kRangeCamera);
+  std::vector<std::size_t> place;  // the mug's pixels
+  for (std::size_t i = 0; i < before.metres.size(); ++i) {
+    if (table.metres[i] - before.metres[i] > 0.01) place.push_back(i);
+  }
+  ASSERT_GT(place.size(), 200u);
+  auto uncovered_after_moving_by = [&](const Eigen::Vector3d& by) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = kDefaultObjectPosition + by;
+    body->set_free_body_pose("mug_medium", X);
+    const body::DepthImage after = body->capture_depth(n::kRangeCamera);
+    int seen = 0;
+    for (std::size_t i : place) seen += std::abs(after.metres[i] - table.metres[i]) < 0.005;
+    return double(seen) / place.size();
+  };
+  const double up = uncovered_after_moving_by({0, 0, 0.15});
+  const double carried = uncovered_after_moving_by({-0.15, 0, 0.15});
+  std::cout << "[range] mug place uncovered: lifted " << up << ", lifted and carried back "
+            << carried << "\n";
+  EXPECT_LT(up, 1.0);
+  EXPECT_EQ(carried, 1.0);
+}
+
 // The same white box top seen from above and at a grazing angle: confidence falls.
 TEST(ScaffoldingRangeCamera, GrazingSurfacesReadLowConfidence) {
   auto confidence_at_box_top = [](const Eigen::Vector3d& camera) {
