@@ -3,8 +3,9 @@
 // robot perceives the object in its range image, reaches for it (its default: the object's centre
 // with a fixed hand orientation), yields to the wrist force/torque sensor's gravity-compensated
 // reading (force-guided motion, Sec. II-B.1), closes the fingers on the first touch (Sec. II-C)
-// and lifts; success is judged by perception (the table is seen again where the object stood)
-// and the sensor's load. A simulated caregiver (scripted, sim side: it knows where the handle is)
+// and lifts, then carries the object back towards its body (so that hand and object leave the
+// camera's view of the object's place); success is judged by perception (the table is seen
+// again where the object stood) and the sensor's load. A simulated caregiver (scripted, sim side: it knows where the handle is)
 // pushes and twists the wrist towards a handle grasp, only at some moments and with a noisy aim.
 // A stored trajectory can be replayed instead of reaching (the autonomous lifts, Sec. III-C).
 #include <Eigen/Core>
