@@ -3,8 +3,9 @@
 // robot perceives the object in its range image, reaches for it (its default: the object's centre
 // with a fixed hand orientation), yields to the wrist force/torque sensor's gravity-compensated
 // reading (force-guided motion, Sec. II-B.1), closes the fingers on the first touch (Sec. II-C)
-// and lifts; success is judged by perception (the table is seen again where the object stood)
-// and the sensor's load. A simulated caregiver (scripted, sim side: it knows where the handle is)
+// and lifts, then carries the object back towards its body (so that hand and object leave the
+// camera's view of the object's place); success is judged by perception (the table is seen
+// again where the object stood) and the sensor's load. A simulated caregiver (scripted, sim side: it knows where the handle is)
 // pushes and twists the wrist towards a handle grasp, only at some moments and with a noisy aim.
 // A stored trajectory can be replayed instead of reaching (the autonomous lifts, Sec. III-C).
 #include <Eigen/Core>
@@ -53,6 +54,11 @@ struct TrialOptions {
   double close_seconds = 0.8;
   double lift_height = 0.15;  // m
   double lift_seconds = 1.5;
+  // After the lift the hand carries the object this far back towards the body before the robot
+  // looks at the table: held over its former place, hand and object hid that place from the
+  // range camera at the top right.
+  double carry_back = 0.15;  // m
+  double carry_seconds = 1.0;
   double hold_seconds = 0.5;
   double safety_force = 40.0;   // N: a caregiver push beyond this stops the arm
   double min_load = 0.8;        // N of vertical load gained for "lifted" (a mug is 1.5-4 N)
