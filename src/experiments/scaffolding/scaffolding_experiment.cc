@@ -100,7 +100,12 @@ core::ConfigSchema ScaffoldingExperiment::schema() const {
                 "views instead of the first-touch labels, to measure the feature's ceiling; "
                 "summary.json says classifier_labels = true_handle_diagnostic")
       .add_int("autonomous.trials", 5, 0, 100,
-               "autonomous lifts of the training mug in new orientations (paper: 5)");
+               "autonomous lifts of the training mug in new orientations (paper: 5)")
+      .add_string("autonomous.table_key", "first_touch", {"first_touch", "classifier"},
+                  "what keys a guided lift in the lookup table: its largest first-touch region "
+                  "(paper) or, ours, the largest region the trained classifier calls handle in "
+                  "its view, so every lift of the training mug is an entry, touched or not, and "
+                  "entries and new views are described by the same function");
   return s;
 }
 
@@ -249,6 +254,7 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
   struct Stored {
     st::TrialResult result;
     std::string object;
+    bool touched = false;  // a first touch was detected: the classifier learns from it
   };
   std::vector<Stored> guided_ok;  // successful guided lifts: the robot's experience
   int guided_done = 0, guided_lifts = 0, unguided_done = 0, unguided_lifts = 0, aborted = 0;
@@ -299,7 +305,7 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
           if (r.lifted) {
             touch_total += touched;
             touch_on_handle += on_handle;
-            if (touched > 0) guided_ok.push_back({r, model.name});
+            guided_ok.push_back({r, model.name, touched > 0});
           }
         } else {
           ++unguided_done;
@@ -330,6 +336,7 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
   // The diagnostic reads the ground truth that is otherwise kept for scoring only.
   const bool true_labels = c.get_bool("classifier.diagnostic_true_labels");
   for (const Stored& s : guided_ok) {
+    if (!s.touched) continue;
     const gc::VoxelCloud v = gc::voxelize(s.result.points, voxel);
     classifier.add_interaction(
         {v.centres,
@@ -366,7 +373,7 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
   };
   if (classifier.trained()) {
     for (const Stored& s : guided_ok) {
-      scored.push_back(score_object(s.object, true, true, s.result));
+      if (s.touched) scored.push_back(score_object(s.object, true, true, s.result));
     }
     for (const sim::ObjectModel* model : novel) {
       if (ctx.stop_requested) break;
@@ -391,16 +398,19 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
   const double link = 1.5 * voxel;
   gc::GraspLookupTable table(gc::LookupKey::kAzimuth);
   std::vector<int> table_close;
-  std::vector<const Stored*> table_source;
+  const bool key_by_classifier = c.get_string("autonomous.table_key") == "classifier";
   for (const Stored& s : guided_ok) {
     if (s.object != training.front()->name) continue;
+    if (key_by_classifier ? !classifier.trained() : !s.touched) continue;
     const gc::VoxelCloud v = gc::voxelize(s.result.points, voxel);
-    const auto offset =
-        gc::largest_region_offset(v.centres, gc::voxel_labels(v, s.result.first_touch), link);
+    const auto offset = gc::largest_region_offset(
+        v.centres,
+        key_by_classifier ? classifier.handle_labels(v.centres)
+                          : gc::voxel_labels(v, s.result.first_touch),
+        link);
     if (!offset) continue;
     table.add(*offset, {0.01, s.result.trajectory});
     table_close.push_back(s.result.close_step);
-    table_source.push_back(&s);
   }
   int autonomous_done = 0, autonomous_lifts = 0;
   for (int i = 0; i < autonomous && table.size() > 0 && classifier.trained() && !ctx.stop_requested;
