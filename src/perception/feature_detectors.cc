@@ -11,10 +11,6 @@ namespace {
 
 // Margin around a changed region in which its shift is measured, pixels.
 constexpr int kMotionPatchMargin = 4;
-// Shifts of two moving patches that agree this well (px, or share of the larger shift) are one
-// motion: phase correlation measures a rendered shift to a fraction of a pixel.
-constexpr double kSameShiftPx = 1.0;
-constexpr double kSameShiftShare = 0.25;
 // The field mask is eroded by this radius before edges are kept: the rim of the field (blank
 // outside, image inside) is a strong edge that belongs to no object.
 constexpr int kFieldRimPx = 3;
@@ -110,31 +106,6 @@ std::vector<RegionSums> region_sums(const cv::Mat& labels, int n, const cv::Mat*
   return sums;
 }
 
-// Share of the pixels on the closed polygon `hull`'s boundary that have an edge pixel of
-// `edges` within one pixel (8-neighbourhood).
-double hull_edge_coverage(const cv::Mat& edges, const std::vector<cv::Point>& hull) {
-  int on = 0, total = 0;
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    cv::LineIterator it(edges, hull[i], hull[(i + 1) % hull.size()], 8);
-    for (int k = 0; k < it.count; ++k, ++it) {
-      const cv::Point p = it.pos();
-      ++total;
-      bool near = false;
-      for (int y = std::max(0, p.y - 1); y <= std::min(edges.rows - 1, p.y + 1) && !near; ++y) {
-        const std::uint8_t* row = edges.ptr<std::uint8_t>(y);
-        for (int x = std::max(0, p.x - 1); x <= std::min(edges.cols - 1, p.x + 1); ++x) {
-          if (row[x]) {
-            near = true;
-            break;
-          }
-        }
-      }
-      on += near;
-    }
-  }
-  return total > 0 ? static_cast<double>(on) / total : 0.0;
-}
-
 template <class T>
 void largest_first(std::vector<T>& targets) {
   std::stable_sort(targets.begin(), targets.end(),
@@ -164,10 +135,6 @@ std::string FeatureOptions::validate() const {
   if (!(canny_low > 0 && canny_low <= canny_high)) return bad("canny_low/high", "0 < low <= high");
   if (min_edge_area_px < 1) return bad("min_edge_area_px", ">= 1");
   if (!(min_solidity >= 0 && min_solidity <= 1)) return bad("min_solidity", "0 .. 1");
-  if (!(min_hull_edge_coverage >= 0 && min_hull_edge_coverage <= 1)) {
-    return bad("min_hull_edge_coverage", "0 .. 1");
-  }
-  if (min_edge_width_px < 1) return bad("min_edge_width_px", ">= 1");
   if (!(motion_threshold >= 1 && motion_threshold <= 255)) {
     return bad("motion_threshold", "1 .. 255");
   }
@@ -273,14 +240,8 @@ std::vector<EdgeShape> edges_from(const FeatureOptions& o, const cv::Mat& grey,
     cv::convexHull(contour, hull);
     const double hull_area = cv::contourArea(hull);
     if (hull_area < o.min_edge_area_px) continue;
-    // Only outlines that close around a convex region: an open curve encloses ~nothing. An
-    // outline with gaps still has edges along (nearly) all of its hull; so has a thin stroke,
-    // which is no region.
-    if (cv::contourArea(contour) < o.min_solidity * hull_area) {
-      const cv::Size2f box = cv::minAreaRect(hull).size;
-      if (std::min(box.width, box.height) < o.min_edge_width_px) continue;
-      if (hull_edge_coverage(edges, hull) < o.min_hull_edge_coverage) continue;
-    }
+    // Only outlines that close around a convex region: an open curve encloses ~nothing.
+    if (cv::contourArea(contour) < o.min_solidity * hull_area) continue;
     EdgeShape e;
     e.area_px = hull_area;
     e.perimeter_px = cv::arcLength(hull, true);
@@ -303,52 +264,6 @@ std::vector<EdgeShape> edges_from(const FeatureOptions& o, const cv::Mat& grey,
   return out;
 }
 
-// A region of changed pixels and the shift measured over it.
-struct MovingPatch {
-  RegionSums sums;
-  cv::Rect box;
-  Eigen::Vector2d shift = Eigen::Vector2d::Zero();
-};
-
-// Patches that moved together are one thing: a toy shaken across its own flat colour changes only
-// at its leading and its trailing end, two patches a toy's width apart with the same shift. Two
-// patches merge when their shifts agree (within kSameShiftPx or kSameShiftShare of the shift)
-// and the gap between their boxes is at most the larger box's larger side; the merged patch has
-// the pixels of both and their count-weighted shift.
-std::vector<MovingPatch> merge_moved_together(std::vector<MovingPatch> patches) {
-  auto together = [](const MovingPatch& p, const MovingPatch& q) {
-    const double tolerance =
-        std::max(kSameShiftPx, kSameShiftShare * std::max(p.shift.norm(), q.shift.norm()));
-    if ((p.shift - q.shift).norm() > tolerance) return false;
-    const int gap_x =
-        std::max({0, q.box.x - (p.box.x + p.box.width), p.box.x - (q.box.x + q.box.width)});
-    const int gap_y =
-        std::max({0, q.box.y - (p.box.y + p.box.height), p.box.y - (q.box.y + q.box.height)});
-    const int reach = std::max({p.box.width, p.box.height, q.box.width, q.box.height});
-    return std::max(gap_x, gap_y) <= reach;
-  };
-  // Merge pairs until none is left: each merge removes a patch, so this ends.
-  for (bool merged = true; merged;) {
-    merged = false;
-    for (std::size_t i = 0; i < patches.size() && !merged; ++i) {
-      for (std::size_t j = i + 1; j < patches.size() && !merged; ++j) {
-        if (!together(patches[i], patches[j])) continue;
-        MovingPatch& p = patches[i];
-        const MovingPatch& q = patches[j];
-        const double wp = p.sums.count, wq = q.sums.count;
-        p.shift = (wp * p.shift + wq * q.shift) / (wp + wq);
-        p.sums.count += q.sums.count;
-        p.sums.x += q.sums.x;
-        p.sums.y += q.sums.y;
-        p.box |= q.box;
-        patches.erase(patches.begin() + static_cast<std::ptrdiff_t>(j));
-        merged = true;
-      }
-    }
-  }
-  return patches;
-}
-
 std::vector<MotionTarget> motion_from(const FeatureOptions& o, const cv::Mat& previous,
                                       const cv::Mat& current, const cv::Mat& field, cv::Mat& diff3,
                                       cv::Mat& diff, cv::Mat& merged, cv::Mat& labels,
@@ -369,20 +284,22 @@ std::vector<MotionTarget> motion_from(const FeatureOptions& o, const cv::Mat& pr
   const int n = cv::connectedComponentsWithStats(merged, labels, stats, centroids, 8, CV_32S);
   if (n <= 1) return out;
   const auto sums = region_sums(labels, n, nullptr, &diff);
-  std::vector<MovingPatch> patches;
   cv::Mat a, b;
   for (int i = 1; i < n; ++i) {
-    if (sums[i].count < o.min_motion_area_px) continue;
-    MovingPatch p;
-    p.sums = sums[i];
-    p.box = cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                     stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    const RegionSums& s = sums[i];
+    if (s.count < o.min_motion_area_px) continue;
+    MotionTarget t;
+    t.area_px = s.count;
     // The shift: phase correlation of the two frames over the region and a margin, in the
     // channel that changed most there.
-    const int x0 = std::max(0, p.box.x - kMotionPatchMargin);
-    const int y0 = std::max(0, p.box.y - kMotionPatchMargin);
-    const int x1 = std::min(current.cols, p.box.x + p.box.width + kMotionPatchMargin);
-    const int y1 = std::min(current.rows, p.box.y + p.box.height + kMotionPatchMargin);
+    const int x0 = std::max(0, stats.at<int>(i, cv::CC_STAT_LEFT) - kMotionPatchMargin);
+    const int y0 = std::max(0, stats.at<int>(i, cv::CC_STAT_TOP) - kMotionPatchMargin);
+    const int x1 =
+        std::min(current.cols, stats.at<int>(i, cv::CC_STAT_LEFT) +
+                                   stats.at<int>(i, cv::CC_STAT_WIDTH) + kMotionPatchMargin);
+    const int y1 =
+        std::min(current.rows, stats.at<int>(i, cv::CC_STAT_TOP) +
+                                   stats.at<int>(i, cv::CC_STAT_HEIGHT) + kMotionPatchMargin);
     const cv::Rect box(x0, y0, x1 - x0, y1 - y0);
     const cv::Scalar change = cv::sum(diff3(box));
     int channel = 0;
@@ -394,18 +311,11 @@ std::vector<MotionTarget> motion_from(const FeatureOptions& o, const cv::Mat& pr
     cv::extractChannel(current(box), b, channel);
     b.convertTo(b, CV_64F);
     const cv::Point2d shift = cv::phaseCorrelate(a, b);
-    p.shift = {shift.x, shift.y};
-    patches.push_back(p);
-  }
-  for (const MovingPatch& p : merge_moved_together(std::move(patches))) {
-    MotionTarget t;
-    t.area_px = p.sums.count;
-    t.shift_px = p.shift;
+    t.shift_px = {shift.x, shift.y};
     const double norm = t.shift_px.norm();
     t.direction = norm > 1e-6 ? Eigen::Vector2d(t.shift_px / norm) : Eigen::Vector2d::Zero();
     // The changed pixels straddle the old and the new place; the thing is half a shift ahead.
-    t.retina_px = Eigen::Vector2d(p.sums.x / p.sums.count + 0.5, p.sums.y / p.sums.count + 0.5) +
-                  t.shift_px / 2;
+    t.retina_px = Eigen::Vector2d(s.x / s.count + 0.5, s.y / s.count + 0.5) + t.shift_px / 2;
     t.retina = normalised(t.retina_px, current.cols, current.rows);
     out.push_back(t);
   }

@@ -1,12 +1,12 @@
 #pragma once
 // The four low-level feature detectors of paper 000 (Sec. II-C, "VisionLib"): colour targets
 // (a connected region in an HSV range, its average colour and size), brightness targets (Value
-// above a threshold, size), edge shapes (Canny edges closing a convex region, or running along
-// nearly all of its hull where the outline has gaps: its perimeter and the distances between its
-// two extreme horizontal and its two extreme vertical points) and motion targets (the difference
-// of consecutive frames: size and direction of motion). Size thresholds reject noise. They run on
-// the developed image of the current stage (perception/developing_vision.h), whose field mask keeps
-// the field's rim from counting as an edge.
+// above a threshold, size), edge shapes (Canny edges closing a convex region: its perimeter and
+// the distances between its two extreme horizontal and its two extreme vertical points) and
+// motion targets (the difference of consecutive frames: size and direction of motion). Size
+// thresholds reject noise. They run on the developed image of the current stage
+// (perception/developing_vision.h), whose field mask keeps the field's rim from counting as an
+// edge.
 //
 // Retina coordinates: retina_px is in pixels, continuous, top-left corner of the image at (0, 0)
 // (pixel (i, j) spans [i, i+1) x [j, j+1)), x right, y down, as body::CameraIntrinsics.
@@ -54,8 +54,7 @@ struct EdgeShape {
 
 struct MotionTarget {
   Eigen::Vector2d retina_px;  // where the moving thing is now (centre of the changed region,
-                              // advanced by half the shift; nearby regions with the same shift,
-                              // e.g. a toy's leading and trailing ends, are one region)
+                              // advanced by half the shift)
   Eigen::Vector2d retina;
   double area_px = 0.0;       // pixels that changed
   Eigen::Vector2d shift_px;   // displacement from the previous frame to this one, pixels
@@ -82,14 +81,6 @@ struct FeatureOptions {
   double canny_high = 120.0;
   int min_edge_area_px = 80;  // convex hull area
   double min_solidity = 0.8;  // enclosed area / hull area: closed and (nearly) convex outlines
-  // Or: this share of the hull's boundary lies on edge pixels (within a pixel). An outline broken
-  // where the object meets a background of its own grey traces a contour that runs inside and
-  // encloses little of its hull, though nearly all of the hull is edge; an open curve leaves the
-  // hull's closing side without edges.
-  double min_hull_edge_coverage = 0.95;
-  // Short side of the hull's smallest enclosing rectangle an outline needs for the coverage
-  // test: all of a thin stroke's thin hull is edge, but a stroke is no shape.
-  int min_edge_width_px = 5;
   int motion_threshold = 25;  // change (0-255) of any channel that counts as motion
   int min_motion_area_px = 20;
 

@@ -98,8 +98,6 @@ core::ConfigSchema SaccadesExperiment::schema() const {
                   "Canny hysteresis high threshold (edge shapes), 8-bit grey gradient")
       .add_double("detectors.min_solidity", 0.6, 0.0, 1.0,
                   "enclosed area / hull area an edge outline needs to count as a shape")
-      .add_double("detectors.min_hull_edge_coverage", 0.95, 0.0, 1.0,
-                  "or: share of the hull's boundary on edge pixels (an outline with gaps)")
       .add_int("stimuli.look_around_every", 5, 1, 100000,
                "every N fixations the robot looks elsewhere (a random posture)")
       .add_int("test.stage_targets", 20, 0, 100000,
@@ -398,7 +396,6 @@ bool SaccadesExperiment::run(const RunContext& ctx) {
   detector_options.canny_low = c.get_double("detectors.canny_low");
   detector_options.canny_high = c.get_double("detectors.canny_high");
   detector_options.min_solidity = c.get_double("detectors.min_solidity");
-  detector_options.min_hull_edge_coverage = c.get_double("detectors.min_hull_edge_coverage");
   SaccadeWorld world(*body, vision, detector_options, world_options, seed ^ 0xd809'0000ULL);
   SaccadeOptions learner_options;
   learner_options.progress_window = static_cast<int>(c.get_int("saccades.progress_window"));

@@ -1,8 +1,6 @@
 // The four feature detectors on images drawn here with known answers: exact areas and centroids
 // of colour and bright regions, the perimeter and extreme-point distances of a rectangle and a
-// diamond, a banded box whose outline has gaps found with its centre, open curves rejected, the
-// shift and direction of a moved disc, a shaken square's two changed ends one target, and noise
-// below the size thresholds ignored.
+// diamond, the shift and direction of a moved disc, and noise below the size thresholds ignored.
 
 #include "perception/feature_detectors.h"
 
@@ -17,11 +15,10 @@ namespace {
 
 using ::testing::HasSubstr;
 
-constexpr double kExact = 1e-9;      // px, centroids of drawn regions
-constexpr double kEdgePx = 3.0;      // px, Canny outlines sit within a pixel or two of the step
-constexpr double kShiftPx = 0.5;     // px, phase correlation of a shifted disc
-constexpr double kMovedAtPx = 1.5;   // px, where the moved disc is said to be
-constexpr double kEndShiftPx = 1.0;  // px, phase correlation over one end of a shifted square
+constexpr double kExact = 1e-9;     // px, centroids of drawn regions
+constexpr double kEdgePx = 3.0;     // px, Canny outlines sit within a pixel or two of the step
+constexpr double kShiftPx = 0.5;    // px, phase correlation of a shifted disc
+constexpr double kMovedAtPx = 1.5;  // px, where the moved disc is said to be
 
 body::ImageRGB flat(int w, int h, std::uint8_t grey) {
   body::ImageRGB img(w, h);
@@ -133,56 +130,6 @@ TEST(FeatureDetectors, DiamondExtremePointsAreItsDiagonals) {
   EXPECT_LT(shapes[0].retina.norm(), 0.02);
 }
 
-// The banded box seen from the front: dark bands, and light bands that match the wall over most
-// of their length (their right end catches other light), so the box's left side breaks at each
-// light band. The traced contour runs in along the light bands and encloses too little of its
-// hull for the solidity test, but the hull's boundary is nearly all edge.
-TEST(FeatureDetectors, BoxOutlineWithGapsIsFoundByItsHullCoverage) {
-  body::ImageRGB img = flat(320, 240, 150);
-  // 80 x 42: dark bands 10 px, light bands 6 px, each light band's left 60 px of the wall's grey.
-  const int x0 = 100, y0 = 80, w = 80, dark = 10, light = 6, h = 3 * dark + 2 * light;
-  for (int b = 0, y = y0; b < 5; y += b % 2 == 0 ? dark : light, ++b) {
-    if (b % 2 == 0) {
-      rect(img, x0, y, w, dark, 40);
-    } else {
-      rect(img, x0 + 60, y, w - 60, light, 175);  // the light band's lit end
-    }
-  }
-  FeatureOptions solidity_only;
-  solidity_only.min_hull_edge_coverage = 1.0;
-  EXPECT_TRUE(FeatureDetectors(solidity_only).edge_shapes(img).empty());
-  FeatureDetectors d;
-  const auto shapes = d.edge_shapes(img);
-  ASSERT_EQ(shapes.size(), 1u);
-  const EdgeShape& e = shapes[0];
-  std::cout << "banded box 80x42: at " << e.retina_px.transpose() << ", extents " << e.horizontal_px
-            << " x " << e.vertical_px << "\n";
-  EXPECT_LT((e.retina_px - Eigen::Vector2d(x0 + w / 2.0, y0 + h / 2.0)).norm(), kEdgePx);
-  EXPECT_NEAR(e.horizontal_px, w, kEdgePx);
-  EXPECT_NEAR(e.vertical_px, h, kEdgePx);
-}
-
-// Open curves are not shapes by hull coverage either: a U (its hull's fourth side has no edge)
-// and a thin stroke (its thin hull is all edge, but it is narrower than min_edge_width_px).
-TEST(FeatureDetectors, OpenCurvesAndStrokesAreNotShapes) {
-  body::ImageRGB u = flat(320, 240, 200), stroke = flat(320, 240, 200);
-  for (int y = 40; y < 110; ++y) {
-    put(u, 40, y, 0, 0, 0);
-    put(u, 110, y, 0, 0, 0);
-  }
-  for (int x = 40; x <= 110; ++x) put(u, x, 110, 0, 0, 0);
-  for (int t = 0; t < 90; ++t) put(stroke, 180 + t, 130 + t / 2, 0, 0, 0);  // slope 1/2
-  FeatureDetectors d;
-  EXPECT_TRUE(d.edge_shapes(u).empty());
-  // The stroke's outline closes around the stroke, a closed outline for the solidity test; with
-  // that test off, only the width keeps it out.
-  FeatureOptions coverage_only;
-  coverage_only.min_solidity = 1.0;
-  EXPECT_TRUE(FeatureDetectors(coverage_only).edge_shapes(stroke).empty());
-  coverage_only.min_edge_width_px = 1;
-  EXPECT_EQ(FeatureDetectors(coverage_only).edge_shapes(stroke).size(), 1u);
-}
-
 // The field's rim in a developed image (blank outside, scene inside) is not an edge shape.
 TEST(FeatureDetectors, FieldRimIsNotAShape) {
   body::CameraIntrinsics k{320, 240, 257.3, 257.3, 160, 120};
@@ -214,27 +161,6 @@ TEST(FeatureDetectors, MovedDiscGivesItsShiftAndDirection) {
   EXPECT_LT((m.direction - Eigen::Vector2d(6, -3).normalized()).norm(), 0.05);
   EXPECT_LT((m.retina_px - now.centroid).norm(), kMovedAtPx);
   EXPECT_GT(m.area_px, 0.5 * now.pixels);
-}
-
-// A flat-coloured square shaken by less than its width changes only at its trailing and its
-// leading end, two patches 34 px apart with the same shift: one motion target, at the square.
-TEST(FeatureDetectors, PatchesThatMovedTogetherAreOneTarget) {
-  body::ImageRGB before = flat(320, 240, 90), after = flat(320, 240, 90);
-  for (int y = 100; y < 130; ++y) {
-    for (int x = 0; x < 40; ++x) {
-      put(before, 120 + x, y, 230, 20, 20);
-      put(after, 126 + x, y, 230, 20, 20);
-    }
-  }
-  FeatureDetectors d;
-  const auto moving = d.motion_targets(before, after);
-  ASSERT_EQ(moving.size(), 1u);
-  const MotionTarget& m = moving[0];
-  std::cout << "shaken square: shift " << m.shift_px.transpose() << ", at "
-            << m.retina_px.transpose() << ", " << m.area_px << " px changed\n";
-  EXPECT_LT((m.shift_px - Eigen::Vector2d(6, 0)).norm(), kEndShiftPx);
-  EXPECT_LT((m.retina_px - Eigen::Vector2d(126 + 20, 115)).norm(), kMovedAtPx);
-  EXPECT_EQ(m.area_px, 2 * 6 * 30);
 }
 
 TEST(FeatureDetectors, DetectKeepsThePreviousFrameForMotion) {
