@@ -64,6 +64,8 @@ core::ConfigSchema ScaffoldingExperiment::schema() const {
                   "handle towards the robot's right, the hand's side)")
       .add_double("guided.yaw_max", -50.0, -180.0, 180.0, "see guided.yaw_min")
       .add_double("guided.reach_seconds", 5.0, 0.5, 60.0, "a reach closes the hand after this, s")
+      .add_bool("robot.yield_to_guidance", false,
+                "the robot's own path to the object waits while the wrist feels a push")
       .add_double("robot.carry_back", 0.15, 0.0, 0.4,
                   "after the lift the hand carries the object this far back towards the body "
                   "before the robot looks at the table, m")
@@ -225,6 +227,7 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
   topt.force_deadband = c.get_double("guidance.force_deadband");
   topt.reach_seconds = c.get_double("guided.reach_seconds");
   topt.carry_back = c.get_double("robot.carry_back");
+  topt.yield_to_guidance = c.get_bool("robot.yield_to_guidance");
   topt.safety_force = c.get_double("robot.safety_force");
   topt.segmentation = segmentation_options(c);
   topt.caregiver.help_probability = c.get_double("caregiver.help_probability");

@@ -58,6 +58,8 @@ struct TrialOptions {
   // looks at the table: held over its former place, hand and object hid that place from the
   // range camera at the top right.
   double carry_back = 0.15;  // m
+  // The robot's own path waits while the wrist feels a push (the caregiver leads, it follows).
+  bool yield_to_guidance = false;
   double carry_seconds = 1.0;
   double hold_seconds = 0.5;
   double safety_force = 40.0;   // N: a caregiver push beyond this stops the arm
