@@ -241,7 +241,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
     const int steps = replay ? setup.replay_close_step : reach_steps;
     bool helping = false;
     int window = -1;
-    double path_time = 0.0;  // how far along its own path the robot is, s
+    int path_steps = 0;  // how far along its own path the robot is, control periods
     Eigen::Vector3d f_ext = Eigen::Vector3d::Zero(), m_ext = Eigen::Vector3d::Zero();
     for (int k = 0; k < steps; ++k) {
       const double t = k * dt;
@@ -295,8 +295,8 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
         p_shift += motion.dp;
         R_goal = R_goal * gc::rotation_xyz(motion.dtheta);
         const bool pushed = deadband(f_ext, o.force_deadband).squaredNorm() > 0.0;
-        if (!(o.yield_to_guidance && pushed)) path_time += dt;
-        const double tau = std::min(1.0, path_time / o.path_seconds);
+        const double tau = std::min(1.0, path_steps * dt / o.path_seconds);
+        if (!(o.yield_to_guidance && pushed)) ++path_steps;
         const Eigen::Vector3d p_goal =
             p_start + (out.centroid - p_start) * (tau * tau * (3.0 - 2.0 * tau)) + p_shift;
         q_cmd += reach_step(*body, p_goal, R_goal, o.reach_speed * dt, o.turn_speed * dt);
