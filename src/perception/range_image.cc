@@ -250,13 +250,13 @@ RangeSegmentation segment_range_image(const RangeFrame& frame, const body::Camer
   }
   z = masked_filter(z, label, W, H, options.gaussian_window, options.edge_depth,
                     [&](const auto& values) {
-    double sum = 0.0, weight = 0.0;
-    for (const auto& [d, k] : values) {
-      sum += kernel[k] * d;
-      weight += kernel[k];
-    }
-    return static_cast<float>(sum / weight);
-  });
+                      double sum = 0.0, weight = 0.0;
+                      for (const auto& [d, k] : values) {
+                        sum += kernel[k] * d;
+                        weight += kernel[k];
+                      }
+                      return static_cast<float>(sum / weight);
+                    });
 
   // Step 7: one cloud per component, in the robot frame; ordered largest first.
   std::unordered_map<int, std::size_t> index_of;

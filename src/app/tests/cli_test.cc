@@ -449,7 +449,7 @@ TEST(Cli, ScaffoldingLearnsFromGuidanceAndWritesTheRunFolder) {
             s["unguided_lift_success_rate"].get<double>());
   EXPECT_GE(s["classifier_interactions"].get<int>(), 1);
   EXPECT_EQ(s["classifier_labels"], "first_touch");  // the robot's own labels, not the truth
-  EXPECT_EQ(s["objects"].size(), 6u);  // the novel objects, mug_small first
+  EXPECT_EQ(s["objects"].size(), 6u);                // the novel objects, mug_small first
   for (const char* file : {"config.json", "series.csv", "trials.csv", "report.html"}) {
     EXPECT_TRUE(fs::exists(out / file)) << file;
   }

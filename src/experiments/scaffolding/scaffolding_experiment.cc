@@ -406,11 +406,9 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
     if (s.object != training.front()->name) continue;
     if (key_by_classifier ? !classifier.trained() : !s.touched) continue;
     const gc::VoxelCloud v = gc::voxelize(s.result.points, voxel);
-    const auto offset = gc::largest_region_offset(
-        v.centres,
-        key_by_classifier ? classifier.handle_labels(v.centres)
-                          : gc::voxel_labels(v, s.result.first_touch),
-        link);
+    const std::vector<bool> grasped = key_by_classifier ? classifier.handle_labels(v.centres)
+                                                        : gc::voxel_labels(v, s.result.first_touch);
+    const auto offset = gc::largest_region_offset(v.centres, grasped, link);
     if (!offset) continue;
     table.add(*offset, {0.01, s.result.trajectory});
     table_close.push_back(s.result.close_step);

@@ -284,8 +284,9 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
           out.note = "caregiver force beyond the safety limit";
           break;
         }
-        const gc::HandMotion motion = gc::hand_motion(r.R_BS, deadband(f_ext, o.force_deadband),
-                                                      deadband(m_ext, o.moment_deadband), o.gains);
+        const Eigen::Vector3d f_push = deadband(f_ext, o.force_deadband);
+        const gc::HandMotion motion =
+            gc::hand_motion(r.R_BS, f_push, deadband(m_ext, o.moment_deadband), o.gains);
         const Eigen::MatrixXd J = body->site_jacobian(n::kWristFtSite, n::kArm);
         Eigen::MatrixXd J_hz(3, J.cols());
         for (int j = 0; j < J.cols(); ++j) {
@@ -294,9 +295,8 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
         q_cmd += gc::joint_step(J.topRows(3), J_hz, motion, o.gains);
         p_shift += motion.dp;
         R_goal = R_goal * gc::rotation_xyz(motion.dtheta);
-        const bool pushed = deadband(f_ext, o.force_deadband).squaredNorm() > 0.0;
         const double tau = std::min(1.0, path_steps * dt / o.path_seconds);
-        if (!(o.yield_to_guidance && pushed)) ++path_steps;
+        if (!(o.yield_to_guidance && f_push.squaredNorm() > 0.0)) ++path_steps;
         const Eigen::Vector3d p_goal =
             p_start + (out.centroid - p_start) * (tau * tau * (3.0 - 2.0 * tau)) + p_shift;
         q_cmd += reach_step(*body, p_goal, R_goal, o.reach_speed * dt, o.turn_speed * dt);

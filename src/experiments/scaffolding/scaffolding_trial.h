@@ -5,8 +5,9 @@
 // reading (force-guided motion, Sec. II-B.1), closes the fingers on the first touch (Sec. II-C)
 // and lifts, then carries the object back towards its body (so that hand and object leave the
 // camera's view of the object's place); success is judged by perception (the table is seen
-// again where the object stood) and the sensor's load. A simulated caregiver (scripted, sim side: it knows where the handle is)
-// pushes and twists the wrist towards a handle grasp, only at some moments and with a noisy aim.
+// again where the object stood) and the sensor's load. A simulated caregiver (scripted, sim
+// side: it knows where the handle is) pushes and twists the wrist towards a handle grasp, only
+// at some moments and with a noisy aim.
 // A stored trajectory can be replayed instead of reaching (the autonomous lifts, Sec. III-C).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -51,16 +52,16 @@ struct TrialOptions {
   double reach_speed = 0.3;      // m/s: the palm's fastest tracking of its path
   double turn_speed = 0.8;       // rad/s of the hand towards its goal orientation
   double reach_seconds = 5.0;    // the reach gives up (and closes) after this
+  // The robot's own path waits while the wrist feels a push (the caregiver leads, it follows).
+  bool yield_to_guidance = false;
   double close_seconds = 0.8;
   double lift_height = 0.15;  // m
   double lift_seconds = 1.5;
   // After the lift the hand carries the object this far back towards the body before the robot
   // looks at the table: held over its former place, hand and object hid that place from the
   // range camera at the top right.
-  double carry_back = 0.15;  // m
-  // The robot's own path waits while the wrist feels a push (the caregiver leads, it follows).
-  bool yield_to_guidance = false;
-  double carry_seconds = 1.0;
+  double carry_back = 0.15;    // m
+  double carry_seconds = 1.0;  // s
   double hold_seconds = 0.5;
   double safety_force = 40.0;   // N: a caregiver push beyond this stops the arm
   double min_load = 0.8;        // N of vertical load gained for "lifted" (a mug is 1.5-4 N)
