@@ -317,7 +317,8 @@ SaccadeResult SaccadeLearner::babble(const TargetLocator& locate, std::mt19937_6
 }
 
 double SaccadeLearner::neck_share(const Eigen::Vector2d& eye, double margin) const {
-  // The share alpha of `eye` that would take the eyes past [lower + margin, upper - margin].
+  // The share alpha of `eye` that would take the eyes past [lower + margin, upper - margin]; 0
+  // when they would stay inside, or when they start outside and move back in.
   const Eigen::Vector2d e0 = eye_posture();
   const Eigen::Vector2d lo = eye_lower_.array() + margin;
   const Eigen::Vector2d hi = eye_upper_.array() - margin;
@@ -330,6 +331,35 @@ double SaccadeLearner::neck_share(const Eigen::Vector2d& eye, double margin) con
     }
   }
   return std::clamp(alpha, 0.0, 1.0);
+}
+
+std::optional<Eigen::Vector2d> SaccadeLearner::recentring_shift(const Eigen::Vector2d& x,
+                                                                const Eigen::Vector2d& eye) const {
+  // The eyes already inside the margin near a limit and moving outwards: on that axis the neck
+  // takes the whole shift and more, so that the eyes come back inside by the margin. That margin
+  // is room for the neck's error: the neck's map has no posture input, and with the eyes far down
+  // or aside its image gain differs from the one it learned; the eyes' map then corrects it
+  // without meeting a limit. Version moves the image along x, tilt along y (near enough for a
+  // share), so the extra is the target's offset on that axis scaled by the eyes' excess.
+  const double margin = options_.neck_recentre_margin;
+  const Eigen::Vector2d e0 = eye_posture();
+  const Eigen::Vector2d lo = eye_lower_.array() + margin;
+  const Eigen::Vector2d hi = eye_upper_.array() - margin;
+  const Eigen::Vector2d half = 0.5 * fov_;
+  Eigen::Vector2d y = neck_share(eye, margin) * x;
+  bool beyond = false;
+  for (int j = 0; j < 2; ++j) {
+    const double goal = e0[j] + eye[j];
+    const bool outwards = (goal < lo[j] && eye[j] < 0.0) || (goal > hi[j] && eye[j] > 0.0);
+    if (!outwards || std::abs(eye[j]) < 1e-9) continue;
+    const double alpha = (goal - std::clamp(goal, lo[j], hi[j])) / eye[j];
+    if (alpha > 1.0) {
+      y[j] = std::clamp(alpha * x[j], -half[j], half[j]);
+      beyond = true;
+    }
+  }
+  if (!beyond) return std::nullopt;
+  return y;
 }
 
 SaccadeResult SaccadeLearner::saccade(const TargetLocator& locate) {
@@ -358,8 +388,16 @@ SaccadeResult SaccadeLearner::saccade(const TargetLocator& locate) {
       out.needs_neck = true;  // the neck must join but does not know this area yet
       return out;
     }
+    // The neck moves the target by the share of the shift the eyes cannot make (a margin more);
+    // beyond the whole shift on an axis, by its map's value for a target that far out.
     const double alpha = neck_share(*eye, options_.neck_recentre_margin);
-    const Eigen::Vector2d neck_made = move_by(Eigen::Vector2d::Zero(), alpha * *neck).second;
+    std::optional<Eigen::Vector2d> far;
+    if (const auto y = recentring_shift(*x, *eye)) {
+      far = neck_motor(*y);
+      if (!far) far = extrapolated_motor(retina_neck_, *y);
+    }
+    const Eigen::Vector2d neck_goal = far ? *far : Eigen::Vector2d(alpha * *neck);
+    const Eigen::Vector2d neck_made = move_by(Eigen::Vector2d::Zero(), neck_goal).second;
     out.made = out.learned = true;
     out.neck_delta = neck_made;
     out.neck_used = neck_made.norm() > 0.0;

@@ -16,7 +16,8 @@
 //
 // A saccade to a stimulus in a learned area of the retina uses the eye motor value there; when the
 // eyes would go past their range, the neck joins and takes the share of the shift the eyes cannot
-// make (by the neck motor value of the same retina area). A stimulus in an unlearned area gets a
+// make (by the neck motor value of the same retina area); eyes already near a limit are brought
+// back inside it by the margin (the neck takes more than the whole shift on that axis). A stimulus in an unlearned area gets a
 // saccade extrapolated from the learned fields (extrapolated_motor), or, before any are learned,
 // a babbling movement. Every movement teaches: a stimulus seen at b before a movement m and
 // at a after it says that m would centre a stimulus at b - a, the more exactly the nearer a is to
@@ -213,6 +214,11 @@ class SaccadeLearner {
                     const Eigen::Vector2d& neck);
   bool neck_free() const;
   double neck_share(const Eigen::Vector2d& eye, double margin) const;
+  // The target shift (retina px) the neck's part of a saccade to x should make when the eyes,
+  // inside their recentre margin near a limit, would move further out by `eye`; nullopt when
+  // they would not (the neck then takes its plain share).
+  std::optional<Eigen::Vector2d> recentring_shift(const Eigen::Vector2d& x,
+                                                  const Eigen::Vector2d& eye) const;
 
   body::Body& body_;
   SaccadeOptions options_;

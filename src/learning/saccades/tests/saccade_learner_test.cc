@@ -268,6 +268,61 @@ TEST(SaccadeLearner, TheRimGetsASaccadeExtrapolatedFromTheLearnedFields) {
   EXPECT_LT(made_without, 10);
 }
 
+TEST(SaccadeLearner, EyesAtALimitAreRecentredByTheNeck) {
+  // The eyes rest just inside one of their limits and the target lies a little beyond it: the
+  // eyes cannot make the saccade, the neck must. The neck takes the whole shift and more, so that
+  // the eyes end back inside their range by the margin, where their own map corrects the neck's
+  // error. A neck that took only the shift would leave the eyes at the limit and the target where
+  // the neck's map put it.
+  FakeHead head;
+  SaccadeLearner learner(head, {});
+  std::mt19937_64 rng(23);
+  learn(head, learner, 1000, rng);
+  learner.set_online_learning(false);
+  const auto& eyes = head.joint_group("eyes");
+  std::uniform_real_distribution<double> neck(-0.2, 0.2), offset(8.0, 40.0), jitter(-5.0, 5.0),
+      depth(0.5, 1.0);
+  const Eigen::Vector2d centre(FakeHead::kWidth / 2.0, FakeHead::kHeight / 2.0);
+  constexpr int kTrials = 40;
+  int good = 0;
+  std::vector<double> room;  // the eyes' distance from the limit they started at, at the end
+  for (int t = 0; t < kTrials; ++t) {
+    const int axis = t % 2;  // tilt, version (the eye group's order)
+    const bool lower = (t / 2) % 2 == 0;
+    const double limit = lower ? eyes.lower[axis] : eyes.upper[axis];
+    const double inwards = lower ? 1.0 : -1.0;
+    head.command_positions("neck", Eigen::Vector3d(neck(rng), 0.0, neck(rng)));
+    Eigen::VectorXd e = 0.5 * (eyes.lower + eyes.upper);
+    e[2] = head.joint_positions("eyes")[2];
+    e[axis] = limit + 0.005 * inwards;
+    head.command_positions("eyes", e);
+    head.advance(2.0);
+    // Where the scene goes when the eyes move inwards: a target that far along that way needs the
+    // eyes to move outwards, past their limit.
+    const double d = depth(rng);
+    head.place_target_at(centre, d);
+    Eigen::VectorXd in = e;
+    in[axis] += 0.02 * inwards;
+    head.command_positions("eyes", in);
+    head.advance(1.0);
+    const Eigen::Vector2d outwards = (*head.target_pixel() - centre).normalized();
+    head.command_positions("eyes", e);
+    head.advance(1.0);
+    const Eigen::Vector2d across(-outwards.y(), outwards.x());
+    head.place_target_at(centre + offset(rng) * outwards + jitter(rng) * across, d);
+    std::mt19937_64 unused(0);
+    const Fixation f = learner.fixate(locator(head), unused);
+    if (f.fixated && f.saccades <= 2) ++good;
+    room.push_back(std::abs(head.joint_positions("eyes")[axis] - limit));
+  }
+  std::sort(room.begin(), room.end());
+  const double median_room = room[room.size() / 2];
+  std::printf("eyes at a limit: %d of %d fixated within two saccades; eyes end %.3f rad inside\n",
+              good, kTrials, median_room);
+  EXPECT_GE(good, 36);
+  EXPECT_GT(median_room, 0.05);  // the margin is 0.15 rad; the neck's error takes some of it
+}
+
 TEST(SaccadeLearner, StageControllerAdvancesWhenSaccadesSaturate) {
   // LCAS over three vision stages: each widens the field of view; the learner's rolling error is
   // its progress measure. Once it stops improving, the next stage begins.
