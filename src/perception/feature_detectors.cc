@@ -9,8 +9,8 @@ namespace ontogeny::perception {
 
 namespace {
 
-// Margin around a changed region in which its shift is measured, pixels.
-constexpr int kMotionPatchMargin = 4;
+// How far the frame-to-frame shift of a changed region is searched, pixels each way.
+constexpr int kMotionSearchPx = 16;
 // The field mask is eroded by this radius before edges are kept: the rim of the field (blank
 // outside, image inside) is a strong edge that belongs to no object.
 constexpr int kFieldRimPx = 3;
@@ -135,6 +135,8 @@ std::string FeatureOptions::validate() const {
   if (!(canny_low > 0 && canny_low <= canny_high)) return bad("canny_low/high", "0 < low <= high");
   if (min_edge_area_px < 1) return bad("min_edge_area_px", ">= 1");
   if (!(min_solidity >= 0 && min_solidity <= 1)) return bad("min_solidity", "0 .. 1");
+  if (edge_prune_px < 0) return bad("edge_prune_px", ">= 0");
+  if (edge_gap_px < 0) return bad("edge_gap_px", ">= 0");
   if (!(motion_threshold >= 1 && motion_threshold <= 255)) {
     return bad("motion_threshold", "1 .. 255");
   }
@@ -220,7 +222,8 @@ std::vector<BrightTarget> bright_from(const FeatureOptions& o, const cv::Mat& hs
 }
 
 std::vector<EdgeShape> edges_from(const FeatureOptions& o, const cv::Mat& grey,
-                                  const cv::Mat& field, cv::Mat& edges, cv::Mat& rim_free) {
+                                  const cv::Mat& field, cv::Mat& edges, cv::Mat& rim_free,
+                                  cv::Mat& padded) {
   std::vector<EdgeShape> out;
   cv::Canny(grey, edges, o.canny_low, o.canny_high, 3, true);
   if (!field.empty()) {
@@ -230,9 +233,22 @@ std::vector<EdgeShape> edges_from(const FeatureOptions& o, const cv::Mat& grey,
               cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
     cv::bitwise_and(edges, rim_free, edges);
   }
-  // Close one- and two-pixel gaps in the outlines (rendered corners, weak stretches).
+  // Close small gaps in the outlines (rendered corners, weak stretches, junctions).
+  const int gap = 2 * o.edge_gap_px + 1;
   cv::morphologyEx(edges, edges, cv::MORPH_CLOSE,
-                   cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+                   cv::getStructuringElement(cv::MORPH_RECT, cv::Size(gap, gap)));
+  if (o.edge_prune_px > 0) {
+    // The regions the edges enclose: an outline touched by a line of the room (the wall meets the
+    // floor behind a toy) is one contour with that line, whose hull is the line's; filled, and
+    // opened by a disc wider than any line, the toy's region stands alone. An outline broken by
+    // a gap encloses nothing and is pruned with the lines.
+    cv::copyMakeBorder(edges == 0, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(255));
+    cv::floodFill(padded, cv::Point(0, 0), cv::Scalar(0));  // what the image's border reaches
+    cv::bitwise_or(edges, padded(cv::Rect(1, 1, edges.cols, edges.rows)), edges);
+    const int k = 2 * o.edge_prune_px + 1;
+    cv::morphologyEx(edges, edges, cv::MORPH_OPEN,
+                     cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
+  }
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(edges, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   std::vector<cv::Point> hull;
@@ -264,6 +280,28 @@ std::vector<EdgeShape> edges_from(const FeatureOptions& o, const cv::Mat& grey,
   return out;
 }
 
+// The shift s (whole pixels) minimising sum over mask of |current(p) - previous(p - s)|^2 for p in
+// `box`, |s| <= kMotionSearchPx per axis; zero if the search area is cut by the image's border so
+// much that no shift can be compared.
+Eigen::Vector2d masked_shift(const cv::Mat& previous, const cv::Mat& current, const cv::Rect& box,
+                             const cv::Mat& mask) {
+  const cv::Rect image(0, 0, previous.cols, previous.rows);
+  const cv::Rect search =
+      cv::Rect(box.x - kMotionSearchPx, box.y - kMotionSearchPx, box.width + 2 * kMotionSearchPx,
+               box.height + 2 * kMotionSearchPx) &
+      image;
+  if (search.width <= box.width || search.height <= box.height) return Eigen::Vector2d::Zero();
+  cv::Mat cost;
+  cv::matchTemplate(previous(search), current(box), cost, cv::TM_SQDIFF, mask);
+  cv::Point best;
+  cv::minMaxLoc(cost, nullptr, nullptr, &best, nullptr);
+  // The template at `best` in the search area: previous(search.tl + best + p) ~ current(box.tl +
+  // p), so s = box.tl - search.tl - best. Whole pixels: a parabola through the neighbouring costs
+  // is biased by their asymmetry (up to half a pixel on a thing moved by whole pixels), and the
+  // thing's place needs only half the shift.
+  return {box.x - search.x - best.x, box.y - search.y - best.y};
+}
+
 std::vector<MotionTarget> motion_from(const FeatureOptions& o, const cv::Mat& previous,
                                       const cv::Mat& current, const cv::Mat& field, cv::Mat& diff3,
                                       cv::Mat& diff, cv::Mat& merged, cv::Mat& labels,
@@ -284,34 +322,19 @@ std::vector<MotionTarget> motion_from(const FeatureOptions& o, const cv::Mat& pr
   const int n = cv::connectedComponentsWithStats(merged, labels, stats, centroids, 8, CV_32S);
   if (n <= 1) return out;
   const auto sums = region_sums(labels, n, nullptr, &diff);
-  cv::Mat a, b;
   for (int i = 1; i < n; ++i) {
     const RegionSums& s = sums[i];
     if (s.count < o.min_motion_area_px) continue;
     MotionTarget t;
     t.area_px = s.count;
-    // The shift: phase correlation of the two frames over the region and a margin, in the
-    // channel that changed most there.
-    const int x0 = std::max(0, stats.at<int>(i, cv::CC_STAT_LEFT) - kMotionPatchMargin);
-    const int y0 = std::max(0, stats.at<int>(i, cv::CC_STAT_TOP) - kMotionPatchMargin);
-    const int x1 =
-        std::min(current.cols, stats.at<int>(i, cv::CC_STAT_LEFT) +
-                                   stats.at<int>(i, cv::CC_STAT_WIDTH) + kMotionPatchMargin);
-    const int y1 =
-        std::min(current.rows, stats.at<int>(i, cv::CC_STAT_TOP) +
-                                   stats.at<int>(i, cv::CC_STAT_HEIGHT) + kMotionPatchMargin);
-    const cv::Rect box(x0, y0, x1 - x0, y1 - y0);
-    const cv::Scalar change = cv::sum(diff3(box));
-    int channel = 0;
-    for (int c = 1; c < 3; ++c) {
-      if (change[c] > change[channel]) channel = c;
-    }
-    cv::extractChannel(previous(box), a, channel);
-    a.convertTo(a, CV_64F);
-    cv::extractChannel(current(box), b, channel);
-    b.convertTo(b, CV_64F);
-    const cv::Point2d shift = cv::phaseCorrelate(a, b);
-    t.shift_px = {shift.x, shift.y};
+    // The shift: the displacement s that best maps the previous frame onto this one over the
+    // region's changed pixels, current(p) ~ previous(p - s) (masked block matching, squared
+    // differences over the three channels). Only the changed pixels vote: a phase correlation of
+    // the whole box also hears the static background in it, whose peak is at no shift, and
+    // often won.
+    const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+                       stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    t.shift_px = masked_shift(previous, current, box, (labels(box) == i) & diff(box));
     const double norm = t.shift_px.norm();
     t.direction = norm > 1e-6 ? Eigen::Vector2d(t.shift_px / norm) : Eigen::Vector2d::Zero();
     // The changed pixels straddle the old and the new place; the thing is half a shift ahead.
@@ -341,7 +364,7 @@ Features FeatureDetectors::detect(const body::ImageRGB& image,
   f.colour =
       colour_from(options_, rgb, w.hsv, field, w.mask, w.scratch, w.labels, w.stats, w.centroids);
   f.bright = bright_from(options_, w.hsv, field, w.scratch, w.mask, w.labels, w.stats, w.centroids);
-  f.edges = edges_from(options_, w.grey, field, w.edges, w.rim_free);
+  f.edges = edges_from(options_, w.grey, field, w.edges, w.rim_free, w.scratch);
   if (w.has_previous && w.previous_rgb.size() == rgb.size()) {
     f.motion = motion_from(options_, w.previous_rgb, rgb, field, w.diff3, w.diff, w.merged,
                            w.labels, w.stats, w.centroids);
@@ -379,7 +402,7 @@ std::vector<EdgeShape> FeatureDetectors::edge_shapes(const body::ImageRGB& image
   Impl& w = *impl_;
   cv::cvtColor(wrap(image), w.grey, cv::COLOR_RGB2GRAY);
   return edges_from(options_, w.grey, wrap_mask(field_mask, image.width, image.height), w.edges,
-                    w.rim_free);
+                    w.rim_free, w.scratch);
 }
 
 std::vector<MotionTarget> FeatureDetectors::motion_targets(

@@ -81,6 +81,12 @@ struct FeatureOptions {
   double canny_high = 120.0;
   int min_edge_area_px = 80;  // convex hull area
   double min_solidity = 0.8;  // enclosed area / hull area: closed and (nearly) convex outlines
+  // 0: shapes are the outlines that close around a convex region (their contour, as traced). > 0:
+  // shapes are the regions the edges enclose, filled and opened by a disc of this radius (px),
+  // which prunes lines and open curves: an outline that a long line of the room touches is then
+  // still a shape of its own.
+  int edge_prune_px = 0;
+  int edge_gap_px = 1;        // outline gaps closed: a square of 2 * this + 1 px (1: 3x3)
   int motion_threshold = 25;  // change (0-255) of any channel that counts as motion
   int min_motion_area_px = 20;
 

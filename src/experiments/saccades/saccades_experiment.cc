@@ -98,6 +98,11 @@ core::ConfigSchema SaccadesExperiment::schema() const {
                   "Canny hysteresis high threshold (edge shapes), 8-bit grey gradient")
       .add_double("detectors.min_solidity", 0.6, 0.0, 1.0,
                   "enclosed area / hull area an edge outline needs to count as a shape")
+      .add_int("detectors.edge_prune_px", 0, 0, 20,
+               "0: edge shapes are closed outlines; N: the regions edges enclose, opened by a "
+               "disc of radius N px (prunes lines touching a toy's outline)")
+      .add_int("detectors.edge_gap_px", 1, 0, 10,
+               "gaps in edge outlines closed by a square of 2N+1 px before shapes are traced")
       .add_int("stimuli.look_around_every", 5, 1, 100000,
                "every N fixations the robot looks elsewhere (a random posture)")
       .add_int("test.stage_targets", 20, 0, 100000,
@@ -396,6 +401,8 @@ bool SaccadesExperiment::run(const RunContext& ctx) {
   detector_options.canny_low = c.get_double("detectors.canny_low");
   detector_options.canny_high = c.get_double("detectors.canny_high");
   detector_options.min_solidity = c.get_double("detectors.min_solidity");
+  detector_options.edge_prune_px = static_cast<int>(c.get_int("detectors.edge_prune_px"));
+  detector_options.edge_gap_px = static_cast<int>(c.get_int("detectors.edge_gap_px"));
   SaccadeWorld world(*body, vision, detector_options, world_options, seed ^ 0xd809'0000ULL);
   SaccadeOptions learner_options;
   learner_options.progress_window = static_cast<int>(c.get_int("saccades.progress_window"));

@@ -17,7 +17,7 @@ using ::testing::HasSubstr;
 
 constexpr double kExact = 1e-9;     // px, centroids of drawn regions
 constexpr double kEdgePx = 3.0;     // px, Canny outlines sit within a pixel or two of the step
-constexpr double kShiftPx = 0.5;    // px, phase correlation of a shifted disc
+constexpr double kShiftPx = 0.5;    // px, the measured shift of a moved thing
 constexpr double kMovedAtPx = 1.5;  // px, where the moved disc is said to be
 
 body::ImageRGB flat(int w, int h, std::uint8_t grey) {
@@ -130,6 +130,58 @@ TEST(FeatureDetectors, DiamondExtremePointsAreItsDiagonals) {
   EXPECT_LT(shapes[0].retina.norm(), 0.02);
 }
 
+// The regions edges enclose (edge_prune_px > 0) keep the outlines' measures, and an open curve, a
+// speck and the field's rim are still no shape.
+TEST(FeatureDetectors, EnclosedRegionsKeepTheShapesMeasures) {
+  FeatureOptions o;
+  o.edge_prune_px = 2;
+  o.edge_gap_px = 2;
+  FeatureDetectors d(o);
+  body::ImageRGB img = flat(320, 240, 200);
+  rect(img, 100, 80, 60, 40, 40);
+  rect(img, 250, 30, 6, 6, 40);
+  for (int x = 20; x < 120; ++x) put(img, x, 220, 0, 0, 0);
+  for (int y = 150; y < 220; ++y) put(img, 20, y, 0, 0, 0);
+  const auto shapes = d.edge_shapes(img);
+  ASSERT_EQ(shapes.size(), 1u);
+  const EdgeShape& e = shapes[0];
+  std::cout << "rectangle 60x40 as a region: perimeter " << e.perimeter_px << ", horizontal "
+            << e.horizontal_px << ", vertical " << e.vertical_px << "\n";
+  EXPECT_NEAR(e.perimeter_px, 2 * (60 + 40), 4 * kEdgePx);
+  EXPECT_NEAR(e.horizontal_px, 60, kEdgePx);
+  EXPECT_NEAR(e.vertical_px, 40, kEdgePx);
+  EXPECT_LT((e.retina_px - Eigen::Vector2d(130, 100)).norm(), 1.0);
+
+  body::CameraIntrinsics k{320, 240, 257.3, 257.3, 160, 120};
+  DevelopingVision vision(VisionTable::infant(), k);
+  const DevelopedImage dev = vision.apply(3, flat(320, 240, 200));
+  EXPECT_TRUE(d.detect(dev).edges.empty());
+}
+
+// A toy in front of the line where the wall meets the floor: its outline and the line are one
+// contour, whose hull is the line's, so as a closed outline the toy is no shape; as the region its
+// outline encloses, with the line pruned, it is, with its own size and centre.
+TEST(FeatureDetectors, AnOutlineTouchingALongLineIsStillARegion) {
+  body::ImageRGB img = flat(320, 240, 150);
+  rect(img, 0, 100, 320, 140, 100);  // the floor below y = 100: a step across the whole image
+  rect(img, 145, 88, 30, 24, 10);    // a dark box standing on that line
+  const Eigen::Vector2d centre(160, 100);
+  FeatureDetectors outlines;
+  const auto traced = outlines.edge_shapes(img);
+  for (const EdgeShape& e : traced) EXPECT_GT((e.retina_px - centre).norm(), 3.0);
+  FeatureOptions o;
+  o.edge_prune_px = 2;
+  FeatureDetectors regions(o);
+  const auto shapes = regions.edge_shapes(img);
+  ASSERT_EQ(shapes.size(), 1u);
+  std::cout << "box on a line: " << traced.size() << " traced outline(s); region at "
+            << shapes[0].retina_px.transpose() << ", " << shapes[0].horizontal_px << " x "
+            << shapes[0].vertical_px << "\n";
+  EXPECT_LT((shapes[0].retina_px - centre).norm(), 1.0);
+  EXPECT_NEAR(shapes[0].horizontal_px, 30, kEdgePx);
+  EXPECT_NEAR(shapes[0].vertical_px, 24, kEdgePx);
+}
+
 // The field's rim in a developed image (blank outside, scene inside) is not an edge shape.
 TEST(FeatureDetectors, FieldRimIsNotAShape) {
   body::CameraIntrinsics k{320, 240, 257.3, 257.3, 160, 120};
@@ -161,6 +213,43 @@ TEST(FeatureDetectors, MovedDiscGivesItsShiftAndDirection) {
   EXPECT_LT((m.direction - Eigen::Vector2d(6, -3).normalized()).norm(), 0.05);
   EXPECT_LT((m.retina_px - now.centroid).norm(), kMovedAtPx);
   EXPECT_GT(m.area_px, 0.5 * now.pixels);
+}
+
+TEST(FeatureDetectors, AShiftBesideStaticEdgesIsTheThingsShift) {
+  // A two-coloured cube shaken in front of a wall's corner: the static step of the corner lies in
+  // the box around the changed pixels. The thing's own shift is measured, not the background's
+  // (none), and the thing is found where it is now.
+  for (const Eigen::Vector2i& shift : {Eigen::Vector2i(4, 3), Eigen::Vector2i(-2, 5),
+                                       Eigen::Vector2i(6, -1), Eigen::Vector2i(-3, -4)}) {
+    body::ImageRGB before = flat(160, 120, 0), after = flat(160, 120, 0);
+    for (body::ImageRGB* img : {&before, &after}) {
+      rect(*img, 0, 0, 160, 120, 140);
+      rect(*img, 0, 0, 72, 120, 100);  // the corner: a vertical step at x = 72
+      rect(*img, 0, 70, 160, 50, 80);  // the floor: a horizontal step at y = 70
+    }
+    auto cube = [](body::ImageRGB& img, int x0, int y0) {
+      for (int y = y0; y < y0 + 16; ++y) {
+        for (int x = x0; x < x0 + 16; ++x) {
+          if (y < y0 + 8) {
+            put(img, x, y, 200, 180, 20);  // yellow top
+          } else {
+            put(img, x, y, 20, 60, 200);  // blue bottom
+          }
+        }
+      }
+    };
+    cube(before, 66, 58);
+    cube(after, 66 + shift.x(), 58 + shift.y());
+    FeatureDetectors d;
+    const auto moving = d.motion_targets(before, after);
+    ASSERT_FALSE(moving.empty());
+    const MotionTarget& m = moving[0];
+    const Eigen::Vector2d now(66 + shift.x() + 8.0, 58 + shift.y() + 8.0);
+    std::cout << "cube by " << shift.transpose() << ": shift " << m.shift_px.transpose() << ", at "
+              << (m.retina_px - now).transpose() << " from it\n";
+    EXPECT_LT((m.shift_px - shift.cast<double>()).norm(), kShiftPx);
+    EXPECT_LT((m.retina_px - now).norm(), kMovedAtPx);
+  }
 }
 
 TEST(FeatureDetectors, DetectKeepsThePreviousFrameForMotion) {
