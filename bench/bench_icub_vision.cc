@@ -30,15 +30,23 @@ void move_toy(sim::MujocoBody& body, std::int64_t frame) {
                           Eigen::Vector3d(0.5, 0.15 - 0.3 * t, 0.575 + 0.02 * std::sin(6.28 * t)));
 }
 
-// Stereo frame: render, develop, detect; args: stage, scaling (0 physical, 1 relative).
+// Stereo frame: render, develop, detect; args: stage, scaling (0 physical, 1 relative), edge
+// shapes as enclosed regions (0 closed outlines, 1 the saccades experiment's regions: prune 2 px,
+// gaps 2 px).
 void BM_StereoVisionFrame(benchmark::State& state) {
   const int stage = static_cast<int>(state.range(0));
+  perception::FeatureOptions detector_options;
+  if (state.range(2)) {
+    detector_options.edge_prune_px = 2;
+    detector_options.edge_gap_px = 2;
+  }
   auto body = sim::make_icub_platform();
   perception::DevelopingVisionOptions options;
   options.scaling = scaling_of(state);
   const perception::DevelopingVision vision(perception::VisionTable::infant(),
                                             body->camera_intrinsics(n::kLeftCamera), options);
-  perception::FeatureDetectors detectors[2];
+  perception::FeatureDetectors detectors[2] = {perception::FeatureDetectors(detector_options),
+                                               perception::FeatureDetectors(detector_options)};
   perception::DevelopedImage developed[2];
   std::int64_t frame = 0;
   double targets = 0;
@@ -57,13 +65,15 @@ void BM_StereoVisionFrame(benchmark::State& state) {
   state.counters["targets_per_frame"] = targets / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_StereoVisionFrame)
-    ->ArgNames({"stage", "relative"})
-    ->Args({1, 0})
-    ->Args({5, 0})
-    ->Args({10, 0})
-    ->Args({1, 1})
-    ->Args({5, 1})
-    ->Args({10, 1})
+    ->ArgNames({"stage", "relative", "regions"})
+    ->Args({1, 0, 0})
+    ->Args({5, 0, 0})
+    ->Args({10, 0, 0})
+    ->Args({1, 1, 0})
+    ->Args({5, 1, 0})
+    ->Args({10, 1, 0})
+    ->Args({1, 1, 1})
+    ->Args({10, 1, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

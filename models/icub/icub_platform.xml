@@ -82,8 +82,12 @@
   Sites are in group 3 so that the cameras (groups 0-2) do not render them; so are the eyeballs.
   Colours: toy_0 red ball (hue ~0), toy_1 two-coloured cube (yellow hue ~55 / blue hue ~220),
   toy_2 bright white cylinder (emissive: the only thing in view with Value >= 0.95), toy_3 black
-  box with two light bands (strong edges); robot light grey, table and room neutral greys
-  (saturation < 0.1). The coloured toys are dark enough (max channel <= 0.78) that lit faces stay
+  box with two light bands on each side face (strong edges); robot light grey, table and room
+  neutral greys (saturation < 0.1). The bands stop 7 mm short of the box's vertical edges, so its
+  outline is black against any background: bands round the whole box rendered, on faces turned
+  from the light, at the wall's own grey (100 against 103), and the outline vanished there. The
+  room has a ceiling: without one the renderer's black showed above the walls, and the black box
+  vanished against it. The coloured toys are dark enough (max channel <= 0.78) that lit faces stay
   below Value 0.95, so brightness targets and colour targets are different things.
 -->
 <mujoco model="icub_platform">
@@ -153,12 +157,13 @@
     <light name="overhead" directional="true" pos="0 0 3" dir="0.2 0 -1" diffuse="0.45 0.45 0.45"
            specular="0 0 0" castshadow="false"/>
 
-    <!-- A neutral grey room: floor and four walls 3 m away. -->
+    <!-- A neutral grey room: floor, four walls 3 m away and a ceiling. -->
     <geom name="floor" type="plane" size="3 3 0.1" material="floor"/>
     <geom name="wall_front" type="box" pos="3 0 1.5" size="0.01 3 1.5" material="wall"/>
     <geom name="wall_back" type="box" pos="-3 0 1.5" size="0.01 3 1.5" material="wall"/>
     <geom name="wall_left" type="box" pos="0 3 1.5" size="3 0.01 1.5" material="wall"/>
     <geom name="wall_right" type="box" pos="0 -3 1.5" size="3 0.01 1.5" material="wall"/>
+    <geom name="ceiling" type="box" pos="0 0 3" size="3 3 0.01" material="wall"/>
 
     <!-- The table: top at z = 0.55 from x = 0.15 to 0.75, 1 m wide; hands and toys touch it. -->
     <geom name="table" type="box" pos="0.45 0 0.53" size="0.3 0.5 0.02" material="table"
@@ -521,10 +526,22 @@
     </body>
     <body name="toy_3" mocap="true" pos="0.42 0.0 0.575">
       <geom name="toy_3_geom" class="toy" type="box" size="0.025 0.025 0.025" material="black"/>
-      <geom name="toy_3_band_top" class="toy" type="box" pos="0 0 0.01" size="0.026 0.026 0.005"
-            material="white"/>
-      <geom name="toy_3_band_bottom" class="toy" type="box" pos="0 0 -0.01"
-            size="0.026 0.026 0.005" material="white"/>
+      <geom name="toy_3_band_top_front" class="toy" type="box" pos="0.0255 0 0.01"
+            size="0.0006 0.018 0.005" material="white"/>
+      <geom name="toy_3_band_top_back" class="toy" type="box" pos="-0.0255 0 0.01"
+            size="0.0006 0.018 0.005" material="white"/>
+      <geom name="toy_3_band_top_left" class="toy" type="box" pos="0 0.0255 0.01"
+            size="0.018 0.0006 0.005" material="white"/>
+      <geom name="toy_3_band_top_right" class="toy" type="box" pos="0 -0.0255 0.01"
+            size="0.018 0.0006 0.005" material="white"/>
+      <geom name="toy_3_band_bottom_front" class="toy" type="box" pos="0.0255 0 -0.01"
+            size="0.0006 0.018 0.005" material="white"/>
+      <geom name="toy_3_band_bottom_back" class="toy" type="box" pos="-0.0255 0 -0.01"
+            size="0.0006 0.018 0.005" material="white"/>
+      <geom name="toy_3_band_bottom_left" class="toy" type="box" pos="0 0.0255 -0.01"
+            size="0.018 0.0006 0.005" material="white"/>
+      <geom name="toy_3_band_bottom_right" class="toy" type="box" pos="0 -0.0255 -0.01"
+            size="0.018 0.0006 0.005" material="white"/>
     </body>
   </worldbody>
 

@@ -3,8 +3,11 @@
 // (a connected region in an HSV range, its average colour and size), brightness targets (Value
 // above a threshold, size), edge shapes (Canny edges closing a convex region: its perimeter and
 // the distances between its two extreme horizontal and its two extreme vertical points) and
-// motion targets (the difference of consecutive frames: size and direction of motion). Size
-// thresholds reject noise. They run on the developed image of the current stage
+// motion targets (the difference of consecutive frames: size and direction of motion, the shift
+// by block matching over the changed pixels). Size thresholds reject noise. Edge shapes are either
+// the closed outlines as traced, or (FeatureOptions::edge_prune_px) the regions the edges enclose
+// with lines and open curves pruned, so that a toy whose outline touches a line of the room is
+// still a shape. They run on the developed image of the current stage
 // (perception/developing_vision.h), whose field mask keeps the field's rim from counting as an
 // edge.
 //

@@ -98,10 +98,10 @@ core::ConfigSchema SaccadesExperiment::schema() const {
                   "Canny hysteresis high threshold (edge shapes), 8-bit grey gradient")
       .add_double("detectors.min_solidity", 0.6, 0.0, 1.0,
                   "enclosed area / hull area an edge outline needs to count as a shape")
-      .add_int("detectors.edge_prune_px", 0, 0, 20,
+      .add_int("detectors.edge_prune_px", 2, 0, 20,
                "0: edge shapes are closed outlines; N: the regions edges enclose, opened by a "
                "disc of radius N px (prunes lines touching a toy's outline)")
-      .add_int("detectors.edge_gap_px", 1, 0, 10,
+      .add_int("detectors.edge_gap_px", 2, 0, 10,
                "gaps in edge outlines closed by a square of 2N+1 px before shapes are traced")
       .add_int("stimuli.look_around_every", 5, 1, 100000,
                "every N fixations the robot looks elsewhere (a random posture)")
