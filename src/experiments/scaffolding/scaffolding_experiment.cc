@@ -107,7 +107,19 @@ core::ConfigSchema ScaffoldingExperiment::schema() const {
                   "what keys a guided lift in the lookup table: its largest first-touch region "
                   "(paper) or, ours, the largest region the trained classifier calls handle in "
                   "its view, so every lift of the training mug is an entry, touched or not, and "
-                  "entries and new views are described by the same function");
+                  "entries and new views are described by the same function")
+      .add_bool("autonomous.measured_replay", false,
+                "ours: the chosen lift's reach is replayed as the arm was measured to move "
+                "during it (its joint positions, plus the servos' sag there measured on an empty "
+                "platform), not as it was told to (the set-points, from which the caregiver's "
+                "push had deflected it); it blends into the set-points over the last 0.2 s "
+                "before the close, where the arm was when the caregiver let go")
+      .add_bool("autonomous.turn_replay", false,
+                "ours (the paper replays the chosen trajectory as recorded): the chosen "
+                "trajectory's palm path is turned about the object's vertical axis by the "
+                "azimuth from the entry's key to the new view's largest handle region, and "
+                "moved from the entry's perceived centre to the new one, then solved back to "
+                "joint set-points");
   return s;
 }
 
@@ -401,7 +413,9 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
   const double link = 1.5 * voxel;
   gc::GraspLookupTable table(gc::LookupKey::kAzimuth);
   std::vector<int> table_close;
+  std::vector<Eigen::Vector3d> table_centre;  // each entry's perceived object centre
   const bool key_by_classifier = c.get_string("autonomous.table_key") == "classifier";
+  const bool replay_measured = c.get_bool("autonomous.measured_replay");
   for (const Stored& s : guided_ok) {
     if (s.object != training.front()->name) continue;
     if (key_by_classifier ? !classifier.trained() : !s.touched) continue;
@@ -410,9 +424,14 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
                                                         : gc::voxel_labels(v, s.result.first_touch);
     const auto offset = gc::largest_region_offset(v.centres, grasped, link);
     if (!offset) continue;
-    table.add(*offset, {0.01, s.result.trajectory});
+    table.add(*offset,
+              {0.01, replay_measured ? st::measured_replay(s.result.trajectory, s.result.measured,
+                                                           s.result.close_step)
+                                     : s.result.trajectory});
     table_close.push_back(s.result.close_step);
+    table_centre.push_back(s.result.centroid);
   }
+  const bool turn_replay = c.get_bool("autonomous.turn_replay");
   int autonomous_done = 0, autonomous_lifts = 0;
   for (int i = 0; i < autonomous && table.size() > 0 && classifier.trained() && !ctx.stop_requested;
        ++i) {
@@ -431,13 +450,22 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
       continue;
     }
     const auto match = table.nearest(*offset);
+    const std::size_t entry = static_cast<std::size_t>(match->index);
+    st::TurnedTrajectory turned;
+    if (turn_replay) {
+      const Eigen::Vector3d& key = table.offset(match->index);
+      const double angle = std::remainder(
+          std::atan2(offset->y(), offset->x()) - std::atan2(key.y(), key.x()), 2.0 * M_PI);
+      turned = st::turn_trajectory(table.trajectory(match->index).q, table_close[entry],
+                                   table_centre[entry], seen.centroid, angle);
+    }
     st::TrialSetup setup{training.front(),
                          at,
                          yaw,
                          false,
                          false,
-                         &table.trajectory(match->index).q,
-                         table_close[static_cast<std::size_t>(match->index)]};
+                         turn_replay ? &turned.q : &table.trajectory(match->index).q,
+                         table_close[entry]};
     const st::TrialResult r = st::run_trial(setup, topt, gravity, trial_rng);
     record(trials + i, 2, *training.front(), yaw, r);
     ++autonomous_done;

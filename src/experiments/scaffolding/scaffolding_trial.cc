@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include "body/body.h"
 #include "sim/scaffolding_platform.h"
@@ -117,6 +118,117 @@ double vertical_load(const sim::MujocoBody& body, const gc::GravityModel& gravit
 }
 
 }  // namespace
+
+TurnedTrajectory turn_trajectory(const std::vector<Eigen::VectorXd>& q, int close_step,
+                                 const Eigen::Vector3d& from_centre,
+                                 const Eigen::Vector3d& to_centre, double angle) {
+  if (close_step < 1 || close_step > static_cast<int>(q.size())) {
+    throw std::invalid_argument("turn_trajectory: close_step must be in [1, trajectory size]");
+  }
+  TurnedTrajectory out;
+  auto body = sim::make_scaffolding_platform({});
+  // The recorded palm poses.
+  std::vector<Eigen::Vector3d> p(q.size());
+  std::vector<Eigen::Matrix3d> R(q.size());
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    body->set_joint_positions(n::kArm, q[k]);
+    p[k] = body->site_position(n::kPalmSite);
+    R[k] = body->site_rotation(n::kWristFtSite);
+  }
+  Eigen::Vector3d shift = to_centre - from_centre;
+  shift.z() = 0.0;
+  const Eigen::Vector3d axis(from_centre.x(), from_centre.y(), 0.0);
+  const int last_reach = close_step - 1;
+  Eigen::VectorXd qk = q.front();
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    // The turned pose: a share s of the turn and move during the reach, all of it after.
+    Eigen::Vector3d p_goal;
+    Eigen::Matrix3d R_goal;
+    if (static_cast<int>(k) <= last_reach) {
+      const double x = last_reach > 0 ? double(k) / last_reach : 1.0;
+      const double s = x * x * (3.0 - 2.0 * x);
+      const Eigen::Matrix3d turn =
+          Eigen::AngleAxisd(s * angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      p_goal = axis + s * shift + turn * (p[k] - axis);
+      R_goal = turn * R[k];
+    } else {
+      const Eigen::Matrix3d turn =
+          Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      const std::size_t c = static_cast<std::size_t>(last_reach);
+      p_goal = axis + shift + turn * (p[c] - axis) + (p[k] - p[c]);
+      R_goal = turn * R[k];
+    }
+    // Solved from the previous solution moved by the recorded step (so the arm's redundant
+    // motion follows the recording, and no turn gives the recording back).
+    if (k > 0) qk = clamp_to_limits(*body, qk + (q[k] - q[k - 1]));
+    for (int it = 0; it < 100; ++it) {
+      body->set_joint_positions(n::kArm, qk);
+      qk = body->joint_positions(n::kArm);
+      const Eigen::VectorXd dq = reach_step(*body, p_goal, R_goal, 0.05, 0.2);
+      if (dq.norm() < 1e-9) break;
+      qk = clamp_to_limits(*body, qk + dq);
+    }
+    body->set_joint_positions(n::kArm, qk);
+    out.max_position_error =
+        std::max(out.max_position_error, (body->site_position(n::kPalmSite) - p_goal).norm());
+    out.max_orientation_error =
+        std::max(out.max_orientation_error,
+                 orientation_error(body->site_rotation(n::kWristFtSite), R_goal).norm());
+    out.q.push_back(qk);
+  }
+  return out;
+}
+
+std::vector<Eigen::VectorXd> measured_replay(const std::vector<Eigen::VectorXd>& set_points,
+                                             const std::vector<Eigen::VectorXd>& measured,
+                                             int close_step, int blend_steps, int every,
+                                             double settle_seconds) {
+  if (measured.empty() || set_points.size() != measured.size() || close_step < 0 ||
+      close_step > static_cast<int>(measured.size()) || blend_steps < 0 || every < 1 ||
+      !(settle_seconds > 0)) {
+    throw std::invalid_argument(
+        "measured_replay: set-points and measured postures must be non-empty and as many, "
+        "close_step in [0, size], blend_steps >= 0, every >= 1, settle > 0");
+  }
+  // The sag at every `every`-th posture (and the last): the arm told to go there on an empty
+  // platform, left to settle.
+  auto body = sim::make_scaffolding_platform({});
+  std::vector<std::size_t> at;
+  for (std::size_t k = 0; k < measured.size(); k += static_cast<std::size_t>(every))
+    at.push_back(k);
+  if (at.back() != measured.size() - 1) at.push_back(measured.size() - 1);
+  std::vector<Eigen::VectorXd> sag;
+  for (std::size_t k : at) {
+    body->set_joint_positions(n::kArm, measured[k]);
+    body->advance(settle_seconds);
+    sag.push_back(measured[k] - body->joint_positions(n::kArm));
+  }
+  // Each measured posture plus its sag, interpolated between the samples; blended into the
+  // recorded set-points over the last blend_steps before the close, the set-points from it on.
+  std::vector<Eigen::VectorXd> out;
+  out.reserve(measured.size());
+  std::size_t i = 0;
+  const int blend_from = close_step - blend_steps;
+  for (std::size_t k = 0; k < measured.size(); ++k) {
+    const int ki = static_cast<int>(k);
+    if (ki >= close_step) {
+      out.push_back(set_points[k]);
+      continue;
+    }
+    while (i + 1 < at.size() && at[i + 1] <= k) ++i;
+    Eigen::VectorXd q = measured[k] + sag[i];
+    if (i + 1 < at.size()) {
+      const double w = double(k - at[i]) / double(at[i + 1] - at[i]);
+      q = measured[k] + (1.0 - w) * sag[i] + w * sag[i + 1];
+    }
+    if (ki >= blend_from) {
+      const double w = double(ki - blend_from + 1) / double(blend_steps + 1);
+      q = (1.0 - w) * q + w * set_points[k];
+    }
+    out.push_back(q);
+  }
+  return out;
+}
 
 Eigen::Isometry3d range_camera_pose() {
   const sim::ScaffoldingPlatformParams p;
@@ -305,6 +417,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
       body->command_positions(n::kArm, q_cmd);
       out.trajectory.push_back(q_cmd);
       body->advance(dt);
+      out.measured.push_back(body->joint_positions(n::kArm));
       if (touch.update(body->time(), out.points, sim::finger_site_positions(*body))) {
         out.touched = true;
         if (!replay) break;
@@ -337,6 +450,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
         body->command_positions(n::kArm, q_cmd);
         out.trajectory.push_back(q_cmd);
         body->advance(dt);
+        out.measured.push_back(body->joint_positions(n::kArm));
       }
     } else {
       // Straight up, then back towards the shoulder (horizontally), the hand's orientation held.
@@ -349,6 +463,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
           body->command_positions(n::kArm, q_cmd);
           out.trajectory.push_back(q_cmd);
           body->advance(dt);
+          out.measured.push_back(body->joint_positions(n::kArm));
         }
       };
       move_palm(Eigen::Vector3d(0, 0, o.lift_height), lift_steps);

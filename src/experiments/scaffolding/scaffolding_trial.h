@@ -103,6 +103,9 @@ struct TrialResult {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   // The arm's set-points, every control period, and when the fingers closed.
   std::vector<Eigen::VectorXd> trajectory;
+  // The arm's joint positions as measured one control period after each set-point (the servos
+  // yield to the caregiver's push and to gravity).
+  std::vector<Eigen::VectorXd> measured;
   int close_step = -1;
   body::ImageRGB before, after;  // range images, object pixels red, first touch yellow
   std::string note;
@@ -111,6 +114,43 @@ struct TrialResult {
 // Runs one trial on a fresh platform. Never throws for physics trouble (recorded instead).
 TrialResult run_trial(const TrialSetup& setup, const TrialOptions& options,
                       const learning::scaffolding::GravityModel& gravity, std::mt19937_64& rng);
+
+// Autonomous lifts, ours (the paper replays the chosen trajectory as it was recorded): the arm
+// set-points `q` of a guided lift (the reach before index `close_step`, the lift and carry from
+// it on) turned to a new placement of the same object. The palm's pose at each set-point (forward
+// kinematics on an empty platform; robot frame, palm site and sensor frame) is turned about the
+// vertical axis through the object's centre by `angle` (rad, counter-clockwise seen from above)
+// and moved with the centre from `from_centre` to `to_centre` (their horizontal parts; the robot's
+// perceived centroids). During the reach the turn and the move grow smoothly from none at the
+// first set-point (the start posture, which every trial shares) to all of it at the close, so the
+// hand comes round the object instead of jumping; the lift and carry keep the recorded
+// displacements from the close in the robot frame, the hand turned by `angle`. Each pose is
+// solved by damped least squares, within the joint limits, from the previous solution moved by the
+// recorded step. No turn and no move give the recorded set-points back.
+struct TurnedTrajectory {
+  std::vector<Eigen::VectorXd> q;
+  double max_position_error = 0.0;     // m: the palm's worst miss of its turned path
+  double max_orientation_error = 0.0;  // rad: the hand's worst miss of its turned orientation
+};
+TurnedTrajectory turn_trajectory(const std::vector<Eigen::VectorXd>& q, int close_step,
+                                 const Eigen::Vector3d& from_centre,
+                                 const Eigen::Vector3d& to_centre, double angle);
+
+// Autonomous lifts, ours: set-points that make the arm reach as it was measured to move during a
+// recorded lift (`measured`: joint positions, rad, one per set-point of `set_points`), rather
+// than as it was told to (the set-points, from which the caregiver's push had deflected it). The
+// servos' sag under the arm's own weight is measured on an empty platform (the hand open): the arm
+// told to go to every `every`-th measured posture (and the last) and left to settle for
+// `settle_seconds`; each measured posture gets its sag, interpolated between those samples,
+// added. Over the last `blend_steps` before `close_step` the result blends linearly into the
+// recorded set-points, and from the close on (the fingers close and the arm lifts, the caregiver
+// no longer pushing) it is the recorded set-points: where the arm sprang back to when the
+// caregiver let go, and where the fingers closed. Throws std::invalid_argument for empty or
+// unequal lists, close_step outside [0, size], blend_steps < 0, every < 1 or settle_seconds <= 0.
+std::vector<Eigen::VectorXd> measured_replay(const std::vector<Eigen::VectorXd>& set_points,
+                                             const std::vector<Eigen::VectorXd>& measured,
+                                             int close_step, int blend_steps = 20, int every = 10,
+                                             double settle_seconds = 0.2);
 
 // The range camera's optical frame in the robot (world) frame for the default platform.
 Eigen::Isometry3d range_camera_pose();

@@ -1,3 +1,3 @@
 ontogeny_test(experiments_tests
-  SOURCES handeye_results_test.cc nao_world_test.cc
-  LIBS ontogeny_experiments ontogeny_learning)
+  SOURCES handeye_results_test.cc nao_world_test.cc scaffolding_trial_test.cc
+  LIBS ontogeny_experiments ontogeny_learning ontogeny_sim)
