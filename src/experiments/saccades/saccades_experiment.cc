@@ -210,7 +210,8 @@ namespace {
 
 const std::vector<std::string> kNeckJoints = {"neck_pitch", "neck_yaw"};
 
-// The arms hang at the sides, below the table top: out of every view and out of the toys' way.
+// The arms hang at the sides, below the table top, out of the toys' way. Looking down, the eyes
+// can see a forearm and hand at times (an edged region the edge detector may take for the box).
 void hang_arms(sim::MujocoBody& body) {
   for (const char* group : {names::kLeftArm, names::kRightArm}) {
     Eigen::VectorXd q = Eigen::VectorXd::Zero(body.joint_group(group).size());
