@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 
@@ -98,6 +99,17 @@ std::unique_ptr<MujocoBody> make_icub_platform(const IcubPlatformParams& p) {
                             std::end(icub_names::kTouchSensors));
   spec.control_period = p.control_period;
   return MujocoBody::from_xml(xml, spec);
+}
+
+void hang_icub_arms(MujocoBody& body) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  for (const char* group : {icub_names::kLeftArm, icub_names::kRightArm}) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(body.joint_group(group).size());
+    q[1] = 10.0 * kDeg;  // shoulder roll: clear of the body
+    q[3] = 6.0 * kDeg;   // elbow at its lower limit
+    body.set_joint_positions(group, q);
+  }
+  body.advance(0.5);
 }
 
 }  // namespace ontogeny::sim

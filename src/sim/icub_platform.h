@@ -54,7 +54,8 @@ inline constexpr int kToyCount = 4;
 inline constexpr const char* kToyBodies[kToyCount] = {"toy_0", "toy_1", "toy_2", "toy_3"};
 // toy_0: red ball, radius 0.025 m. toy_1: cube 0.04 m, yellow bottom half, blue top half.
 // toy_2: bright white (emissive) cylinder, radius 0.02 m, 0.04 m tall. toy_3: black cube 0.05 m
-// with two white bands around it (strong edges).
+// with two white bands on each side face, stopping 7 mm short of its vertical edges (strong edges
+// inside, a black outline against any background).
 inline constexpr const char* kTable = "table";  // geom; its top at kIcubTableTop
 }  // namespace icub_names
 
@@ -155,5 +156,11 @@ struct IcubPlatformParams {
 // at image_width x image_height; the twelve touch sensors of icub_names::kTouchSensors.
 // Throws std::invalid_argument if params.validate() fails, ModelError if the model will not load.
 std::unique_ptr<MujocoBody> make_icub_platform(const IcubPlatformParams& params = {});
+
+// Puts both arms hanging at the sides (shoulder roll 10 deg, elbow at its lower limit), the hands
+// below the table top and behind its near edge, and lets the servos settle there. Teleported, not
+// moved: from the home pose the hands are over the table, and a move down rests them on its edge.
+// For experiments that keep the arms out of the way (saccades).
+void hang_icub_arms(MujocoBody& body);
 
 }  // namespace ontogeny::sim

@@ -210,19 +210,6 @@ namespace {
 
 const std::vector<std::string> kNeckJoints = {"neck_pitch", "neck_yaw"};
 
-// The arms hang at the sides, below the table top, out of the toys' way. Looking down, the eyes
-// can see a forearm and hand at times (an edged region the edge detector may take for the box).
-void hang_arms(sim::MujocoBody& body) {
-  for (const char* group : {names::kLeftArm, names::kRightArm}) {
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(body.joint_group(group).size());
-    q[1] = 10.0 * std::numbers::pi / 180.0;  // shoulder roll: clear of the body
-    q[3] = 6.0 * std::numbers::pi / 180.0;   // elbow at its lower limit
-    body::MoveOptions move;
-    move.timeout = 3.0;
-    body::move_joints(body, group, q, move);
-  }
-}
-
 // The infant looks elsewhere: the eyes anywhere in their range, the neck (if free) within a
 // range that keeps the gaze about the table.
 void look_around(sim::MujocoBody& body, bool neck_free, std::mt19937_64& rng) {
@@ -441,7 +428,7 @@ bool SaccadesExperiment::run(const RunContext& ctx) {
   };
 
   try {
-    hang_arms(*body);
+    sim::hang_icub_arms(*body);  // out of the toys' way (the hands are edged shapes too)
     learner.rest();
     // The report's developed images: one scene, every stage of the schedule.
     world.show_all_toys();

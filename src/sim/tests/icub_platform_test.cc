@@ -417,5 +417,35 @@ TEST(IcubPlatform, ToysRenderWhereTheyProjectInBothEyes) {
   }
 }
 
+// Hung arms (saccades) end beside the body below the table top, behind its near edge (x 0.15 m),
+// at the posture asked for. Moved there from the home pose instead, the hands come down on the
+// table and stay there, in view of eyes that look down.
+TEST(IcubPlatform, HungArmsHangBelowTheTableBesideTheBody) {
+  auto body = make_icub_platform();
+  const double d = M_PI / 180.0;
+  Eigen::VectorXd hanging = Eigen::VectorXd::Zero(body->joint_group(n::kLeftArm).size());
+  hanging[1] = 10 * d;
+  hanging[3] = 6 * d;
+  {
+    auto moved = make_icub_platform();
+    for (const char* g : {n::kLeftArm, n::kRightArm}) moved->command_positions(g, hanging);
+    moved->advance(3.0);
+    const Eigen::Vector3d palm = moved->site_position(n::kLeftPalmSite);
+    std::cout << "arms moved down from home: left palm at " << palm.transpose() << "\n";
+    EXPECT_GT(palm.z(), kIcubTableTop);  // resting on the table
+  }
+  hang_icub_arms(*body);
+  for (const char* g : {n::kLeftArm, n::kRightArm}) {
+    EXPECT_LT((body->joint_positions(g) - hanging).cwiseAbs().maxCoeff(), 1 * d) << g;
+  }
+  for (const char* site :
+       {n::kLeftPalmSite, n::kRightPalmSite, n::kLeftWristSite, n::kRightWristSite}) {
+    const Eigen::Vector3d p = body->site_position(site);
+    std::cout << "hung: " << site << " at " << p.transpose() << "\n";
+    EXPECT_LT(p.z(), kIcubTableTop - 0.05) << site;
+    EXPECT_LT(p.x(), 0.15 - 0.05) << site;
+  }
+}
+
 }  // namespace
 }  // namespace ontogeny::sim
