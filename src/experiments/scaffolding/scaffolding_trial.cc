@@ -216,11 +216,9 @@ std::vector<Eigen::VectorXd> measured_replay(const std::vector<Eigen::VectorXd>&
       continue;
     }
     while (i + 1 < at.size() && at[i + 1] <= k) ++i;
-    Eigen::VectorXd q = measured[k] + sag[i];
-    if (i + 1 < at.size()) {
-      const double w = double(k - at[i]) / double(at[i + 1] - at[i]);
-      q = measured[k] + (1.0 - w) * sag[i] + w * sag[i + 1];
-    }
+    const double u = i + 1 < at.size() ? double(k - at[i]) / double(at[i + 1] - at[i]) : 0.0;
+    Eigen::VectorXd q = measured[k] + (1.0 - u) * sag[i];
+    if (u > 0.0) q += u * sag[i + 1];
     if (ki >= blend_from) {
       const double w = double(ki - blend_from + 1) / double(blend_steps + 1);
       q = (1.0 - w) * q + w * set_points[k];

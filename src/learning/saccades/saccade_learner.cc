@@ -334,7 +334,8 @@ double SaccadeLearner::neck_share(const Eigen::Vector2d& eye, double margin) con
 }
 
 std::optional<Eigen::Vector2d> SaccadeLearner::recentring_shift(const Eigen::Vector2d& x,
-                                                                const Eigen::Vector2d& eye) const {
+                                                                const Eigen::Vector2d& eye,
+                                                                double share) const {
   // The eyes already inside the margin near a limit and moving outwards: on that axis the neck
   // takes the whole shift and more, so that the eyes come back inside by the margin. That margin
   // is room for the neck's error: the neck's map has no posture input, and with the eyes far down
@@ -346,7 +347,7 @@ std::optional<Eigen::Vector2d> SaccadeLearner::recentring_shift(const Eigen::Vec
   const Eigen::Vector2d lo = eye_lower_.array() + margin;
   const Eigen::Vector2d hi = eye_upper_.array() - margin;
   const Eigen::Vector2d half = 0.5 * fov_;
-  Eigen::Vector2d y = neck_share(eye, margin) * x;
+  Eigen::Vector2d y = share * x;
   bool beyond = false;
   for (int j = 0; j < 2; ++j) {
     const double goal = e0[j] + eye[j];
@@ -392,7 +393,7 @@ SaccadeResult SaccadeLearner::saccade(const TargetLocator& locate) {
     // beyond the whole shift on an axis, by its map's value for a target that far out.
     const double alpha = neck_share(*eye, options_.neck_recentre_margin);
     std::optional<Eigen::Vector2d> far;
-    if (const auto y = recentring_shift(*x, *eye)) {
+    if (const auto y = recentring_shift(*x, *eye, alpha)) {
       far = neck_motor(*y);
       if (!far) far = extrapolated_motor(retina_neck_, *y);
     }

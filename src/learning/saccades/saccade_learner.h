@@ -17,13 +17,13 @@
 // A saccade to a stimulus in a learned area of the retina uses the eye motor value there; when the
 // eyes would go past their range, the neck joins and takes the share of the shift the eyes cannot
 // make (by the neck motor value of the same retina area); eyes already near a limit are brought
-// back inside it by the margin (the neck takes more than the whole shift on that axis). A stimulus in an unlearned area gets a
-// saccade extrapolated from the learned fields (extrapolated_motor), or, before any are learned,
-// a babbling movement. Every movement teaches: a stimulus seen at b before a movement m and
-// at a after it says that m would centre a stimulus at b - a, the more exactly the nearer a is to
-// the centre (|a| is the sample's error estimate, as in handeye's VisualSystem); learned saccades
-// teach so too, and a learned saccade that leaves a residual r is also corrected by the map's
-// value at r.
+// back inside it by the margin (the neck takes more than the whole shift on that axis). A stimulus
+// in an unlearned area gets a saccade extrapolated from the learned fields (extrapolated_motor),
+// or, before any are learned, a babbling movement. Every movement teaches: a stimulus seen at b
+// before a movement m and at a after it says that m would centre a stimulus at b - a, the more
+// exactly the nearer a is to the centre (|a| is the sample's error estimate, as in handeye's
+// VisualSystem); learned saccades teach so too, and a learned saccade that leaves a residual r is
+// also corrected by the map's value at r.
 //
 // Frames and units. The caller (a feature detector) supplies the target's pixel in an image of
 // known size, (0,0) the top-left corner, x right, y down. The learner works in "retina px":
@@ -216,9 +216,10 @@ class SaccadeLearner {
   double neck_share(const Eigen::Vector2d& eye, double margin) const;
   // The target shift (retina px) the neck's part of a saccade to x should make when the eyes,
   // inside their recentre margin near a limit, would move further out by `eye`; nullopt when
-  // they would not (the neck then takes its plain share).
+  // they would not (the neck then takes its plain share, `share` = neck_share at that margin,
+  // which the other axis keeps).
   std::optional<Eigen::Vector2d> recentring_shift(const Eigen::Vector2d& x,
-                                                  const Eigen::Vector2d& eye) const;
+                                                  const Eigen::Vector2d& eye, double share) const;
 
   body::Body& body_;
   SaccadeOptions options_;
