@@ -63,8 +63,8 @@ core::ConfigSchema ScaffoldingExperiment::schema() const {
                   "the mugs' orientations are drawn in [yaw_min, yaw_max], degrees (-90: the "
                   "handle towards the robot's right, the hand's side)")
       .add_double("guided.yaw_max", -50.0, -180.0, 180.0, "see guided.yaw_min")
-      .add_double("guided.reach_seconds", 5.0, 0.5, 60.0, "a reach closes the hand after this, s")
-      .add_bool("robot.yield_to_guidance", false,
+      .add_double("guided.reach_seconds", 8.0, 0.5, 60.0, "a reach closes the hand after this, s")
+      .add_bool("robot.yield_to_guidance", true,
                 "the robot's own path to the object waits while the wrist feels a push")
       .add_double("robot.carry_back", 0.15, 0.0, 0.4,
                   "after the lift the hand carries the object this far back towards the body "
@@ -82,13 +82,19 @@ core::ConfigSchema ScaffoldingExperiment::schema() const {
       .add_double("caregiver.max_force", 8.0, 0.0, 500.0, "the caregiver's strongest push, N")
       .add_double("caregiver.force_gain", 250.0, 0.0, 100000.0,
                   "the caregiver's push per m of the palm's distance from its target, N/m")
-      .add_double("caregiver.grasp_out", 0.022, -0.1, 0.2,
+      .add_double("caregiver.grasp_out", 0.012, -0.1, 0.2,
                   "the caregiver's handle grasp: the palm this far outside the handle's bar, m")
-      .add_double("caregiver.grasp_back", 0.06, -0.1, 0.3,
+      .add_double("caregiver.grasp_back", 0.052, -0.1, 0.3,
                   "the caregiver's handle grasp: the palm this far back from the bar along the "
                   "fingers, m")
       .add_double("caregiver.grasp_height", 0.0, -0.1, 0.1,
                   "the caregiver's handle grasp: the palm this far above the handle's middle, m")
+      .add_double("caregiver.hold_radius", 0.015, 0.0, 0.1,
+                  "once the palm is this near its grasp the caregiver holds the wrist: it pushes "
+                  "at every moment for the rest of the reach, m (0: never holds)")
+      .add_double("caregiver.hold_press", 0.005, 0.0, 0.05,
+                  "while holding, the caregiver aims this much nearer the object, so that the "
+                  "hand rests against the handle, m")
       .add_double("robot.safety_force", 40.0, 1.0, 1000.0,
                   "a compensated sensor force beyond this stops the arm; the trial is aborted, N")
       .add_double("classifier.voxel", 0.005, 0.001, 0.05, "voxel size, m")
@@ -249,6 +255,8 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
   topt.caregiver.grasp_out = c.get_double("caregiver.grasp_out");
   topt.caregiver.grasp_back = c.get_double("caregiver.grasp_back");
   topt.caregiver.grasp_height = c.get_double("caregiver.grasp_height");
+  topt.caregiver.hold_radius = c.get_double("caregiver.hold_radius");
+  topt.caregiver.hold_press = c.get_double("caregiver.hold_press");
   const gc::GravityModel gravity = samples.empty()
                                        ? gc::GravityModel::fit({gc::GravitySample{}}, cv.fit)
                                        : gc::GravityModel::fit(samples, cv.fit);

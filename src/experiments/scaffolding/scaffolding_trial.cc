@@ -324,6 +324,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
     // The caregiver's target: the palm outside the handle's bar, the fingers along it.
     Eigen::Vector3d p_care = Eigen::Vector3d::Zero();
     Eigen::Matrix3d R_care = R0;
+    Eigen::Vector3d d_care = Eigen::Vector3d::Zero();  // from the object's centre to its handle
     if (setup.object->has_handle()) {
       Eigen::Vector3d bar = Eigen::Vector3d::Zero();
       for (const auto& g : setup.object->handle_geoms) bar += body->geom_position(g);
@@ -331,6 +332,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
       Eigen::Vector3d d = bar - body->free_body_pose(name).translation();
       d.z() = 0.0;
       d = Eigen::AngleAxisd(aim_turn, Eigen::Vector3d::UnitZ()) * d.normalized();
+      d_care = d;
       R_care = hand_facing(-d);
       p_care = bar + o.caregiver.grasp_out * d - o.caregiver.grasp_back * R_care.col(2) +
                Eigen::Vector3d(0, 0, o.caregiver.grasp_height) + aim_offset;
@@ -349,7 +351,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
     const int reach_steps = static_cast<int>(std::lround(o.reach_seconds / dt));
     const bool replay = setup.replay != nullptr;
     const int steps = replay ? setup.replay_close_step : reach_steps;
-    bool helping = false;
+    bool helping = false, holding = false;
     int window = -1;
     int path_steps = 0;  // how far along its own path the robot is, control periods
     Eigen::Vector3d f_ext = Eigen::Vector3d::Zero(), m_ext = Eigen::Vector3d::Zero();
@@ -358,10 +360,13 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
       if (guided) {
         const int w = static_cast<int>(t / o.caregiver.help_window);
         if (w != window) window = w, helping = helps(care_rng);
-        if (helping) {
-          const Eigen::Vector3d f =
-              clip(o.caregiver.force_gain * (p_care - body->site_position(n::kPalmSite)),
-                   o.caregiver.max_force);
+        Eigen::Vector3d e_care = p_care - body->site_position(n::kPalmSite);
+        if (o.caregiver.hold_radius > 0.0 && e_care.norm() < o.caregiver.hold_radius) {
+          holding = true;
+        }
+        if (holding) e_care -= o.caregiver.hold_press * d_care;
+        if (helping || holding) {
+          const Eigen::Vector3d f = clip(o.caregiver.force_gain * e_care, o.caregiver.max_force);
           const Eigen::Vector3d m =
               clip(o.caregiver.moment_gain *
                        orientation_error(body->site_rotation(n::kWristFtSite), R_care),

@@ -7,7 +7,7 @@
 // camera's view of the object's place); success is judged by perception (the table is seen
 // again where the object stood) and the sensor's load. A simulated caregiver (scripted, sim
 // side: it knows where the handle is) pushes and twists the wrist towards a handle grasp, only
-// at some moments and with a noisy aim.
+// at some moments and with a noisy aim, and holds the wrist there once the hand has arrived.
 // A stored trajectory can be replayed instead of reaching (the autonomous lifts, Sec. III-C).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -38,9 +38,17 @@ struct CaregiverOptions {
   double max_moment = 0.6;        // N m
   // The handle grasp it aims for: the palm this far outside the handle's bar and this far back
   // along the fingers from it (so the fingers wrap the bar through the handle's opening).
-  double grasp_out = 0.022;   // m
-  double grasp_back = 0.06;   // m
+  double grasp_out = 0.012;   // m: the handle's side bar at the finger's palm side
+  double grasp_back = 0.052;  // m: the bar just past the palm's end, at the knuckles
   double grasp_height = 0.0;  // m above the handle's middle
+  // Holding (hold_radius 0: never): once the palm has come within hold_radius of its grasp, the
+  // caregiver keeps hold of the wrist for the rest of the reach. It pushes at every moment, no
+  // longer partially, and aims hold_press nearer the object (along the handle's direction from
+  // the object's centre), so the fingers rest against the bar while the first touch builds up.
+  // A touch needs the bar against a finger at a joint: the joints' sites lie on the fingers'
+  // axes, 9 mm inside their surface, and a 7 mm bar touching there is 16-18 mm from the site.
+  double hold_radius = 0.015;  // m
+  double hold_press = 0.005;   // m
 };
 
 struct TrialOptions {
@@ -51,9 +59,9 @@ struct TrialOptions {
   double path_seconds = 3.0;     // the default reach's path to the object's centre
   double reach_speed = 0.3;      // m/s: the palm's fastest tracking of its path
   double turn_speed = 0.8;       // rad/s of the hand towards its goal orientation
-  double reach_seconds = 5.0;    // the reach gives up (and closes) after this
+  double reach_seconds = 8.0;    // the reach gives up (and closes) after this
   // The robot's own path waits while the wrist feels a push (the caregiver leads, it follows).
-  bool yield_to_guidance = false;
+  bool yield_to_guidance = true;
   double close_seconds = 0.8;
   double lift_height = 0.15;  // m
   double lift_seconds = 1.5;

@@ -5,8 +5,11 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
+#include "learning/scaffolding/gravity_compensation.h"
+#include "sim/object_file.h"
 #include "sim/scaffolding_platform.h"
 
 namespace ontogeny::experiments::scaffolding {
@@ -145,6 +148,66 @@ TEST(ScaffoldingMeasuredReplay, SetPointsBringTheArmToTheMeasuredPostures) {
   EXPECT_THROW(measured_replay(recorded, {measured[0]}, 0), std::invalid_argument);
   EXPECT_THROW(measured_replay(recorded, measured, 27), std::invalid_argument);
   EXPECT_THROW(measured_replay(recorded, measured, close, blend, 0), std::invalid_argument);
+}
+
+// The learned gravity model of a coarse scan (30 deg steps), enough for the trials' guidance.
+const learning::scaffolding::GravityModel& coarse_gravity() {
+  static const learning::scaffolding::GravityModel model = [] {
+    learning::scaffolding::GravityScanOptions scan;
+    scan.step_deg = 30.0;
+    auto body = sim::make_scaffolding_platform({});
+    std::vector<learning::scaffolding::GravitySample> samples;
+    for (const auto& q : learning::scaffolding::gravity_scan_poses(scan)) {
+      body->set_joint_positions(n::kArm, q);
+      body->advance(0.1);
+      const body::ForceTorqueReading r = body->force_torque(n::kWristForceTorque);
+      samples.push_back({r.R_BS, r.force, r.moment});
+    }
+    return learning::scaffolding::GravityModel::fit(samples);
+  }();
+  return model;
+}
+
+// Guided trials of the medium mug, its handle turned from behind the approaching hand to its
+// side. Without holding, the caregiver's partial pushes (60 % of 0.2 s windows) let the robot's
+// own path move the hand, and the first touch comes where the fingers cross the handle on the
+// way in, not where the hand can grasp it; holding, the fingers rest against the bar at the
+// knuckles and the lifts begin with a first touch there (in these draws 6 of 12 against 2).
+TEST(ScaffoldingCaregiver, HoldingTheWristMakesLiftsThatBeginWithAFirstTouchOnTheHandle) {
+  const sim::ObjectModel mug = sim::load_object_file(sim::objects_dir() / "mug_medium.xml");
+  int touched_lifts[2] = {0, 0}, touch_points = 0, on_handle = 0;
+  for (int hold = 0; hold < 2; ++hold) {
+    TrialOptions o;
+    o.gains.k_p = 0.0002;  // the experiment's guidance gains and perception
+    o.gains.k_theta = 0.01;
+    o.gains.max_step = 0.01;
+    o.segmentation.min_confidence = 0.5f;
+    o.segmentation.edge_depth = 0.02;
+    o.segmentation.region_of_interest = Eigen::AlignedBox3d(
+        Eigen::Vector3d(sim::kTableMinX, -sim::kTableHalfWidth, sim::kTableTop + 0.005),
+        Eigen::Vector3d(sim::kTableMaxX, sim::kTableHalfWidth, sim::kTableTop + 0.4));
+    if (!hold) o.caregiver.hold_radius = 0.0;
+    for (int trial = 0; trial < 12; ++trial) {
+      const double yaw = -115.0 + 10.0 * (trial % 4);
+      std::mt19937_64 rng(static_cast<std::uint64_t>(trial));
+      const TrialSetup setup{&mug, sim::kDefaultObjectPosition, yaw, true};
+      const TrialResult r = run_trial(setup, o, coarse_gravity(), rng);
+      ASSERT_TRUE(r.seen);
+      ASSERT_FALSE(r.aborted || r.physics_failed) << "trial " << trial;
+      if (!(r.touched && r.lifted)) continue;
+      ++touched_lifts[hold];
+      if (!hold) continue;
+      for (std::size_t i = 0; i < r.points.size(); ++i) {
+        if (!r.first_touch[i]) continue;
+        ++touch_points;
+        on_handle += r.true_handle[i] ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GE(touched_lifts[1], 5);
+  EXPECT_GE(touched_lifts[1], touched_lifts[0] + 3);
+  ASSERT_GT(touch_points, 0);
+  EXPECT_GE(on_handle, 0.9 * touch_points);
 }
 
 }  // namespace
