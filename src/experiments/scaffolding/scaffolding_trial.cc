@@ -119,6 +119,22 @@ double vertical_load(const sim::MujocoBody& body, const gc::GravityModel& gravit
 
 }  // namespace
 
+ReachPath::ReachPath(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double seconds,
+                     double period, bool yield)
+    : start_(start), end_(end), seconds_(seconds), period_(period), yield_(yield) {
+  if (!(seconds > 0.0) || !(period > 0.0)) {
+    throw std::invalid_argument("ReachPath: seconds and period must be > 0");
+  }
+}
+
+double ReachPath::progress() const { return std::min(1.0, elapsed_ * period_ / seconds_); }
+
+Eigen::Vector3d ReachPath::step(bool pushed) {
+  const double tau = progress();
+  if (!(yield_ && pushed)) ++elapsed_;
+  return start_ + (end_ - start_) * (tau * tau * (3.0 - 2.0 * tau)) + shift_;
+}
+
 TurnedTrajectory turn_trajectory(const std::vector<Eigen::VectorXd>& q, int close_step,
                                  const Eigen::Vector3d& from_centre,
                                  const Eigen::Vector3d& to_centre, double angle) {
@@ -342,18 +358,16 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
     // The reach (or a replayed trajectory) until the first touch.
     gc::FirstTouchDetector touch(o.touch);
     Eigen::VectorXd q_cmd = q_start;  // the servos' set-points (the arm sags a little below)
-    // The default reach: a smooth straight path of the palm from where it is to the object's
-    // centre in path_seconds, then a wait; guidance shifts the whole path (p_shift) and turns
-    // the hand (R_goal), and the shift stays when the caregiver lets go.
-    const Eigen::Vector3d p_start = body->site_position(n::kPalmSite);
-    Eigen::Vector3d p_shift = Eigen::Vector3d::Zero();
+    // The default reach: the palm's path from where it is to the object's centre; guidance
+    // shifts it and turns the hand (R_goal).
+    ReachPath path(body->site_position(n::kPalmSite), out.centroid, o.path_seconds, dt,
+                   o.yield_to_guidance);
     Eigen::Matrix3d R_goal = R0;
     const int reach_steps = static_cast<int>(std::lround(o.reach_seconds / dt));
     const bool replay = setup.replay != nullptr;
     const int steps = replay ? setup.replay_close_step : reach_steps;
     bool helping = false, holding = false;
     int window = -1;
-    int path_steps = 0;  // how far along its own path the robot is, control periods
     Eigen::Vector3d f_ext = Eigen::Vector3d::Zero(), m_ext = Eigen::Vector3d::Zero();
     for (int k = 0; k < steps; ++k) {
       const double t = k * dt;
@@ -408,12 +422,9 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
           J_hz.col(j) = J.block<3, 1>(3, j).cross(r.R_BS.col(2));
         }
         q_cmd += gc::joint_step(J.topRows(3), J_hz, motion, o.gains);
-        p_shift += motion.dp;
+        path.shift(motion.dp);
         R_goal = R_goal * gc::rotation_xyz(motion.dtheta);
-        const double tau = std::min(1.0, path_steps * dt / o.path_seconds);
-        if (!(o.yield_to_guidance && f_push.squaredNorm() > 0.0)) ++path_steps;
-        const Eigen::Vector3d p_goal =
-            p_start + (out.centroid - p_start) * (tau * tau * (3.0 - 2.0 * tau)) + p_shift;
+        const Eigen::Vector3d p_goal = path.step(f_push.squaredNorm() > 0.0);
         q_cmd += reach_step(*body, p_goal, R_goal, o.reach_speed * dt, o.turn_speed * dt);
       }
       q_cmd = clamp_to_limits(*body, q_cmd);

@@ -119,6 +119,30 @@ struct TrialResult {
   std::string note;
 };
 
+// The default reach's own path (Sec. II-A: a reach trajectory from the robot's kinematics and the
+// object's centre): the palm from `start` to `end` along a straight line, timed by the
+// smoothstep 3 tau^2 - 2 tau^3 with tau = elapsed / seconds (so it starts and arrives at rest),
+// then waiting at `end`; plus the displacements guidance asked for (shift), which stay when the
+// caregiver lets go. With `yield`, a control period in which the wrist feels a push does not
+// count as elapsed: the robot's own path waits while the caregiver leads. Throws
+// std::invalid_argument for seconds or period not > 0.
+class ReachPath {
+ public:
+  ReachPath(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double seconds, double period,
+            bool yield);
+  // The palm's goal for this control period; afterwards the path advances one period, unless
+  // `pushed` and yielding.
+  Eigen::Vector3d step(bool pushed);
+  void shift(const Eigen::Vector3d& dp) { shift_ += dp; }
+  double progress() const;  // tau in [0, 1]
+
+ private:
+  Eigen::Vector3d start_, end_, shift_ = Eigen::Vector3d::Zero();
+  double seconds_, period_;
+  bool yield_;
+  int elapsed_ = 0;  // control periods
+};
+
 // Runs one trial on a fresh platform. Never throws for physics trouble (recorded instead).
 TrialResult run_trial(const TrialSetup& setup, const TrialOptions& options,
                       const learning::scaffolding::GravityModel& gravity, std::mt19937_64& rng);
