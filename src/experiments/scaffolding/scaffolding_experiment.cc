@@ -153,14 +153,11 @@ std::vector<NamedObject> load_objects(const core::Config& c) {
   return out;
 }
 
-// The volume over the table (Sec. II-C's region of interest).
+// The volume over the table (Sec. II-C's region of interest), the filters from the config.
 perception::RangeSegmentationOptions segmentation_options(const core::Config& c) {
-  perception::RangeSegmentationOptions o;
+  perception::RangeSegmentationOptions o = scaffolding::table_segmentation();
   o.min_confidence = static_cast<float>(c.get_double("perception.min_confidence"));
   o.edge_depth = c.get_double("perception.edge_depth");
-  o.region_of_interest = Eigen::AlignedBox3d(
-      Eigen::Vector3d(sim::kTableMinX, -sim::kTableHalfWidth, sim::kTableTop + 0.005),
-      Eigen::Vector3d(sim::kTableMaxX, sim::kTableHalfWidth, sim::kTableTop + 0.4));
   return o;
 }
 

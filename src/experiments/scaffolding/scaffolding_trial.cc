@@ -244,6 +244,14 @@ std::vector<Eigen::VectorXd> measured_replay(const std::vector<Eigen::VectorXd>&
   return out;
 }
 
+perception::RangeSegmentationOptions table_segmentation() {
+  perception::RangeSegmentationOptions o;
+  o.region_of_interest = Eigen::AlignedBox3d(
+      Eigen::Vector3d(sim::kTableMinX, -sim::kTableHalfWidth, sim::kTableTop + 0.005),
+      Eigen::Vector3d(sim::kTableMaxX, sim::kTableHalfWidth, sim::kTableTop + 0.4));
+  return o;
+}
+
 Eigen::Isometry3d range_camera_pose() {
   const sim::ScaffoldingPlatformParams p;
   const Eigen::Vector3d forward = (p.camera_target - p.camera_position).normalized();

@@ -51,8 +51,13 @@ struct CaregiverOptions {
   double hold_press = 0.005;   // m
 };
 
+// The range segmentation with Sec. II-C's region of interest: the volume over the platform's
+// table (from 5 mm above its top, so the table's own noisy pixels stay out, to 0.4 m).
+perception::RangeSegmentationOptions table_segmentation();
+
 struct TrialOptions {
-  learning::scaffolding::GuidanceGains gains;
+  // The experiment's guidance gains (guidance.k_p, guidance.k_theta; 1 rad/s at most).
+  learning::scaffolding::GuidanceGains gains{.k_p = 0.0002, .k_theta = 0.01, .max_step = 0.01};
   double force_deadband = 1.0;   // N: compensated readings below this are noise, not a push
   double moment_deadband = 0.3;  // N m
   double filter_seconds = 0.1;   // time constant of the low-pass filter on the reading
@@ -75,7 +80,7 @@ struct TrialOptions {
   double min_load = 0.8;        // N of vertical load gained for "lifted" (a mug is 1.5-4 N)
   double min_table_seen = 0.5;  // share of the object's former pixels that now show the table
   learning::scaffolding::FirstTouchOptions touch;
-  perception::RangeSegmentationOptions segmentation;
+  perception::RangeSegmentationOptions segmentation = table_segmentation();
   CaregiverOptions caregiver;
 };
 

@@ -218,15 +218,7 @@ TEST(ScaffoldingCaregiver, HoldingTheWristMakesLiftsThatBeginWithAFirstTouchOnTh
   const sim::ObjectModel mug = sim::load_object_file(sim::objects_dir() / "mug_medium.xml");
   int touched_lifts[2] = {0, 0}, touch_points = 0, on_handle = 0;
   for (int hold = 0; hold < 2; ++hold) {
-    TrialOptions o;
-    o.gains.k_p = 0.0002;  // the experiment's guidance gains and perception
-    o.gains.k_theta = 0.01;
-    o.gains.max_step = 0.01;
-    o.segmentation.min_confidence = 0.5f;
-    o.segmentation.edge_depth = 0.02;
-    o.segmentation.region_of_interest = Eigen::AlignedBox3d(
-        Eigen::Vector3d(sim::kTableMinX, -sim::kTableHalfWidth, sim::kTableTop + 0.005),
-        Eigen::Vector3d(sim::kTableMaxX, sim::kTableHalfWidth, sim::kTableTop + 0.4));
+    TrialOptions o;  // the experiment's defaults
     if (!hold) o.caregiver.hold_radius = 0.0;
     for (int trial = 0; trial < 12; ++trial) {
       const double yaw = -115.0 + 10.0 * (trial % 4);
