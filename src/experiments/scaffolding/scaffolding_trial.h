@@ -52,7 +52,7 @@ struct CaregiverOptions {
 };
 
 // The range segmentation with Sec. II-C's region of interest: the volume over the platform's
-// table (from 5 mm above its top, so the table's own noisy pixels stay out, to 0.4 m).
+// table, from 5 mm to 0.4 m above its top.
 perception::RangeSegmentationOptions table_segmentation();
 
 struct TrialOptions {
