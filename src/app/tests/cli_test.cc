@@ -491,6 +491,47 @@ TEST(Cli, ScaffoldingTrueLabelDiagnosticIsLabelledAndLeavesTheTrialsAlone) {
   }
 }
 
+// Guided lifts of the training mug (object 0 of trials.csv, condition 1) in a run folder: all of
+// them, and those that began with a first touch.
+struct TrainingMugLifts {
+  int lifted = 0, lifted_after_touch = 0;
+};
+TrainingMugLifts training_mug_lifts(const fs::path& out) {
+  std::ifstream trials(out / "trials.csv");
+  std::string line;
+  std::getline(trials, line);  // trial,condition,object,yaw_deg,seen,touched,lifted,...
+  TrainingMugLifts n;
+  while (std::getline(trials, line)) {
+    std::stringstream ss(line);
+    std::vector<std::string> cells;
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    if (cells.size() < 7 || cells[1] != "1" || cells[2] != "0" || cells[6] != "1") continue;
+    ++n.lifted;
+    n.lifted_after_touch += cells[5] == "1";
+  }
+  return n;
+}
+
+// The lookup table's key: by default (the paper) only lifts that began with a first touch are
+// entries; keyed by the classifier, every lift of the training mug is (seed 3 has a lift without
+// a touch), and the trials before the autonomous lifts are the same.
+TEST(Cli, ScaffoldingClassifierKeyedTableTakesEveryLiftOfTheTrainingMug) {
+  const fs::path a = scratch("scaffolding_key_touch"), b = scratch("scaffolding_key_classifier");
+  const std::string args = kShortScaffolding + " --seed 3";
+  ASSERT_EQ(run("run scaffolding --out " + a.string() + args).exit_code, 0);
+  ASSERT_EQ(
+      run("run scaffolding --out " + b.string() + args + " --set autonomous.table_key=classifier")
+          .exit_code,
+      0);
+  const nlohmann::json sa = read_json(a / "summary.json"), sb = read_json(b / "summary.json");
+  const TrainingMugLifts la = training_mug_lifts(a), lb = training_mug_lifts(b);
+  EXPECT_EQ(la.lifted, lb.lifted);
+  EXPECT_EQ(sa["guided_lifts"], sb["guided_lifts"]);
+  ASSERT_GT(la.lifted, la.lifted_after_touch);  // the seed shows the difference
+  EXPECT_EQ(sa["lookup_entries"].get<int>(), la.lifted_after_touch);
+  EXPECT_EQ(sb["lookup_entries"].get<int>(), lb.lifted);
+}
+
 TEST(Cli, ScaffoldingMalformedObjectFileNamesTheFile) {
   const fs::path dir = scratch("scaffolding_objects"), out = scratch("scaffolding_bad");
   fs::create_directories(dir);
