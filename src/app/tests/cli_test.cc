@@ -53,6 +53,20 @@ nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(in);
 }
 
+// The rows of a CSV file written by the app, header first.
+std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    rows.emplace_back();
+    while (std::getline(ss, cell, ',')) rows.back().push_back(cell);
+  }
+  return rows;
+}
+
 // A short run: one arm, fewer movements and babbling saccades than the paper's protocol.
 const std::string kShort =
     " --quiet --set handeye.arms=left --set handeye.movements=80 --set handeye.test_every=40"
@@ -112,15 +126,10 @@ TEST(Cli, ShortHandEyeRunLearnsAndWritesTheRunFolder) {
   EXPECT_EQ(s["experiment"], "handeye");
   EXPECT_EQ(s["movements_total"], 80);
   // Learning happened: no reach is possible before any link, and reaching succeeds later.
-  std::ifstream trials(out / "reach_trials.csv");
-  std::string line;
-  std::getline(trials, line);
+  const auto rows = read_csv(out / "reach_trials.csv");
   int before = 0, after = 0;
-  while (std::getline(trials, line)) {
-    std::stringstream ss(line);
-    std::string cell;
-    std::vector<std::string> cells;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto& cells = rows[i];
     ASSERT_GE(cells.size(), 7u);
     if (cells[1] == "0") before += cells[6] == "1";
     if (cells[1] == "80") after += cells[6] == "1";
@@ -244,24 +253,6 @@ TEST(Cli, PasHeadRejectsAJointThatDoesNotExist) {
   EXPECT_THAT(r.output,
               HasSubstr("'Neck' is not a joint of the NAO platform; its joints are HeadYaw"));
   EXPECT_FALSE(fs::exists(out));
-}
-
-}  // namespace
-
-namespace {
-
-// The rows of a CSV file written by the app, header first.
-std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
-  std::ifstream in(path);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string cell;
-    rows.emplace_back();
-    while (std::getline(ss, cell, ',')) rows.back().push_back(cell);
-  }
-  return rows;
 }
 
 TEST(Cli, PasArmLearnsToReach) {
@@ -497,14 +488,11 @@ struct TrainingMugLifts {
   int lifted = 0, lifted_after_touch = 0;
 };
 TrainingMugLifts training_mug_lifts(const fs::path& out) {
-  std::ifstream trials(out / "trials.csv");
-  std::string line;
-  std::getline(trials, line);  // trial,condition,object,yaw_deg,seen,touched,lifted,...
+  // Columns: trial, condition, object, yaw_deg, seen, touched, lifted, ...
+  const auto rows = read_csv(out / "trials.csv");
   TrainingMugLifts n;
-  while (std::getline(trials, line)) {
-    std::stringstream ss(line);
-    std::vector<std::string> cells;
-    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto& cells = rows[i];
     if (cells.size() < 7 || cells[1] != "1" || cells[2] != "0" || cells[6] != "1") continue;
     ++n.lifted;
     n.lifted_after_touch += cells[5] == "1";
