@@ -97,7 +97,14 @@ core::ConfigSchema ScaffoldingExperiment::schema() const {
                   "hand rests against the handle, m")
       .add_double("robot.safety_force", 40.0, 1.0, 1000.0,
                   "a compensated sensor force beyond this stops the arm; the trial is aborted, N")
-      .add_double("classifier.voxel", 0.005, 0.001, 0.05, "voxel size, m")
+      .add_double("classifier.voxel", 0.005, 0.001, 0.05,
+                  "voxel size, m: the cubes that are scored, and grouped into regions for the "
+                  "lookup table")
+      .add_bool("classifier.on_points", true,
+                "the classifier's voxels are the perceived range points themselves (the paper: "
+                "\"three dimensional points (i.e. voxels)\"); a cube of classifier.voxel is then "
+                "called handle when one of its points is. false: the cubes' centres, each "
+                "labelled handle when one of its points was touched first")
       .add_double("classifier.delta", 0.02, 0.002, 0.2,
                   "neighbourhood radius delta of the distance histograms, m (not in the paper)")
       .add_double("classifier.pool_radius", 0.02, 0.0, 0.2,
@@ -355,13 +362,22 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
   gc::HandleClassifier classifier(copt);
   // The diagnostic reads the ground truth that is otherwise kept for scoring only.
   const bool true_labels = c.get_bool("classifier.diagnostic_true_labels");
+  const bool on_points = c.get_bool("classifier.on_points");
   for (const Stored& s : guided_ok) {
     if (!s.touched) continue;
-    const gc::VoxelCloud v = gc::voxelize(s.result.points, voxel);
-    classifier.add_interaction(
-        {v.centres,
-         gc::voxel_labels(v, true_labels ? s.result.true_handle : s.result.first_touch)});
+    const std::vector<bool>& labels = true_labels ? s.result.true_handle : s.result.first_touch;
+    if (on_points) {
+      classifier.add_interaction({s.result.points, labels});
+    } else {
+      const gc::VoxelCloud v = gc::voxelize(s.result.points, voxel);
+      classifier.add_interaction({v.centres, gc::voxel_labels(v, labels)});
+    }
   }
+  // The cubes of `v` (a voxelization of `points`) that the classifier calls handle.
+  auto handle_cubes = [&](const gc::Points& points, const gc::VoxelCloud& v) {
+    return on_points ? gc::voxel_labels(v, classifier.handle_labels(points))
+                     : classifier.handle_labels(v.centres);
+  };
   struct Scored {
     std::string name;
     bool training = false, has_handle = false;
@@ -375,7 +391,7 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
                           const st::TrialResult& r) {
     const gc::VoxelCloud v = gc::voxelize(r.points, voxel);
     const auto truth = gc::voxel_labels(v, r.true_handle);
-    const auto predicted = classifier.handle_labels(v.centres);
+    const auto predicted = handle_cubes(r.points, v);
     Scored out{name, is_training, has_handle, gc::score_labels(predicted, truth), {}};
     // Each point's pixel painted by its voxel's labels: handle found (yellow), handle missed
     // (green), body called handle (magenta), body (red).
@@ -425,7 +441,7 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
     if (s.object != training.front()->name) continue;
     if (key_by_classifier ? !classifier.trained() : !s.touched) continue;
     const gc::VoxelCloud v = gc::voxelize(s.result.points, voxel);
-    const std::vector<bool> grasped = key_by_classifier ? classifier.handle_labels(v.centres)
+    const std::vector<bool> grasped = key_by_classifier ? handle_cubes(s.result.points, v)
                                                         : gc::voxel_labels(v, s.result.first_touch);
     const auto offset = gc::largest_region_offset(v.centres, grasped, link);
     if (!offset) continue;
@@ -447,8 +463,7 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
     sim_seconds += seen.sim_seconds;
     if (!seen.seen) continue;
     const gc::VoxelCloud v = gc::voxelize(seen.points, voxel);
-    const auto offset =
-        gc::largest_region_offset(v.centres, classifier.handle_labels(v.centres), link);
+    const auto offset = gc::largest_region_offset(v.centres, handle_cubes(seen.points, v), link);
     if (!offset) {
       ++autonomous_done;  // no handle found: no trajectory to choose, a failed lift
       record(trials + i, 2, *training.front(), yaw, seen);

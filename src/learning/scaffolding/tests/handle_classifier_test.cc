@@ -267,6 +267,53 @@ TEST(HandleClassifier, PoolingOverDeltaKeepsPrecisionOnNoisyViews) {
   EXPECT_GT(by_delta.precision(), by_cm.precision() + 0.2);
 }
 
+// The paper's voxels are "three dimensional points": trained and tested on a view's points
+// themselves (a cube then called handle when one of its points is), not on the cubes' centres,
+// the classifier sees the surface without the cubes' grid. On noisy views of the mug, scored on
+// the same cubes against the same truth, it does at least as well (measured: precision 1.00,
+// recall 0.53 against 0.97, 0.52); on the experiment's perceived views the gain is larger
+// (README).
+TEST(HandleClassifier, OnTheViewsPointsItDoesAtLeastAsWellAsOnCubeCentres) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.003);
+  const Eigen::Vector3d view = Eigen::Vector3d(-1, -1, 1.5).normalized();
+  struct View {
+    Points points;
+    std::vector<bool> handle, touched;
+  };
+  auto seen = [&](std::vector<SurfacePoint> pts) {
+    View v;
+    for (const auto& s : pts) {
+      if (s.n.dot(view) <= 0) continue;
+      v.points.push_back(s.p + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+      v.handle.push_back(s.handle);
+      v.touched.push_back(s.touched);
+    }
+    return v;
+  };
+  std::vector<View> lifts;
+  for (int k = 0; k < 5; ++k) lifts.push_back(seen(mug(k * 72 * kDeg, {0.4, -0.1 * k, 0.0})));
+  const View test = seen(mug(33 * kDeg, {0.1, 0.2, 0.0}));
+  const VoxelCloud cubes = voxelize(test.points, kVoxel);
+  const std::vector<bool> truth = voxel_labels(cubes, test.handle);
+
+  HandleClassifier on_points, on_centres;
+  for (const View& m : lifts) {
+    on_points.add_interaction({m.points, m.touched});
+    const VoxelCloud v = voxelize(m.points, kVoxel);
+    on_centres.add_interaction({v.centres, voxel_labels(v, m.touched)});
+  }
+  const LabelScore by_points =
+      score_labels(voxel_labels(cubes, on_points.handle_labels(test.points)), truth);
+  const LabelScore by_centres = score_labels(on_centres.handle_labels(cubes.centres), truth);
+  std::printf(
+      "noisy mug, cubes scored: precision %.3f recall %.3f on points, %.3f %.3f on "
+      "centres\n",
+      by_points.precision(), by_points.recall(), by_centres.precision(), by_centres.recall());
+  EXPECT_GE(by_points.recall(), by_centres.recall());
+  EXPECT_GE(by_points.precision(), by_centres.precision());
+}
+
 TEST(HandleClassifier, SignedTestAsPrintedCallsHandleVoxelsBody) {
   HandleClassifierOptions o;
   o.test = CdfTest::kSignedAsPrinted;
