@@ -28,6 +28,10 @@
 //    absolute value (the Kolmogorov-Smirnov distance); CdfTest::kSignedAsPrinted keeps the
 //    printed form for comparison.
 //
+// The "voxels" are any 3D points: the paper writes "three dimensional points (i.e. voxels)".
+// Experiment `scaffolding` gives it the perceived range points themselves and scores cubes of
+// voxelize(); cube centres work too (classifier.on_points=false there), on a coarser grid.
+//
 // Frames and units: points in metres in any one frame (the robot frame, as perception delivers
 // them); the classifier is invariant to rotations and translations of a cloud.
 
