@@ -110,25 +110,33 @@ std::vector<SurfacePoint> ball(double radius) {
   return pts;
 }
 
-// Voxels of an object with voxel-level truth and touch labels.
+// What a range camera up and to one side sees of an object: the points whose surface faces it
+// (back faces culled; no occlusion), with their truth and touch labels.
+struct View {
+  Points points;
+  std::vector<bool> handle, touched;
+};
+View visible(const std::vector<SurfacePoint>& pts) {
+  const Eigen::Vector3d view = Eigen::Vector3d(-1, -1, 1.5).normalized();
+  View v;
+  for (const auto& s : pts) {
+    if (s.n.dot(view) <= 0) continue;
+    v.points.push_back(s.p);
+    v.handle.push_back(s.handle);
+    v.touched.push_back(s.touched);
+  }
+  return v;
+}
+
+// The voxels of what the camera sees, with voxel-level truth and touch labels.
 struct Voxelized {
   Points voxels;
   std::vector<bool> handle, touched;
 };
-// What a range camera up and to one side sees of an object: the points whose surface faces it
-// (back faces culled; no occlusion).
 Voxelized voxelized(const std::vector<SurfacePoint>& pts) {
-  const Eigen::Vector3d view = Eigen::Vector3d(-1, -1, 1.5).normalized();
-  Points p;
-  std::vector<bool> h, t;
-  for (const auto& s : pts) {
-    if (s.n.dot(view) <= 0) continue;
-    p.push_back(s.p);
-    h.push_back(s.handle);
-    t.push_back(s.touched);
-  }
-  const VoxelCloud v = voxelize(p, kVoxel);
-  return {v.centres, voxel_labels(v, h), voxel_labels(v, t)};
+  const View seen = visible(pts);
+  const VoxelCloud v = voxelize(seen.points, kVoxel);
+  return {v.centres, voxel_labels(v, seen.handle), voxel_labels(v, seen.touched)};
 }
 
 HandleClassifier trained_on_mugs() {
@@ -276,19 +284,9 @@ TEST(HandleClassifier, PoolingOverDeltaKeepsPrecisionOnNoisyViews) {
 TEST(HandleClassifier, OnTheViewsPointsItDoesAtLeastAsWellAsOnCubeCentres) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> noise(0.0, 0.003);
-  const Eigen::Vector3d view = Eigen::Vector3d(-1, -1, 1.5).normalized();
-  struct View {
-    Points points;
-    std::vector<bool> handle, touched;
-  };
-  auto seen = [&](std::vector<SurfacePoint> pts) {
-    View v;
-    for (const auto& s : pts) {
-      if (s.n.dot(view) <= 0) continue;
-      v.points.push_back(s.p + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
-      v.handle.push_back(s.handle);
-      v.touched.push_back(s.touched);
-    }
+  auto seen = [&](const std::vector<SurfacePoint>& pts) {
+    View v = visible(pts);
+    for (auto& p : v.points) p += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
     return v;
   };
   std::vector<View> lifts;
