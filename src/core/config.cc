@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/check.h"
+
 namespace ontogeny::core {
 namespace {
 
@@ -90,7 +92,7 @@ std::string format_value(const ConfigValue& value) {
 }
 
 ConfigSchema& ConfigSchema::add(KeySpec spec) {
-  if (find(spec.key)) throw std::logic_error("ConfigSchema: duplicate key " + spec.key);
+  ONTOGENY_CHECK(!find(spec.key), "ConfigSchema: key '{}' is declared twice", spec.key);
   keys_.push_back(std::move(spec));
   return *this;
 }
@@ -288,10 +290,17 @@ void Config::apply_json(const nlohmann::json& nested, const std::string& prefix)
 
 const ConfigValue& Config::value(const std::string& key, ValueType type) const {
   const KeySpec& s = spec(key);
-  if (s.type != type) {
-    throw std::logic_error(fmt::format("config key '{}' read as the wrong type", key));
-  }
+  ONTOGENY_CHECK(s.type == type, "config key '{}' read as the wrong type", key);
+  read_.insert(key);
   return values_.at(key);
+}
+
+std::vector<std::string> Config::unread_keys() const {
+  std::vector<std::string> out;
+  for (const KeySpec& s : schema_.keys()) {
+    if (!read_.count(s.key)) out.push_back(s.key);
+  }
+  return out;
 }
 
 bool Config::get_bool(const std::string& key) const {

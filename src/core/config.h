@@ -11,6 +11,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -85,6 +86,10 @@ class Config {
   nlohmann::json to_json() const;
   const ConfigSchema& schema() const { return schema_; }
 
+  // The declared keys no get_*() has read yet, in schema order: a key that a run never reads is
+  // a key that changes nothing, and the experiment conformance kit fails on it.
+  std::vector<std::string> unread_keys() const;
+
  private:
   const KeySpec& spec(const std::string& key) const;
   const ConfigValue& value(const std::string& key, ValueType type) const;
@@ -92,6 +97,7 @@ class Config {
 
   ConfigSchema schema_;
   std::map<std::string, ConfigValue> values_;
+  mutable std::set<std::string> read_;  // bookkeeping of reads, not part of the value
 };
 
 }  // namespace ontogeny::core
