@@ -50,6 +50,8 @@ figcaption { font-size: 0.9em; color: #57606a; margin-top: 6px; }
 .row > figure { margin: 0; }
 .chart { position: relative; }
 .chart-error { color: #cf222e; font-size: 0.9em; }
+.notice { max-width: none; padding: 10px 14px; border: 1px solid #cf222e; border-radius: 6px;
+  background: #fff5f5; color: #82071e; font-weight: 600; }
 img { max-width: 100%; height: auto; display: block; }
 table { border-collapse: collapse; margin: 16px 0; font-size: 0.92em;
   font-variant-numeric: tabular-nums; }
@@ -406,6 +408,10 @@ void Report::add_heading(const std::string& text) {
 
 void Report::add_paragraph(const std::string& text) {
   body_ += "<p>" + escape_html(text) + "</p>\n";
+}
+
+void Report::add_notice(const std::string& text) {
+  body_ += "<p class=\"notice\" role=\"alert\">" + escape_html(text) + "</p>\n";
 }
 
 void Report::add_table(const std::vector<std::string>& header,

@@ -76,6 +76,10 @@ class Report {
   /// A paragraph of plain text.
   void add_paragraph(const std::string& text);
 
+  /// A paragraph that stands out (a red box), for what a reader must see first, e.g. that a run
+  /// did not complete. Element: <p class="notice" role="alert">.
+  void add_notice(const std::string& text);
+
   /// A table; `header` may be empty (no header row), rows may differ in length.
   void add_table(const std::vector<std::string>& header,
                  const std::vector<std::vector<std::string>>& rows,

@@ -97,6 +97,7 @@ TEST_F(ReportTest, EscapesTitlesHeadingsParagraphsAndTableCells) {
   Report report(kNasty);
   report.add_heading(kNasty);
   report.add_paragraph(kNasty);
+  report.add_notice(kNasty);
   report.add_table({kNasty, "b"}, {{"1", kNasty}, {kNasty}}, kNasty);
   report.add_line_chart(kNasty, {kNasty, {}, {}}, {}, {{kNasty, {0.0}, {1.0}}}, kNasty);
   const std::string page = report.html();
@@ -106,6 +107,8 @@ TEST_F(ReportTest, EscapesTitlesHeadingsParagraphsAndTableCells) {
   EXPECT_TRUE(Contains(page, "<h1>" + std::string(kNastyEscaped) + "</h1>"));
   EXPECT_TRUE(Contains(page, "<h2>" + std::string(kNastyEscaped) + "</h2>"));
   EXPECT_TRUE(Contains(page, "<p>" + std::string(kNastyEscaped) + "</p>"));
+  EXPECT_TRUE(
+      Contains(page, "<p class=\"notice\" role=\"alert\">" + std::string(kNastyEscaped) + "</p>"));
   EXPECT_TRUE(Contains(page, "<th>" + std::string(kNastyEscaped) + "</th>"));
   EXPECT_TRUE(Contains(page, "<td>" + std::string(kNastyEscaped) + "</td>"));
   EXPECT_TRUE(Contains(page, "<caption>" + std::string(kNastyEscaped) + "</caption>"));
