@@ -35,6 +35,11 @@ if(ONTOGENY_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # core, body, perception and learning never include sim/ or experiments/; only perception/
+  # includes OpenCV, only sim/ MuJoCo (cmake/check_layering.cmake).
+  add_test(NAME layering
+           COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src
+                   -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
 endif()
 
 # Modules, bottom layer first; each links only the layers below it.
