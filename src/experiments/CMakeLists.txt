@@ -1,10 +1,14 @@
-# experiments: one protocol per paper, with its scripted world, metrics and report.
+# experiments: one protocol per paper, with its scripted world, metrics and report, and the
+# shared runner and registry that every experiment goes through.
 ontogeny_library(ontogeny_experiments
   SOURCES
     experiment.cc
+    registry.cc
+    runner.cc
     handeye/handeye_experiment.cc
     handeye/handeye_report.cc
     handeye/handeye_results.cc
+    handeye/handeye_settings.cc
     pas/nao_world.cc
     pas/pas_arm_experiment.cc
     pas/pas_head_experiment.cc

@@ -1,29 +1,103 @@
 #pragma once
 // The experiment extension point: one protocol per paper, run by `ontogeny run NAME`.
 //
-// To add an experiment: derive from Experiment, declare every settable key in schema() (with
-// defaults, ranges and units), do the work in run(), and add it to all_experiments() in
-// registry.cc. The app resolves and validates the config, opens the run folder and writes
-// config.json before run() is called, so run() only simulates, measures and writes results.
+// An experiment is its protocol and its figures, nothing else. It declares its keys (an options
+// struct bound once per key, core/keys.h), runs its protocol into a Results object that it
+// fills as it goes, and that object knows its summary, its tables and how to draw its report.
+// The shared runner (runner.h) does the rest for every experiment: the run folder and its stale
+// files, the clock and real-time factor, stop requests and physics failures, and the order of
+// writing. Add an experiment: derive from Experiment and Results, and add one line to
+// registry.cc. docs/extending.md has the recipe.
 
 #include <atomic>
-#include <chrono>
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "core/check.h"
 #include "core/config.h"
+#include "core/keys.h"
 #include "core/run_folder.h"
+
+namespace ontogeny::report {
+class Report;
+}
+namespace ontogeny::body {
+class Body;
+}
 
 namespace ontogeny::experiments {
 
+// Whether the protocol should stop now: set by Ctrl-C. Protocols check it between steps and
+// return early, leaving in their Results what was measured. Tests script it: a stop or an
+// injected physics failure at the N-th check, so that a run can be interrupted at a known place.
+class StopRequest {
+ public:
+  explicit StopRequest(const std::atomic<bool>& flag) : flag_(&flag) {}
+  // A stop from the `checks`-th check on (counting from 1), or with `fail` a body::PhysicsError
+  // thrown by that one check; otherwise the flag decides.
+  StopRequest(const std::atomic<bool>& flag, std::int64_t checks, bool fail)
+      : flag_(&flag), trigger_at_(checks), fail_(fail) {}
+
+  bool requested() const;
+  explicit operator bool() const { return requested(); }
+  bool load() const { return requested(); }
+  std::int64_t checks() const { return checks_; }  // how often requested() was asked
+  const std::atomic<bool>& flag() const { return *flag_; }
+
+ private:
+  const std::atomic<bool>* flag_;
+  std::int64_t trigger_at_ = -1;
+  bool fail_ = false;
+  mutable std::int64_t checks_ = 0;
+};
+
 struct RunContext {
   const core::Config& config;
-  const core::RunFolder& folder;
-  // Set by Ctrl-C: stop soon, write what was measured, mark it incomplete.
-  const std::atomic<bool>& stop_requested;
+  const StopRequest& stop_requested;
   bool show_progress = true;  // a progress bar on a terminal
+};
+
+// How the run ended, for the report's opening lines.
+struct RunStatus {
+  bool complete = false;
+  std::string error;  // the physics failure that ended the run, if any
+};
+
+// A CSV file of the run folder.
+struct TableFile {
+  std::string file;  // "series.csv"
+  core::SeriesTable table;
+};
+
+// A JSON file of the run folder besides summary.json: learned memory, for example.
+struct JsonFile {
+  std::string file;  // "memory.json"
+  nlohmann::json content;
+};
+
+// What a run measured. The protocol fills it as it runs, so that whatever it holds when the run
+// stops or fails is what gets written. All methods must work on a fresh (empty) object too: the
+// runner asks a fresh one for its file names, to remove files an earlier run left.
+class Results {
+ public:
+  virtual ~Results() = default;
+  // Body time simulated so far, seconds.
+  double sim_seconds = 0.0;
+
+  // The headline metrics: a flat JSON object. The runner adds experiment, seed, version,
+  // complete, sim_seconds, wall_seconds, real_time_factor (and error, after a failure).
+  virtual nlohmann::json summary() const = 0;
+  // The CSV files, always the same names whatever the run measured.
+  virtual std::vector<TableFile> tables() const = 0;
+  // Further JSON files (learned memory); none by default.
+  virtual std::vector<JsonFile> documents() const { return {}; }
+  // report.html: its title, then its content below the runner's notice of an incomplete run.
+  virtual std::string report_title() const = 0;
+  virtual void draw_report(report::Report& report, const RunStatus& status) const = 0;
 };
 
 class Experiment {
@@ -31,39 +105,48 @@ class Experiment {
   virtual ~Experiment() = default;
   virtual std::string name() const = 0;
   virtual std::string description() const = 0;
-  // Every key run() reads, "seed" included.
+  // Every key the protocol reads, "seed" included (common_schema()).
   virtual core::ConfigSchema schema() const = 0;
-  // Checks that need several keys at once; throws core::ConfigError. Runs before anything is
-  // written.
+  // Checks that need several keys at once, or files the keys name; throws core::ConfigError.
+  // Runs before anything is written.
   virtual void validate(const core::Config& /*config*/) const {}
-  // Runs the protocol and writes summary.json, series.csv, report.html into ctx.folder. Returns
-  // true if the run completed (false if stopped). Throws body::PhysicsError if the simulation
-  // failed, after writing what it had.
-  virtual bool run(const RunContext& ctx) = 0;
+  // A fresh, empty Results of this experiment's kind for a run with `config`.
+  virtual std::unique_ptr<Results> make_results(const core::Config& config) const = 0;
+  // Runs the protocol into `results` (made by make_results). Returns true when the protocol ran
+  // to its end; false when it stopped early (ctx.stop_requested) or could not do all its parts.
+  // Throws body::PhysicsError when the simulation fails; the runner writes what `results` holds.
+  virtual bool run(const RunContext& ctx, Results& results) const = 0;
 };
-
-std::vector<std::unique_ptr<Experiment>> all_experiments();
-// nullptr if there is no experiment of that name.
-std::unique_ptr<Experiment> find_experiment(const std::string& name);
 
 // Keys every experiment has.
 core::ConfigSchema common_schema();
+// Binds the key every experiment has, "seed" (in common_schema() too); call it first in bind().
+void bind_seed(core::Keys& keys, std::int64_t& seed);
 
-// Throws std::runtime_error, before any simulation, if report.html could not be drawn (the
-// plotting library is missing).
-void require_plotting_library();
+// `results` as the experiment's own kind (a bug, not bad input, if it is another).
+template <class R>
+R& results_as(Results& results) {
+  R* typed = dynamic_cast<R*>(&results);
+  ONTOGENY_CHECK(typed != nullptr, "results of the wrong kind for this experiment");
+  return *typed;
+}
 
-// Wall-clock and body-time bookkeeping shared by every experiment's summary.json: experiment,
-// seed, version, complete, sim_seconds, wall_seconds, real_time_factor.
-class RunClock {
+// Keeps `total` current with a body's time: on destruction, also when a PhysicsError unwinds
+// the protocol, it adds the time the body simulated since this keeper was made.
+class SimTimeKeeper {
  public:
-  RunClock() : start_(std::chrono::steady_clock::now()) {}
-  double wall_seconds() const;
-  nlohmann::json summary_header(const std::string& experiment, std::int64_t seed, bool complete,
-                                double sim_seconds) const;
+  SimTimeKeeper(double& total, const body::Body& body);
+  ~SimTimeKeeper();
+  SimTimeKeeper(const SimTimeKeeper&) = delete;
+  SimTimeKeeper& operator=(const SimTimeKeeper&) = delete;
 
  private:
-  std::chrono::steady_clock::time_point start_;
+  double& total_;
+  const body::Body& body_;
+  double start_;
 };
+
+// A summary value: the number, or JSON null for none (nullopt, NaN or infinite).
+nlohmann::json number_or_null(std::optional<double> value);
 
 }  // namespace ontogeny::experiments

@@ -10,12 +10,10 @@
 
 #include "body/motion.h"
 #include "core/progress.h"
-#include "experiments/handeye/handeye_report.h"
 #include "experiments/handeye/handeye_results.h"
 #include "learning/handeye/hand_eye_learner.h"
 #include "learning/handeye/visual_system.h"
 #include "perception/image_io.h"
-#include "report/report.h"
 #include "sim/handeye_platform.h"
 
 namespace ontogeny::experiments {
@@ -28,67 +26,18 @@ using learning::handeye::VisualSystem;
 using learning::handeye::VisualSystemOptions;
 namespace names = sim::handeye_names;
 
+using handeye::HandEyeSettings;
+
 core::ConfigSchema HandEyeExperiment::schema() const {
-  const sim::HandEyePlatformParams robot;
-  const HandEyeOptions options;
-  core::ConfigSchema s = common_schema();
-  s.add_double("robot.upper_arm_length", robot.upper_arm_length, 0.1, 0.6, "upper arm, metres")
-      .add_double("robot.forearm_length", robot.forearm_length, 0.1, 0.6, "forearm, metres")
-      .add_double("robot.arm_separation", robot.arm_separation, 0.2, 1.2,
-                  "distance between the shoulders, metres")
-      .add_double("robot.camera_height", robot.camera_height, 0.6, 3.0,
-                  "camera above the table, metres")
-      .add_double("robot.camera_fovy", robot.camera_fovy, 20.0, 100.0,
-                  "camera vertical field of view, degrees")
-      .add_int("robot.image_width", robot.image_width, 64, 1280, "camera image width, pixels")
-      .add_int("robot.image_height", robot.image_height, 48, 960, "camera image height, pixels")
-      .add_double("world.object_radius", robot.object_radius, 0.01, 0.06,
-                  "radius of the green objects, metres")
-      .add_string("handeye.arms", "both", {"left", "right", "both"},
-                  "which arms learn (each learns separately)")
-      .add_int("handeye.movements", 200, 1, 5000, "random hand movements per arm")
-      .add_int("handeye.test_every", 20, 1, 5000, "a reaching test every N movements")
-      .add_int("handeye.test_positions", 10, 1, 100, "object positions per reaching test")
-      .add_int("vm.babble_movements", 300, 0, 20000, "random saccades that learn the VM")
-      .add_int("vm.refinements", 150, 0, 20000, "directed saccades that correct the VM")
-      .add_int("vm.toys", 3, 0, 3, "green toys on the table while the VM learns")
-      .add_int("maps.vmm_size", 20, 2, 100, "VMM fields per side (paper: 20)")
-      .add_int("maps.hsm_size", 10, 2, 100, "HSM fields per side (paper: 10)")
-      .add_double("maps.vmm_radius", options.vmm_radius_cells, 0.3, 5.0,
-                  "VMM field radius, in cells")
-      .add_double("maps.hsm_radius", options.hsm_radius_cells, 0.3, 5.0,
-                  "HSM field radius, in cells")
-      .add_double("vision.fovea_radius_px", 3.0, 0.5, 50.0, "fovea radius, pixels")
-      .add_double("learning.repeat_amplitude", options.repeat_amplitude, 0.02, 1.5,
-                  "largest joint change of repeat-movement step 2, radians")
-      .add_double("learning.target_margin", options.target_margin, 0.0, 0.4,
-                  "fraction of each joint range kept clear by random movements, at both ends")
-      .add_bool("learning.link_second_position", options.link_second_position,
-                "also link repeat-movement position P2 once step 3 confirms the hand");
-  return s;
+  return core::declare_keys<HandEyeSettings>();
 }
-
-namespace {
-
-sim::HandEyePlatformParams platform_params(const core::Config& c) {
-  sim::HandEyePlatformParams p;
-  p.upper_arm_length = c.get_double("robot.upper_arm_length");
-  p.forearm_length = c.get_double("robot.forearm_length");
-  p.arm_separation = c.get_double("robot.arm_separation");
-  p.camera_height = c.get_double("robot.camera_height");
-  p.camera_fovy = c.get_double("robot.camera_fovy");
-  p.image_width = static_cast<int>(c.get_int("robot.image_width"));
-  p.image_height = static_cast<int>(c.get_int("robot.image_height"));
-  p.object_radius = c.get_double("world.object_radius");
-  return p;
-}
-
-}  // namespace
 
 void HandEyeExperiment::validate(const core::Config& c) const {
-  if (const std::string problem = platform_params(c).validate(); !problem.empty()) {
-    throw core::ConfigError(problem);
-  }
+  core::require_valid(core::read_keys<HandEyeSettings>(c).robot);
+}
+
+std::unique_ptr<Results> HandEyeExperiment::make_results(const core::Config& c) const {
+  return std::make_unique<handeye::HandEyeResults>(core::read_keys<HandEyeSettings>(c));
 }
 
 namespace {
@@ -179,7 +128,7 @@ std::vector<Eigen::Vector2d> reachable_positions(sim::MujocoBody& body, World& w
 
 ReachTest reach_test(World& world, VisualSystem& vision, HandEyeLearner& learner,
                      const ArmNames& arm, const std::vector<Eigen::Vector2d>& positions,
-                     int movement, const std::atomic<bool>& stop) {
+                     int movement, const StopRequest& stop) {
   ReachTest test;
   test.movement = movement;
   test.planned = static_cast<int>(positions.size());
@@ -248,206 +197,21 @@ void evaluate_saccades(sim::MujocoBody& body, World& world, VisualSystem& vision
   vision.set_online_learning(true);
 }
 
-nlohmann::json number_or_null(std::optional<double> v) {
-  if (!v || !std::isfinite(*v)) return nullptr;
-  return *v;
-}
-
-nlohmann::json summarise(const HandEyeResults& r, const core::Config& c, const RunClock& clock,
-                         double sim_seconds) {
-  nlohmann::json j = clock.summary_header("handeye", c.get_int("seed"), r.complete, sim_seconds);
-  if (!r.error.empty()) j["error"] = r.error;
-  j["arms"] = static_cast<int>(r.arms.size());
-  j["vm_fields_learned"] = r.vm.fields_learned;
-  j["vm_babble_samples"] = r.vm.samples;
-  j["saccade_error_px_median"] = number_or_null(handeye::median(r.vm.one_saccade_error_px));
-  j["saccade_fixation_rate"] = r.vm.fixation_rate;
-  // Headline metrics are the mean over the arms that learned (each learns separately, so each
-  // is one run of the paper's protocol); maturity is the latest arm's. Per-arm values follow.
-  // Mean over the arms of one per-arm value, skipping arms where it is null.
-  auto mean_over_arms = [](const std::vector<nlohmann::json>& arms,
-                           const char* key) -> nlohmann::json {
-    double sum = 0;
-    int n = 0;
-    for (const nlohmann::json& arm : arms) {
-      if (arm[key].is_null()) continue;
-      sum += arm[key].get<double>();
-      ++n;
-    }
-    if (n == 0) return nullptr;
-    return sum / n;
-  };
-  const int movements = static_cast<int>(c.get_int("handeye.movements"));
-  // Contact is possible while the fingertip is within object + probe radius of the centre.
-  const double contact_mm =
-      1000.0 * (c.get_double("world.object_radius") + sim::kHandEyeProbeRadius);
-  auto per_arm = [&](const ArmResult& a) {
-    const ReachTest* last = nullptr;
-    for (const ReachTest& t : a.tests) {
-      if (t.complete()) last = &t;
-    }
-    nlohmann::json m;
-    m["movements_total"] = a.rows.empty() ? 0 : a.rows.back().movement;
-    m["repeated_movements_total"] = a.repeated;
-    m["ignored_movements_total"] = a.ignored;
-    m["unseen_movements_total"] = a.unseen;
-    const auto maturity = a.maturity_movement();
-    m["maturity_movement"] = maturity ? nlohmann::json(*maturity) : nlohmann::json(nullptr);
-    m["matured"] = maturity.has_value();
-    m["last_repeated_movement"] = a.last_repeated_movement;
-    m["links_new"] = a.links_new;
-    m["links_multiple"] = a.links_multiple;
-    m["links_from_p2"] =
-        std::count_if(a.links.begin(), a.links.end(), [](const auto& l) { return l.step == 2; });
-    // How often the eye still had to follow the hand at the end: Fig. 10's tail, a steadier view
-    // of maturity than the single last repeated movement.
-    const int tail = std::min<int>(50, static_cast<int>(a.rows.size()) - 1);
-    int tail_repeats = 0;
-    for (int k = 0; k < tail; ++k)
-      tail_repeats += a.rows[a.rows.size() - 1 - static_cast<std::size_t>(k)].kind == 0;
-    m["repeated_fraction_last_50"] = tail > 0 ? static_cast<double>(tail_repeats) / tail : 0.0;
-    m["reach_success_at_80"] = number_or_null(a.success_at(80));
-    m["reach_success_final"] =
-        number_or_null(last ? std::optional(last->success_rate()) : std::nullopt);
-    m["reach_error_mm_final"] = number_or_null(last ? last->median_error_mm() : std::nullopt);
-    m["reach_linked_final"] = last ? last->linked() : 0;
-    m["reach_hits_en_route_final"] = last ? last->hits_en_route(contact_mm) : 0;
-    return m;
-  };
-  std::vector<nlohmann::json> arms;
-  for (const ArmResult& a : r.arms) arms.push_back(per_arm(a));
-  for (const char* key :
-       {"movements_total", "repeated_movements_total", "ignored_movements_total",
-        "unseen_movements_total", "links_new", "links_multiple", "reach_success_at_80",
-        "reach_success_final", "reach_error_mm_final", "reach_linked_final",
-        "reach_hits_en_route_final", "links_from_p2", "repeated_fraction_last_50"}) {
-    j[key] = mean_over_arms(arms, key);
-  }
-  // Maturity of the run: the later arm's; not observed (null) if any arm did not mature.
-  std::optional<int> maturity = r.arms.empty() ? std::nullopt : std::optional<int>(0);
-  for (const ArmResult& a : r.arms) {
-    const auto m = a.maturity_movement();
-    maturity = maturity && m ? std::optional<int>(std::max(*maturity, *m)) : std::nullopt;
-  }
-  j["maturity_movement"] = maturity ? nlohmann::json(*maturity) : nlohmann::json(nullptr);
-  j["matured"] = maturity.has_value();
-  j["reach_contact_distance_mm"] = contact_mm;
-  std::vector<std::string> arm_names;
-  for (const ArmResult& a : r.arms) arm_names.push_back(a.arm);
-  j["arm_names"] = arm_names;  // series.csv's arm column indexes this list
-  j["headline_is_mean_over_arms"] = true;
-  j["movements_per_arm"] = movements;
-  for (std::size_t i = 0; i < r.arms.size(); ++i) {
-    for (auto it = arms[i].begin(); it != arms[i].end(); ++it) {
-      j[r.arms[i].arm + "_" + it.key()] = it.value();
-    }
-  }
-  return j;
-}
-
-core::SeriesTable series(const HandEyeResults& r) {
-  core::SeriesTable t({"arm", "movement", "kind", "repeated_total", "ignored_total", "unseen_total",
-                       "repeated_percent", "links_new", "links_multiple", "sim_time",
-                       "reach_success_rate", "reach_error_mm_median", "link_kind", "fixated",
-                       "confirmed", "shoulder", "elbow"});
-  for (std::size_t a = 0; a < r.arms.size(); ++a) {
-    const ArmResult& arm = r.arms[a];
-    for (const MovementRow& m : arm.rows) {
-      const ReachTest* test = nullptr;
-      for (const ReachTest& candidate : arm.tests) {
-        if (candidate.movement == m.movement) test = &candidate;
-      }
-      const auto err = test ? test->median_error_mm() : std::nullopt;
-      t.add_row({static_cast<double>(a), static_cast<double>(m.movement),
-                 static_cast<double>(m.kind), static_cast<double>(m.repeated_total),
-                 static_cast<double>(m.ignored_total), static_cast<double>(m.unseen_total),
-                 m.movement > 0 ? 100.0 * m.repeated_total / m.movement : NAN,
-                 static_cast<double>(m.links_new), static_cast<double>(m.links_multiple),
-                 m.sim_time, test && test->complete() ? test->success_rate() : NAN,
-                 err ? *err : NAN, static_cast<double>(m.link_kind), m.fixated ? 1.0 : 0.0,
-                 m.confirmed ? 1.0 : 0.0, m.shoulder, m.elbow});
-    }
-  }
-  return t;
-}
-
-// The learned memory: VM fields, and per arm the linked VMM and HSM fields and the links, so a
-// later tool can load or inspect what the robot learned.
-nlohmann::json memory(const HandEyeResults& r) {
-  auto field_json = [](const core::FieldMap& map, int i) {
-    const core::Field& f = map.field(i);
-    nlohmann::json j;
-    j["index"] = i;
-    const Eigen::VectorXd centre = map.to_raw_units(f.centre);
-    j["centre_raw"] = std::vector<double>(centre.data(), centre.data() + centre.size());
-    j["radius_map_units"] = f.radius;
-    if (f.learned)
-      j["motor"] = std::vector<double>(f.motor.data(), f.motor.data() + f.motor.size());
-    return j;
-  };
-  nlohmann::json j;
-  if (r.vm.vm) {
-    nlohmann::json vm = nlohmann::json::array();
-    for (int i = 0; i < r.vm.vm->capacity(); ++i) {
-      if (r.vm.vm->field(i).learned) vm.push_back(field_json(*r.vm.vm, i));
-    }
-    j["vm"] = {
-        {"capacity", r.vm.vm->capacity()}, {"units", "retina px -> eye rad"}, {"fields", vm}};
-  }
-  for (const ArmResult& a : r.arms) {
-    nlohmann::json links = nlohmann::json::array();
-    for (const auto& l : a.links) {
-      links.push_back(
-          {{"vmm_field", l.vmm_field},
-           {"hsm_field", l.hsm_field},
-           {"vmm_position_rad", {l.vmm_position[0], l.vmm_position[1]}},
-           {"joints_rad", std::vector<double>(l.joints.data(), l.joints.data() + l.joints.size())},
-           {"movement", l.movement},
-           {"step", l.step}});
-    }
-    j["arms"][a.arm] = {{"vmm_capacity", a.vmm ? a.vmm->capacity() : 0},
-                        {"hsm_capacity", a.hsm ? a.hsm->capacity() : 0},
-                        {"links", links}};
-  }
-  return j;
-}
-
-core::SeriesTable reach_trials(const HandEyeResults& r) {
-  core::SeriesTable t(
-      {"arm", "movement", "object_x", "object_y", "seen", "linked", "touched", "error_mm"});
-  for (std::size_t a = 0; a < r.arms.size(); ++a) {
-    for (const ReachTest& test : r.arms[a].tests) {
-      for (const ReachTrial& trial : test.trials) {
-        t.add_row({static_cast<double>(a), static_cast<double>(test.movement), trial.object_x,
-                   trial.object_y, trial.seen ? 1.0 : 0.0, trial.linked ? 1.0 : 0.0,
-                   trial.touched ? 1.0 : 0.0, trial.linked ? trial.error_mm : NAN});
-      }
-    }
-  }
-  return t;
-}
-
 // Runs one arm's development: random movements with learning, and the periodic reaching tests.
-void develop_arm(sim::MujocoBody& body, World& world, VisualSystem& vision, const core::Config& c,
-                 const ArmNames& arm, std::mt19937_64& rng, const RunContext& ctx,
-                 core::Progress& progress, int progress_offset, ArmResult& out) {
-  HandEyeOptions options;
+void develop_arm(sim::MujocoBody& body, World& world, VisualSystem& vision,
+                 const HandEyeSettings& settings, const ArmNames& arm, std::mt19937_64& rng,
+                 const RunContext& ctx, core::Progress& progress, int progress_offset,
+                 ArmResult& out) {
+  HandEyeOptions options = settings.learner;
   options.arm_group = arm.group;
   options.touch_sensor = arm.touch;
-  options.vmm_size = static_cast<int>(c.get_int("maps.vmm_size"));
-  options.hsm_size = static_cast<int>(c.get_int("maps.hsm_size"));
-  options.vmm_radius_cells = c.get_double("maps.vmm_radius");
-  options.hsm_radius_cells = c.get_double("maps.hsm_radius");
-  options.repeat_amplitude = c.get_double("learning.repeat_amplitude");
-  options.link_second_position = c.get_bool("learning.link_second_position");
-  options.target_margin = c.get_double("learning.target_margin");
   HandEyeLearner learner(body, vision, options);
 
-  const int movements = static_cast<int>(c.get_int("handeye.movements"));
-  const int test_every = static_cast<int>(c.get_int("handeye.test_every"));
-  const double clearance = 2.0 * c.get_double("world.object_radius") + 0.03;
-  const std::vector<Eigen::Vector2d> positions = reachable_positions(
-      body, world, arm, static_cast<int>(c.get_int("handeye.test_positions")), clearance, rng);
+  const int movements = settings.movements;
+  const int test_every = settings.test_every;
+  const double clearance = 2.0 * settings.robot.object_radius + 0.03;
+  const std::vector<Eigen::Vector2d> positions =
+      reachable_positions(body, world, arm, settings.test_positions, clearance, rng);
 
   auto snapshot = [&] {
     out.repeated = learner.repeated();
@@ -498,87 +262,65 @@ void develop_arm(sim::MujocoBody& body, World& world, VisualSystem& vision, cons
   world.park(arm.group);
 }
 
+// Stage 0: saccade babbling learns the VM with toys scattered on the table, well apart from each
+// other and from the parked fingertips, so that no two stimuli can be taken for one another.
+void learn_vm(sim::MujocoBody& body, World& world, VisualSystem& vision,
+              const HandEyeSettings& settings, std::mt19937_64& rng, const RunContext& ctx,
+              handeye::VmResult& out) {
+  std::uniform_real_distribution<double> ux(-0.6, 0.6), uy(0.05, 0.5);
+  std::vector<Eigen::Vector2d> taken{world.fingertip(names::kLeftFingertipSite),
+                                     world.fingertip(names::kRightFingertipSite)};
+  for (int i = 0, tries = 0; i < settings.toys && tries < 1000; ++tries) {
+    const Eigen::Vector2d p(ux(rng), uy(rng));
+    if (std::any_of(taken.begin(), taken.end(),
+                    [&](const auto& t) { return (t - p).norm() < 0.25; })) {
+      continue;
+    }
+    taken.push_back(p);
+    world.place(i++, p);
+  }
+  const auto babble = vision.learn_by_babbling(settings.babble_movements, settings.refinements,
+                                               rng, [&] { return ctx.stop_requested.load(); });
+  world.remove_all();
+  out.babble_movements = babble.movements;
+  out.samples = babble.samples;
+  out.fields_learned = babble.fields_learned;
+  out.vm = vision.vm();
+  evaluate_saccades(body, world, vision, 20, rng, out);
+}
+
 }  // namespace
 
-bool HandEyeExperiment::run(const RunContext& ctx) {
-  const core::Config& c = ctx.config;
-  const RunClock clock;
-  require_plotting_library();  // fail before simulating, not after
-  ctx.folder.remove_stale(
-      {"summary.json", "series.csv", "reach_trials.csv", "report.html", "memory.json"});
-  HandEyeResults results;
-  std::unique_ptr<sim::MujocoBody> body = sim::make_handeye_platform(platform_params(c));
+bool HandEyeExperiment::run(const RunContext& ctx, Results& results) const {
+  auto& out = results_as<handeye::HandEyeResults>(results);
+  const HandEyeSettings& settings = out.settings;
+  std::unique_ptr<sim::MujocoBody> body = sim::make_handeye_platform(settings.robot);
+  const SimTimeKeeper time(out.sim_seconds, *body);
   World world(*body, sim::kHandEyeObjectHeight);
-  std::mt19937_64 rng(static_cast<std::uint64_t>(c.get_int("seed")));
+  std::mt19937_64 rng(static_cast<std::uint64_t>(settings.seed));
+  const std::vector<std::string> sides = settings.sides();
+  core::Progress progress("handeye", settings.movements * static_cast<int>(sides.size()),
+                          ctx.show_progress);
 
-  std::vector<std::string> sides;
-  const std::string arms = c.get_string("handeye.arms");
-  if (arms == "left" || arms == "both") sides.push_back("left");
-  if (arms == "right" || arms == "both") sides.push_back("right");
-  const int movements = static_cast<int>(c.get_int("handeye.movements"));
-  core::Progress progress("handeye", movements * static_cast<int>(sides.size()), ctx.show_progress);
-
-  auto write_outputs = [&] {
-    ctx.folder.write_json("summary.json", summarise(results, c, clock, body->time()));
-    ctx.folder.write_text("series.csv", series(results).to_csv());
-    ctx.folder.write_text("reach_trials.csv", reach_trials(results).to_csv());
-    ctx.folder.write_json("memory.json", memory(results));
-    write_handeye_report(ctx.folder.file("report.html"), results, c);
-  };
-
-  try {
-    VisualSystemOptions vision_options;
-    vision_options.fovea_radius_px = c.get_double("vision.fovea_radius_px");
-    VisualSystem vision(*body, vision_options);
-    for (const std::string& side : {std::string("left"), std::string("right")}) {
-      world.park(arm_names(side).group);
-    }
-    vision.rest();
-    results.camera_png = perception::encode_png(body->capture_rgb(names::kEyeCamera));
-
-    // Stage 0: saccade babbling with toys scattered on the table, well apart from each other and
-    // from the parked fingertips, so that no two stimuli can be taken for one another.
-    std::uniform_real_distribution<double> ux(-0.6, 0.6), uy(0.05, 0.5);
-    const int toys = static_cast<int>(c.get_int("vm.toys"));
-    std::vector<Eigen::Vector2d> taken{world.fingertip(names::kLeftFingertipSite),
-                                       world.fingertip(names::kRightFingertipSite)};
-    for (int i = 0, tries = 0; i < toys && tries < 1000; ++tries) {
-      const Eigen::Vector2d p(ux(rng), uy(rng));
-      if (std::any_of(taken.begin(), taken.end(),
-                      [&](const auto& t) { return (t - p).norm() < 0.25; })) {
-        continue;
-      }
-      taken.push_back(p);
-      world.place(i++, p);
-    }
-    const auto babble = vision.learn_by_babbling(static_cast<int>(c.get_int("vm.babble_movements")),
-                                                 static_cast<int>(c.get_int("vm.refinements")), rng,
-                                                 [&] { return ctx.stop_requested.load(); });
-    world.remove_all();
-    results.vm.babble_movements = babble.movements;
-    results.vm.samples = babble.samples;
-    results.vm.fields_learned = babble.fields_learned;
-    results.vm.vm = vision.vm();
-    evaluate_saccades(*body, world, vision, 20, rng, results.vm);
-
-    // Stage 1: each arm develops in turn.
-    for (std::size_t i = 0; i < sides.size() && !ctx.stop_requested; ++i) {
-      results.arms.emplace_back();
-      results.arms.back().arm = sides[i];
-      vision.rest();
-      develop_arm(*body, world, vision, c, arm_names(sides[i]), rng, ctx, progress,
-                  static_cast<int>(i) * movements, results.arms.back());
-    }
-    results.complete = !ctx.stop_requested;
-    progress.finish(results.complete ? "done" : "stopped");
-  } catch (const body::PhysicsError& e) {
-    results.complete = false;
-    results.error = e.what();
-    write_outputs();
-    throw;
+  VisualSystem vision(*body, settings.vision);
+  for (const std::string& side : {std::string("left"), std::string("right")}) {
+    world.park(arm_names(side).group);
   }
-  write_outputs();
-  return results.complete;
+  vision.rest();
+  out.camera_png = perception::encode_png(body->capture_rgb(names::kEyeCamera));
+  learn_vm(*body, world, vision, settings, rng, ctx, out.vm);
+
+  // Stage 1: each arm develops in turn.
+  for (std::size_t i = 0; i < sides.size() && !ctx.stop_requested; ++i) {
+    out.arms.emplace_back();
+    out.arms.back().arm = sides[i];
+    vision.rest();
+    develop_arm(*body, world, vision, settings, arm_names(sides[i]), rng, ctx, progress,
+                static_cast<int>(i) * settings.movements, out.arms.back());
+  }
+  const bool finished = !ctx.stop_requested;
+  progress.finish(finished ? "done" : "stopped");
+  return finished;
 }
 
 }  // namespace ontogeny::experiments

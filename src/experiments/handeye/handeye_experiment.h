@@ -7,7 +7,8 @@
 //     workspace and learning runs as in Fig. 5; every `handeye.test_every` movements a reaching
 //     test places one green object at each of `handeye.test_positions` fixed positions; contact
 //     of the fingertip touch probe with the object is a success (Fig. 16).
-//  2. summary.json, series.csv and report.html (Fig. 4, 9, 10, 11-16 counterparts).
+//  2. summary.json, series.csv, reach_trials.csv, memory.json and report.html (Fig. 4, 9, 10,
+//     11-16 counterparts), drawn by HandEyeResults (handeye_results.h).
 
 #include "experiments/experiment.h"
 
@@ -22,7 +23,8 @@ class HandEyeExperiment final : public Experiment {
   }
   core::ConfigSchema schema() const override;
   void validate(const core::Config& config) const override;
-  bool run(const RunContext& ctx) override;
+  std::unique_ptr<Results> make_results(const core::Config& config) const override;
+  bool run(const RunContext& ctx, Results& results) const override;
 };
 
 }  // namespace ontogeny::experiments

@@ -1,17 +1,17 @@
-#include "experiments/handeye/handeye_report.h"
-
+// report.html of the `handeye` experiment: our counterparts of paper 001's figures.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
+#include "core/stats.h"
+#include "experiments/handeye/handeye_results.h"
 #include "report/report.h"
 
-namespace ontogeny::experiments {
+namespace ontogeny::experiments::handeye {
 namespace {
 
-using handeye::ArmResult;
 using report::Axis;
 using report::Circle;
 using report::Segment;
@@ -167,16 +167,17 @@ void arm_figures(report::Report& r, const ArmResult& a) {
 
 }  // namespace
 
-void write_handeye_report(const std::filesystem::path& file, const handeye::HandEyeResults& res,
-                          const core::Config& config) {
-  report::Report r("Ontogeny: hand-eye coordination (paper 001)");
+std::string HandEyeResults::report_title() const {
+  return "Ontogeny: hand-eye coordination (paper 001)";
+}
+
+void HandEyeResults::draw_report(report::Report& r, const RunStatus& status) const {
+  const HandEyeResults& res = *this;
   r.add_paragraph(fmt::format(
       "Seed {}; {} movements per arm; reaching test every {} movements at {} positions. {}",
-      config.get_int("seed"), config.get_int("handeye.movements"),
-      config.get_int("handeye.test_every"), config.get_int("handeye.test_positions"),
-      res.complete ? "The run completed."
-                   : "The run did NOT complete: these are partial results."));
-  if (!res.error.empty()) r.add_paragraph("Stopped by a physics failure: " + res.error);
+      settings.seed, settings.movements, settings.test_every, settings.test_positions,
+      status.complete ? "The run completed."
+                      : "The run did NOT complete: these are partial results."));
 
   std::vector<std::vector<std::string>> rows;
   for (const ArmResult& a : res.arms) {
@@ -213,12 +214,11 @@ void write_handeye_report(const std::filesystem::path& file, const handeye::Hand
                     res.vm.babble_movements,
                     res.vm.one_saccade_error_px.empty()
                         ? std::string("n/a")
-                        : fmt::format("{:.1f}", handeye::median(res.vm.one_saccade_error_px)),
+                        : fmt::format("{:.1f}", *core::median(res.vm.one_saccade_error_px)),
                     100.0 * res.vm.fixation_rate));
   }
   r.end_row();
   for (const ArmResult& a : res.arms) arm_figures(r, a);
-  r.write(file);
 }
 
-}  // namespace ontogeny::experiments
+}  // namespace ontogeny::experiments::handeye

@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "core/field_map.h"
+#include "experiments/experiment.h"
+#include "experiments/handeye/handeye_settings.h"
 #include "learning/handeye/hand_eye_learner.h"
 
 namespace ontogeny::experiments::handeye {
@@ -69,15 +71,22 @@ struct VmResult {
   double fixation_rate = 0.0;                // fixated within 2 saccades
 };
 
-struct HandEyeResults {
+class HandEyeResults final : public Results {
+ public:
+  explicit HandEyeResults(HandEyeSettings s) : settings(std::move(s)) {}
+
+  HandEyeSettings settings;
   VmResult vm;
   std::vector<ArmResult> arms;
   std::vector<std::uint8_t> camera_png;  // the eye's view of the workspace at the start
-  bool complete = false;
-  std::string error;  // physics failure, if any
-};
 
-// Median of `v`; NaN if empty (the mean of the two middle values for an even count).
-double median(std::vector<double> v);
+  nlohmann::json summary() const override;
+  // series.csv (one row per movement) and reach_trials.csv (one row per reach).
+  std::vector<TableFile> tables() const override;
+  // memory.json: the learned VM fields, and per arm the VMM and HSM fields and the links.
+  std::vector<JsonFile> documents() const override;
+  std::string report_title() const override;
+  void draw_report(report::Report& report, const RunStatus& status) const override;
+};
 
 }  // namespace ontogeny::experiments::handeye

@@ -165,7 +165,7 @@ std::vector<Eigen::Vector3d> reach_targets(const sim::NaoPlatformParams& params,
 
 }  // namespace
 
-bool PasArmExperiment::run(const RunContext& ctx) {
+bool PasArmExperiment::run(const LegacyRunContext& ctx) {
   const core::Config& c = ctx.config;
   const RunClock clock;
   require_plotting_library();  // fail before simulating, not after

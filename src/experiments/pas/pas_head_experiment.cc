@@ -100,7 +100,7 @@ void PasHeadExperiment::validate(const core::Config& c) const {
   }
 }
 
-bool PasHeadExperiment::run(const RunContext& ctx) {
+bool PasHeadExperiment::run(const LegacyRunContext& ctx) {
   const core::Config& c = ctx.config;
   const RunClock clock;
   require_plotting_library();  // fail before simulating, not after

@@ -9,11 +9,11 @@
 //     while hidden, the TRFP's prediction stands in for the cup.
 //  4. Evading: the alteration parameter a_s flips to +1 and the PAS keeps the cup away.
 
-#include "experiments/experiment.h"
+#include "experiments/legacy_experiment.h"
 
 namespace ontogeny::experiments {
 
-class PasHeadExperiment final : public Experiment {
+class PasHeadExperiment final : public LegacyExperiment {
  public:
   std::string name() const override { return "pas-head"; }
   std::string description() const override {
@@ -22,7 +22,7 @@ class PasHeadExperiment final : public Experiment {
   }
   core::ConfigSchema schema() const override;
   void validate(const core::Config& config) const override;
-  bool run(const RunContext& ctx) override;
+  bool run(const LegacyRunContext& ctx) override;
 };
 
 }  // namespace ontogeny::experiments

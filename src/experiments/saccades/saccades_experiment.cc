@@ -289,7 +289,7 @@ std::vector<saccades::MapField> motor_fields(const core::FieldMap& map) {
 // Everything one run needs, in one place.
 struct Run {
   const core::Config& c;
-  const RunContext& ctx;
+  const LegacyRunContext& ctx;
   sim::MujocoBody& body;
   SaccadeWorld& world;
   SaccadeLearner& learner;
@@ -362,7 +362,7 @@ struct Run {
 
 }  // namespace
 
-bool SaccadesExperiment::run(const RunContext& ctx) {
+bool SaccadesExperiment::run(const LegacyRunContext& ctx) {
   const core::Config& c = ctx.config;
   const RunClock clock;
   require_plotting_library();  // fail before simulating, not after

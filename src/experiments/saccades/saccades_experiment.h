@@ -21,11 +21,11 @@
 //     fixation_success_rate_final is the share of targets fixated within two saccades.
 //  4. summary.json, series.csv (one row per fixation and test trial) and report.html.
 
-#include "experiments/experiment.h"
+#include "experiments/legacy_experiment.h"
 
 namespace ontogeny::experiments {
 
-class SaccadesExperiment final : public Experiment {
+class SaccadesExperiment final : public LegacyExperiment {
  public:
   std::string name() const override { return "saccades"; }
   std::string description() const override {
@@ -34,7 +34,7 @@ class SaccadesExperiment final : public Experiment {
   }
   core::ConfigSchema schema() const override;
   void validate(const core::Config& config) const override;
-  bool run(const RunContext& ctx) override;
+  bool run(const LegacyRunContext& ctx) override;
 };
 
 }  // namespace ontogeny::experiments

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/config.h"
-#include "experiments/experiment.h"
+#include "experiments/legacy_experiment.h"
 #include "experiments/saccades/saccades_results.h"
 
 namespace ontogeny::experiments::saccades {

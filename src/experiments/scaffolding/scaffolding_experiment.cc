@@ -191,7 +191,7 @@ void ScaffoldingExperiment::validate(const core::Config& c) const {
   }
 }
 
-bool ScaffoldingExperiment::run(const RunContext& ctx) {
+bool ScaffoldingExperiment::run(const LegacyRunContext& ctx) {
   const core::Config& c = ctx.config;
   const RunClock clock;
   require_plotting_library();

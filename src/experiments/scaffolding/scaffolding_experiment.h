@@ -12,11 +12,11 @@
 //     against the handle geoms on those lifts and on the novel objects;
 //  4. autonomous lifts of the training mug in new orientations by the lookup table.
 // Writes summary.json, series.csv (the gravity samples), trials.csv and report.html.
-#include "experiments/experiment.h"
+#include "experiments/legacy_experiment.h"
 
 namespace ontogeny::experiments {
 
-class ScaffoldingExperiment : public Experiment {
+class ScaffoldingExperiment : public LegacyExperiment {
  public:
   std::string name() const override { return "scaffolding"; }
   std::string description() const override {
@@ -27,7 +27,7 @@ class ScaffoldingExperiment : public Experiment {
   // Loads every object file (the repo's and objects.extra_dir's): a malformed file is a
   // ConfigError naming the file and the problem, before anything is written.
   void validate(const core::Config& config) const override;
-  bool run(const RunContext& ctx) override;
+  bool run(const LegacyRunContext& ctx) override;
 };
 
 }  // namespace ontogeny::experiments

@@ -1,3 +1,8 @@
 ontogeny_test(experiments_tests
   SOURCES handeye_results_test.cc nao_world_test.cc scaffolding_trial_test.cc
   LIBS ontogeny_experiments ontogeny_learning ontogeny_sim)
+
+# The experiment conformance kit (experiments/testing/conformance.h), one line per experiment.
+ontogeny_test(experiment_conformance_tests
+  SOURCES conformance_test.cc
+  LIBS ontogeny_experiments ontogeny_report)

@@ -56,11 +56,5 @@ TEST(ArmResult, SuccessAtUsesTheLastCompleteTestAtOrBefore) {
   EXPECT_FALSE(a.success_at(39).has_value());
 }
 
-TEST(Median, OddEvenEmpty) {
-  EXPECT_DOUBLE_EQ(median({3, 1, 2}), 2.0);
-  EXPECT_DOUBLE_EQ(median({4, 1, 3, 2}), 2.5);
-  EXPECT_TRUE(std::isnan(median({})));
-}
-
 }  // namespace
 }  // namespace ontogeny::experiments::handeye

@@ -1,0 +1,176 @@
+#include "experiments/runner.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <fstream>
+#include <stdexcept>
+
+#include "body/body.h"
+#include "experiments/legacy_experiment.h"
+#include "experiments/registry.h"
+#include "report/report.h"
+
+#ifndef ONTOGENY_VERSION
+#define ONTOGENY_VERSION "unknown"
+#endif
+
+namespace ontogeny::experiments {
+namespace {
+
+// The summary's header: the same keys in every experiment's summary.json.
+nlohmann::json summary_header(const std::string& experiment, std::int64_t seed, bool complete,
+                              double sim_seconds, double wall_seconds) {
+  nlohmann::json j;
+  j["experiment"] = experiment;
+  j["seed"] = seed;
+  j["version"] = ONTOGENY_VERSION;
+  j["complete"] = complete;
+  j["sim_seconds"] = sim_seconds;
+  j["wall_seconds"] = wall_seconds;
+  j["real_time_factor"] = wall_seconds > 0 ? sim_seconds / wall_seconds : 0.0;
+  return j;
+}
+
+// The files a run of this experiment writes, so that an earlier run's never sit beside ours.
+std::vector<std::string> run_files(const Results& fresh) {
+  std::vector<std::string> names{"summary.json", "report.html"};
+  for (const TableFile& t : fresh.tables()) names.push_back(t.file);
+  for (const JsonFile& d : fresh.documents()) names.push_back(d.file);
+  return names;
+}
+
+void write_report(const Results& results, const RunStatus& status, const core::RunFolder& folder,
+                  bool stopped) {
+  report::Report report(results.report_title());
+  if (!status.complete) {
+    report.add_notice(
+        !status.error.empty()
+            ? "This run did not complete: the simulation failed (" + status.error +
+                  "). What follows is what was measured before the failure."
+            : std::string(stopped ? "This run did not complete: it was stopped early."
+                                  : "This run did not complete: the protocol could not run all "
+                                    "its parts.") +
+                  " What follows is what was measured.");
+  }
+  results.draw_report(report, status);
+  report.write(folder.file("report.html"));
+}
+
+// Every file but summary.json, then summary.json.
+void write_results(const Experiment& experiment, const core::Config& config,
+                   const Results& results, const RunStatus& status, bool stopped,
+                   double wall_seconds, const core::RunFolder& folder) {
+  for (const TableFile& t : results.tables()) folder.write_text(t.file, t.table.to_csv());
+  for (const JsonFile& d : results.documents()) folder.write_json(d.file, d.content);
+  write_report(results, status, folder, stopped);
+  nlohmann::json summary = summary_header(experiment.name(), config.get_int("seed"),
+                                          status.complete, results.sim_seconds, wall_seconds);
+  if (!status.error.empty()) summary["error"] = status.error;
+  const nlohmann::json metrics = results.summary();
+  for (auto it = metrics.begin(); it != metrics.end(); ++it) {
+    if (summary.contains(it.key())) {
+      throw std::logic_error("summary key '" + it.key() + "' is the runner's");
+    }
+    summary[it.key()] = it.value();
+  }
+  folder.write_json("summary.json", summary);
+}
+
+// TEMPORARY: an experiment not yet on the skeleton writes its own files.
+RunOutcome run_legacy(const Experiment& experiment, const core::Config& config,
+                      const core::RunFolder& folder, const StopRequest& stop, bool show_progress) {
+  auto& legacy = const_cast<LegacyExperiment&>(dynamic_cast<const LegacyExperiment&>(experiment));
+  RunOutcome out;
+  out.folder = folder.path();
+  try {
+    out.complete = legacy.run(LegacyRunContext{config, folder, stop.flag(), show_progress});
+    out.exit_code = out.complete ? kExitComplete : kExitStopped;
+  } catch (const body::PhysicsError& e) {
+    out.exit_code = kExitSimulationFailed;
+    out.message = e.what();
+  }
+  return out;
+}
+
+}  // namespace
+
+void require_plotting_library() {
+  if (!std::ifstream(report::chartjs_path())) {
+    throw std::runtime_error(
+        fmt::format("cannot read the plotting library '{}'; run scripts/setup "
+                    "(Debian package libjs-chart.js)",
+                    report::chartjs_path().string()));
+  }
+}
+
+RunOutcome run_in_folder(const Experiment& experiment, const core::Config& config,
+                         const core::RunFolder& folder, const StopRequest& stop,
+                         bool show_progress) {
+  const auto start = std::chrono::steady_clock::now();
+  require_plotting_library();  // fail before simulating, not after
+  std::unique_ptr<Results> results = experiment.make_results(config);
+  if (!results) return run_legacy(experiment, config, folder, stop, show_progress);
+  folder.remove_stale(run_files(*results));
+
+  RunStatus status;
+  bool finished = false;
+  try {
+    finished = experiment.run(RunContext{config, stop, show_progress}, *results);
+  } catch (const body::PhysicsError& e) {
+    status.error = e.what();
+  }
+  const bool stopped = stop.requested();
+  status.complete = finished && !stopped && status.error.empty();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_results(experiment, config, *results, status, stopped, wall, folder);
+
+  RunOutcome out;
+  out.complete = status.complete;
+  out.folder = folder.path();
+  out.message = status.error;
+  out.exit_code = !status.error.empty() ? kExitSimulationFailed
+                  : status.complete     ? kExitComplete
+                                        : kExitStopped;
+  return out;
+}
+
+RunOutcome run_command(const RunRequest& request, const StopRequest& stop) {
+  auto refused = [](std::string message) {
+    RunOutcome out;
+    out.exit_code = kExitBadInput;
+    out.message = std::move(message);
+    return out;
+  };
+  const std::unique_ptr<Experiment> experiment = find_experiment(request.experiment);
+  if (!experiment) {
+    return refused(fmt::format("unknown experiment '{}'; experiments: {}", request.experiment,
+                               experiment_names()));
+  }
+  // Resolve and validate everything before anything is written.
+  std::vector<std::string> sets = request.sets;
+  if (request.seed) sets.push_back(fmt::format("seed={}", *request.seed));
+  std::optional<core::Config> config;
+  try {
+    config = core::Config::resolve(experiment->schema(), request.config_file, sets);
+    experiment->validate(*config);
+  } catch (const core::ConfigError& e) {
+    return refused(e.what());
+  }
+  const std::filesystem::path out =
+      request.out.empty()
+          ? std::filesystem::path(fmt::format("runs/{}-seed{}", experiment->name(),
+                                              config->get_int("seed")))
+          : request.out;
+  std::optional<core::RunFolder> folder;
+  try {
+    folder = core::RunFolder::open(out);
+    folder->write_json("config.json", config->to_json());
+  } catch (const core::RunFolderError& e) {
+    return refused(e.what());
+  }
+  return run_in_folder(*experiment, *config, *folder, stop, request.show_progress);
+}
+
+}  // namespace ontogeny::experiments
