@@ -26,8 +26,8 @@ perception::VisionScaling scaling_of(const benchmark::State& state) {
 // The red ball drifts across the table so that the motion detector has something to find.
 void move_toy(sim::MujocoBody& body, std::int64_t frame) {
   const double t = static_cast<double>(frame % 120) / 120.0;
-  body.set_mocap_position(n::kToyBodies[0],
-                          Eigen::Vector3d(0.5, 0.15 - 0.3 * t, 0.575 + 0.02 * std::sin(6.28 * t)));
+  body.world().set_mocap_position(
+      n::kToyBodies[0], Eigen::Vector3d(0.5, 0.15 - 0.3 * t, 0.575 + 0.02 * std::sin(6.28 * t)));
 }
 
 // Stereo frame: render, develop, detect; args: stage, scaling (0 physical, 1 relative), edge

@@ -13,7 +13,8 @@ using namespace ontogeny;
 
 void BM_DetectGreenBlobs320x240(benchmark::State& state) {
   auto body = sim::make_handeye_platform();
-  body->set_mocap_position(sim::handeye_names::kObjectBodies[0], Eigen::Vector3d(0.1, 0.3, 0.03));
+  body->world().set_mocap_position(sim::handeye_names::kObjectBodies[0],
+                                   Eigen::Vector3d(0.1, 0.3, 0.03));
   const body::ImageRGB frame = body->capture_rgb(sim::handeye_names::kEyeCamera);
   for (auto _ : state) {
     auto blobs = perception::find_color_blobs(frame, perception::green(), 6);

@@ -107,7 +107,7 @@ void hang_icub_arms(MujocoBody& body) {
     Eigen::VectorXd q = Eigen::VectorXd::Zero(body.joint_group(group).size());
     q[1] = 10.0 * kDeg;  // shoulder roll: clear of the body
     q[3] = 6.0 * kDeg;   // elbow at its lower limit
-    body.set_joint_positions(group, q);
+    body.world().set_joint_positions(group, q);
   }
   body.advance(0.5);
 }

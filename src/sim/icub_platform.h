@@ -49,7 +49,7 @@ inline constexpr const char* kRightPalmSite = "r_palm_centre";
 inline constexpr const char* kLeftHandSite = "l_hand_centre";  // palm centre inside the hand
 inline constexpr const char* kRightHandSite = "r_hand_centre";
 // A fingertip's touch site has the sensor's name (e.g. "left_index_tip").
-// Mocap toys (MujocoBody::set_mocap_position) and what they are.
+// Mocap toys (WorldProbe::set_mocap_position) and what they are.
 inline constexpr int kToyCount = 4;
 inline constexpr const char* kToyBodies[kToyCount] = {"toy_0", "toy_1", "toy_2", "toy_3"};
 // toy_0: red ball, radius 0.025 m. toy_1: cube 0.04 m, yellow bottom half, blue top half.

@@ -578,62 +578,62 @@ void MujocoBody::advance(double seconds) {
   }
 }
 
-// --- world access --------------------------------------------------------------------------------
-
 void MujocoBody::reset() { impl_->reset_state(); }
 
-void MujocoBody::set_mocap_position(std::string_view body_name, const Eigen::Vector3d& p_W) {
-  const int b = impl_->id(mjOBJ_BODY, body_name, "body");
-  const int mocap = impl_->m->body_mocapid[b];
+// --- world access (sim/world_probe.h) ------------------------------------------------------------
+
+void WorldProbe::set_mocap_position(std::string_view body_name, const Eigen::Vector3d& p_W) {
+  const int b = body_.impl_->id(mjOBJ_BODY, body_name, "body");
+  const int mocap = body_.impl_->m->body_mocapid[b];
   if (mocap < 0) {
     throw std::invalid_argument("body '" + std::string(body_name) + "' is not a mocap body");
   }
   if (!p_W.allFinite()) throw std::invalid_argument("set_mocap_position: non-finite position");
-  for (int k = 0; k < 3; ++k) impl_->d->mocap_pos[3 * mocap + k] = p_W[k];
+  for (int k = 0; k < 3; ++k) body_.impl_->d->mocap_pos[3 * mocap + k] = p_W[k];
   // Recompute positions, contacts and sensors so readers and the next step see the new pose.
-  impl_->forward();
+  body_.impl_->forward();
 }
 
-Eigen::Vector3d MujocoBody::site_position(std::string_view site_name) const {
-  const int i = impl_->id(mjOBJ_SITE, site_name, "site");
-  return Eigen::Map<const Eigen::Vector3d>(impl_->d->site_xpos + 3 * i);
+Eigen::Vector3d WorldProbe::site_position(std::string_view site_name) const {
+  const int i = body_.impl_->id(mjOBJ_SITE, site_name, "site");
+  return Eigen::Map<const Eigen::Vector3d>(body_.impl_->d->site_xpos + 3 * i);
 }
 
-Eigen::Vector3d MujocoBody::body_position(std::string_view body_name) const {
-  const int i = impl_->id(mjOBJ_BODY, body_name, "body");
-  return Eigen::Map<const Eigen::Vector3d>(impl_->d->xpos + 3 * i);
+Eigen::Vector3d WorldProbe::body_position(std::string_view body_name) const {
+  const int i = body_.impl_->id(mjOBJ_BODY, body_name, "body");
+  return Eigen::Map<const Eigen::Vector3d>(body_.impl_->d->xpos + 3 * i);
 }
 
-Eigen::Vector3d MujocoBody::geom_position(std::string_view geom_name) const {
-  const int i = impl_->id(mjOBJ_GEOM, geom_name, "geom");
-  return Eigen::Map<const Eigen::Vector3d>(impl_->d->geom_xpos + 3 * i);
+Eigen::Vector3d WorldProbe::geom_position(std::string_view geom_name) const {
+  const int i = body_.impl_->id(mjOBJ_GEOM, geom_name, "geom");
+  return Eigen::Map<const Eigen::Vector3d>(body_.impl_->d->geom_xpos + 3 * i);
 }
 
-std::optional<std::string> MujocoBody::ray_geom(const Eigen::Vector3d& p_W,
+std::optional<std::string> WorldProbe::ray_geom(const Eigen::Vector3d& p_W,
                                                 const Eigen::Vector3d& dir_W) const {
   const mjtNum pnt[3] = {p_W.x(), p_W.y(), p_W.z()};
   const mjtNum vec[3] = {dir_W.x(), dir_W.y(), dir_W.z()};
   int geom = -1;
-  if (mj_ray(impl_->m, impl_->d, pnt, vec, nullptr, 1, -1, &geom) < 0 || geom < 0) {
+  if (mj_ray(body_.impl_->m, body_.impl_->d, pnt, vec, nullptr, 1, -1, &geom) < 0 || geom < 0) {
     return std::nullopt;
   }
-  const char* name = mj_id2name(impl_->m, mjOBJ_GEOM, geom);
+  const char* name = mj_id2name(body_.impl_->m, mjOBJ_GEOM, geom);
   return std::string(name ? name : "");
 }
 
-bool MujocoBody::in_contact(std::string_view geom_a, std::string_view geom_b) const {
-  const int a = impl_->id(mjOBJ_GEOM, geom_a, "geom");
-  const int b = impl_->id(mjOBJ_GEOM, geom_b, "geom");
-  for (int i = 0; i < impl_->d->ncon; ++i) {
-    const mjContact& c = impl_->d->contact[i];
+bool WorldProbe::in_contact(std::string_view geom_a, std::string_view geom_b) const {
+  const int a = body_.impl_->id(mjOBJ_GEOM, geom_a, "geom");
+  const int b = body_.impl_->id(mjOBJ_GEOM, geom_b, "geom");
+  for (int i = 0; i < body_.impl_->d->ncon; ++i) {
+    const mjContact& c = body_.impl_->d->contact[i];
     if ((c.geom1 == a && c.geom2 == b) || (c.geom1 == b && c.geom2 == a)) return true;
   }
   return false;
 }
 
-std::vector<MujocoBody::Contact> MujocoBody::contacts() const {
-  const mjModel* m = impl_->m;
-  const mjData* d = impl_->d;
+std::vector<WorldProbe::Contact> WorldProbe::contacts() const {
+  const mjModel* m = body_.impl_->m;
+  const mjData* d = body_.impl_->d;
   auto name = [&](mjtObj type, int id) {
     const char* n = mj_id2name(m, type, id);
     return std::string(n ? n : "");
@@ -655,19 +655,19 @@ std::vector<MujocoBody::Contact> MujocoBody::contacts() const {
   return out;
 }
 
-Eigen::Matrix3d MujocoBody::site_rotation(std::string_view site_name) const {
-  const int i = impl_->id(mjOBJ_SITE, site_name, "site");
-  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(impl_->d->site_xmat +
+Eigen::Matrix3d WorldProbe::site_rotation(std::string_view site_name) const {
+  const int i = body_.impl_->id(mjOBJ_SITE, site_name, "site");
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(body_.impl_->d->site_xmat +
                                                                         9 * i);
 }
 
-Eigen::MatrixXd MujocoBody::site_jacobian(std::string_view site_name,
+Eigen::MatrixXd WorldProbe::site_jacobian(std::string_view site_name,
                                           std::string_view group) const {
-  const int i = impl_->id(mjOBJ_SITE, site_name, "site");
-  const Group& g = impl_->find(impl_->groups, group, "joint group");
-  const int nv = impl_->m->nv;
+  const int i = body_.impl_->id(mjOBJ_SITE, site_name, "site");
+  const Group& g = body_.impl_->find(body_.impl_->groups, group, "joint group");
+  const int nv = body_.impl_->m->nv;
   std::vector<mjtNum> jacp(3 * nv), jacr(3 * nv);
-  mj_jacSite(impl_->m, impl_->d, jacp.data(), jacr.data(), i);
+  mj_jacSite(body_.impl_->m, body_.impl_->d, jacp.data(), jacr.data(), i);
   Eigen::MatrixXd J(6, g.info.size());
   for (int j = 0; j < g.info.size(); ++j) {
     for (int k = 0; k < 3; ++k) {
@@ -678,17 +678,17 @@ Eigen::MatrixXd MujocoBody::site_jacobian(std::string_view site_name,
   return J;
 }
 
-void MujocoBody::set_joint_positions(std::string_view group, const Eigen::VectorXd& q) {
-  Group& g = impl_->find(impl_->groups, group, "joint group");
+void WorldProbe::set_joint_positions(std::string_view group, const Eigen::VectorXd& q) {
+  Group& g = body_.impl_->find(body_.impl_->groups, group, "joint group");
   check_command(g, q, "joint positions");
   g.setpoint = q.cwiseMax(g.ctrl_lower).cwiseMin(g.ctrl_upper);
   g.rate.setZero();
   for (int j = 0; j < g.info.size(); ++j) {
-    impl_->d->qpos[g.qpos_adr[j]] = g.setpoint[j];
-    impl_->d->qvel[g.dof_adr[j]] = 0.0;
+    body_.impl_->d->qpos[g.qpos_adr[j]] = g.setpoint[j];
+    body_.impl_->d->qvel[g.dof_adr[j]] = 0.0;
   }
-  impl_->apply_setpoints();
-  impl_->forward();
+  body_.impl_->apply_setpoints();
+  body_.impl_->forward();
 }
 
 namespace {
@@ -701,24 +701,24 @@ int free_joint_of(const mjModel* m, int body, std::string_view name) {
 }
 }  // namespace
 
-Eigen::Isometry3d MujocoBody::free_body_pose(std::string_view body_name) const {
-  const int b = impl_->id(mjOBJ_BODY, body_name, "body");
-  const int adr = impl_->m->jnt_qposadr[free_joint_of(impl_->m, b, body_name)];
-  const mjtNum* q = impl_->d->qpos + adr;
+Eigen::Isometry3d WorldProbe::free_body_pose(std::string_view body_name) const {
+  const int b = body_.impl_->id(mjOBJ_BODY, body_name, "body");
+  const int adr = body_.impl_->m->jnt_qposadr[free_joint_of(body_.impl_->m, b, body_name)];
+  const mjtNum* q = body_.impl_->d->qpos + adr;
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(q[0], q[1], q[2]);
   X.linear() = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
   return X;
 }
 
-void MujocoBody::set_free_body_pose(std::string_view body_name, const Eigen::Isometry3d& X_WB) {
-  const int b = impl_->id(mjOBJ_BODY, body_name, "body");
-  const int j = free_joint_of(impl_->m, b, body_name);
+void WorldProbe::set_free_body_pose(std::string_view body_name, const Eigen::Isometry3d& X_WB) {
+  const int b = body_.impl_->id(mjOBJ_BODY, body_name, "body");
+  const int j = free_joint_of(body_.impl_->m, b, body_name);
   if (!X_WB.matrix().allFinite()) {
     throw std::invalid_argument("set_free_body_pose: non-finite pose for '" +
                                 std::string(body_name) + "'");
   }
-  mjtNum* q = impl_->d->qpos + impl_->m->jnt_qposadr[j];
+  mjtNum* q = body_.impl_->d->qpos + body_.impl_->m->jnt_qposadr[j];
   const Eigen::Quaterniond r(X_WB.rotation());
   const Eigen::Vector3d p = X_WB.translation();
   q[0] = p.x();
@@ -728,59 +728,60 @@ void MujocoBody::set_free_body_pose(std::string_view body_name, const Eigen::Iso
   q[4] = r.x();
   q[5] = r.y();
   q[6] = r.z();
-  for (int k = 0; k < 6; ++k) impl_->d->qvel[impl_->m->jnt_dofadr[j] + k] = 0.0;
-  impl_->forward();
+  for (int k = 0; k < 6; ++k) body_.impl_->d->qvel[body_.impl_->m->jnt_dofadr[j] + k] = 0.0;
+  body_.impl_->forward();
 }
 
-double MujocoBody::subtree_mass(std::string_view body_name) const {
-  return impl_->m->body_subtreemass[impl_->id(mjOBJ_BODY, body_name, "body")];
+double WorldProbe::subtree_mass(std::string_view body_name) const {
+  return body_.impl_->m->body_subtreemass[body_.impl_->id(mjOBJ_BODY, body_name, "body")];
 }
 
-Eigen::Vector3d MujocoBody::subtree_com(std::string_view body_name) const {
-  const int b = impl_->id(mjOBJ_BODY, body_name, "body");
-  return Eigen::Map<const Eigen::Vector3d>(impl_->d->subtree_com + 3 * b);
+Eigen::Vector3d WorldProbe::subtree_com(std::string_view body_name) const {
+  const int b = body_.impl_->id(mjOBJ_BODY, body_name, "body");
+  return Eigen::Map<const Eigen::Vector3d>(body_.impl_->d->subtree_com + 3 * b);
 }
 
-void MujocoBody::set_body_wrench(std::string_view label, std::string_view body_name,
+void WorldProbe::set_body_wrench(std::string_view label, std::string_view body_name,
                                  const Eigen::Vector3d& f_W, const Eigen::Vector3d& m_W,
                                  const Eigen::Vector3d& p_B) {
-  const int b = impl_->id(mjOBJ_BODY, body_name, "body");
+  const int b = body_.impl_->id(mjOBJ_BODY, body_name, "body");
   if (!f_W.allFinite() || !m_W.allFinite() || !p_B.allFinite()) {
     throw std::invalid_argument("set_body_wrench '" + std::string(label) +
                                 "': non-finite force, moment or point");
   }
   Wrench w{std::string(label), b, f_W, m_W, p_B};
-  auto it = std::find_if(impl_->wrenches.begin(), impl_->wrenches.end(),
+  auto it = std::find_if(body_.impl_->wrenches.begin(), body_.impl_->wrenches.end(),
                          [&](const Wrench& x) { return x.label == label; });
-  if (it == impl_->wrenches.end()) {
-    impl_->wrenches.push_back(std::move(w));
+  if (it == body_.impl_->wrenches.end()) {
+    body_.impl_->wrenches.push_back(std::move(w));
   } else {
     *it = std::move(w);
   }
-  impl_->forward();
+  body_.impl_->forward();
 }
 
-void MujocoBody::clear_body_wrench(std::string_view label) {
-  std::erase_if(impl_->wrenches, [&](const Wrench& x) { return x.label == label; });
-  impl_->forward();
+void WorldProbe::clear_body_wrench(std::string_view label) {
+  std::erase_if(body_.impl_->wrenches, [&](const Wrench& x) { return x.label == label; });
+  body_.impl_->forward();
 }
 
-std::optional<Eigen::Vector2d> MujocoBody::project_to_pixels(std::string_view camera,
+std::optional<Eigen::Vector2d> WorldProbe::project_to_pixels(std::string_view camera,
                                                              const Eigen::Vector3d& p_W) const {
-  const Camera& c = impl_->find(impl_->cameras, camera, "camera");
-  const body::CameraIntrinsics k = camera_intrinsics(camera);
+  const Camera& c = body_.impl_->find(body_.impl_->cameras, camera, "camera");
+  const body::CameraIntrinsics k = body_.camera_intrinsics(camera);
   // cam_xmat's columns are the camera axes in world; the camera looks along its -z, y up.
-  const Eigen::Vector3d p_WC = Eigen::Map<const Eigen::Vector3d>(impl_->d->cam_xpos + 3 * c.id);
-  const Eigen::Matrix3d R_WC =
-      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(impl_->d->cam_xmat + 9 * c.id);
+  const Eigen::Vector3d p_WC =
+      Eigen::Map<const Eigen::Vector3d>(body_.impl_->d->cam_xpos + 3 * c.id);
+  const Eigen::Matrix3d R_WC = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+      body_.impl_->d->cam_xmat + 9 * c.id);
   const Eigen::Vector3d p_C = R_WC.transpose() * (p_W - p_WC);
   const double depth = -p_C.z();
   if (!(depth > 0)) return std::nullopt;
   return Eigen::Vector2d(k.cx + k.fx * p_C.x() / depth, k.cy - k.fy * p_C.y() / depth);
 }
 
-std::vector<std::string> MujocoBody::model_joint_names() const {
-  return model_names(impl_->m, mjOBJ_JOINT, impl_->m->njnt);
+std::vector<std::string> WorldProbe::model_joint_names() const {
+  return model_names(body_.impl_->m, mjOBJ_JOINT, body_.impl_->m->njnt);
 }
 
 }  // namespace ontogeny::sim

@@ -37,7 +37,7 @@ inline constexpr const char* kShoulderSite = "r_shoulder";  // RShoulderPitch/Ro
 inline constexpr const char* kWristSite = "r_wrist";        // RWristYaw's origin
 inline constexpr const char* kTopCameraSite = "top_camera_lens";  // camera position
 inline constexpr const char* kArmTipGeom = "arm_tip_marker";
-// Mocap bodies (sim::MujocoBody::set_mocap_position) and their geoms.
+// Mocap bodies (sim::WorldProbe::set_mocap_position) and their geoms.
 inline constexpr const char* kCupBody = "cup";
 inline constexpr const char* kOccluderBody = "occluder";
 inline constexpr const char* kPersonMarkerBody = "person_marker";  // blue marker on a stick

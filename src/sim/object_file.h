@@ -8,7 +8,7 @@
 // that placing the body at the table top's height sets it on the table. Geoms whose names start
 // with "handle" mark the true graspable part; they are for scoring only (a learner never sees
 // names). In a platform the object's geoms default to the platform's "object" class (density
-// 500 kg/m^3, as a hollow ceramic mug; MujocoBody::subtree_mass gives the mass). Other top-level
+// 500 kg/m^3, as a hollow ceramic mug; WorldProbe::subtree_mass gives the mass). Other top-level
 // elements (<asset>, <default>, ...) are not supported: a geom chooses its colour with rgba.
 
 #include <Eigen/Core>

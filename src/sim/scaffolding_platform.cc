@@ -115,23 +115,25 @@ std::unique_ptr<MujocoBody> make_scaffolding_platform(const ScaffoldingPlatformP
   spec.force_torque_sensors = {{n::kWristForceTorque, "wrist_ft_force", "wrist_ft_torque"}};
   spec.control_period = p.control_period;
   auto body = MujocoBody::from_xml(xml, spec);
-  body->set_body_wrench(n::kCableWrench, n::kHandBody, p.cable_force_W, p.cable_moment_W,
-                        R_hand_sensor() * p.cable_point_S);
+  body->world().set_body_wrench(n::kCableWrench, n::kHandBody, p.cable_force_W, p.cable_moment_W,
+                                R_hand_sensor() * p.cable_point_S);
   return body;
 }
 
 void set_caregiver_wrench(MujocoBody& body, const Eigen::Vector3d& f_W,
                           const Eigen::Vector3d& m_W) {
-  body.set_body_wrench(n::kCaregiverWrench, n::kHandBody, f_W, m_W);
+  body.world().set_body_wrench(n::kCaregiverWrench, n::kHandBody, f_W, m_W);
 }
 
-void clear_caregiver_wrench(MujocoBody& body) { body.clear_body_wrench(n::kCaregiverWrench); }
+void clear_caregiver_wrench(MujocoBody& body) {
+  body.world().clear_body_wrench(n::kCaregiverWrench);
+}
 
-std::vector<MujocoBody::Contact> hand_object_contacts(const MujocoBody& body,
+std::vector<WorldProbe::Contact> hand_object_contacts(const MujocoBody& body,
                                                       const std::string& object) {
   const std::set<std::string> hand(std::begin(n::kHandGeoms), std::end(n::kHandGeoms));
-  std::vector<MujocoBody::Contact> out;
-  for (MujocoBody::Contact c : body.contacts()) {
+  std::vector<WorldProbe::Contact> out;
+  for (WorldProbe::Contact c : body.world().contacts()) {
     if (hand.count(c.geom2) && c.body1 == object) {
       std::swap(c.geom1, c.geom2);
       std::swap(c.body1, c.body2);
@@ -143,7 +145,7 @@ std::vector<MujocoBody::Contact> hand_object_contacts(const MujocoBody& body,
 
 std::vector<Eigen::Vector3d> finger_site_positions(const MujocoBody& body) {
   std::vector<Eigen::Vector3d> out;
-  for (const char* s : n::kFingerSites) out.push_back(body.site_position(s));
+  for (const char* s : n::kFingerSites) out.push_back(body.world().site_position(s));
   return out;
 }
 

@@ -62,7 +62,7 @@ inline constexpr int kHandGeomCount = 12;
 inline constexpr const char* kHandGeoms[kHandGeomCount] = {
     "palm",        "thumb_meta",  "thumb_prox", "thumb_dist", "index_prox",  "index_dist",
     "middle_prox", "middle_dist", "ring_prox",  "ring_dist",  "little_prox", "little_dist"};
-// Labels of the persistent wrenches on kHandBody (MujocoBody::set_body_wrench).
+// Labels of the persistent wrenches on kHandBody (WorldProbe::set_body_wrench).
 inline constexpr const char* kCableWrench = "cable";
 inline constexpr const char* kCaregiverWrench = "caregiver";
 }  // namespace scaffolding_names
@@ -122,7 +122,7 @@ struct ScaffoldingPlatformParams {
 // wrist_ft, no touch sensors; the cable wrench is set (label kCableWrench). The body starts (and
 // reset() returns) with every joint at 0: the arm hanging beside the table's front edge, the hand
 // open. Going straight to a posture over the table would sweep the hand through the table: use
-// MujocoBody::set_joint_positions for setup (e.g. the scan posture kScanInitialDeg). Throws
+// WorldProbe::set_joint_positions for setup (e.g. the scan posture kScanInitialDeg). Throws
 // std::invalid_argument if params.validate() fails, ModelError if the model will not load (e.g. two
 // objects of one name).
 std::unique_ptr<MujocoBody> make_scaffolding_platform(const ScaffoldingPlatformParams& params = {});
@@ -134,7 +134,7 @@ void clear_caregiver_wrench(MujocoBody& body);
 
 // Contacts between the hand's geoms (kHandGeoms) and any geom of `object` (an object's name):
 // per contact the hand geom, the object geom, p_W and the normal force. First-touch ground truth.
-std::vector<MujocoBody::Contact> hand_object_contacts(const MujocoBody& body,
+std::vector<WorldProbe::Contact> hand_object_contacts(const MujocoBody& body,
                                                       const std::string& object);
 
 // The finger sites' positions (kFingerSites order), world frame.

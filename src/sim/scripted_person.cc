@@ -94,7 +94,7 @@ Eigen::Vector3d ScriptedPerson::position_at(double t) const {
 bool ScriptedPerson::finished(double t) const { return t >= total_duration(); }
 
 void ScriptedPerson::apply(MujocoBody& body, const std::string& mocap_body, double t) const {
-  body.set_mocap_position(mocap_body, position_at(t));
+  body.world().set_mocap_position(mocap_body, position_at(t));
 }
 
 double ScriptedPerson::total_duration() const { return leave_.empty() ? 0.0 : leave_.back(); }

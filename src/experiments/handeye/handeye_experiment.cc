@@ -125,18 +125,18 @@ class World {
     body::move_joints(body_, group, park_pose(group), move);
   }
   void place(int object, const Eigen::Vector2d& xy) {
-    body_.set_mocap_position(names::kObjectBodies[object],
-                             Eigen::Vector3d(xy.x(), xy.y(), object_z_));
+    body_.world().set_mocap_position(names::kObjectBodies[object],
+                                     Eigen::Vector3d(xy.x(), xy.y(), object_z_));
   }
   void remove(int object) {
-    body_.set_mocap_position(names::kObjectBodies[object],
-                             Eigen::Vector3d(5.0 + object, 0.0, object_z_));
+    body_.world().set_mocap_position(names::kObjectBodies[object],
+                                     Eigen::Vector3d(5.0 + object, 0.0, object_z_));
   }
   void remove_all() {
     for (int i = 0; i < names::kObjectCount; ++i) remove(i);
   }
   Eigen::Vector2d fingertip(const std::string& site) const {
-    return body_.site_position(site).head<2>();
+    return body_.world().site_position(site).head<2>();
   }
 
  private:

@@ -100,9 +100,9 @@ MarkerView observe(body::Body& body) {
 // Ground truth for scoring: the feature a marker of `radius` at p_W would give, from the model.
 std::optional<Eigen::Vector3d> true_feature(const sim::MujocoBody& body, const Eigen::Vector3d& p_W,
                                             double radius) {
-  const auto px = body.project_to_pixels(names::kTopCamera, p_W);
+  const auto px = body.world().project_to_pixels(names::kTopCamera, p_W);
   if (!px) return std::nullopt;
-  const double d = (p_W - body.site_position(names::kTopCameraSite)).norm();
+  const double d = (p_W - body.world().site_position(names::kTopCameraSite)).norm();
   const double fy = body.camera_intrinsics(names::kTopCamera).fy;
   return Eigen::Vector3d(px->x() / kWidth, px->y() / kHeight, 2.0 * fy * radius / d / kHeight);
 }
@@ -127,13 +127,13 @@ std::vector<Eigen::Vector3d> reach_targets(const sim::NaoPlatformParams& params,
   const std::string arm = names::kRightArm;
   const auto& info = planner->joint_group(arm);
   const Eigen::VectorXd home = planner->joint_positions(arm);
-  planner->set_mocap_position(names::kCupBody, Eigen::Vector3d(3.0, 3.0, 0.3));
-  planner->set_mocap_position(names::kOccluderBody, Eigen::Vector3d(3.0, 3.0, 0.6));
-  const auto home_tip = true_feature(*planner, planner->site_position(names::kArmTipSite),
+  planner->world().set_mocap_position(names::kCupBody, Eigen::Vector3d(3.0, 3.0, 0.3));
+  planner->world().set_mocap_position(names::kOccluderBody, Eigen::Vector3d(3.0, 3.0, 0.6));
+  const auto home_tip = true_feature(*planner, planner->world().site_position(names::kArmTipSite),
                                      sim::kNaoArmTipMarkerRadius);
-  const double home_distance =
-      (planner->site_position(names::kArmTipSite) - planner->site_position(names::kTopCameraSite))
-          .norm();
+  const double home_distance = (planner->world().site_position(names::kArmTipSite) -
+                                planner->world().site_position(names::kTopCameraSite))
+                                   .norm();
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<Eigen::Vector3d> targets;
   for (int attempt = 0; static_cast<int>(targets.size()) < count && attempt < 100 * count;
@@ -143,20 +143,20 @@ std::vector<Eigen::Vector3d> reach_targets(const sim::NaoPlatformParams& params,
       q[j] = std::clamp(home[j] + spread * u(rng), info.lower[j] + 0.05, info.upper[j] - 0.05);
     }
     body::move_joints(*planner, arm, q);
-    const Eigen::Vector3d p = planner->site_position(names::kArmTipSite);
+    const Eigen::Vector3d p = planner->world().site_position(names::kArmTipSite);
     const auto f = true_feature(*planner, p, sim::kNaoPersonMarkerRadius);
-    const double d = (p - planner->site_position(names::kTopCameraSite)).norm();
+    const double d = (p - planner->world().site_position(names::kTopCameraSite)).norm();
     if (!f || !home_tip || d < kMinTargetDistance * home_distance || !whole_in_view(*f, 0.02) ||
         (*f - *home_tip).norm() < min_error) {
       continue;
     }
     // Seen whole, with the arm at rest?
     body::move_joints(*planner, arm, home);
-    planner->set_mocap_position(names::kPersonMarkerBody, p);
+    planner->world().set_mocap_position(names::kPersonMarkerBody, p);
     planner->advance(planner->control_period());
     const auto img = planner->capture_rgb(names::kTopCamera);
     const auto blue = perception::find_color_blobs(img, nao_world::person_marker_colour(), 8);
-    planner->set_mocap_position(names::kPersonMarkerBody, Eigen::Vector3d(3.0, -3.0, 0.3));
+    planner->world().set_mocap_position(names::kPersonMarkerBody, Eigen::Vector3d(3.0, -3.0, 0.3));
     if (blue.empty() || !nao_world::looks_whole(blue.front())) continue;
     targets.push_back(p);
   }
@@ -178,9 +178,9 @@ bool PasArmExperiment::run(const RunContext& ctx) {
   const std::string arm = names::kRightArm;
   const std::string head = names::kHead;
   const Eigen::Vector3d away_cup(3.0, 3.0, 0.3), away_marker(3.0, -3.0, 0.3);
-  body->set_mocap_position(names::kCupBody, away_cup);
-  body->set_mocap_position(names::kOccluderBody, Eigen::Vector3d(3.0, 3.0, 0.6));
-  body->set_mocap_position(names::kPersonMarkerBody, away_marker);
+  body->world().set_mocap_position(names::kCupBody, away_cup);
+  body->world().set_mocap_position(names::kOccluderBody, Eigen::Vector3d(3.0, 3.0, 0.6));
+  body->world().set_mocap_position(names::kPersonMarkerBody, away_marker);
   const Eigen::VectorXd home = body->joint_positions(arm);
   const int dofs = static_cast<int>(home.size());
   nlohmann::json summary;
@@ -267,8 +267,8 @@ bool PasArmExperiment::run(const RunContext& ctx) {
     // The error the reach starts from: the resting tip against the marker's next place.
     double start_error = nan;
     {
-      const auto tip =
-          true_feature(*body, body->site_position(names::kArmTipSite), sim::kNaoArmTipMarkerRadius);
+      const auto tip = true_feature(*body, body->world().site_position(names::kArmTipSite),
+                                    sim::kNaoArmTipMarkerRadius);
       const auto place = true_feature(*body, targets[trial], sim::kNaoPersonMarkerRadius);
       if (tip && place) start_error = (*tip - *place).norm();
     }
@@ -276,7 +276,7 @@ bool PasArmExperiment::run(const RunContext& ctx) {
       const double t = step * kDt;
       // Where the person holds the marker (scored against even when it is not shown).
       const Eigen::Vector3d marker_W = person.position_at(t);
-      if (show_goal) body->set_mocap_position(names::kPersonMarkerBody, marker_W);
+      if (show_goal) body->world().set_mocap_position(names::kPersonMarkerBody, marker_W);
       const MarkerView view = observe(*body);
       if (view.goal) v_g = view.goal;
       goal_ever_seen = goal_ever_seen || view.goal_seen;
@@ -286,8 +286,8 @@ bool PasArmExperiment::run(const RunContext& ctx) {
         ++hidden;  // out of view or hidden: act on the PAS's own prediction (eq. 9-10)
       }
       seen_tip.push_back(view.tip);
-      const auto true_tip =
-          true_feature(*body, body->site_position(names::kArmTipSite), sim::kNaoArmTipMarkerRadius);
+      const auto true_tip = true_feature(*body, body->world().site_position(names::kArmTipSite),
+                                         sim::kNaoArmTipMarkerRadius);
       const auto true_goal = true_feature(*body, marker_W, sim::kNaoPersonMarkerRadius);
       const double e_true = true_tip && true_goal ? (*true_tip - *true_goal).norm() : nan;
       if (!view.tip && true_tip) hidden_prediction_errors.push_back((v_f - *true_tip).norm());
@@ -339,8 +339,8 @@ bool PasArmExperiment::run(const RunContext& ctx) {
     if (std::isfinite(final_error)) final_errors.push_back(final_error);
     const Eigen::Vector3d& p = targets[trial];
     trial_table.add_row({static_cast<double>(trial), p.x(), p.y(), p.z(),
-                         (p - body->site_position(names::kTopCameraSite)).norm(), start_error,
-                         final_error, success ? 1.0 : 0.0,
+                         (p - body->world().site_position(names::kTopCameraSite)).norm(),
+                         start_error, final_error, success ? 1.0 : 0.0,
                          static_cast<double>(hidden) / steps_per_trial});
   }
   const bool complete = !ctx.stop_requested && !targets.empty();

@@ -63,7 +63,8 @@ std::optional<Eigen::VectorXd> observe_cup(body::Body& body) {
 
 // Ground truth for scoring: where the cup's centre projects, normalised; nullopt if behind.
 std::optional<Eigen::Vector2d> true_feature(const sim::MujocoBody& body, int w, int h) {
-  const auto px = body.project_to_pixels(names::kTopCamera, body.body_position(names::kCupBody));
+  const auto px = body.world().project_to_pixels(names::kTopCamera,
+                                                 body.world().body_position(names::kCupBody));
   if (!px) return std::nullopt;
   return Eigen::Vector2d(px->x() / w, px->y() / h);
 }
@@ -79,7 +80,7 @@ Eigen::Vector3d point_in_view_centre(const sim::MujocoBody& body, const sim::Pos
       for (int k = 0; k <= 4; ++k) {
         const Eigen::Vector3d p =
             box.lo + (box.hi - box.lo).cwiseProduct(Eigen::Vector3d(i / 10.0, j / 10.0, k / 4.0));
-        const auto px = body.project_to_pixels(names::kTopCamera, p);
+        const auto px = body.world().project_to_pixels(names::kTopCamera, p);
         if (!px) continue;
         const double d = (*px - Eigen::Vector2d(w / 2.0, h / 2.0)).norm();
         if (d < best_d) {
@@ -118,10 +119,10 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
   // The scene: cup in front where the resting head looks; occluder out of the way for now.
   const sim::PositionBox front{{0.35, -0.35, 0.05}, {0.75, 0.25, 0.45}};
   const Eigen::Vector3d cup_home = point_in_view_centre(*body, front, w, h);
-  body->set_mocap_position(names::kCupBody, cup_home);
+  body->world().set_mocap_position(names::kCupBody, cup_home);
   const Eigen::Vector3d occluder_away(3.0, 3.0, 0.3);
-  body->set_mocap_position(names::kOccluderBody, occluder_away);
-  body->set_mocap_position(names::kPersonMarkerBody, Eigen::Vector3d(3.0, -3.0, 0.3));
+  body->world().set_mocap_position(names::kOccluderBody, occluder_away);
+  body->world().set_mocap_position(names::kPersonMarkerBody, Eigen::Vector3d(3.0, -3.0, 0.3));
   const Eigen::VectorXd home = body->joint_positions(head);
   auto observe = [&] { return observe_cup(*body); };
 
@@ -181,7 +182,7 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
   std::vector<sim::Waypoint> legs = random.waypoints();
   // The occluder stands to one side, between the robot and the cup's path there; the cup passes
   // behind it and comes back to rest where the robot first saw it.
-  const Eigen::Vector3d camera = body->site_position(names::kTopCameraSite);
+  const Eigen::Vector3d camera = body->world().site_position(names::kTopCameraSite);
   const Eigen::Vector3d aside = cup_home + Eigen::Vector3d(0.0, -0.18, 0.0);
   const Eigen::Vector3d occluder = camera + 0.8 * (aside - camera);
   const auto pass = sim::ScriptedPerson::occluder_pass(camera, occluder, 0.1, 0.25, 1.5, 3.0, 1.0);
@@ -208,7 +209,7 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
   bool waiting_reacquire = false;
   double evade_min = INFINITY;
   int step = 0;
-  body->set_mocap_position(names::kOccluderBody, occluder);
+  body->world().set_mocap_position(names::kOccluderBody, occluder);
   for (double t = 0.0; t < tracking_seconds + evading_seconds && !ctx.stop_requested;
        t += dt, ++step) {
     const bool evading = t >= tracking_seconds;
@@ -217,7 +218,7 @@ bool PasHeadExperiment::run(const RunContext& ctx) {
     script.apply(*body, names::kCupBody, evading ? script.total_duration() : t);
     if (evading) {
       // While evading, the person brings the cup back toward where the robot looks.
-      body->set_mocap_position(names::kCupBody, cup_home);
+      body->world().set_mocap_position(names::kCupBody, cup_home);
     }
     const bool moving =
         (script.position_at(ts) - script.position_at(std::max(0.0, ts - dt))).norm() > 1e-6;

@@ -99,7 +99,7 @@ double SaccadeWorld::field_radius_px() const { return vision_.filter(stage_).fie
 
 void SaccadeWorld::clear() {
   for (int i = 0; i < names::kToyCount; ++i)
-    body_.set_mocap_position(names::kToyBodies[i], away(i));
+    body_.world().set_mocap_position(names::kToyBodies[i], away(i));
   shown_.reset();
   cached_ = false;
 }
@@ -107,9 +107,9 @@ void SaccadeWorld::clear() {
 Eigen::Vector3d SaccadeWorld::point_at_pixel(const Eigen::Vector2d& pixel, double depth) const {
   // The camera's pose is not exposed (only its projection), so find the direction whose point at
   // `depth` projects onto `pixel`: a coarse search over directions, then Gauss-Newton.
-  const Eigen::Vector3d eye = body_.site_position(kEyeSite);
+  const Eigen::Vector3d eye = body_.world().site_position(kEyeSite);
   auto error_at = [&](const Eigen::Vector2d& a) -> std::optional<Eigen::Vector2d> {
-    const auto px = body_.project_to_pixels(kCamera, eye + depth * direction(a.x(), a.y()));
+    const auto px = body_.world().project_to_pixels(kCamera, eye + depth * direction(a.x(), a.y()));
     if (!px) return std::nullopt;
     return *px - pixel;
   };
@@ -170,7 +170,7 @@ bool SaccadeWorld::present(StimulusKind kind, double radius_px, std::mt19937_64&
     shake_.setZero();
     if (kind == StimulusKind::kMotion) {
       // Across the line of sight, in a random direction.
-      const Eigen::Vector3d sight = (p - body_.site_position(kEyeSite)).normalized();
+      const Eigen::Vector3d sight = (p - body_.world().site_position(kEyeSite)).normalized();
       Eigen::Vector3d a = sight.cross(Eigen::Vector3d::UnitZ());
       if (a.norm() < 1e-6) a = Eigen::Vector3d::UnitY();
       a.normalize();
@@ -178,7 +178,7 @@ bool SaccadeWorld::present(StimulusKind kind, double radius_px, std::mt19937_64&
       const double phi = std::uniform_real_distribution<double>(0.0, 2 * std::numbers::pi)(rng);
       shake_ = options_.motion_step_m * (std::cos(phi) * a + std::sin(phi) * b);
     }
-    body_.set_mocap_position(toy_of(kind), toy_centre_ + 0.5 * shake_);
+    body_.world().set_mocap_position(toy_of(kind), toy_centre_ + 0.5 * shake_);
     cached_ = false;
     return true;
   }
@@ -194,7 +194,7 @@ void SaccadeWorld::show_all_toys() {
                                  StimulusKind::kBright, StimulusKind::kEdge};
   const double scale = width_ / 320.0;
   for (int i = 0; i < 4; ++i) {
-    body_.set_mocap_position(toy_of(kinds[i]), point_at_pixel(centre + scale * at[i], 0.5));
+    body_.world().set_mocap_position(toy_of(kinds[i]), point_at_pixel(centre + scale * at[i], 0.5));
   }
 }
 
@@ -246,11 +246,11 @@ std::optional<learning::saccades::RetinaTarget> SaccadeWorld::look(StimulusKind 
   // other, with the eyes still; motion is measured between the two.
   if (kind == StimulusKind::kMotion) {
     detectors_.reset();
-    body_.set_mocap_position(toy, toy_centre_ - 0.5 * shake_);
+    body_.world().set_mocap_position(toy, toy_centre_ - 0.5 * shake_);
     const body::ImageRGB first = wait_for_frame();
     if (first.empty()) return std::nullopt;
     detectors_.detect(develop(first));
-    body_.set_mocap_position(toy, toy_centre_ + 0.5 * shake_);
+    body_.world().set_mocap_position(toy, toy_centre_ + 0.5 * shake_);
     body_.advance(options_.frame_period);
   }
   const body::ImageRGB raw = wait_for_frame();
@@ -288,7 +288,8 @@ learning::saccades::TargetLocator SaccadeWorld::locator() {
 
 std::optional<Eigen::Vector2d> SaccadeWorld::true_retina() const {
   if (!shown_) return std::nullopt;
-  const auto px = body_.project_to_pixels(kCamera, body_.body_position(toy_of(*shown_)));
+  const auto px =
+      body_.world().project_to_pixels(kCamera, body_.world().body_position(toy_of(*shown_)));
   if (!px) return std::nullopt;
   const Eigen::Vector2d size(width_, height_);
   return (*px - 0.5 * size).cwiseProduct(Eigen::Vector2d(320.0 / width_, 240.0 / height_));

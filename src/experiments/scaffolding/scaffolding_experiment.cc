@@ -215,7 +215,7 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
     core::Progress progress("scaffolding: gravity scan", static_cast<int>(poses.size()),
                             ctx.show_progress);
     for (std::size_t i = 0; i < poses.size() && !ctx.stop_requested; ++i) {
-      body->set_joint_positions(n::kArm, poses[i]);
+      body->world().set_joint_positions(n::kArm, poses[i]);
       body->advance(settle);
       const body::ForceTorqueReading r = body->force_torque(n::kWristForceTorque);
       gc::GravitySample s;

@@ -49,9 +49,10 @@ Eigen::Vector3d deadband(const Eigen::Vector3d& v, double band) {
 Eigen::VectorXd reach_step(const sim::MujocoBody& body, const Eigen::Vector3d& p_goal,
                            const Eigen::Matrix3d& R_goal, double max_move, double max_turn) {
   Eigen::Matrix<double, 6, 1> e;
-  e.head<3>() = clip(p_goal - body.site_position(n::kPalmSite), max_move);
-  e.tail<3>() = clip(orientation_error(body.site_rotation(n::kWristFtSite), R_goal), max_turn);
-  const Eigen::MatrixXd J = body.site_jacobian(n::kPalmSite, n::kArm);
+  e.head<3>() = clip(p_goal - body.world().site_position(n::kPalmSite), max_move);
+  e.tail<3>() =
+      clip(orientation_error(body.world().site_rotation(n::kWristFtSite), R_goal), max_turn);
+  const Eigen::MatrixXd J = body.world().site_jacobian(n::kPalmSite, n::kArm);
   const Eigen::MatrixXd A = J * J.transpose() + 1e-3 * Eigen::MatrixXd::Identity(6, 6);
   return J.transpose() * A.ldlt().solve(e);
 }
@@ -64,13 +65,13 @@ Eigen::VectorXd place_arm(sim::MujocoBody& body, const Eigen::Vector3d& p,
   q << 40, 0, 0, -50, 0, 0, 90;
   q *= kDeg;
   for (int it = 0; it < 300; ++it) {
-    body.set_joint_positions(n::kArm, q);
+    body.world().set_joint_positions(n::kArm, q);
     q = body.joint_positions(n::kArm);
     const Eigen::VectorXd dq = reach_step(body, p, R, 0.05, 0.2);
     if (dq.norm() < 1e-7) break;
     q += dq;
   }
-  body.set_joint_positions(n::kArm, q);
+  body.world().set_joint_positions(n::kArm, q);
   return body.joint_positions(n::kArm);
 }
 
@@ -100,7 +101,7 @@ Perceived perceive(sim::MujocoBody& body, const Eigen::Isometry3d& X_RC,
   out.frame = sim::capture_range(body, n::kRangeCamera, sim::RangeCameraOptions{}, rng);
   out.seg = perception::segment_range_image(out.frame, body.camera_intrinsics(n::kRangeCamera),
                                             X_RC, options);
-  const Eigen::Vector3d palm = body.site_position(n::kPalmSite);
+  const Eigen::Vector3d palm = body.world().site_position(n::kPalmSite);
   for (std::size_t i = 0; i < out.seg.objects.size(); ++i) {
     if ((out.seg.objects[i].centroid_R - palm).norm() > 0.15) {
       out.object = static_cast<int>(i);
@@ -147,9 +148,9 @@ TurnedTrajectory turn_trajectory(const std::vector<Eigen::VectorXd>& q, int clos
   std::vector<Eigen::Vector3d> p(q.size());
   std::vector<Eigen::Matrix3d> R(q.size());
   for (std::size_t k = 0; k < q.size(); ++k) {
-    body->set_joint_positions(n::kArm, q[k]);
-    p[k] = body->site_position(n::kPalmSite);
-    R[k] = body->site_rotation(n::kWristFtSite);
+    body->world().set_joint_positions(n::kArm, q[k]);
+    p[k] = body->world().site_position(n::kPalmSite);
+    R[k] = body->world().site_rotation(n::kWristFtSite);
   }
   Eigen::Vector3d shift = to_centre - from_centre;
   shift.z() = 0.0;
@@ -178,18 +179,18 @@ TurnedTrajectory turn_trajectory(const std::vector<Eigen::VectorXd>& q, int clos
     // motion follows the recording, and no turn gives the recording back).
     if (k > 0) qk = clamp_to_limits(*body, qk + (q[k] - q[k - 1]));
     for (int it = 0; it < 100; ++it) {
-      body->set_joint_positions(n::kArm, qk);
+      body->world().set_joint_positions(n::kArm, qk);
       qk = body->joint_positions(n::kArm);
       const Eigen::VectorXd dq = reach_step(*body, p_goal, R_goal, 0.05, 0.2);
       if (dq.norm() < 1e-9) break;
       qk = clamp_to_limits(*body, qk + dq);
     }
-    body->set_joint_positions(n::kArm, qk);
-    out.max_position_error =
-        std::max(out.max_position_error, (body->site_position(n::kPalmSite) - p_goal).norm());
+    body->world().set_joint_positions(n::kArm, qk);
+    out.max_position_error = std::max(out.max_position_error,
+                                      (body->world().site_position(n::kPalmSite) - p_goal).norm());
     out.max_orientation_error =
         std::max(out.max_orientation_error,
-                 orientation_error(body->site_rotation(n::kWristFtSite), R_goal).norm());
+                 orientation_error(body->world().site_rotation(n::kWristFtSite), R_goal).norm());
     out.q.push_back(qk);
   }
   return out;
@@ -215,7 +216,7 @@ std::vector<Eigen::VectorXd> measured_replay(const std::vector<Eigen::VectorXd>&
   if (at.back() != measured.size() - 1) at.push_back(measured.size() - 1);
   std::vector<Eigen::VectorXd> sag;
   for (std::size_t k : at) {
-    body->set_joint_positions(n::kArm, measured[k]);
+    body->world().set_joint_positions(n::kArm, measured[k]);
     body->advance(settle_seconds);
     sag.push_back(measured[k] - body->joint_positions(n::kArm));
   }
@@ -334,7 +335,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
     for (const Eigen::Vector2i& px : cloud.pixels) {
       const Eigen::Vector3d ray_C((px.x() + 0.5 - cam.cx) / cam.fx,
                                   (px.y() + 0.5 - cam.cy) / cam.fy, 1.0);
-      const auto geom = body->ray_geom(X_RC.translation(), X_RC.linear() * ray_C);
+      const auto geom = body->world().ray_geom(X_RC.translation(), X_RC.linear() * ray_C);
       out.true_handle.push_back(geom && handles.count(*geom) > 0);
     }
     if (setup.perceive_only) {
@@ -343,7 +344,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
       return out;
     }
     const double load_before = vertical_load(*body, gravity);
-    const double z0 = body->free_body_pose(name).translation().z();
+    const double z0 = body->world().free_body_pose(name).translation().z();
 
     // The caregiver's target: the palm outside the handle's bar, the fingers along it.
     Eigen::Vector3d p_care = Eigen::Vector3d::Zero();
@@ -351,9 +352,9 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
     Eigen::Vector3d d_care = Eigen::Vector3d::Zero();  // from the object's centre to its handle
     if (setup.object->has_handle()) {
       Eigen::Vector3d bar = Eigen::Vector3d::Zero();
-      for (const auto& g : setup.object->handle_geoms) bar += body->geom_position(g);
+      for (const auto& g : setup.object->handle_geoms) bar += body->world().geom_position(g);
       bar /= static_cast<double>(setup.object->handle_geoms.size());
-      Eigen::Vector3d d = bar - body->free_body_pose(name).translation();
+      Eigen::Vector3d d = bar - body->world().free_body_pose(name).translation();
       d.z() = 0.0;
       d = Eigen::AngleAxisd(aim_turn, Eigen::Vector3d::UnitZ()) * d.normalized();
       d_care = d;
@@ -368,7 +369,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
     Eigen::VectorXd q_cmd = q_start;  // the servos' set-points (the arm sags a little below)
     // The default reach: the palm's path from where it is to the object's centre; guidance
     // shifts it and turns the hand (R_goal).
-    ReachPath path(body->site_position(n::kPalmSite), out.centroid, o.path_seconds, dt,
+    ReachPath path(body->world().site_position(n::kPalmSite), out.centroid, o.path_seconds, dt,
                    o.yield_to_guidance);
     Eigen::Matrix3d R_goal = R0;
     const int reach_steps = static_cast<int>(std::lround(o.reach_seconds / dt));
@@ -382,7 +383,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
       if (guided) {
         const int w = static_cast<int>(t / o.caregiver.help_window);
         if (w != window) window = w, helping = helps(care_rng);
-        Eigen::Vector3d e_care = p_care - body->site_position(n::kPalmSite);
+        Eigen::Vector3d e_care = p_care - body->world().site_position(n::kPalmSite);
         if (o.caregiver.hold_radius > 0.0 && e_care.norm() < o.caregiver.hold_radius) {
           holding = true;
         }
@@ -391,7 +392,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
           const Eigen::Vector3d f = clip(o.caregiver.force_gain * e_care, o.caregiver.max_force);
           const Eigen::Vector3d m =
               clip(o.caregiver.moment_gain *
-                       orientation_error(body->site_rotation(n::kWristFtSite), R_care),
+                       orientation_error(body->world().site_rotation(n::kWristFtSite), R_care),
                    o.caregiver.max_moment);
           sim::set_caregiver_wrench(*body, f, m);
         } else {
@@ -424,7 +425,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
         const Eigen::Vector3d f_push = deadband(f_ext, o.force_deadband);
         const gc::HandMotion motion =
             gc::hand_motion(r.R_BS, f_push, deadband(m_ext, o.moment_deadband), o.gains);
-        const Eigen::MatrixXd J = body->site_jacobian(n::kWristFtSite, n::kArm);
+        const Eigen::MatrixXd J = body->world().site_jacobian(n::kWristFtSite, n::kArm);
         Eigen::MatrixXd J_hz(3, J.cols());
         for (int j = 0; j < J.cols(); ++j) {
           J_hz.col(j) = J.block<3, 1>(3, j).cross(r.R_BS.col(2));
@@ -476,9 +477,9 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
       }
     } else {
       // Straight up, then back towards the shoulder (horizontally), the hand's orientation held.
-      const Eigen::Matrix3d R_hold = body->site_rotation(n::kWristFtSite);
+      const Eigen::Matrix3d R_hold = body->world().site_rotation(n::kWristFtSite);
       auto move_palm = [&](const Eigen::Vector3d& by, int move_steps) {
-        const Eigen::Vector3d from = body->site_position(n::kPalmSite);
+        const Eigen::Vector3d from = body->world().site_position(n::kPalmSite);
         for (int i = 1; i <= move_steps; ++i) {
           const Eigen::Vector3d goal = from + by * (double(i) / move_steps);
           q_cmd = clamp_to_limits(*body, q_cmd + reach_step(*body, goal, R_hold, 0.01, 0.02));
@@ -489,7 +490,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
         }
       };
       move_palm(Eigen::Vector3d(0, 0, o.lift_height), lift_steps);
-      Eigen::Vector3d back = -body->site_position(n::kPalmSite);
+      Eigen::Vector3d back = -body->world().site_position(n::kPalmSite);
       back.z() = 0.0;
       move_palm(o.carry_back * back.normalized(),
                 std::max(1, static_cast<int>(std::lround(o.carry_seconds / dt))));
@@ -509,7 +510,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
     }
     out.table_seen = cloud.pixels.empty() ? 0.0 : double(table) / cloud.pixels.size();
     out.lifted = out.table_seen >= o.min_table_seen && out.load_gain >= o.min_load;
-    out.rise_true = body->free_body_pose(name).translation().z() - z0;
+    out.rise_true = body->world().free_body_pose(name).translation().z() - z0;
     std::vector<Eigen::Vector2i> touched_px;
     for (std::size_t i = 0; i < out.points.size(); ++i) {
       if (out.first_touch[i]) touched_px.push_back(cloud.pixels[i]);

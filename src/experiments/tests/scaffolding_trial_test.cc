@@ -48,8 +48,9 @@ std::vector<Pose> palm_poses(const std::vector<Eigen::VectorXd>& q) {
   auto body = sim::make_scaffolding_platform({});
   std::vector<Pose> out;
   for (const auto& qk : q) {
-    body->set_joint_positions(n::kArm, qk);
-    out.push_back({body->site_position(n::kPalmSite), body->site_rotation(n::kWristFtSite)});
+    body->world().set_joint_positions(n::kArm, qk);
+    out.push_back(
+        {body->world().site_position(n::kPalmSite), body->world().site_rotation(n::kWristFtSite)});
   }
   return out;
 }
@@ -132,11 +133,11 @@ TEST(ScaffoldingMeasuredReplay, SetPointsBringTheArmToTheMeasuredPostures) {
   for (std::size_t k = 0; k < static_cast<std::size_t>(close - blend); k += 3) {
     // Told to go to the replay's set-point, the arm settles where it was measured; told to go
     // to the measured posture itself, it sags below it.
-    body->set_joint_positions(n::kArm, set_points[k]);
+    body->world().set_joint_positions(n::kArm, set_points[k]);
     body->advance(0.3);
     const Eigen::VectorXd reached = body->joint_positions(n::kArm);
-    ASSERT_TRUE(body->contacts().empty()) << "posture " << k << " touches something";
-    body->set_joint_positions(n::kArm, measured[k]);
+    ASSERT_TRUE(body->world().contacts().empty()) << "posture " << k << " touches something";
+    body->world().set_joint_positions(n::kArm, measured[k]);
     body->advance(0.3);
     const double sag = (body->joint_positions(n::kArm) - measured[k]).cwiseAbs().maxCoeff();
     largest_sag = std::max(largest_sag, sag);
@@ -199,7 +200,7 @@ const learning::scaffolding::GravityModel& coarse_gravity() {
     auto body = sim::make_scaffolding_platform({});
     std::vector<learning::scaffolding::GravitySample> samples;
     for (const auto& q : learning::scaffolding::gravity_scan_poses(scan)) {
-      body->set_joint_positions(n::kArm, q);
+      body->world().set_joint_positions(n::kArm, q);
       body->advance(0.1);
       const body::ForceTorqueReading r = body->force_torque(n::kWristForceTorque);
       samples.push_back({r.R_BS, r.force, r.moment});

@@ -186,12 +186,14 @@ TEST(HandEyePlatform, FingertipsFollowForwardKinematics) {
       body->advance(0.3);  // mid-motion is fine: FK uses the same instant's readings
       const Eigen::Vector2d ql = body->joint_positions(n::kLeftArm);
       const Eigen::Vector2d qr = body->joint_positions(n::kRightArm);
-      EXPECT_TRUE(
-          body->site_position(n::kLeftFingertipSite).isApprox(fingertip_fk(p, true, ql), kFkTol))
-          << body->site_position(n::kLeftFingertipSite).transpose() << " vs "
+      EXPECT_TRUE(body->world()
+                      .site_position(n::kLeftFingertipSite)
+                      .isApprox(fingertip_fk(p, true, ql), kFkTol))
+          << body->world().site_position(n::kLeftFingertipSite).transpose() << " vs "
           << fingertip_fk(p, true, ql).transpose();
-      EXPECT_LT((body->site_position(n::kRightFingertipSite) - fingertip_fk(p, false, qr)).norm(),
-                kFkTol);
+      EXPECT_LT(
+          (body->world().site_position(n::kRightFingertipSite) - fingertip_fk(p, false, qr)).norm(),
+          kFkTol);
     }
   }
 }
@@ -210,7 +212,8 @@ TEST(HandEyePlatform, ProjectionMatchesRenderedFingertip) {
     body->advance(2.0);
     const auto img = body->capture_rgb(n::kEyeCamera);
     for (const char* site : {n::kLeftFingertipSite, n::kRightFingertipSite}) {
-      const auto uv = body->project_to_pixels(n::kEyeCamera, body->site_position(site));
+      const auto uv =
+          body->world().project_to_pixels(n::kEyeCamera, body->world().site_position(site));
       ASSERT_TRUE(uv.has_value());
       int count = 0;
       const auto c = green_centroid(img, *uv, 15, &count);
@@ -221,7 +224,8 @@ TEST(HandEyePlatform, ProjectionMatchesRenderedFingertip) {
     }
   }
   // Behind the camera: no pixel.
-  EXPECT_FALSE(body->project_to_pixels(n::kEyeCamera, Eigen::Vector3d(0, 0.2, 5)).has_value());
+  EXPECT_FALSE(
+      body->world().project_to_pixels(n::kEyeCamera, Eigen::Vector3d(0, 0.2, 5)).has_value());
 }
 
 TEST(HandEyePlatform, ColoursAreWhiteTableAndGreenFingertip) {
@@ -229,8 +233,8 @@ TEST(HandEyePlatform, ColoursAreWhiteTableAndGreenFingertip) {
   const auto img = body->capture_rgb(n::kEyeCamera);
   const auto* centre = img.at(img.width / 2, img.height / 2);  // table at (0, 0.2)
   for (int k = 0; k < 3; ++k) EXPECT_GT(centre[k], 230) << "channel " << k;
-  const auto uv =
-      *body->project_to_pixels(n::kEyeCamera, body->site_position(n::kLeftFingertipSite));
+  const auto uv = *body->world().project_to_pixels(
+      n::kEyeCamera, body->world().site_position(n::kLeftFingertipSite));
   const auto* g = img.at(static_cast<int>(uv.x()), static_cast<int>(uv.y()));
   EXPECT_GT(g[1], 180);
   EXPECT_LT(g[0], 60);
@@ -241,7 +245,7 @@ TEST(HandEyePlatform, TouchFiresOnlyWhenProbeMeetsObject) {
   const HandEyePlatformParams p;
   auto sweep = [&](const Eigen::Vector3d& object_at, bool* contact) {
     auto body = make_handeye_platform(p);
-    body->set_mocap_position(n::kObjectBodies[0], object_at);
+    body->world().set_mocap_position(n::kObjectBodies[0], object_at);
     body->command_positions(n::kLeftArm, Eigen::Vector2d(-0.3, 0));
     body->advance(1.5);
     double peak = 0;
@@ -250,7 +254,7 @@ TEST(HandEyePlatform, TouchFiresOnlyWhenProbeMeetsObject) {
     for (int i = 0; i < 150; ++i) {
       body->advance(body->control_period());
       peak = std::max(peak, body->touch(n::kLeftTouch));
-      *contact = *contact || body->in_contact(n::kLeftProbeGeom, n::kObjectGeoms[0]);
+      *contact = *contact || body->world().in_contact(n::kLeftProbeGeom, n::kObjectGeoms[0]);
       EXPECT_EQ(body->touch(n::kRightTouch), 0.0);
     }
     return peak;
@@ -294,7 +298,7 @@ TEST(HandEyePlatform, WorkspaceInView) {
     for (int i = 0; i <= 30; ++i) {
       for (int j = 0; j <= 30; ++j) {
         const Eigen::Vector2d q(-75 * kDeg + i * 150 * kDeg / 30, j * 135 * kDeg / 30);
-        const auto uv = *body->project_to_pixels(n::kEyeCamera, fingertip_fk(p, left, q));
+        const auto uv = *body->world().project_to_pixels(n::kEyeCamera, fingertip_fk(p, left, q));
         lo = lo.cwiseMin(uv);
         hi = hi.cwiseMax(uv);
         ++total;

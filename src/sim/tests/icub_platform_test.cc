@@ -149,10 +149,10 @@ TEST(IcubPlatform, HomePoseIsStill) {
   std::vector<Eigen::Vector3d> before;
   const char* sites[] = {n::kLeftEyeSite,    n::kRightEyeSite, n::kLeftWristSite,
                          n::kRightWristSite, n::kLeftPalmSite, "right_index_tip"};
-  for (const char* s : sites) before.push_back(body->site_position(s));
+  for (const char* s : sites) before.push_back(body->world().site_position(s));
   body->advance(1.0);
   for (std::size_t i = 0; i < before.size(); ++i) {
-    EXPECT_LT((body->site_position(sites[i]) - before[i]).norm(), kStillTol) << sites[i];
+    EXPECT_LT((body->world().site_position(sites[i]) - before[i]).norm(), kStillTol) << sites[i];
   }
 }
 
@@ -219,12 +219,12 @@ TEST(IcubPlatform, EyeCentresAreTheIcubsAndStayPut) {
   look(*body, 0, 0, 0);
   for (int side : {1, -1}) {
     const char* site = side > 0 ? n::kLeftEyeSite : n::kRightEyeSite;
-    EXPECT_LT((body->site_position(site) - eye_centre(side)).norm(), kFkTol) << site;
+    EXPECT_LT((body->world().site_position(site) - eye_centre(side)).norm(), kFkTol) << site;
   }
   look(*body, -20 * kDeg, 25 * kDeg, 30 * kDeg);
   for (int side : {1, -1}) {
     const char* site = side > 0 ? n::kLeftEyeSite : n::kRightEyeSite;
-    EXPECT_LT((body->site_position(site) - eye_centre(side)).norm(), kFkTol) << site;
+    EXPECT_LT((body->world().site_position(site) - eye_centre(side)).norm(), kFkTol) << site;
   }
 }
 
@@ -243,7 +243,7 @@ TEST(IcubPlatform, VersionVergenceAndTiltAimBothEyes) {
     for (int side : {1, -1}) {
       const char* cam = side > 0 ? n::kLeftCamera : n::kRightCamera;
       const Eigen::Vector3d p = eye_centre(side) + 0.8 * gaze(side, a.tilt, a.version, a.vergence);
-      const auto uv = body->project_to_pixels(cam, p);
+      const auto uv = body->world().project_to_pixels(cam, p);
       ASSERT_TRUE(uv.has_value());
       EXPECT_NEAR(uv->x(), k.cx, kGazePixelTol)
           << cam << " tilt " << a.tilt << " version " << a.version << " vergence " << a.vergence;
@@ -253,7 +253,8 @@ TEST(IcubPlatform, VersionVergenceAndTiltAimBothEyes) {
   // Positive version looks left: a point straight ahead moves right in both images.
   look(*body, 0, 10 * kDeg, 0);
   for (const char* cam : {n::kLeftCamera, n::kRightCamera}) {
-    EXPECT_GT(body->project_to_pixels(cam, Eigen::Vector3d(2, 0, eye_centre(1).z()))->x(), k.cx);
+    EXPECT_GT(body->world().project_to_pixels(cam, Eigen::Vector3d(2, 0, eye_centre(1).z()))->x(),
+              k.cx);
   }
 }
 
@@ -265,17 +266,17 @@ TEST(IcubPlatform, ToyStraightAheadIsCentredWhenConverged) {
   const double b = kIcubEyeBaseline;
   for (double d : {0.3, 0.5, 1.0}) {
     const Eigen::Vector3d toy = Eigen::Vector3d(kIcubEyeForward + d, 0, eye_centre(1).z());
-    body->set_mocap_position(n::kToyBodies[0], toy);
+    body->world().set_mocap_position(n::kToyBodies[0], toy);
     look(*body, 0, 0, 0);
     const double offset = k.fx * (b / 2) / d;
-    const auto left = body->project_to_pixels(n::kLeftCamera, toy);
-    const auto right = body->project_to_pixels(n::kRightCamera, toy);
+    const auto left = body->world().project_to_pixels(n::kLeftCamera, toy);
+    const auto right = body->world().project_to_pixels(n::kRightCamera, toy);
     EXPECT_NEAR(left->x(), k.cx + offset, kGazePixelTol) << d;
     EXPECT_NEAR(right->x(), k.cx - offset, kGazePixelTol) << d;
     EXPECT_NEAR(left->y(), k.cy, kGazePixelTol);
     look(*body, 0, 0, 2 * std::atan(b / 2 / d));
     for (const char* cam : {n::kLeftCamera, n::kRightCamera}) {
-      const auto uv = body->project_to_pixels(cam, toy);
+      const auto uv = body->world().project_to_pixels(cam, toy);
       EXPECT_NEAR(uv->x(), k.cx, kGazePixelTol) << cam << " at " << d << " m";
       EXPECT_NEAR(uv->y(), k.cy, kGazePixelTol) << cam;
     }
@@ -303,7 +304,8 @@ TEST(IcubPlatform, ArmLinkScaleScalesShoulderToWrist) {
     IcubPlatformParams p;
     p.arm_link_scale = s;
     auto body = make_icub_platform(p);
-    return (body->site_position(n::kLeftWristSite) - body->site_position(n::kLeftShoulderSite))
+    return (body->world().site_position(n::kLeftWristSite) -
+            body->world().site_position(n::kLeftShoulderSite))
         .norm();
   };
   const double d1 = reach(1.0);
@@ -322,8 +324,8 @@ TEST(IcubPlatform, ArmsMirrorEachOther) {
   body->command_positions(n::kLeftArm, q);
   body->command_positions(n::kRightArm, q);
   body->advance(1.5);
-  Eigen::Vector3d l = body->site_position(n::kLeftPalmSite);
-  Eigen::Vector3d r = body->site_position(n::kRightPalmSite);
+  Eigen::Vector3d l = body->world().site_position(n::kLeftPalmSite);
+  Eigen::Vector3d r = body->world().site_position(n::kRightPalmSite);
   EXPECT_LT((l - Eigen::Vector3d(r.x(), -r.y(), r.z())).norm(), 1e-6);
   EXPECT_GT(l.y(), 0.1);  // shoulder roll 40 deg lifts the arm sideways, away from the body
 }
@@ -341,15 +343,16 @@ TEST(IcubPlatform, TouchSensorsRegisterContacts) {
     const bool left = std::string(c.sensor).rfind("left", 0) == 0;
     // Outward palm normal: from inside the hand to the palm face.
     const Eigen::Vector3d normal =
-        (body->site_position(left ? n::kLeftPalmSite : n::kRightPalmSite) -
-         body->site_position(left ? n::kLeftHandSite : n::kRightHandSite))
+        (body->world().site_position(left ? n::kLeftPalmSite : n::kRightPalmSite) -
+         body->world().site_position(left ? n::kLeftHandSite : n::kRightHandSite))
             .normalized();
     const double ball_radius = 0.025;
     const bool fingertip = std::string(c.sensor).find("tip") != std::string::npos;
     // Overlap 2 mm: the ball's surface reaches 2 mm into the palm face or the 6 mm fingertip.
     const double reach = ball_radius + (fingertip ? 0.006 : 0.0) - 0.002;
     for (const char* s : n::kTouchSensors) EXPECT_EQ(body->touch(s), 0.0) << s;
-    body->set_mocap_position(n::kToyBodies[0], body->site_position(c.site) + reach * normal);
+    body->world().set_mocap_position(n::kToyBodies[0],
+                                     body->world().site_position(c.site) + reach * normal);
     body->advance(0.05);
     EXPECT_GT(body->touch(c.sensor), 0.0) << c.sensor;
     for (const char* s : n::kTouchSensors) {
@@ -360,7 +363,7 @@ TEST(IcubPlatform, TouchSensorsRegisterContacts) {
     }
     std::cout << c.sensor << ": " << body->touch(c.sensor) << " N\n";
     // Taken away, the touch ends.
-    body->set_mocap_position(n::kToyBodies[0], Eigen::Vector3d(0.5, 0.1, 0.575));
+    body->world().set_mocap_position(n::kToyBodies[0], Eigen::Vector3d(0.5, 0.1, 0.575));
     body->advance(0.05);
     EXPECT_EQ(body->touch(c.sensor), 0.0) << c.sensor;
   }
@@ -405,7 +408,7 @@ TEST(IcubPlatform, ToysRenderWhereTheyProjectInBothEyes) {
         bool (*keep)(double, double, double);
       };
       for (const Target& t : {Target{n::kToyBodies[0], +red}, Target{n::kToyBodies[2], +bright}}) {
-        const auto uv = body->project_to_pixels(cam, body->body_position(t.toy));
+        const auto uv = body->world().project_to_pixels(cam, body->world().body_position(t.toy));
         ASSERT_TRUE(uv.has_value());
         const auto blob = centroid(img, t.keep);
         ASSERT_TRUE(blob.has_value()) << t.toy << " in " << cam << " pose " << pose;
@@ -430,7 +433,7 @@ TEST(IcubPlatform, HungArmsHangBelowTheTableBesideTheBody) {
     auto moved = make_icub_platform();
     for (const char* g : {n::kLeftArm, n::kRightArm}) moved->command_positions(g, hanging);
     moved->advance(3.0);
-    const Eigen::Vector3d palm = moved->site_position(n::kLeftPalmSite);
+    const Eigen::Vector3d palm = moved->world().site_position(n::kLeftPalmSite);
     std::cout << "arms moved down from home: left palm at " << palm.transpose() << "\n";
     EXPECT_GT(palm.z(), kIcubTableTop);  // resting on the table
   }
@@ -440,7 +443,7 @@ TEST(IcubPlatform, HungArmsHangBelowTheTableBesideTheBody) {
   }
   for (const char* site :
        {n::kLeftPalmSite, n::kRightPalmSite, n::kLeftWristSite, n::kRightWristSite}) {
-    const Eigen::Vector3d p = body->site_position(site);
+    const Eigen::Vector3d p = body->world().site_position(site);
     std::cout << "hung: " << site << " at " << p.transpose() << "\n";
     EXPECT_LT(p.z(), kIcubTableTop - 0.05) << site;
     EXPECT_LT(p.x(), 0.15 - 0.05) << site;

@@ -123,7 +123,7 @@ TEST(MujocoBody, UnknownNamesListWhatExists) {
               HasSubstr("tip_touch"));
   EXPECT_THAT(message_of<body::UnknownNameError>([&] { body->capture_rgb("side"); }),
               HasSubstr("top"));
-  EXPECT_THAT(message_of<body::UnknownNameError>([&] { body->site_position("nose"); }),
+  EXPECT_THAT(message_of<body::UnknownNameError>([&] { body->world().site_position("nose"); }),
               HasSubstr("tip_site"));
 }
 
@@ -181,14 +181,16 @@ TEST(MujocoBody, AdvanceRoundsToWholeStepsAndCountsThem) {
 
 TEST(MujocoBody, MocapAndWorldAccess) {
   auto body = MujocoBody::from_xml(kModel, good_spec());
-  body->set_mocap_position("box", Eigen::Vector3d(0.1, -0.2, 0.05));
-  EXPECT_EQ(body->body_position("box"), Eigen::Vector3d(0.1, -0.2, 0.05));
-  EXPECT_FALSE(body->in_contact("bar", "floor"));
-  EXPECT_THROW(body->set_mocap_position("link", Eigen::Vector3d::Zero()), std::invalid_argument);
+  body->world().set_mocap_position("box", Eigen::Vector3d(0.1, -0.2, 0.05));
+  EXPECT_EQ(body->world().body_position("box"), Eigen::Vector3d(0.1, -0.2, 0.05));
+  EXPECT_FALSE(body->world().in_contact("bar", "floor"));
+  EXPECT_THROW(body->world().set_mocap_position("link", Eigen::Vector3d::Zero()),
+               std::invalid_argument);
   // Tip site at (0.2, 0, 0.2) at zero angles: closed form.
-  EXPECT_TRUE(body->site_position("tip_site").isApprox(Eigen::Vector3d(0.2, 0, 0.2), 1e-12));
+  EXPECT_TRUE(
+      body->world().site_position("tip_site").isApprox(Eigen::Vector3d(0.2, 0, 0.2), 1e-12));
   body->reset();
-  EXPECT_EQ(body->body_position("box"), Eigen::Vector3d(0.5, 0.5, 0.05));
+  EXPECT_EQ(body->world().body_position("box"), Eigen::Vector3d(0.5, 0.5, 0.05));
 }
 
 // A servo far too stiff for its timestep: the explicit position feedback is unstable (kp dt^2 / I
@@ -225,7 +227,7 @@ TEST(MujocoBody, TwoBodiesRenderIndependently) {
 
 TEST(MujocoBody, DepthOfFloorMatchesClosedForm) {
   auto body = MujocoBody::from_xml(kModel, good_spec());
-  body->set_mocap_position("box", Eigen::Vector3d(5, 5, 0.05));  // out of view
+  body->world().set_mocap_position("box", Eigen::Vector3d(5, 5, 0.05));  // out of view
   const auto depth = body->capture_depth("top");
   // Camera 1 m above the floor looking straight down: depth along the axis is 1 everywhere the
   // floor is seen (corners included: depth is along the optical axis, not the ray). The arm at

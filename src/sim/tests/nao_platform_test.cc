@@ -190,11 +190,11 @@ TEST(NaoPlatform, JointRangesAndHomePose) {
 TEST(NaoPlatform, HomePoseIsStill) {
   for (const auto& p : {NaoPlatformParams{}, locked({n::kRShoulderRoll})}) {
     auto body = make_nao_platform(p);
-    const Eigen::Vector3d tip0 = body->site_position(n::kArmTipSite);
-    const Eigen::Vector3d lens0 = body->site_position(n::kTopCameraSite);
+    const Eigen::Vector3d tip0 = body->world().site_position(n::kArmTipSite);
+    const Eigen::Vector3d lens0 = body->world().site_position(n::kTopCameraSite);
     body->advance(1.0);
-    EXPECT_LT((body->site_position(n::kArmTipSite) - tip0).norm(), kStillTol);
-    EXPECT_LT((body->site_position(n::kTopCameraSite) - lens0).norm(), kStillTol);
+    EXPECT_LT((body->world().site_position(n::kArmTipSite) - tip0).norm(), kStillTol);
+    EXPECT_LT((body->world().site_position(n::kTopCameraSite) - lens0).norm(), kStillTol);
   }
 }
 
@@ -246,15 +246,18 @@ TEST(NaoPlatform, ArmFollowsForwardKinematics) {
       body->command_positions(n::kRightArm, q);
       body->advance(0.1);  // mid-motion is fine: FK uses the same instant's readings
       const ArmPoints a = arm_fk(s, arm_q(*body));
-      EXPECT_LT((body->site_position(n::kShoulderSite) - a.shoulder).norm(), kFkTol);
-      EXPECT_LT((body->site_position(n::kWristSite) - a.wrist).norm(), kFkTol) << "scale " << s;
-      EXPECT_LT((body->site_position(n::kArmTipSite) - a.tip).norm(), kFkTol) << "scale " << s;
+      EXPECT_LT((body->world().site_position(n::kShoulderSite) - a.shoulder).norm(), kFkTol);
+      EXPECT_LT((body->world().site_position(n::kWristSite) - a.wrist).norm(), kFkTol)
+          << "scale " << s;
+      EXPECT_LT((body->world().site_position(n::kArmTipSite) - a.tip).norm(), kFkTol)
+          << "scale " << s;
     }
     // Head: the lens follows yaw then pitch about the neck.
     body->command_positions(n::kHead, Eigen::Vector2d(0.7, -0.3));
     body->advance(0.05);
     const Eigen::VectorXd h = body->joint_positions(n::kHead);
-    EXPECT_LT((body->site_position(n::kTopCameraSite) - camera_fk(h[0], h[1])).norm(), kFkTol);
+    EXPECT_LT((body->world().site_position(n::kTopCameraSite) - camera_fk(h[0], h[1])).norm(),
+              kFkTol);
   }
 }
 
@@ -262,7 +265,9 @@ TEST(NaoPlatform, ArmFollowsForwardKinematics) {
 TEST(NaoPlatform, ArmLinkScaleScalesShoulderToTip) {
   auto reach = [](double s) {
     auto body = make_nao_platform(scaled(s));
-    return (body->site_position(n::kArmTipSite) - body->site_position(n::kShoulderSite)).norm();
+    return (body->world().site_position(n::kArmTipSite) -
+            body->world().site_position(n::kShoulderSite))
+        .norm();
   };
   const double d1 = reach(1.0);
   std::cout << "shoulder -> arm tip at home, scale 1: " << d1 << " m\n";
@@ -271,15 +276,15 @@ TEST(NaoPlatform, ArmLinkScaleScalesShoulderToTip) {
 
 TEST(NaoPlatform, ShoulderCommandMovesTheTip) {
   auto body = make_nao_platform();
-  const Eigen::Vector3d tip0 = body->site_position(n::kArmTipSite);
+  const Eigen::Vector3d tip0 = body->world().site_position(n::kArmTipSite);
   Eigen::VectorXd q = body->joint_positions(n::kRightArm);
   q[0] += 10 * kDeg;  // RShoulderPitch: the arm goes down
   body->command_positions(n::kRightArm, q);
   body->advance(0.5);
-  const Eigen::Vector3d tip1 = body->site_position(n::kArmTipSite);
+  const Eigen::Vector3d tip1 = body->world().site_position(n::kArmTipSite);
   // A 10 deg rotation about the shoulder's pitch axis moves the tip by 2 r sin(5 deg), r its
   // distance from that axis (the y axis through the shoulder).
-  const Eigen::Vector3d rel = tip0 - body->site_position(n::kShoulderSite);
+  const Eigen::Vector3d rel = tip0 - body->world().site_position(n::kShoulderSite);
   const double r = std::hypot(rel.x(), rel.z());
   EXPECT_NEAR((tip1 - tip0).norm(), 2 * r * std::sin(5 * kDeg), 2 * r * kServoTol);
   EXPECT_LT(tip1.z(), tip0.z());
@@ -292,9 +297,9 @@ TEST(NaoPlatform, LockedJointIsHeldAtHome) {
   const auto& g = body->joint_group(n::kRightArm);
   ASSERT_EQ(g.joints, (std::vector<std::string>{n::kRShoulderPitch, n::kRShoulderRoll,
                                                 n::kRElbowRoll, n::kRWristYaw}));
-  const Eigen::Vector3d tip0 = body->site_position(n::kArmTipSite);
+  const Eigen::Vector3d tip0 = body->world().site_position(n::kArmTipSite);
   body->advance(0.5);
-  EXPECT_LT((body->site_position(n::kArmTipSite) - tip0).norm(), kStillTol);
+  EXPECT_LT((body->world().site_position(n::kArmTipSite) - tip0).norm(), kStillTol);
   body->command_positions(n::kRightArm, Eigen::Vector4d(0.5, -0.8, 1.4, 1.0));
   body->advance(1.5);
   const Eigen::VectorXd q4 = body->joint_positions(n::kRightArm);
@@ -303,8 +308,8 @@ TEST(NaoPlatform, LockedJointIsHeldAtHome) {
   q << q4[0], q4[1], home_rad(n::kRElbowYaw), q4[2], q4[3];
   const ArmPoints a = arm_fk(1.0, q);
   // The servo spring holds it against the motion of the others to well under a degree.
-  EXPECT_LT((body->site_position(n::kWristSite) - a.wrist).norm(), 1e-3);
-  EXPECT_LT((body->site_position(n::kArmTipSite) - a.tip).norm(), 1e-3);
+  EXPECT_LT((body->world().site_position(n::kWristSite) - a.wrist).norm(), 1e-3);
+  EXPECT_LT((body->world().site_position(n::kArmTipSite) - a.tip).norm(), 1e-3);
 }
 
 TEST(NaoPlatform, TopCameraIsNaoLike) {
@@ -318,16 +323,17 @@ TEST(NaoPlatform, TopCameraIsNaoLike) {
   // the principal point.
   body->command_positions(n::kHead, Eigen::Vector2d::Zero());
   body->advance(1.0);
-  const Eigen::Vector3d lens = body->site_position(n::kTopCameraSite);
+  const Eigen::Vector3d lens = body->world().site_position(n::kTopCameraSite);
   // Seated, the lens is about 0.45 m above the floor.
   EXPECT_NEAR(lens.z(), 0.45, 0.01);
-  const auto uv = body->project_to_pixels(
+  const auto uv = body->world().project_to_pixels(
       n::kTopCamera, lens + Eigen::Vector3d(std::cos(1.2 * kDeg), 0, -std::sin(1.2 * kDeg)));
   ASSERT_TRUE(uv.has_value());
   EXPECT_NEAR(uv->x(), k.cx, 1e-6);
   EXPECT_NEAR(uv->y(), k.cy, 1e-6);
   // Image right is the robot's right (-y).
-  EXPECT_GT(body->project_to_pixels(n::kTopCamera, lens + Eigen::Vector3d(1, -0.1, 0))->x(), k.cx);
+  EXPECT_GT(body->world().project_to_pixels(n::kTopCamera, lens + Eigen::Vector3d(1, -0.1, 0))->x(),
+            k.cx);
 }
 
 // Two implementations that must agree: project_to_pixels of the markers and the cup, and the
@@ -342,14 +348,15 @@ TEST(NaoPlatform, MarkersAndCupRenderWhereTheyProject) {
   auto body = make_nao_platform();
   const auto img = body->capture_rgb(n::kTopCamera);
   const std::vector<Target> targets = {
-      {"person marker", body->body_position(n::kPersonMarkerBody), 180, 260, 220, 240, kPixelTol},
-      {"cup", body->body_position(n::kCupBody), 0, 50, 10, 30, kPixelTol},
+      {"person marker", body->world().body_position(n::kPersonMarkerBody), 180, 260, 220, 240,
+       kPixelTol},
+      {"cup", body->world().body_position(n::kCupBody), 0, 50, 10, 30, kPixelTol},
       // The hand and forearm pass through the green sphere and cover part of it, 0.12 m from
       // the lens: its visible blob sits a few pixels off the centre's projection.
-      {"arm tip", body->site_position(n::kArmTipSite), 90, 150, 110, 130, kArmTipPixelTol},
+      {"arm tip", body->world().site_position(n::kArmTipSite), 90, 150, 110, 130, kArmTipPixelTol},
   };
   for (const auto& t : targets) {
-    const auto uv = body->project_to_pixels(n::kTopCamera, t.p_W);
+    const auto uv = body->world().project_to_pixels(n::kTopCamera, t.p_W);
     ASSERT_TRUE(uv.has_value()) << t.what;
     EXPECT_GT(uv->x(), 0);
     EXPECT_LT(uv->x(), img.width);
@@ -368,8 +375,8 @@ TEST(NaoPlatform, MarkersAndCupRenderWhereTheyProject) {
   body->command_positions(n::kHead, Eigen::Vector2d(0.1, 0.2));
   body->advance(0.5);
   const Eigen::Vector3d p(0.35, 0.05, 0.42);
-  body->set_mocap_position(n::kPersonMarkerBody, p);
-  const auto uv = body->project_to_pixels(n::kTopCamera, p);
+  body->world().set_mocap_position(n::kPersonMarkerBody, p);
+  const auto uv = body->world().project_to_pixels(n::kTopCamera, p);
   ASSERT_TRUE(uv.has_value());
   const auto blob = hue_blob(body->capture_rgb(n::kTopCamera), 180, 260);
   ASSERT_TRUE(blob.has_value());

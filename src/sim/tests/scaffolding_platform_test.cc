@@ -94,16 +94,16 @@ TEST(ScaffoldingPlatform, JointsGroupsAndScanPosture) {
   EXPECT_LE(arm.lower[6], -180 * kDeg);
   EXPECT_GE(arm.upper[6], 180 * kDeg);
   // The paper's initial posture: upper arm forward, forearm up, the hand up in the air.
-  body->set_joint_positions(n::kArm, deg({90, 0, 0, -90, 0, 0, -80}));
-  const Eigen::Vector3d shoulder = body->site_position(n::kShoulderSite);
-  const Eigen::Vector3d elbow = body->site_position(n::kElbowSite);
-  const Eigen::Vector3d wrist = body->site_position(n::kWristSite);
+  body->world().set_joint_positions(n::kArm, deg({90, 0, 0, -90, 0, 0, -80}));
+  const Eigen::Vector3d shoulder = body->world().site_position(n::kShoulderSite);
+  const Eigen::Vector3d elbow = body->world().site_position(n::kElbowSite);
+  const Eigen::Vector3d wrist = body->world().site_position(n::kWristSite);
   EXPECT_NEAR((elbow - shoulder - Eigen::Vector3d(kUpperArmLength, 0, 0)).norm(), 0, 1e-9);
   EXPECT_NEAR((wrist - elbow - Eigen::Vector3d(0, 0, kForearmLength)).norm(), 0, 1e-9);
   // q7's axis is h_z, the finger direction (up here).
-  const Eigen::Matrix3d R = body->site_rotation(n::kWristFtSite);
+  const Eigen::Matrix3d R = body->world().site_rotation(n::kWristFtSite);
   EXPECT_NEAR(R.col(2).z(), 1.0, 1e-9);
-  const Eigen::MatrixXd J = body->site_jacobian(n::kWristFtSite, n::kArm);
+  const Eigen::MatrixXd J = body->world().site_jacobian(n::kWristFtSite, n::kArm);
   EXPECT_NEAR((J.block<3, 1>(3, 6) - R.col(2)).norm(), 0, 1e-9);
 }
 
@@ -115,13 +115,13 @@ TEST(ScaffoldingPlatform, ForceTorqueReadsHandWeightPlusCable) {
   auto body = make_scaffolding_platform(p);
   for (const Eigen::VectorXd& q :
        {deg({90, 0, 0, -90, 0, 0, -80}), deg({90, 0, 0, -90, 40, -50, 30})}) {
-    body->set_joint_positions(n::kArm, q);
+    body->world().set_joint_positions(n::kArm, q);
     body->advance(1.5);
     const body::ForceTorqueReading r = body->force_torque(n::kWristForceTorque);
-    const Eigen::Matrix3d R_WS = body->site_rotation(n::kWristFtSite);
-    const Eigen::Vector3d p_WS = body->site_position(n::kWristFtSite);
-    const double m = body->subtree_mass(n::kHandBody);
-    const Eigen::Vector3d c_W = body->subtree_com(n::kHandBody);
+    const Eigen::Matrix3d R_WS = body->world().site_rotation(n::kWristFtSite);
+    const Eigen::Vector3d p_WS = body->world().site_position(n::kWristFtSite);
+    const double m = body->world().subtree_mass(n::kHandBody);
+    const Eigen::Vector3d c_W = body->world().subtree_com(n::kHandBody);
     const Eigen::Vector3d weight = m * Eigen::Vector3d(0, 0, -9.81);
     const Eigen::Vector3d cable_at = p_WS + R_WS * p.cable_point_S;
     const Eigen::Vector3d load = weight + p.cable_force_W;
@@ -136,7 +136,7 @@ TEST(ScaffoldingPlatform, ForceTorqueReadsHandWeightPlusCable) {
         << (-R_WS.transpose() * moment).transpose();
   }
   // The hand weighs about what the paper's Gifu hand does (1.4 kg), the cables a third of it.
-  EXPECT_GT(body->subtree_mass(n::kHandBody), 0.8);
+  EXPECT_GT(body->world().subtree_mass(n::kHandBody), 0.8);
   // A caregiver's push shows up on the sensor at once, on top of the weight.
   const Eigen::Vector3d before = body->force_torque(n::kWristForceTorque).force;
   set_caregiver_wrench(*body, Eigen::Vector3d(0, 0, 5), Eigen::Vector3d::Zero());
@@ -159,9 +159,9 @@ TEST(ScaffoldingPlatform, EveryObjectFileLoadsAndRests) {
     with_handle += p.objects[0].model.has_handle();
     for (const auto& g : p.objects[0].model.handle_geoms) EXPECT_THAT(g, HasSubstr("/handle"));
     auto body = make_scaffolding_platform(p);
-    const Eigen::Isometry3d X0 = body->free_body_pose(name);
+    const Eigen::Isometry3d X0 = body->world().free_body_pose(name);
     ASSERT_NO_THROW(body->advance(2.0));
-    const Eigen::Isometry3d X1 = body->free_body_pose(name);
+    const Eigen::Isometry3d X1 = body->world().free_body_pose(name);
     EXPECT_LT((X1.translation() - X0.translation()).norm(), kRestTol) << name;
     EXPECT_NEAR(X1.translation().z(), kTableTop, kRestTol) << name;
     EXPECT_GT(X1.linear().col(2).z(), 0.999) << name << " tipped over";
@@ -174,15 +174,15 @@ TEST(ScaffoldingPlatform, EveryObjectFileLoadsAndRests) {
 Eigen::VectorXd solve_arm(MujocoBody& body, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
                           Eigen::VectorXd q) {
   for (int it = 0; it < 400; ++it) {
-    body.set_joint_positions(n::kArm, q);
+    body.world().set_joint_positions(n::kArm, q);
     q = body.joint_positions(n::kArm);
-    const Eigen::Matrix3d R_now = body.site_rotation(n::kWristFtSite);
+    const Eigen::Matrix3d R_now = body.world().site_rotation(n::kWristFtSite);
     Eigen::Matrix<double, 6, 1> e;
-    e.head<3>() = p - body.site_position(n::kPalmSite);
+    e.head<3>() = p - body.world().site_position(n::kPalmSite);
     e.tail<3>() = 0.5 * (R_now.col(0).cross(R.col(0)) + R_now.col(1).cross(R.col(1)) +
                          R_now.col(2).cross(R.col(2)));
     if (e.norm() < kIkTol) break;
-    const Eigen::MatrixXd J = body.site_jacobian(n::kPalmSite, n::kArm);
+    const Eigen::MatrixXd J = body.world().site_jacobian(n::kPalmSite, n::kArm);
     const Eigen::MatrixXd A = J * J.transpose() + 1e-4 * Eigen::MatrixXd::Identity(6, 6);
     q += J.transpose() * A.ldlt().solve(e);
   }
@@ -228,20 +228,20 @@ LiftResult grasp_and_lift(const std::string& object, double yaw_deg, double time
       mug_at + Eigen::Vector3d(-0.03, -(radius + 0.006), std::max(0.05, height - 0.05)) + offset;
   if (handle) {
     Eigen::Vector3d bar = Eigen::Vector3d::Zero();
-    for (const auto& g : model.handle_geoms) bar += body->geom_position(g);
+    for (const auto& g : model.handle_geoms) bar += body->world().geom_position(g);
     bar = bar / static_cast<double>(model.handle_geoms.size()) - Eigen::Vector3d(0, 0.3, 0);
     palm = bar + Eigen::Vector3d(-0.045, -0.016, -0.003) + offset;
   }
   const Eigen::VectorXd seed = deg({40, 0, 0, -50, 0, 0, 90});
   const Eigen::VectorXd q_lift = solve_arm(*body, palm + Eigen::Vector3d(0, 0, 0.15), R, seed);
   const Eigen::VectorXd q_grasp = solve_arm(*body, palm, R, q_lift);
-  EXPECT_LT((body->site_position(n::kPalmSite) - palm).norm(), 1e-3);
+  EXPECT_LT((body->world().site_position(n::kPalmSite) - palm).norm(), 1e-3);
 
   // The mug beside the open hand, then a moment to settle on the table.
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = mug_at;
   X.linear() = Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  body->set_free_body_pose(model.name, X);
+  body->world().set_free_body_pose(model.name, X);
   body->advance(0.5);
   // The sensor's load in the world frame, vertical component: grows by the object's weight.
   auto vertical_load = [&] {
@@ -265,11 +265,11 @@ LiftResult grasp_and_lift(const std::string& object, double yaw_deg, double time
       std::cout << "  closed " << c.geom1 << " - " << c.geom2 << " " << c.normal_force << " N\n";
     }
     std::cout << "  hand " << body->joint_positions(n::kHand).transpose() / kDeg << "\n";
-    for (const auto& c : body->contacts()) {
+    for (const auto& c : body->world().contacts()) {
       std::cout << "  all " << c.geom1 << " - " << c.geom2 << " " << c.normal_force << " N\n";
     }
   }
-  const double z0 = body->free_body_pose(model.name).translation().z();
+  const double z0 = body->world().free_body_pose(model.name).translation().z();
 
   // Lift over 1.5 s, then hold for 1 s.
   for (int i = 1; i <= 150; ++i) {
@@ -277,26 +277,26 @@ LiftResult grasp_and_lift(const std::string& object, double yaw_deg, double time
     body->advance(0.01);
   }
   body->advance(0.2);
-  const Eigen::Vector3d rel0 =
-      body->site_rotation(n::kWristFtSite).transpose() *
-      (body->free_body_pose(model.name).translation() - body->site_position(n::kPalmSite));
+  const Eigen::Vector3d rel0 = body->world().site_rotation(n::kWristFtSite).transpose() *
+                               (body->world().free_body_pose(model.name).translation() -
+                                body->world().site_position(n::kPalmSite));
   body->advance(1.0);
-  const Eigen::Vector3d rel1 =
-      body->site_rotation(n::kWristFtSite).transpose() *
-      (body->free_body_pose(model.name).translation() - body->site_position(n::kPalmSite));
-  out.rise = body->free_body_pose(model.name).translation().z() - z0;
+  const Eigen::Vector3d rel1 = body->world().site_rotation(n::kWristFtSite).transpose() *
+                               (body->world().free_body_pose(model.name).translation() -
+                                body->world().site_position(n::kPalmSite));
+  out.rise = body->world().free_body_pose(model.name).translation().z() - z0;
   out.slip = (rel1 - rel0).norm();
   out.load_change = vertical_load() - load_before;
   if (std::getenv("ONTOGENY_GRASP_DEBUG")) {
     for (const auto& c : hand_object_contacts(*body, model.name)) {
       std::cout << "  contact " << c.geom1 << " - " << c.geom2 << " " << c.normal_force << " N\n";
     }
-    for (const auto& c : body->contacts()) {
+    for (const auto& c : body->world().contacts()) {
       std::cout << "  after " << c.geom1 << " - " << c.geom2 << " " << c.normal_force << " N\n";
     }
-    std::cout << "  mug " << body->free_body_pose(model.name).translation().transpose() << " up "
-              << body->free_body_pose(model.name).linear().col(2).transpose() << " palm "
-              << body->site_position(n::kPalmSite).transpose() << "\n";
+    std::cout << "  mug " << body->world().free_body_pose(model.name).translation().transpose()
+              << " up " << body->world().free_body_pose(model.name).linear().col(2).transpose()
+              << " palm " << body->world().site_position(n::kPalmSite).transpose() << "\n";
   }
   return out;
 }
@@ -424,7 +424,7 @@ TEST(ScaffoldingRangeCamera, ALiftedMugCarriedBackUncoversItsPlace) {
   auto uncovered_after_moving_by = [&](const Eigen::Vector3d& by) {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     X.translation() = kDefaultObjectPosition + by;
-    body->set_free_body_pose("mug_medium", X);
+    body->world().set_free_body_pose("mug_medium", X);
     const body::DepthImage after = body->capture_depth(n::kRangeCamera);
     int seen = 0;
     for (std::size_t i : place) seen += std::abs(after.metres[i] - table.metres[i]) < 0.005;
@@ -448,7 +448,7 @@ TEST(ScaffoldingRangeCamera, GrazingSurfacesReadLowConfidence) {
     auto body = make_scaffolding_platform(p);
     std::mt19937_64 rng(3);
     const body::RangeFrame f = capture_range(*body, n::kRangeCamera, {}, rng);
-    const auto px = body->project_to_pixels(n::kRangeCamera, p.camera_target);
+    const auto px = body->world().project_to_pixels(n::kRangeCamera, p.camera_target);
     EXPECT_TRUE(px.has_value());
     const int u = static_cast<int>(px->x()), v = static_cast<int>(px->y());
     return f.confidence[static_cast<std::size_t>(v) * f.depth.width + u];

@@ -143,10 +143,10 @@ TEST(ScriptedPerson, SameSeedSameScript) {
 TEST(ScriptedPerson, OccluderPassHidesTheMarkerHalfway) {
   auto body = make_nao_platform();
   const Eigen::Vector3d occluder(0.35, -0.02, 0.34);
-  body->set_mocap_position(n::kOccluderBody, occluder);
-  const Eigen::Vector3d lens = body->site_position(n::kTopCameraSite);
+  body->world().set_mocap_position(n::kOccluderBody, occluder);
+  const Eigen::Vector3d lens = body->world().site_position(n::kTopCameraSite);
   const auto legs = ScriptedPerson::occluder_pass(lens, occluder, 0.1, 0.18, 1.0, 1.5, 0.5);
-  const ScriptedPerson person(body->body_position(n::kPersonMarkerBody), legs);
+  const ScriptedPerson person(body->world().body_position(n::kPersonMarkerBody), legs);
   const double t_mid = person.arrival_time(0) + legs[0].pause + 0.5 * legs[1].duration;
 
   // The occluder's projected box: the bounding box of its eight corners.
@@ -154,21 +154,21 @@ TEST(ScriptedPerson, OccluderPassHidesTheMarkerHalfway) {
   for (int c = 0; c < 8; ++c) {
     Eigen::Vector3d corner = occluder;
     for (int k = 0; k < 3; ++k) corner[k] += ((c >> k) & 1 ? 1 : -1) * kNaoOccluderHalfSize[k];
-    const auto uv = body->project_to_pixels(n::kTopCamera, corner);
+    const auto uv = body->world().project_to_pixels(n::kTopCamera, corner);
     ASSERT_TRUE(uv.has_value());
     lo = lo.cwiseMin(*uv);
     hi = hi.cwiseMax(*uv);
   }
   auto hidden = [&](double t) {
     person.apply(*body, n::kPersonMarkerBody, t);
-    const Eigen::Vector3d p = body->body_position(n::kPersonMarkerBody);
-    const auto uv = body->project_to_pixels(n::kTopCamera, p);
+    const Eigen::Vector3d p = body->world().body_position(n::kPersonMarkerBody);
+    const auto uv = body->world().project_to_pixels(n::kTopCamera, p);
     EXPECT_TRUE(uv.has_value());
     const bool inside = (uv->array() >= lo.array()).all() && (uv->array() <= hi.array()).all();
     return inside && (p - lens).norm() > (occluder - lens).norm();
   };
   for (double t : {person.arrival_time(0), t_mid, person.arrival_time(1)}) {
-    const auto uv = body->project_to_pixels(n::kTopCamera, person.position_at(t));
+    const auto uv = body->world().project_to_pixels(n::kTopCamera, person.position_at(t));
     std::cout << "pass at t = " << t << " s: marker " << person.position_at(t).transpose()
               << " projects to " << uv->transpose() << " px; occluder box " << lo.transpose()
               << " .. " << hi.transpose() << " px\n";
