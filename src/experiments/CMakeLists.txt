@@ -11,7 +11,10 @@ ontogeny_library(ontogeny_experiments
     handeye/handeye_settings.cc
     pas/nao_world.cc
     pas/pas_arm_experiment.cc
+    pas/pas_arm_results.cc
     pas/pas_head_experiment.cc
+    pas/pas_head_results.cc
+    pas/pas_settings.cc
     saccades/saccades_experiment.cc
     saccades/saccades_report.cc
     saccades/saccades_results.cc

@@ -1,24 +1,22 @@
 #pragma once
-// What the two PAS experiments (pas-head, pas-arm) share: the NAO platform's config keys, the
-// marker colours and the feature a colour marker gives, and small helpers.
+// What the two PAS experiments (pas-head, pas-arm) share: the marker colours and the feature a
+// colour marker gives, paper 002's networks, and how far ahead a prediction holds. (Their shared
+// keys are bound in pas_settings.h.)
 
 #include <Eigen/Core>
 #include <chrono>
-#include <nlohmann/json.hpp>
 #include <optional>
-#include <string>
 #include <vector>
 
-#include "core/config.h"
 #include "learning/mtrnn/mtrnn.h"
+#include "learning/pas/exploration.h"
+#include "learning/pas/pas.h"
 #include "perception/color_blobs.h"
-#include "sim/nao_platform.h"
 
 namespace ontogeny::experiments::nao_world {
 
-// robot.arm_link_scale and robot.locked_joints, added to both experiments' schemas.
-void add_platform_keys(core::ConfigSchema& schema);
-sim::NaoPlatformParams platform_params(const core::Config& config);
+// One PAS cycle, s: paper 002's 20 Hz sampling and PAS update rate.
+constexpr double kCycleSeconds = 0.05;
 
 // The colours as the robot sees them (models/nao/nao_platform.xml): the orange-red cup (H ~18),
 // the green arm-tip marker (H ~120), the blue person marker (H ~226).
@@ -40,9 +38,19 @@ bool looks_whole(const perception::Blob& blob, double fill = 0.8);
 // An MTRNN of paper 002's Table I: io / fast / slow context neurons; every network there has
 // time constants 7 (io), 20 (fast) and 20 (slow).
 learning::mtrnn::MtrnnConfig table_one_network(int io, int fast_context, int slow_context);
-// Training options from the experiment's `prefix`.epochs and `prefix`.learning_rate keys.
-learning::mtrnn::TrainingOptions training_options(const core::Config& config,
-                                                  const std::string& prefix);
+
+// What the constrained exploration gave and how the SMP learned it, for the summaries.
+struct SmpRecord {
+  int samples = 0;  // exploration patterns recorded
+  int sequences = 0;
+  int feature_missing = 0;  // samples where the feature was not seen
+  bool feature_ever_seen = false;
+  std::optional<double> train_seconds;  // wall-clock time the SMP's training took
+  std::optional<double> final_loss;     // the last epoch's training loss
+  std::optional<double> recall_error;   // the SMP's recall against the recorded sequences
+};
+SmpRecord smp_record(const learning::pas::ExplorationData& exploration,
+                     const learning::pas::PredictiveActionSelector& pas, double train_seconds);
 
 // How far ahead a prediction holds: predicted[i] (made at step i) against seen[i + lag] for lag
 // 0..max_lag, over the steps where counted[i] and the later frame saw the feature. error[lag]
@@ -57,10 +65,7 @@ PredictionLags prediction_lags(const std::vector<Eigen::VectorXd>& predicted,
                                const std::vector<std::optional<Eigen::VectorXd>>& seen,
                                int max_lag);
 
+// Wall-clock seconds since `t0`.
 double seconds_since(std::chrono::steady_clock::time_point t0);
-// Mean of `values`, null when empty.
-nlohmann::json mean_or_null(const std::vector<double>& values);
-// Median of `values`, null when empty.
-nlohmann::json median_or_null(std::vector<double> values);
 
 }  // namespace ontogeny::experiments::nao_world

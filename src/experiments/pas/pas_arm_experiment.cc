@@ -10,55 +10,32 @@
 #include "body/motion.h"
 #include "core/progress.h"
 #include "experiments/pas/nao_world.h"
+#include "experiments/pas/pas_arm_results.h"
+#include "experiments/pas/pas_settings.h"
 #include "learning/pas/exploration.h"
 #include "learning/pas/pas.h"
 #include "perception/color_blobs.h"
-#include "report/report.h"
 #include "sim/nao_platform.h"
 #include "sim/scripted_person.h"
 
 namespace ontogeny::experiments {
 
 namespace names = sim::nao_names;
+using learning::pas::ExplorationData;
 using learning::pas::PredictiveActionSelector;
+using pas::PasArmResults;
+using pas::PasArmSettings;
+using pas::ReachStep;
+using pas::ReachTrial;
 
 core::ConfigSchema PasArmExperiment::schema() const {
-  core::ConfigSchema s = common_schema();
-  nao_world::add_platform_keys(s);
-  s.add_double("exploration.amplitude", 0.15, 0.01, 0.5, "l: excursion of each DOF, radians")
-      .add_int("exploration.steps", 10, 2, 100, "samples per excursion after home (20 Hz)")
-      .add_int("smp.epochs", 4000, 10, 100000, "SMP training epochs (Adam, full batch)")
-      .add_double("smp.learning_rate", 0.02, 1e-5, 1.0, "SMP Adam learning rate")
-      .add_double("pas.kappa", 8.0, 0.5, 100.0, "prediction length factor (paper: 8 for the arm)")
-      .add_int("reaching.trials", 12, 1, 1000, "places the person holds the marker at")
-      .add_double("reaching.trial_seconds", 6.0, 1.0, 120.0,
-                  "time the arm has to reach each place, s (the first is the marker's move)")
-      .add_double("reaching.move_seconds", 1.0, 0.0, 10.0,
-                  "how long the person takes to move the marker to the next place, s")
-      .add_double("reaching.target_spread", 0.35, 0.0, 1.5,
-                  "the person's places are arm-tip positions of postures within this many "
-                  "radians of home on each free joint (within reach, at varied distances)")
-      .add_double("reaching.min_initial_error", 0.1, 0.0, 1.0,
-                  "a place is used only if the marker there is at least this far (normalised "
-                  "visual error) from the resting arm tip")
-      .add_bool("reaching.rest_between", true,
-                "the arm goes back to its resting (home) posture before each reach")
-      .add_bool("world.arm_tip_marker", true,
-                "false paints the green arm-tip marker over: the tip is never seen, and the PAS "
-                "acts on its predictions alone")
-      .add_bool("world.person_marker", true,
-                "false: the person never shows the blue marker (no goal is ever seen)")
-      .add_double("reaching.success_error", 0.2, 0.01, 1.0,
-                  "a trial succeeds when its final normalised visual error is at most this "
-                  "(paper: about 0.2 when the markers are next to each other)");
-  return s;
+  return core::declare_keys<PasArmSettings>();
 }
 
 void PasArmExperiment::validate(const core::Config& c) const {
-  if (const std::string problem = nao_world::platform_params(c).validate(); !problem.empty()) {
-    throw core::ConfigError("robot." + problem);
-  }
-  const auto locked = c.get_string_list("robot.locked_joints");
+  const PasArmSettings settings = core::read_keys<PasArmSettings>(c);
+  core::require_valid(settings.robot, "robot.");
+  const auto& locked = settings.robot.locked_joints;
   const bool every_arm_joint_locked = std::all_of(
       std::begin(names::kArmJoints), std::end(names::kArmJoints),
       [&](const char* j) { return std::find(locked.begin(), locked.end(), j) != locked.end(); });
@@ -67,10 +44,14 @@ void PasArmExperiment::validate(const core::Config& c) const {
   }
 }
 
+std::unique_ptr<Results> PasArmExperiment::make_results(const core::Config& c) const {
+  return std::make_unique<PasArmResults>(core::read_keys<PasArmSettings>(c));
+}
+
 namespace {
 
 constexpr int kWidth = 320, kHeight = 240;
-constexpr double kDt = 0.05;  // 20 Hz: the paper's sampling and PAS update rate
+constexpr double kDt = nao_world::kCycleSeconds;
 
 // What one camera frame shows of the two markers.
 struct MarkerView {
@@ -163,280 +144,195 @@ std::vector<Eigen::Vector3d> reach_targets(const sim::NaoPlatformParams& params,
   return targets;
 }
 
+
+// The person's script: the marker is at the first place from the start; then a move and a rest
+// per place, a trial's time in all.
+sim::ScriptedPerson person_script(const std::vector<Eigen::Vector3d>& targets,
+                                  const PasArmSettings& settings,
+                                  const Eigen::Vector3d& marker_away) {
+  const double move_seconds = std::min(settings.move_seconds, settings.trial_seconds);
+  std::vector<sim::Waypoint> legs;
+  const Eigen::Vector3d marker_start = targets.empty() ? marker_away : targets.front();
+  if (!targets.empty()) legs.push_back({marker_start, 0.0, settings.trial_seconds});
+  for (std::size_t i = 1; i < targets.size(); ++i) {
+    legs.push_back({targets[i], move_seconds, settings.trial_seconds - move_seconds});
+  }
+  return sim::ScriptedPerson(marker_start, legs);
+}
+
+// 2. Reaching: trial by trial, the PAS drives the arm-tip feature to the marker's, scored into
+// `out`.
+class ReachingPhase {
+ public:
+  ReachingPhase(sim::MujocoBody& body, const PredictiveActionSelector& pas,
+                const ExplorationData& exploration, const Eigen::VectorXd& home,
+                const sim::ScriptedPerson& person, PasArmResults& out)
+      : body_(body),
+        pas_(pas),
+        exploration_(exploration),
+        home_(home),
+        person_(person),
+        out_(out),
+        // Before the tip was ever seen, the PAS starts from the feature recorded at home.
+        v_f_(exploration.sequences.back().front().head(3)) {}
+
+  // The reach to out.targets[trial]; false if stopped before the trial's time was up.
+  bool reach(int trial, const StopRequest& stop, core::Progress& progress);
+
+ private:
+  // One PAS cycle of `trial`, recorded in out.steps; returns its true error.
+  double cycle(int trial);
+  // The true error of the resting tip against `place`; NaN if either is behind the camera.
+  double error_to(const Eigen::Vector3d& place) const;
+
+  sim::MujocoBody& body_;
+  const PredictiveActionSelector& pas_;
+  const ExplorationData& exploration_;
+  Eigen::VectorXd home_;
+  const sim::ScriptedPerson& person_;
+  PasArmResults& out_;
+  Eigen::VectorXd v_f_;                 // the tip the PAS acts on: seen, else its prediction
+  std::optional<Eigen::VectorXd> v_g_;  // the goal: the last whole sighting of the marker
+  int step_ = 0;                        // cycles since reaching began
+};
+
+bool ReachingPhase::reach(int trial, const StopRequest& stop, core::Progress& progress) {
+  const std::string arm = names::kRightArm;
+  const int steps_per_trial = out_.steps_per_trial();
+  if (out_.settings.rest_between && trial > 0) {
+    // The robot lowers its arm to rest while the person moves the marker; the trial's clock
+    // (and the person's) stand still meanwhile, so every reach gets its full time.
+    body::move_joints(body_, arm, home_);
+  }
+  const Eigen::Vector3d& p = out_.targets[static_cast<std::size_t>(trial)];
+  // The error the reach starts from: the resting tip against the marker's next place.
+  ReachTrial record;
+  record.trial = trial;
+  record.target = p;
+  record.initial_error = error_to(p);
+  std::vector<double> errors;
+  const std::size_t first_step = out_.steps.size();
+  for (int k = 0; k < steps_per_trial && !stop; ++k, ++step_) {
+    const double e_true = cycle(trial);
+    errors.push_back(e_true);
+    progress.update(step_, fmt::format("trial {}/{} error {:.3f}", trial + 1, out_.targets.size(),
+                                       e_true));
+  }
+  if (static_cast<int>(errors.size()) < steps_per_trial) return false;  // stopped mid-trial
+  // Final error: the mean over the trial's last 0.25 s (five PAS cycles).
+  double final_error = 0.0;
+  int n = 0;
+  for (std::size_t i = errors.size() - 5; i < errors.size(); ++i) {
+    if (std::isfinite(errors[i])) {
+      final_error += errors[i];
+      ++n;
+    }
+  }
+  record.final_error = n ? final_error / n : std::nan("");
+  record.success = std::isfinite(record.final_error) &&
+                   record.final_error <= out_.settings.success_error;
+  for (std::size_t i = first_step; i < out_.steps.size(); ++i) {
+    record.hidden_steps += out_.steps[i].tip ? 0 : 1;
+  }
+  record.target_distance = (p - body_.site_position(names::kTopCameraSite)).norm();
+  out_.trials.push_back(record);
+  return true;
+}
+
+double ReachingPhase::error_to(const Eigen::Vector3d& place) const {
+  const auto tip =
+      true_feature(body_, body_.site_position(names::kArmTipSite), sim::kNaoArmTipMarkerRadius);
+  const auto goal = true_feature(body_, place, sim::kNaoPersonMarkerRadius);
+  return tip && goal ? (*tip - *goal).norm() : std::nan("");
+}
+
+double ReachingPhase::cycle(int trial) {
+  const std::string arm = names::kRightArm;
+  ReachStep step;
+  step.t = step_ * kDt;
+  step.trial = trial;
+  // Where the person holds the marker (scored against even when it is not shown).
+  const Eigen::Vector3d marker_W = person_.position_at(step.t);
+  if (out_.settings.show_person_marker) body_.set_mocap_position(names::kPersonMarkerBody, marker_W);
+  const MarkerView view = observe(body_);
+  if (view.goal) v_g_ = view.goal;
+  step.goal = v_g_;
+  step.goal_seen = view.goal_seen;
+  step.tip = view.tip;
+  // Out of view or hidden: act on the PAS's own prediction (eq. 9-10).
+  if (view.tip) v_f_ = *view.tip;
+  step.true_tip =
+      true_feature(body_, body_.site_position(names::kArmTipSite), sim::kNaoArmTipMarkerRadius);
+  const auto true_goal = true_feature(body_, marker_W, sim::kNaoPersonMarkerRadius);
+  step.true_error = step.true_tip && true_goal ? (*step.true_tip - *true_goal).norm() : NAN;
+  if (!view.tip && step.true_tip) step.hidden_prediction_error = (v_f_ - *step.true_tip).norm();
+  Eigen::VectorXd p_out = exploration_.normaliser.normalise(body_.joint_positions(arm));
+  step.tip_predicted = v_f_;
+  if (v_g_) {
+    const auto decision = pas_.select(*v_g_, v_f_, p_out);
+    p_out = decision.p_out;
+    step.tip_predicted = decision.v_f_predicted;
+    for (int d = 0; d < out_.arm_dofs; ++d) {
+      const int w = decision.winners[static_cast<std::size_t>(d)];
+      step.moved = step.moved || (w >= 0 && exploration_.dof[static_cast<std::size_t>(w)] == d);
+    }
+  }
+  if (!view.tip) v_f_ = step.tip_predicted;  // eq. (9)-(10): it stands in until seen again
+  out_.steps.push_back(step);
+  body_.command_positions(arm, exploration_.normaliser.joints(p_out)
+                                   .cwiseMax(body_.joint_group(arm).lower)
+                                   .cwiseMin(body_.joint_group(arm).upper));
+  body_.advance(kDt);
+  return step.true_error;
+}
+
 }  // namespace
 
-bool PasArmExperiment::run(const LegacyRunContext& ctx) {
-  const core::Config& c = ctx.config;
-  const RunClock clock;
-  require_plotting_library();  // fail before simulating, not after
-  ctx.folder.remove_stale({"summary.json", "series.csv", "reach_trials.csv", "report.html"});
-  std::mt19937_64 rng(static_cast<std::uint64_t>(c.get_int("seed")));
-  sim::NaoPlatformParams params = nao_world::platform_params(c);
-  params.arm_tip_marker_visible = c.get_bool("world.arm_tip_marker");
-  const bool show_goal = c.get_bool("world.person_marker");
-  auto body = sim::make_nao_platform(params);
+bool PasArmExperiment::run(const RunContext& ctx, Results& results) const {
+  auto& out = results_as<PasArmResults>(results);
+  const PasArmSettings& settings = out.settings;
+  std::mt19937_64 rng(static_cast<std::uint64_t>(settings.seed));
+  auto body = sim::make_nao_platform(settings.robot);
+  const SimTimeKeeper time(out.sim_seconds, *body);
   const std::string arm = names::kRightArm;
-  const std::string head = names::kHead;
-  const Eigen::Vector3d away_cup(3.0, 3.0, 0.3), away_marker(3.0, -3.0, 0.3);
-  body->set_mocap_position(names::kCupBody, away_cup);
+  const Eigen::Vector3d away_marker(3.0, -3.0, 0.3);
+  body->set_mocap_position(names::kCupBody, Eigen::Vector3d(3.0, 3.0, 0.3));
   body->set_mocap_position(names::kOccluderBody, Eigen::Vector3d(3.0, 3.0, 0.6));
   body->set_mocap_position(names::kPersonMarkerBody, away_marker);
   const Eigen::VectorXd home = body->joint_positions(arm);
-  const int dofs = static_cast<int>(home.size());
-  nlohmann::json summary;
+  out.arm_dofs = static_cast<int>(home.size());
 
   // 1. Constrained exploration of the arm, watching the arm tip; the SMP.
-  learning::pas::ExplorationOptions explore;
-  explore.amplitude = c.get_double("exploration.amplitude");
-  explore.steps = static_cast<int>(c.get_int("exploration.steps"));
-  explore.feature_dims = 3;
   const auto exploration = learning::pas::explore_constrained(
-      *body, arm, home, [&] { return observe(*body).tip; }, explore);
+      *body, arm, home, [&] { return observe(*body).tip; }, settings.exploration);
   // Table I, SMP arm: N_IO = 3 + N, 15, 5; tau 7, 20, 20.
-  const auto smp_cfg = nao_world::table_one_network(3 + dofs, 15, 5);
-  const auto smp_train = nao_world::training_options(c, "smp");
-  learning::pas::PasOptions pas_options;
-  pas_options.kappa = c.get_double("pas.kappa");
+  const auto smp_cfg = nao_world::table_one_network(3 + out.arm_dofs, 15, 5);
   const auto t_smp = std::chrono::steady_clock::now();
-  PredictiveActionSelector pas(exploration, smp_cfg, smp_train, rng, pas_options);
-  summary["exploration_samples"] = exploration.samples;
-  summary["sequences"] = exploration.sequences.size();
-  summary["arm_dofs"] = dofs;
-  summary["exploration_feature_missing"] = exploration.feature_missing;
-  summary["arm_tip_ever_seen"] = exploration.feature_ever_seen;
-  summary["mtrnn_train_seconds"] = nao_world::seconds_since(t_smp);
-  summary["mtrnn_final_loss"] = pas.training().loss_per_epoch.back();
-  summary["smp_recall_error"] = pas.recall_error();
+  const PredictiveActionSelector pas(exploration, smp_cfg, settings.smp, rng, settings.pas);
+  out.smp = nao_world::smp_record(exploration, pas, nao_world::seconds_since(t_smp));
   body::move_joints(*body, arm, home);
 
   // 2. Reaching. The person's places, then one trial per place.
-  const int trials = static_cast<int>(c.get_int("reaching.trials"));
-  const double trial_seconds = c.get_double("reaching.trial_seconds");
-  const double move_seconds = std::min(c.get_double("reaching.move_seconds"), trial_seconds);
-  const double success_error = c.get_double("reaching.success_error");
-  const bool rest_between = c.get_bool("reaching.rest_between");
-  const auto targets = reach_targets(params, trials, c.get_double("reaching.target_spread"),
-                                     c.get_double("reaching.min_initial_error"), rng);
-  if (static_cast<int>(targets.size()) < trials) {
+  out.targets = reach_targets(settings.robot, settings.trials, settings.target_spread,
+                              settings.min_initial_error, rng);
+  if (static_cast<int>(out.targets.size()) < settings.trials) {
     // Reported, not fatal: the summary says how many places there were (reach_targets_found).
     fmt::print(stderr,
                "pas-arm: warning: the person found only {} of {} places within the arm's reach "
                "and in view (reaching.target_spread {}, reaching.min_initial_error {})\n",
-               targets.size(), trials, c.get_double("reaching.target_spread"),
-               c.get_double("reaching.min_initial_error"));
+               out.targets.size(), settings.trials, settings.target_spread,
+               settings.min_initial_error);
   }
-  std::vector<sim::Waypoint> legs;
-  // The first place: the marker is there from the start; then a move and a rest per trial.
-  const Eigen::Vector3d marker_start = targets.empty() ? away_marker : targets.front();
-  if (!targets.empty()) legs.push_back({marker_start, 0.0, trial_seconds});
-  for (std::size_t i = 1; i < targets.size(); ++i) {
-    legs.push_back({targets[i], move_seconds, trial_seconds - move_seconds});
+  const sim::ScriptedPerson person = person_script(out.targets, settings, away_marker);
+  const int trials = static_cast<int>(out.targets.size());
+  core::Progress progress("pas-arm", out.steps_per_trial() * trials, ctx.show_progress);
+  ReachingPhase reaching(*body, pas, exploration, home, person, out);
+  for (int trial = 0; trial < trials && !ctx.stop_requested; ++trial) {
+    if (!reaching.reach(trial, ctx.stop_requested, progress)) break;
   }
-  const sim::ScriptedPerson person(marker_start, legs);
-
-  core::SeriesTable series({"t", "trial", "true_error", "observed_error", "tip_seen", "goal_seen",
-                            "goal_x", "goal_y", "goal_size", "tip_x", "tip_y", "tip_size",
-                            "tip_pred_x", "tip_pred_y", "tip_pred_size", "true_tip_x", "true_tip_y",
-                            "true_tip_size"});
-  core::SeriesTable trial_table({"trial", "target_x", "target_y", "target_z", "target_distance",
-                                 "initial_error", "final_error", "success", "tip_hidden_fraction"});
-  const int steps_per_trial = static_cast<int>(std::lround(trial_seconds / kDt));
-  core::Progress progress("pas-arm", steps_per_trial * static_cast<int>(targets.size()),
-                          ctx.show_progress);
-  const auto& norm = exploration.normaliser;
-  // Before the tip was ever seen, the PAS starts from the feature recorded at home.
-  Eigen::VectorXd v_f = exploration.sequences.back().front().head(3);
-  std::optional<Eigen::VectorXd> v_g;
-  // Per step: the PAS's predicted tip after its move, whether it moved, and what was seen.
-  std::vector<Eigen::VectorXd> predicted;
-  std::vector<bool> moved;
-  std::vector<std::optional<Eigen::VectorXd>> seen_tip;
-  std::vector<double> final_errors, initial_errors;
-  bool goal_ever_seen = false;
-  std::vector<double> hidden_prediction_errors;  // |predicted - true tip| while the tip is unseen
-  int successes = 0, hidden_steps_total = 0, step = 0;
-  const double nan = std::nan("");
-  for (std::size_t trial = 0; trial < targets.size() && !ctx.stop_requested; ++trial) {
-    std::vector<double> errors;
-    int hidden = 0;
-    if (rest_between && trial > 0) {
-      // The robot lowers its arm to rest while the person moves the marker; the trial's clock
-      // (and the person's) stand still meanwhile, so every reach gets its full time.
-      body::move_joints(*body, arm, home);
-    }
-    // The error the reach starts from: the resting tip against the marker's next place.
-    double start_error = nan;
-    {
-      const auto tip =
-          true_feature(*body, body->site_position(names::kArmTipSite), sim::kNaoArmTipMarkerRadius);
-      const auto place = true_feature(*body, targets[trial], sim::kNaoPersonMarkerRadius);
-      if (tip && place) start_error = (*tip - *place).norm();
-    }
-    for (int k = 0; k < steps_per_trial && !ctx.stop_requested; ++k, ++step) {
-      const double t = step * kDt;
-      // Where the person holds the marker (scored against even when it is not shown).
-      const Eigen::Vector3d marker_W = person.position_at(t);
-      if (show_goal) body->set_mocap_position(names::kPersonMarkerBody, marker_W);
-      const MarkerView view = observe(*body);
-      if (view.goal) v_g = view.goal;
-      goal_ever_seen = goal_ever_seen || view.goal_seen;
-      if (view.tip) {
-        v_f = *view.tip;
-      } else {
-        ++hidden;  // out of view or hidden: act on the PAS's own prediction (eq. 9-10)
-      }
-      seen_tip.push_back(view.tip);
-      const auto true_tip =
-          true_feature(*body, body->site_position(names::kArmTipSite), sim::kNaoArmTipMarkerRadius);
-      const auto true_goal = true_feature(*body, marker_W, sim::kNaoPersonMarkerRadius);
-      const double e_true = true_tip && true_goal ? (*true_tip - *true_goal).norm() : nan;
-      if (!view.tip && true_tip) hidden_prediction_errors.push_back((v_f - *true_tip).norm());
-      errors.push_back(e_true);
-      Eigen::VectorXd p_out = norm.normalise(body->joint_positions(arm));
-      Eigen::VectorXd v_pred = v_f;
-      bool any_move = false;
-      if (v_g) {
-        const auto decision = pas.select(*v_g, v_f, p_out);
-        p_out = decision.p_out;
-        v_pred = decision.v_f_predicted;
-        for (int d = 0; d < dofs; ++d) {
-          const int w = decision.winners[static_cast<std::size_t>(d)];
-          any_move = any_move || (w >= 0 && exploration.dof[static_cast<std::size_t>(w)] == d);
-        }
-      }
-      predicted.push_back(v_pred);
-      moved.push_back(any_move);
-      series.add_row({t, static_cast<double>(trial), e_true,
-                      v_g && view.tip ? (*v_g - *view.tip).norm() : nan, view.tip ? 1.0 : 0.0,
-                      view.goal_seen ? 1.0 : 0.0, v_g ? (*v_g)[0] : nan, v_g ? (*v_g)[1] : nan,
-                      v_g ? (*v_g)[2] : nan, view.tip ? (*view.tip)[0] : nan,
-                      view.tip ? (*view.tip)[1] : nan, view.tip ? (*view.tip)[2] : nan, v_pred[0],
-                      v_pred[1], v_pred[2], true_tip ? (*true_tip)[0] : nan,
-                      true_tip ? (*true_tip)[1] : nan, true_tip ? (*true_tip)[2] : nan});
-      if (!view.tip) v_f = v_pred;  // eq. (9)-(10): the prediction stands in until seen again
-      body->command_positions(arm, norm.joints(p_out)
-                                       .cwiseMax(body->joint_group(arm).lower)
-                                       .cwiseMin(body->joint_group(arm).upper));
-      body->advance(kDt);
-      progress.update(step,
-                      fmt::format("trial {}/{} error {:.3f}", trial + 1, targets.size(), e_true));
-    }
-    if (static_cast<int>(errors.size()) < steps_per_trial) break;  // stopped mid-trial
-    // Final error: the mean over the trial's last 0.25 s (five PAS cycles).
-    double final_error = 0.0;
-    int n = 0;
-    for (std::size_t i = errors.size() - 5; i < errors.size(); ++i) {
-      if (std::isfinite(errors[i])) {
-        final_error += errors[i];
-        ++n;
-      }
-    }
-    final_error = n ? final_error / n : nan;
-    if (std::isfinite(start_error)) initial_errors.push_back(start_error);
-    const bool success = std::isfinite(final_error) && final_error <= success_error;
-    successes += success ? 1 : 0;
-    hidden_steps_total += hidden;
-    if (std::isfinite(final_error)) final_errors.push_back(final_error);
-    const Eigen::Vector3d& p = targets[trial];
-    trial_table.add_row({static_cast<double>(trial), p.x(), p.y(), p.z(),
-                         (p - body->site_position(names::kTopCameraSite)).norm(), start_error,
-                         final_error, success ? 1.0 : 0.0,
-                         static_cast<double>(hidden) / steps_per_trial});
-  }
-  const bool complete = !ctx.stop_requested && !targets.empty();
+  // Without a single place there was nothing to reach: the protocol could not run its part 2.
+  const bool complete = !ctx.stop_requested && !out.targets.empty();
   progress.finish(complete ? "done" : "stopped");
-  const int finished_trials = static_cast<int>(trial_table.rows().size());
-
-  // How far ahead the PAS's tip prediction is best: its predicted tip after a move, against the
-  // tip seen 1..8 cycles (50..400 ms) later; lag 0 is the tip seen when the move was chosen.
-  constexpr int kMaxLag = 8;
-  const nao_world::PredictionLags lags =
-      nao_world::prediction_lags(predicted, moved, seen_tip, kMaxLag);
-  const int best_lag = lags.best_lag;
-  nlohmann::json by_lag = nlohmann::json::array();
-  for (const auto& e : lags.error)
-    by_lag.push_back(e ? nlohmann::json(*e) : nlohmann::json(nullptr));
-
-  nlohmann::json out = clock.summary_header("pas-arm", c.get_int("seed"), complete, body->time());
-  out.update(summary);
-  out["reach_targets_found"] = targets.size();
-  out["person_marker_ever_seen"] = goal_ever_seen;
-  out["reach_trials"] = finished_trials;
-  out["reach_successes"] = successes;
-  out["reach_success_rate"] =
-      finished_trials ? nlohmann::json(static_cast<double>(successes) / finished_trials) : nullptr;
-  out["reach_final_visual_error"] = nao_world::median_or_null(final_errors);
-  out["reach_initial_visual_error"] = nao_world::median_or_null(initial_errors);
-  out["tip_hidden_fraction"] = finished_trials
-                                   ? nlohmann::json(static_cast<double>(hidden_steps_total) /
-                                                    (finished_trials * steps_per_trial))
-                                   : nullptr;
-  out["tip_prediction_horizon_ms"] =
-      best_lag > 0 ? nlohmann::json(std::lround(best_lag * kDt * 1000.0)) : nullptr;
-  out["tip_prediction_error"] =
-      best_lag > 0 ? nlohmann::json(*lags.error[static_cast<std::size_t>(best_lag)]) : nullptr;
-  out["tip_prediction_error_by_lag"] = by_lag;
-  out["tip_prediction_error_hidden"] = nao_world::mean_or_null(hidden_prediction_errors);
-  ctx.folder.write_json("summary.json", out);
-  ctx.folder.write_text("series.csv", series.to_csv());
-  ctx.folder.write_text("reach_trials.csv", trial_table.to_csv());
-
-  report::Report r("Ontogeny: PAS arm control (paper 002)");
-  r.add_paragraph(fmt::format(
-      "Seed {}. {} exploration samples in {} sequences ({} arm DOF); SMP loss {:.2g}. {} of {} "
-      "reaches ended within a normalised visual error of {:.2f}.",
-      c.get_int("seed"), exploration.samples, exploration.sequences.size(), dofs,
-      pas.training().loss_per_epoch.back(), successes, finished_trials, success_error));
-  const auto t = series.column("t");
-  r.begin_row();
-  r.add_line_chart(
-      "Fig. 4 (left): goal (blue marker) and arm tip (green), image x", {.label = "time, s"},
-      {.label = "normalised x", .min = 0.0, .max = 1.0},
-      {{.label = "goal x", .x = t, .y = series.column("goal_x"), .color = "#0055cc"},
-       {.label = "arm tip x (seen)", .x = t, .y = series.column("tip_x"), .color = "#009e3a"}},
-      "The goal is the robot's last clean sighting of the marker.");
-  r.add_line_chart(
-      "Fig. 4 (left): image y", {.label = "time, s"},
-      {.label = "normalised y", .min = 0.0, .max = 1.0},
-      {{.label = "goal y", .x = t, .y = series.column("goal_y"), .color = "#0055cc"},
-       {.label = "arm tip y (seen)", .x = t, .y = series.column("tip_y"), .color = "#009e3a"}});
-  r.add_line_chart(
-      "Fig. 4 (left): contour size (distance cue)", {.label = "time, s"},
-      {.label = "sqrt(area) / image height", .min = 0.0},
-      {{.label = "goal size", .x = t, .y = series.column("goal_size"), .color = "#0055cc"},
-       {.label = "arm tip size (seen)",
-        .x = t,
-        .y = series.column("tip_size"),
-        .color = "#009e3a"}});
-  r.end_row();
-  r.begin_row();
-  r.add_line_chart(
-      "Fig. 4 (right): arm tip x seen (green) and predicted (magenta)", {.label = "time, s"},
-      {.label = "normalised x", .min = 0.0, .max = 1.0},
-      {{.label = "seen", .x = t, .y = series.column("tip_x"), .color = "#009e3a"},
-       {.label = "PAS prediction", .x = t, .y = series.column("tip_pred_x"), .color = "#cc00cc"}},
-      "The prediction made at each step is drawn at the step it was made.");
-  r.add_line_chart(
-      "Reaching: true normalised visual error", {.label = "time, s"},
-      {.label = "error (x, y, size)", .min = 0.0, .max = 1.0},
-      {{.label = "true error", .x = t, .y = series.column("true_error")},
-       {.label = "success threshold",
-        .x = {t.empty() ? 0.0 : t.front(), t.empty() ? 0.0 : t.back()},
-        .y = {success_error, success_error},
-        .dashed = true}},
-      fmt::format("A new place every {:.0f} s. Paper: about 0.2 when reached.", trial_seconds));
-  std::vector<double> lag_ms, lag_values;
-  for (std::size_t lag = 0; lag < lags.error.size(); ++lag) {
-    if (!lags.error[lag]) continue;
-    lag_ms.push_back(static_cast<double>(lag) * kDt * 1000.0);
-    lag_values.push_back(*lags.error[lag]);
-  }
-  r.add_line_chart("Tip prediction against the tip seen later", {.label = "lag, ms"},
-                   {.label = "mean error", .min = 0.0},
-                   {{.label = "|predicted - seen|", .x = lag_ms, .y = lag_values}},
-                   "Paper: the best prediction was 150 ms ahead.");
-  r.end_row();
-  r.write(ctx.folder.file("report.html"));
   return complete;
 }
 

@@ -12,11 +12,11 @@
 //  3. Measures: per-trial final visual error and success (error <= reaching.success_error), and
 //     how far ahead the PAS's tip prediction is best (tip_prediction_horizon_ms).
 
-#include "experiments/legacy_experiment.h"
+#include "experiments/experiment.h"
 
 namespace ontogeny::experiments {
 
-class PasArmExperiment final : public LegacyExperiment {
+class PasArmExperiment final : public Experiment {
  public:
   std::string name() const override { return "pas-arm"; }
   std::string description() const override {
@@ -25,7 +25,8 @@ class PasArmExperiment final : public LegacyExperiment {
   }
   core::ConfigSchema schema() const override;
   void validate(const core::Config& config) const override;
-  bool run(const LegacyRunContext& ctx) override;
+  std::unique_ptr<Results> make_results(const core::Config& config) const override;
+  bool run(const RunContext& ctx, Results& results) const override;
 };
 
 }  // namespace ontogeny::experiments

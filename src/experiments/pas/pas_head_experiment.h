@@ -9,11 +9,11 @@
 //     while hidden, the TRFP's prediction stands in for the cup.
 //  4. Evading: the alteration parameter a_s flips to +1 and the PAS keeps the cup away.
 
-#include "experiments/legacy_experiment.h"
+#include "experiments/experiment.h"
 
 namespace ontogeny::experiments {
 
-class PasHeadExperiment final : public LegacyExperiment {
+class PasHeadExperiment final : public Experiment {
  public:
   std::string name() const override { return "pas-head"; }
   std::string description() const override {
@@ -22,7 +22,8 @@ class PasHeadExperiment final : public LegacyExperiment {
   }
   core::ConfigSchema schema() const override;
   void validate(const core::Config& config) const override;
-  bool run(const LegacyRunContext& ctx) override;
+  std::unique_ptr<Results> make_results(const core::Config& config) const override;
+  bool run(const RunContext& ctx, Results& results) const override;
 };
 
 }  // namespace ontogeny::experiments

@@ -4,6 +4,9 @@
 
 #include <cmath>
 
+#include "core/stats.h"
+#include "experiments/experiment.h"
+
 namespace ontogeny::experiments::nao_world {
 namespace {
 
@@ -40,11 +43,12 @@ TEST(NaoWorld, AStripCutThroughTheMarkerLeavesItsSizeButNotItsWholeness) {
 }
 
 TEST(NaoWorld, MedianAndMeanOfNothingAreNull) {
-  EXPECT_TRUE(median_or_null({}).is_null());
-  EXPECT_TRUE(mean_or_null({}).is_null());
-  EXPECT_DOUBLE_EQ(median_or_null({3.0, 1.0, 2.0}).get<double>(), 2.0);
-  EXPECT_DOUBLE_EQ(median_or_null({4.0, 1.0, 3.0, 2.0}).get<double>(), 2.5);
-  EXPECT_DOUBLE_EQ(mean_or_null({1.0, 2.0, 6.0}).get<double>(), 3.0);
+  // The summaries' statistics: core::stats, written by number_or_null.
+  EXPECT_TRUE(number_or_null(core::median({})).is_null());
+  EXPECT_TRUE(number_or_null(core::mean({})).is_null());
+  EXPECT_DOUBLE_EQ(number_or_null(core::median({3.0, 1.0, 2.0})).get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(number_or_null(core::median({4.0, 1.0, 3.0, 2.0})).get<double>(), 2.5);
+  EXPECT_DOUBLE_EQ(number_or_null(core::mean({1.0, 2.0, 6.0})).get<double>(), 3.0);
 }
 
 }  // namespace
