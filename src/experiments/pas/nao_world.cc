@@ -34,13 +34,12 @@ learning::mtrnn::MtrnnConfig table_one_network(int io, int fast_context, int slo
 }
 
 SmpRecord smp_record(const learning::pas::ExplorationData& exploration,
-                     const learning::pas::PredictiveActionSelector& pas, double train_seconds) {
+                     const learning::pas::PredictiveActionSelector& pas) {
   SmpRecord r;
   r.samples = exploration.samples;
   r.sequences = static_cast<int>(exploration.sequences.size());
   r.feature_missing = exploration.feature_missing;
   r.feature_ever_seen = exploration.feature_ever_seen;
-  r.train_seconds = train_seconds;
   r.final_loss = pas.training().loss_per_epoch.back();
   r.recall_error = pas.recall_error();
   return r;
@@ -73,10 +72,6 @@ PredictionLags prediction_lags(const std::vector<Eigen::VectorXd>& predicted,
     }
   }
   return out;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace ontogeny::experiments::nao_world

@@ -4,7 +4,6 @@
 // keys are bound in pas_settings.h.)
 
 #include <Eigen/Core>
-#include <chrono>
 #include <optional>
 #include <vector>
 
@@ -45,12 +44,11 @@ struct SmpRecord {
   int sequences = 0;
   int feature_missing = 0;  // samples where the feature was not seen
   bool feature_ever_seen = false;
-  std::optional<double> train_seconds;  // wall-clock time the SMP's training took
   std::optional<double> final_loss;     // the last epoch's training loss
   std::optional<double> recall_error;   // the SMP's recall against the recorded sequences
 };
 SmpRecord smp_record(const learning::pas::ExplorationData& exploration,
-                     const learning::pas::PredictiveActionSelector& pas, double train_seconds);
+                     const learning::pas::PredictiveActionSelector& pas);
 
 // How far ahead a prediction holds: predicted[i] (made at step i) against seen[i + lag] for lag
 // 0..max_lag, over the steps where counted[i] and the later frame saw the feature. error[lag]
@@ -64,8 +62,5 @@ PredictionLags prediction_lags(const std::vector<Eigen::VectorXd>& predicted,
                                const std::vector<bool>& counted,
                                const std::vector<std::optional<Eigen::VectorXd>>& seen,
                                int max_lag);
-
-// Wall-clock seconds since `t0`.
-double seconds_since(std::chrono::steady_clock::time_point t0);
 
 }  // namespace ontogeny::experiments::nao_world

@@ -122,7 +122,6 @@ nlohmann::json PasArmResults::summary() const {
   j["arm_dofs"] = arm_dofs;
   j["exploration_feature_missing"] = smp.feature_missing;
   j["arm_tip_ever_seen"] = smp.feature_ever_seen;
-  j["mtrnn_train_seconds"] = number_or_null(smp.train_seconds);
   j["mtrnn_final_loss"] = number_or_null(smp.final_loss);
   j["smp_recall_error"] = number_or_null(smp.recall_error);
   summarise_reaches(*this, j);

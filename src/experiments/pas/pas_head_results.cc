@@ -30,7 +30,6 @@ nlohmann::json PasHeadResults::summary() const {
   j["exploration_samples"] = smp.samples;
   j["sequences"] = smp.sequences;
   j["exploration_feature_missing"] = smp.feature_missing;
-  j["mtrnn_train_seconds"] = number_or_null(smp.train_seconds);
   j["mtrnn_final_loss"] = number_or_null(smp.final_loss);
   j["smp_recall_error"] = number_or_null(smp.recall_error);
   j["trfp_trajectories"] = trfp_trajectories;

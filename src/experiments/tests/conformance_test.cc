@@ -8,6 +8,12 @@ ONTOGENY_EXPERIMENT_CONFORMANCE(HandeyeConformance, "handeye",
                                 {"handeye.arms=left", "handeye.movements=4",
                                  "handeye.test_every=2", "handeye.test_positions=2",
                                  "vm.babble_movements=30", "vm.refinements=5"});
+ONTOGENY_EXPERIMENT_CONFORMANCE(PasHeadConformance, "pas-head",
+                                {"exploration.steps=2", "smp.epochs=10", "trfp.trajectories=1",
+                                 "trfp.epochs=10", "tracking.seconds=2", "evading.seconds=1"});
+ONTOGENY_EXPERIMENT_CONFORMANCE(PasArmConformance, "pas-arm",
+                                {"exploration.steps=2", "smp.epochs=10", "reaching.trials=1",
+                                 "reaching.trial_seconds=1"});
 
 }  // namespace
 }  // namespace ontogeny::experiments
