@@ -44,8 +44,8 @@ struct SmpRecord {
   int sequences = 0;
   int feature_missing = 0;  // samples where the feature was not seen
   bool feature_ever_seen = false;
-  std::optional<double> final_loss;     // the last epoch's training loss
-  std::optional<double> recall_error;   // the SMP's recall against the recorded sequences
+  std::optional<double> final_loss;    // the last epoch's training loss
+  std::optional<double> recall_error;  // the SMP's recall against the recorded sequences
 };
 SmpRecord smp_record(const learning::pas::ExplorationData& exploration,
                      const learning::pas::PredictiveActionSelector& pas);

@@ -27,9 +27,7 @@ using pas::PasArmSettings;
 using pas::ReachStep;
 using pas::ReachTrial;
 
-core::ConfigSchema PasArmExperiment::schema() const {
-  return core::declare_keys<PasArmSettings>();
-}
+core::ConfigSchema PasArmExperiment::schema() const { return core::declare_keys<PasArmSettings>(); }
 
 void PasArmExperiment::validate(const core::Config& c) const {
   const PasArmSettings settings = core::read_keys<PasArmSettings>(c);
@@ -143,7 +141,6 @@ std::vector<Eigen::Vector3d> reach_targets(const sim::NaoPlatformParams& params,
   return targets;
 }
 
-
 // The person's script: the marker is at the first place from the start; then a move and a rest
 // per place, a trial's time in all.
 sim::ScriptedPerson person_script(const std::vector<Eigen::Vector3d>& targets,
@@ -181,7 +178,8 @@ class ReachingPhase {
  private:
   // One PAS cycle of `trial`, recorded in out.steps; returns its true error.
   double cycle(int trial);
-  // The true error of the resting tip against `place`; NaN if either is behind the camera.
+  // The true error of the tip where it is now against a marker at `place`; NaN if either is
+  // behind the camera.
   double error_to(const Eigen::Vector3d& place) const;
 
   sim::MujocoBody& body_;
@@ -214,8 +212,8 @@ bool ReachingPhase::reach(int trial, const StopRequest& stop, core::Progress& pr
   for (int k = 0; k < steps_per_trial && !stop; ++k, ++step_) {
     const double e_true = cycle(trial);
     errors.push_back(e_true);
-    progress.update(step_, fmt::format("trial {}/{} error {:.3f}", trial + 1, out_.targets.size(),
-                                       e_true));
+    progress.update(
+        step_, fmt::format("trial {}/{} error {:.3f}", trial + 1, out_.targets.size(), e_true));
   }
   if (static_cast<int>(errors.size()) < steps_per_trial) return false;  // stopped mid-trial
   // Final error: the mean over the trial's last 0.25 s (five PAS cycles).
@@ -228,8 +226,8 @@ bool ReachingPhase::reach(int trial, const StopRequest& stop, core::Progress& pr
     }
   }
   record.final_error = n ? final_error / n : std::nan("");
-  record.success = std::isfinite(record.final_error) &&
-                   record.final_error <= out_.settings.success_error;
+  record.success =
+      std::isfinite(record.final_error) && record.final_error <= out_.settings.success_error;
   for (std::size_t i = first_step; i < out_.steps.size(); ++i) {
     record.hidden_steps += out_.steps[i].tip ? 0 : 1;
   }
@@ -252,7 +250,8 @@ double ReachingPhase::cycle(int trial) {
   step.trial = trial;
   // Where the person holds the marker (scored against even when it is not shown).
   const Eigen::Vector3d marker_W = person_.position_at(step.t);
-  if (out_.settings.show_person_marker) body_.set_mocap_position(names::kPersonMarkerBody, marker_W);
+  if (out_.settings.show_person_marker)
+    body_.set_mocap_position(names::kPersonMarkerBody, marker_W);
   const MarkerView view = observe(body_);
   if (view.goal) v_g_ = view.goal;
   step.goal = v_g_;

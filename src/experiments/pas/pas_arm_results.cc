@@ -18,8 +18,7 @@ constexpr int kMaxLag = 8;
 core::SeriesTable series(const PasArmResults& r) {
   core::SeriesTable t({"t", "trial", "true_error", "observed_error", "tip_seen", "goal_seen",
                        "goal_x", "goal_y", "goal_size", "tip_x", "tip_y", "tip_size", "tip_pred_x",
-                       "tip_pred_y", "tip_pred_size", "true_tip_x", "true_tip_y",
-                       "true_tip_size"});
+                       "tip_pred_y", "tip_pred_size", "true_tip_x", "true_tip_y", "true_tip_size"});
   const double nan = std::nan("");
   auto at = [&](const auto& v, int i) { return v ? (*v)[i] : nan; };
   for (const ReachStep& s : r.steps) {
@@ -69,9 +68,9 @@ void summarise_reaches(const PasArmResults& r, nlohmann::json& j) {
   j["reach_final_visual_error"] = number_or_null(core::median(final_errors));
   j["reach_initial_visual_error"] = number_or_null(core::median(initial_errors));
   j["tip_hidden_fraction"] =
-      finished ? nlohmann::json(static_cast<double>(hidden_steps) /
-                                (finished * r.steps_per_trial()))
-               : nullptr;
+      finished
+          ? nlohmann::json(static_cast<double>(hidden_steps) / (finished * r.steps_per_trial()))
+          : nullptr;
 }
 
 // How far ahead the PAS's tip prediction is best, and how good it is while the tip is unseen.
@@ -168,16 +167,15 @@ void PasArmResults::draw_report(report::Report& r, const RunStatus& /*status*/) 
       {{.label = "seen", .x = t, .y = s.column("tip_x"), .color = "#009e3a"},
        {.label = "PAS prediction", .x = t, .y = s.column("tip_pred_x"), .color = "#cc00cc"}},
       "The prediction made at each step is drawn at the step it was made.");
-  r.add_line_chart(
-      "Reaching: true normalised visual error", {.label = "time, s"},
-      {.label = "error (x, y, size)", .min = 0.0, .max = 1.0},
-      {{.label = "true error", .x = t, .y = s.column("true_error")},
-       {.label = "success threshold",
-        .x = {t.empty() ? 0.0 : t.front(), t.empty() ? 0.0 : t.back()},
-        .y = {settings.success_error, settings.success_error},
-        .dashed = true}},
-      fmt::format("A new place every {:.0f} s. Paper: about 0.2 when reached.",
-                  settings.trial_seconds));
+  r.add_line_chart("Reaching: true normalised visual error", {.label = "time, s"},
+                   {.label = "error (x, y, size)", .min = 0.0, .max = 1.0},
+                   {{.label = "true error", .x = t, .y = s.column("true_error")},
+                    {.label = "success threshold",
+                     .x = {t.empty() ? 0.0 : t.front(), t.empty() ? 0.0 : t.back()},
+                     .y = {settings.success_error, settings.success_error},
+                     .dashed = true}},
+                   fmt::format("A new place every {:.0f} s. Paper: about 0.2 when reached.",
+                               settings.trial_seconds));
   const nao_world::PredictionLags lags = prediction_lags();
   std::vector<double> lag_ms, lag_values;
   for (std::size_t lag = 0; lag < lags.error.size(); ++lag) {

@@ -38,9 +38,9 @@ class PasHeadResults final : public Results {
   // 3 and 4. Tracking lasts tracking.seconds, or the person's script where that is shorter.
   double tracking_seconds;
   std::vector<TrackingStep> steps;
-  std::vector<double> residual_errors;  // true error, seen, once the cup rested settle_seconds
-  std::vector<double> occluded_errors;  // true error while the cup was behind the occluder
-  std::vector<double> reacquire_seconds;  // from the cup's reappearance to error < 0.05
+  std::vector<double> residual_errors;     // true error, seen, once the cup rested settle_seconds
+  std::vector<double> occluded_errors;     // true error while the cup was behind the occluder
+  std::vector<double> reacquire_seconds;   // from the cup's reappearance to error < 0.05
   double evading_min_distance = INFINITY;  // after the first second of evading; infinite: none
 
   nlohmann::json summary() const override;

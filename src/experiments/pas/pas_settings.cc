@@ -24,10 +24,10 @@ void PasHeadSettings::bind(core::Keys& k) {
       .integer("exploration.steps", exploration.steps, 2, 100,
                "samples per excursion after home (20 Hz)");
   bind_smp_training(k, smp);
-  k.integer("trfp.trajectories", trfp_trajectories, 1, 100,
-            "cup trajectories the TRFP learns from")
+  k.integer("trfp.trajectories", trfp_trajectories, 1, 100, "cup trajectories the TRFP learns from")
       .integer("trfp.epochs", trfp_epochs, 10, 100000, "TRFP training epochs")
-      .number("pas.kappa", pas.kappa, 0.5, 100.0, "prediction length factor (paper: 15 for the head)")
+      .number("pas.kappa", pas.kappa, 0.5, 100.0,
+              "prediction length factor (paper: 15 for the head)")
       .number("tracking.seconds", tracking_seconds, 2.0, 600.0, "length of the tracking phase, s")
       .number("evading.seconds", evading_seconds, 1.0, 600.0, "length of the evading phase, s")
       .number("tracking.lead_steps", lead.lead_steps, 0.0, 20.0,

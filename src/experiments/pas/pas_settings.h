@@ -43,12 +43,12 @@ struct PasArmSettings {
   learning::pas::ExplorationOptions exploration{.amplitude = 0.15, .steps = 10, .feature_dims = 3};
   learning::mtrnn::TrainingOptions smp{.epochs = 4000, .learning_rate = 0.02};
   learning::pas::PasOptions pas{.kappa = 8.0};
-  int trials = 12;               // places the person holds the marker at
-  double trial_seconds = 6.0;    // per place, the marker's move included
-  double move_seconds = 1.0;     // the person's move to the next place
-  double target_spread = 0.35;   // rad about home on each free joint
+  int trials = 12;              // places the person holds the marker at
+  double trial_seconds = 6.0;   // per place, the marker's move included
+  double move_seconds = 1.0;    // the person's move to the next place
+  double target_spread = 0.35;  // rad about home on each free joint
   double min_initial_error = 0.1;
-  bool rest_between = true;       // the arm goes back home before each reach
+  bool rest_between = true;        // the arm goes back home before each reach
   bool show_person_marker = true;  // world.person_marker
   double success_error = 0.2;
 
