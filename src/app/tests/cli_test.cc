@@ -303,7 +303,7 @@ TEST(Cli, PasArmIsDeterministic) {
   ASSERT_EQ(run("run pas-arm --out " + b.string() + args).exit_code, 0);
   nlohmann::json sa = read_json(a / "summary.json"), sb = read_json(b / "summary.json");
   for (auto* s : {&sa, &sb}) {
-    for (const char* wall : {"wall_seconds", "real_time_factor", "mtrnn_train_seconds"}) {
+    for (const char* wall : {"wall_seconds", "real_time_factor", "mtrnn_train_wall_seconds"}) {
       s->erase(wall);
     }
   }

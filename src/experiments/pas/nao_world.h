@@ -46,6 +46,7 @@ struct SmpRecord {
   bool feature_ever_seen = false;
   std::optional<double> final_loss;    // the last epoch's training loss
   std::optional<double> recall_error;  // the SMP's recall against the recorded sequences
+  double train_wall_seconds = 0.0;     // wall-clock time of the SMP's training (not reproducible)
 };
 SmpRecord smp_record(const learning::pas::ExplorationData& exploration,
                      const learning::pas::PredictiveActionSelector& pas);

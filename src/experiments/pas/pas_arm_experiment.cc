@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -305,8 +306,11 @@ bool PasArmExperiment::run(const RunContext& ctx, Results& results) const {
       *body, arm, home, [&] { return observe(*body).tip; }, settings.exploration);
   // Table I, SMP arm: N_IO = 3 + N, 15, 5; tau 7, 20, 20.
   const auto smp_cfg = nao_world::table_one_network(3 + out.arm_dofs, 15, 5);
+  const auto train_start = std::chrono::steady_clock::now();
   const PredictiveActionSelector pas(exploration, smp_cfg, settings.smp, rng, settings.pas);
   out.smp = nao_world::smp_record(exploration, pas);
+  out.smp.train_wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - train_start).count();
   body::move_joints(*body, arm, home);
 
   // 2. Reaching. The person's places, then one trial per place.

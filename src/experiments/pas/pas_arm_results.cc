@@ -122,6 +122,7 @@ nlohmann::json PasArmResults::summary() const {
   j["exploration_feature_missing"] = smp.feature_missing;
   j["arm_tip_ever_seen"] = smp.feature_ever_seen;
   j["mtrnn_final_loss"] = number_or_null(smp.final_loss);
+  j["mtrnn_train_wall_seconds"] = smp.train_wall_seconds;
   j["smp_recall_error"] = number_or_null(smp.recall_error);
   summarise_reaches(*this, j);
   summarise_predictions(*this, j);

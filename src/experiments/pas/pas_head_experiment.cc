@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -267,8 +268,11 @@ bool PasHeadExperiment::run(const RunContext& ctx, Results& results) const {
       *body, head, home, [&] { return observe_cup(*body); }, settings.exploration);
   // Table I, SMP head: N_IO = 2 + N, 5, 5; tau 7, 20, 20.
   const auto smp_cfg = nao_world::table_one_network(2 + body->joint_group(head).size(), 5, 5);
+  const auto train_start = std::chrono::steady_clock::now();
   PredictiveActionSelector pas(exploration, smp_cfg, settings.smp, rng, settings.pas);
   out.smp = nao_world::smp_record(exploration, pas);
+  out.smp.train_wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - train_start).count();
   body::move_joints(*body, head, home);
 
   // 2. The TRFP learns how the cup moves, from passes watched with the head at rest.

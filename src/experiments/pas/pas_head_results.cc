@@ -31,6 +31,7 @@ nlohmann::json PasHeadResults::summary() const {
   j["sequences"] = smp.sequences;
   j["exploration_feature_missing"] = smp.feature_missing;
   j["mtrnn_final_loss"] = number_or_null(smp.final_loss);
+  j["mtrnn_train_wall_seconds"] = smp.train_wall_seconds;
   j["smp_recall_error"] = number_or_null(smp.recall_error);
   j["trfp_trajectories"] = trfp_trajectories;
   j["trfp_final_loss"] = number_or_null(trfp_final_loss);

@@ -41,11 +41,17 @@ inline std::string read_file(const std::filesystem::path& file) {
   return ss.str();
 }
 
+// The summary less its wall-clock fields: real_time_factor and every key ending in wall_seconds.
 inline nlohmann::json summary_without_wall_clock(const std::filesystem::path& folder) {
   nlohmann::json j = nlohmann::json::parse(read_file(folder / "summary.json"));
-  j.erase("wall_seconds");
-  j.erase("real_time_factor");
-  return j;
+  nlohmann::json out;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    const bool wall = k == "real_time_factor" ||
+                      (k.size() >= 12 && k.compare(k.size() - 12, 12, "wall_seconds") == 0);
+    if (!wall) out[k] = it.value();
+  }
+  return out;
 }
 
 // A run with `sets` into `out`; `stop` decides when it stops or fails.
