@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "body/motion.h"
+#include "core/check.h"
 
 namespace ontogeny::learning::saccades {
 namespace {
@@ -43,43 +44,68 @@ core::FieldMap motor_map(std::string name, const Eigen::Vector2d& lower,
                               o.motor_radius_cells);
 }
 
+// `o`, which the caller must have validated (a bad option here is a bug).
+SaccadeOptions checked(SaccadeOptions o) {
+  const std::string problem = o.validate();
+  ONTOGENY_CHECK(problem.empty(), "SaccadeOptions: {}", problem);
+  return o;
+}
+
 }  // namespace
 
-void SaccadeOptions::validate() const {
-  auto need = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument("SaccadeOptions: " + what);
-  };
-  need(retina_width > 0 && retina_height > 0,
-       fmt::format("retina size must be positive, got {}x{}", retina_width, retina_height));
-  need(retina_rings >= 1 && retina_sectors >= 1,
-       fmt::format("retina_rings and retina_sectors must be >= 1, got {} and {}", retina_rings,
-                   retina_sectors));
-  need(retina_overlap > 0.0, fmt::format("retina_overlap must be > 0, got {}", retina_overlap));
-  need(merge_reach > 0.0, fmt::format("merge_reach must be > 0, got {}", merge_reach));
-  need(motor_fields >= 2, fmt::format("motor_fields must be >= 2, got {}", motor_fields));
-  need(motor_radius_cells > 0.0,
-       fmt::format("motor_radius_cells must be > 0, got {}", motor_radius_cells));
-  need(fovea_radius_px > 0.0, fmt::format("fovea_radius_px must be > 0, got {}", fovea_radius_px));
-  need(max_saccades >= 1, fmt::format("max_saccades must be >= 1, got {}", max_saccades));
-  need(babble_min_step > 0.0 && babble_max_step >= babble_min_step,
-       fmt::format("babbling steps need 0 < min <= max, got {} and {}", babble_min_step,
-                   babble_max_step));
-  need(neck_babble_share >= 0.0 && neck_babble_share <= 1.0,
-       fmt::format("neck_babble_share must be in [0, 1], got {}", neck_babble_share));
-  need(eye_range_margin >= 0.0 && neck_recentre_margin >= eye_range_margin,
-       fmt::format("need 0 <= eye_range_margin <= neck_recentre_margin, got {} and {}",
-                   eye_range_margin, neck_recentre_margin));
-  need(move_tolerance > 0.0 && move_timeout > 0.0, "move_tolerance and move_timeout must be > 0");
-  need(extrapolate_min_fields >= 0,
-       fmt::format("extrapolate_min_fields must be >= 0, got {}", extrapolate_min_fields));
-  need(extrapolate_scale_px > 0.0,
-       fmt::format("extrapolate_scale_px must be > 0, got {}", extrapolate_scale_px));
-  need(progress_window >= 1, fmt::format("progress_window must be >= 1, got {}", progress_window));
+std::string SaccadeOptions::validate() const {
+  if (!(retina_width > 0 && retina_height > 0)) {
+    return fmt::format("retina_width and retina_height must be positive, got {}x{}", retina_width,
+                       retina_height);
+  }
+  if (!(retina_rings >= 1 && retina_sectors >= 1)) {
+    return fmt::format("retina_rings and retina_sectors must be >= 1, got {} and {}", retina_rings,
+                       retina_sectors);
+  }
+  if (!(retina_overlap > 0.0)) {
+    return fmt::format("retina_overlap must be > 0, got {}", retina_overlap);
+  }
+  if (!(merge_reach > 0.0)) return fmt::format("merge_reach must be > 0, got {}", merge_reach);
+  if (!(motor_fields >= 2)) return fmt::format("motor_fields must be >= 2, got {}", motor_fields);
+  if (!(motor_radius_cells > 0.0)) {
+    return fmt::format("motor_radius_cells must be > 0, got {}", motor_radius_cells);
+  }
+  if (!(fovea_radius_px > 0.0)) {
+    return fmt::format("fovea_radius_px must be > 0, got {}", fovea_radius_px);
+  }
+  if (!(max_saccades >= 1)) return fmt::format("max_saccades must be >= 1, got {}", max_saccades);
+  if (!(babble_min_step > 0.0 && babble_max_step >= babble_min_step)) {
+    return fmt::format("babble_min_step and babble_max_step need 0 < min <= max, got {} and {}",
+                       babble_min_step, babble_max_step);
+  }
+  if (!(neck_babble_share >= 0.0 && neck_babble_share <= 1.0)) {
+    return fmt::format("neck_babble_share must be in [0, 1], got {}", neck_babble_share);
+  }
+  if (!(eye_range_margin >= 0.0 && neck_recentre_margin >= eye_range_margin)) {
+    return fmt::format(
+        "eye_range_margin and neck_recentre_margin need 0 <= eye_range_margin <= "
+        "neck_recentre_margin, got {} and {}",
+        eye_range_margin, neck_recentre_margin);
+  }
+  if (!(move_tolerance > 0.0 && move_timeout > 0.0)) {
+    return fmt::format("move_tolerance and move_timeout must be > 0, got {} and {}", move_tolerance,
+                       move_timeout);
+  }
+  if (!(extrapolate_min_fields >= 0)) {
+    return fmt::format("extrapolate_min_fields must be >= 0, got {}", extrapolate_min_fields);
+  }
+  if (!(extrapolate_scale_px > 0.0)) {
+    return fmt::format("extrapolate_scale_px must be > 0, got {}", extrapolate_scale_px);
+  }
+  if (!(progress_window >= 1)) {
+    return fmt::format("progress_window must be >= 1, got {}", progress_window);
+  }
+  return "";
 }
 
 SaccadeLearner::SaccadeLearner(body::Body& body, SaccadeOptions options)
     : body_(body),
-      options_((options.validate(), std::move(options))),
+      options_(checked(std::move(options))),
       fov_(options_.retina_width, options_.retina_height),
       retina_eye_(core::FieldMap::polar(
           "retina-eye", std::hypot(options_.retina_width / 2.0, options_.retina_height / 2.0),

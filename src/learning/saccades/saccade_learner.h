@@ -94,8 +94,9 @@ struct SaccadeOptions {
   double extrapolate_scale_px = 40.0;  // fields this far from the target weigh half as much
   int progress_window = 30;            // fixations in the rolling error of progress_measure()
 
-  // Throws std::invalid_argument naming the first bad option.
-  void validate() const;
+  // "" when the options can be used, else one sentence naming the first bad field, what is
+  // allowed and what was found.
+  std::string validate() const;
 };
 
 // One movement and what it did to the target.
@@ -134,8 +135,9 @@ struct SaccadeMeasures {
 
 class SaccadeLearner {
  public:
-  // Throws std::invalid_argument for bad options, or UnknownNameError / std::invalid_argument when
-  // the body lacks a named group or joint.
+  // `options` must be valid (validate() == ""; otherwise core::InternalError: callers that take
+  // options from user input check them first). Throws UnknownNameError / std::invalid_argument
+  // when the body lacks a named group or joint.
   SaccadeLearner(body::Body& body, SaccadeOptions options);
 
   // --- development ------------------------------------------------------------------------------

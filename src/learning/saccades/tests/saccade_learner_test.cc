@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <random>
 
+#include "core/check.h"
 #include "core/stage_controller.h"
 #include "learning/saccades/tests/fake_head.h"
 
@@ -207,9 +208,12 @@ TEST(SaccadeLearner, BadInputIsAClearError) {
   o = {};
   o.neck_group = "head";
   EXPECT_THAT(error_of(o), HasSubstr("no group head"));
+  // A bad option: validate() names it, and the learner refuses it (a caller's bug).
   o = {};
+  EXPECT_EQ(o.validate(), "");
   o.fovea_radius_px = 0;
-  EXPECT_THAT(error_of(o), HasSubstr("fovea_radius_px must be > 0, got 0"));
+  EXPECT_THAT(o.validate(), HasSubstr("fovea_radius_px must be > 0, got 0"));
+  EXPECT_THROW({ SaccadeLearner l(head, o); }, core::InternalError);
   SaccadeLearner learner(head, {});
   EXPECT_THROW(learner.set_field_of_view(400, 240), std::invalid_argument);
   EXPECT_THROW(learner.set_field_of_view(0, 10), std::invalid_argument);
