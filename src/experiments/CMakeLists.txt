@@ -15,6 +15,7 @@ ontogeny_library(ontogeny_experiments
     saccades/saccades_experiment.cc
     saccades/saccades_report.cc
     saccades/saccades_results.cc
+    saccades/saccades_settings.cc
     saccades/saccades_world.cc
     scaffolding/scaffolding_experiment.cc
     scaffolding/scaffolding_trial.cc

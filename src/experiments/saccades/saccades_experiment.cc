@@ -6,13 +6,12 @@
 #include <cmath>
 #include <numbers>
 #include <random>
-#include <sstream>
 
 #include "body/motion.h"
 #include "core/progress.h"
 #include "core/stage_controller.h"
-#include "experiments/saccades/saccades_report.h"
 #include "experiments/saccades/saccades_results.h"
+#include "experiments/saccades/saccades_settings.h"
 #include "experiments/saccades/saccades_world.h"
 #include "learning/saccades/saccade_learner.h"
 #include "perception/developing_vision.h"
@@ -25,185 +24,43 @@ using learning::saccades::Fixation;
 using learning::saccades::SaccadeLearner;
 using learning::saccades::SaccadeOptions;
 using saccades::SaccadesResults;
+using saccades::SaccadesSettings;
 using saccades::SaccadeTest;
 using saccades::SaccadeWorld;
 using saccades::StageResult;
 using saccades::StimulusKind;
 namespace names = sim::icub_names;
 
-namespace {
-
-std::vector<std::string> numbers_as_strings(const std::vector<double>& v) {
-  std::vector<std::string> out;
-  for (double x : v) out.push_back(fmt::format("{}", x));
-  return out;
-}
-
-std::vector<std::string> default_column(double perception::VisionStage::*column) {
-  std::vector<double> v;
-  const perception::VisionTable table = perception::VisionTable::infant();
-  for (const auto& s : table.stages()) v.push_back(s.*column);
-  return numbers_as_strings(v);
-}
-
-}  // namespace
-
 core::ConfigSchema SaccadesExperiment::schema() const {
-  const sim::IcubPlatformParams robot;
-  const SaccadeOptions learner;
-  const saccades::WorldOptions world;
-  core::ConfigSchema s = common_schema();
-  s.add_double("robot.camera_fovy", robot.camera_fovy, 20.0, 100.0,
-               "eye cameras' vertical field of view, degrees")
-      .add_int("robot.image_width", robot.image_width, 64, 1280, "eye camera width, pixels")
-      .add_int("robot.image_height", robot.image_height, 48, 960, "eye camera height, pixels")
-      .add_string("vision.scaling", "relative", {"relative", "physical"},
-                  "infant degrees on the camera: relative (stage 10 = whole image and the "
-                  "camera's acuity, as paper 000 Fig. 2) or physical (the camera's own degrees)")
-      .add_string_list("vision.field_deg", default_column(&perception::VisionStage::field_deg),
-                       "visual field per stage 1-10, degrees (10 numbers, never decreasing)")
-      .add_string_list("vision.acuity_cpd", default_column(&perception::VisionStage::acuity_cpd),
-                       "grating acuity per stage 1-10, cycles/degree (10 numbers, never "
-                       "decreasing)")
-      .add_int("lcas.first_stage", 1, 1, 10, "first vision stage of the schedule")
-      .add_int("lcas.last_stage", 10, 1, 10, "last vision stage of the schedule")
-      .add_int("lcas.neck_free_stage", 1, 1, 11,
-               "the neck is locked (eyes only) before this stage; 11: locked throughout")
-      .add_int("lcas.window", 100, 1, 100000,
-               "progress reports without progress that mean saturation (one per fixation)")
-      .add_double("lcas.threshold_px", 0.25, 0.0, 100.0,
-                  "least fall of the progress measure over the window that counts as progress, "
-                  "px")
-      .add_int("lcas.max_fixations", 300, 1, 1000000,
-               "fixations per stage before LCAS is forced to lift the constraint")
-      .add_int("saccades.progress_window", learner.progress_window, 1, 10000,
-               "fixations in the learner's rolling error (its progress measure)")
-      .add_double("saccades.fovea_radius_px", learner.fovea_radius_px, 0.5, 50.0,
-                  "fovea radius: a target this near the centre is fixated, 320x240 px")
-      .add_int("saccades.max_saccades", learner.max_saccades, 1, 50,
-               "movements before a fixation gives up")
-      .add_double("saccades.neck_babble_share", learner.neck_babble_share, 0.0, 1.0,
-                  "share of babbling movements made by the neck")
-      .add_string_list("stimuli.kinds", {"colour", "bright", "edge", "motion"},
-                       "stimuli the experimenter shows, in turn: colour, bright, edge, motion")
-      .add_double("stimuli.min_depth", world.min_depth, 0.2, 2.0, "nearest toy distance, m")
-      .add_double("stimuli.max_depth", world.max_depth, 0.2, 2.0, "farthest toy distance, m")
-      .add_double("stimuli.rim_margin_px", world.rim_margin_px, 0.0, 100.0,
-                  "toys are placed this far inside the field's rim, image px")
-      .add_double("stimuli.motion_step_m", world.motion_step_m, 0.001, 0.1,
-                  "the shaken toy's displacement between two frames, m")
-      .add_double("detectors.canny_low", 20.0, 1.0, 1000.0,
-                  "Canny hysteresis low threshold (edge shapes), 8-bit grey gradient")
-      .add_double("detectors.canny_high", 60.0, 1.0, 1000.0,
-                  "Canny hysteresis high threshold (edge shapes), 8-bit grey gradient")
-      .add_double("detectors.min_solidity", 0.6, 0.0, 1.0,
-                  "enclosed area / hull area an edge outline needs to count as a shape")
-      .add_int("detectors.edge_prune_px", 2, 0, 20,
-               "0: edge shapes are closed outlines; N: the regions edges enclose, opened by a "
-               "disc of radius N px (prunes lines touching a toy's outline)")
-      .add_int("detectors.edge_gap_px", 2, 0, 10,
-               "gaps in edge outlines closed by a square of 2N+1 px before shapes are traced")
-      .add_int("stimuli.look_around_every", 5, 1, 100000,
-               "every N fixations the robot looks elsewhere (a random posture)")
-      .add_int("test.stage_targets", 20, 0, 100000,
-               "held-out targets in the test at the end of each stage (learning frozen)")
-      .add_int("test.final_targets", 100, 1, 100000,
-               "held-out targets in the final test after the last stage (learning frozen)")
-      .add_double("camera.dropout_rate", world.dropout_rate, 0.0, 1.0,
-                  "chance per frame that the camera stops delivering frames for a while")
-      .add_int("camera.dropout_frames", world.dropout_frames, 1, 100000,
-               "frames a camera outage lasts")
-      .add_int("camera.retry_frames", world.retry_frames, 0, 1000,
-               "frames to wait for a frame before the target counts as not in view");
-  return s;
+  return core::declare_keys<SaccadesSettings>();
 }
-
-namespace {
-
-sim::IcubPlatformParams platform_params(const core::Config& c) {
-  sim::IcubPlatformParams p;
-  p.camera_fovy = c.get_double("robot.camera_fovy");
-  p.image_width = static_cast<int>(c.get_int("robot.image_width"));
-  p.image_height = static_cast<int>(c.get_int("robot.image_height"));
-  return p;
-}
-
-// The vision table of the config; throws core::ConfigError naming the key and the stage.
-perception::VisionTable vision_table(const core::Config& c) {
-  auto column = [&](const std::string& key) {
-    const std::vector<std::string>& items = c.get_string_list(key);
-    if (items.size() != static_cast<std::size_t>(perception::kVisionStageCount)) {
-      throw core::ConfigError(
-          fmt::format("config key '{}': expected {} numbers (stages 1-10), "
-                      "got {}",
-                      key, perception::kVisionStageCount, items.size()));
-    }
-    std::vector<double> v;
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      std::istringstream in(items[i]);
-      double x = 0.0;
-      if (!(in >> x) || !(in >> std::ws).eof()) {
-        throw core::ConfigError(fmt::format(
-            "config key '{}': stage {}: expected a number, got '{}'", key, i + 1, items[i]));
-      }
-      v.push_back(x);
-    }
-    return v;
-  };
-  const std::vector<double> field = column("vision.field_deg");
-  const std::vector<double> acuity = column("vision.acuity_cpd");
-  const perception::VisionTable infant = perception::VisionTable::infant();
-  std::vector<perception::VisionStage> stages = infant.stages();
-  for (std::size_t i = 0; i < stages.size(); ++i) {
-    stages[i].field_deg = field[i];
-    stages[i].acuity_cpd = acuity[i];
-  }
-  if (const std::string problem = perception::VisionTable::validate(stages); !problem.empty()) {
-    throw core::ConfigError("config keys 'vision.field_deg' / 'vision.acuity_cpd': " + problem);
-  }
-  return perception::VisionTable(stages);
-}
-
-std::vector<StimulusKind> stimulus_kinds(const core::Config& c) {
-  std::vector<StimulusKind> kinds;
-  for (const std::string& name : c.get_string_list("stimuli.kinds")) {
-    try {
-      kinds.push_back(saccades::stimulus_from_name(name));
-    } catch (const std::invalid_argument& e) {
-      throw core::ConfigError(std::string("config key 'stimuli.kinds': ") + e.what());
-    }
-  }
-  if (kinds.empty()) {
-    throw core::ConfigError(
-        "config key 'stimuli.kinds': expected at least one of colour, bright, edge, motion");
-  }
-  return kinds;
-}
-
-}  // namespace
 
 void SaccadesExperiment::validate(const core::Config& c) const {
-  if (const std::string problem = platform_params(c).validate(); !problem.empty()) {
-    throw core::ConfigError("robot." + problem);
-  }
-  vision_table(c);
-  stimulus_kinds(c);
-  if (c.get_int("lcas.first_stage") > c.get_int("lcas.last_stage")) {
+  const SaccadesSettings s = core::read_keys<SaccadesSettings>(c);
+  core::require_valid(s.robot, "robot.");
+  s.vision_table();
+  s.stimulus_kinds();
+  if (s.first_stage > s.last_stage) {
     throw core::ConfigError(fmt::format(
         "config keys 'lcas.first_stage' and 'lcas.last_stage': the first stage ({}) is after the "
         "last ({})",
-        c.get_int("lcas.first_stage"), c.get_int("lcas.last_stage")));
+        s.first_stage, s.last_stage));
   }
-  if (c.get_double("detectors.canny_low") > c.get_double("detectors.canny_high")) {
+  if (s.detectors.canny_low > s.detectors.canny_high) {
     throw core::ConfigError(fmt::format(
         "config keys 'detectors.canny_low' and 'detectors.canny_high': low ({}) is above high ({})",
-        c.get_double("detectors.canny_low"), c.get_double("detectors.canny_high")));
+        s.detectors.canny_low, s.detectors.canny_high));
   }
-  if (c.get_double("stimuli.min_depth") > c.get_double("stimuli.max_depth")) {
+  if (s.world.min_depth > s.world.max_depth) {
     throw core::ConfigError(fmt::format(
         "config keys 'stimuli.min_depth' and 'stimuli.max_depth': min ({}) is above max ({})",
-        c.get_double("stimuli.min_depth"), c.get_double("stimuli.max_depth")));
+        s.world.min_depth, s.world.max_depth));
   }
+  core::require_valid(s.learner, "saccades.");
+}
+
+std::unique_ptr<Results> SaccadesExperiment::make_results(const core::Config& c) const {
+  return std::make_unique<SaccadesResults>(core::read_keys<SaccadesSettings>(c));
 }
 
 namespace {
@@ -286,19 +143,23 @@ std::vector<saccades::MapField> motor_fields(const core::FieldMap& map) {
   return out;
 }
 
-// Everything one run needs, in one place.
-struct Run {
-  const core::Config& c;
-  const LegacyRunContext& ctx;
+// The protocol's parts, over one run's body, world, learner and LCAS schedule.
+struct Protocol {
+  const RunContext& ctx;
+  const SaccadesSettings& settings;
   sim::MujocoBody& body;
+  const perception::DevelopingVision& vision;
   SaccadeWorld& world;
   SaccadeLearner& learner;
+  core::StageController& lcas;
+  core::Progress& progress;
   SaccadesResults& results;
   std::vector<StimulusKind> kinds;
+  body::CameraIntrinsics camera;
   std::int64_t trial = 0;  // across the run, for the kinds' turn and LCAS steps
   bool neck_free = true;
 
-  StimulusKind next_kind() {
+  StimulusKind next_kind() const {
     return kinds[static_cast<std::size_t>(trial % static_cast<std::int64_t>(kinds.size()))];
   }
 
@@ -312,6 +173,113 @@ struct Run {
          static_cast<double>(m.retina_fields), static_cast<double>(m.eye_fields),
          static_cast<double>(m.neck_fields), static_cast<double>(m.links),
          learner.progress_ready() ? learner.progress_measure() : NAN, body.time()});
+  }
+
+  // Step 0, for the report: one scene with every toy, developed at every stage of the schedule.
+  void develop_scene(const std::vector<core::Constraints>& schedule) {
+    world.show_all_toys();
+    const body::ImageRGB scene = world.capture_raw();
+    for (const core::Constraints& s : schedule) {
+      results.developed_stage.push_back(s.vision_stage);
+      results.developed_png.push_back(
+          perception::encode_png(vision.apply(s.vision_stage, scene).image));
+    }
+    world.clear();
+  }
+
+  // The stage's constraints applied to the world and the learner, and its result begun.
+  StageResult& begin_stage(const core::Constraints& k) {
+    const perception::StageFilter& f = vision.filter(k.vision_stage);
+    world.set_stage(k.vision_stage);
+    const Eigen::Vector2d fov =
+        learner_field_of_view(f, camera.width, camera.height, learner.options());
+    learner.set_field_of_view(fov.x(), fov.y());
+    learner.set_locked_joints(k.locked_joints);
+    neck_free = !k.locked("neck_pitch") || !k.locked("neck_yaw");
+    learner.reset_measures();
+
+    StageResult st;
+    st.vision_stage = k.vision_stage;
+    const perception::VisionStage& row = vision.table().at(k.vision_stage);
+    st.age_weeks = row.age_weeks;
+    st.field_deg = row.field_deg;
+    st.acuity_cpd = row.acuity_cpd;
+    st.effective_field_deg = f.field_deg;
+    st.effective_acuity_cpd = f.acuity_cpd;
+    st.field_radius_px = f.field_radius_px;
+    st.blur_sigma_px = f.blur_sigma_px;
+    st.field_of_view_px = fov;
+    results.stages.push_back(st);
+    return results.stages.back();
+  }
+
+  // Step 1: learning fixations of stage `index` (1-based) until LCAS lifts its constraint, the
+  // last stage saturates, or the cap. Returns whether LCAS lifted it.
+  bool learn(int index, const core::Constraints& k, StageResult& out, std::mt19937_64& rng) {
+    const double field_radius_px = vision.filter(k.vision_stage).field_radius_px;
+    const int cap = settings.max_fixations;
+    for (int n = 0; n < cap && !ctx.stop_requested; ++n) {
+      if (n % settings.look_around_every == 0) look_around(body, neck_free, rng);
+      const StimulusKind kind = next_kind();
+      ++trial;
+      if (!world.present(kind, field_radius_px, rng)) {
+        ++out.presentations_failed;
+        continue;
+      }
+      const Fixation fx = learner.fixate(world.locator(), rng);
+      ++out.fixations;
+      if (fx.fixated) ++out.fixated;
+      add_row(0, k.vision_stage, n, kind, !fx.lost || fx.saccades > 0, fx.saccades, fx.fixated,
+              fx.fixated && fx.saccades <= 2, fx.first_error_px, NAN);
+      progress.update(
+          (index - 1) * cap + n,
+          fmt::format("stage {}: fixations {} fields {} error {:.1f}px", k.vision_stage,
+                      out.fixations, learner.retina_field_count(), learner.progress_measure()));
+      if (!learner.progress_ready()) continue;
+      const bool last_stage = index == lcas.stage_count();
+      if (lcas.report("saccades", learner.progress_measure(), body.time(), trial)) {
+        out.saturated = true;
+        return true;
+      }
+      if (last_stage && lcas.finished()) {
+        out.saturated = true;
+        return false;
+      }
+    }
+    return false;
+  }
+
+  // The learner's own measures and its retina map at the end of a stage's learning.
+  void end_learning(StageResult& out) {
+    world.clear();
+    const auto m = learner.measures();
+    out.learning_median_first_error_px = m.median_first_error_px;
+    out.learning_mean_saccades_to_fixate = m.mean_saccades_to_fixate;
+    out.retina_fields = m.retina_fields;
+    out.retina_fields_in_view = learner.retina_fields_in_view();
+    out.eye_fields = m.eye_fields;
+    out.neck_fields = m.neck_fields;
+    out.links = m.links;
+    out.retina_map = retina_fields(learner);
+  }
+
+  // Steps 1 and 2 for stage `index` (1-based): learning, then the stage's test with its
+  // constraints still in force; LCAS is forced on at the cap. False when stopped.
+  bool run_stage(int index, std::mt19937_64& rng, std::mt19937_64& test_rng) {
+    const core::Constraints k = lcas.constraints();
+    StageResult& out = begin_stage(k);
+    const bool lifted = learn(index, k, out, rng);
+    end_learning(out);
+    if (ctx.stop_requested) return false;
+    out.test = test(1, k.vision_stage, settings.stage_targets, test_rng);
+    if (ctx.stop_requested) return false;
+    out.complete = true;
+    if (index < lcas.stage_count() && !lifted) {
+      lcas.force_advance(fmt::format("cap: {} fixations at vision stage {} without saturation",
+                                     settings.max_fixations, k.vision_stage),
+                         body.time(), trial);
+    }
+    return true;
   }
 
   // The test with learning frozen: `targets` held-out targets from `rng`'s own stream.
@@ -360,188 +328,81 @@ struct Run {
   }
 };
 
+// Keeps in the results what LCAS and the camera counted, when the protocol ends and also when
+// a PhysicsError unwinds it: the stage transitions so far and the camera counters.
+class CountsKeeper {
+ public:
+  CountsKeeper(SaccadesResults& results, const core::StageController& lcas,
+               const SaccadeWorld& world)
+      : results_(results), lcas_(lcas), world_(world) {}
+  ~CountsKeeper() {
+    results_.transitions = lcas_.transitions();
+    results_.camera = world_.counters();
+  }
+  CountsKeeper(const CountsKeeper&) = delete;
+  CountsKeeper& operator=(const CountsKeeper&) = delete;
+
+ private:
+  SaccadesResults& results_;
+  const core::StageController& lcas_;
+  const SaccadeWorld& world_;
+};
+
+// The schedule: the paper's ten stages from first to last, the neck locked before its stage.
+std::vector<core::Constraints> schedule_of(const SaccadesSettings& s) {
+  std::vector<core::Constraints> all = core::paper000_stages();
+  core::lock_until(all, kNeckJoints, s.neck_free_stage);
+  return {all.begin() + (s.first_stage - 1), all.begin() + s.last_stage};
+}
+
 }  // namespace
 
-bool SaccadesExperiment::run(const LegacyRunContext& ctx) {
-  const core::Config& c = ctx.config;
-  const RunClock clock;
-  require_plotting_library();  // fail before simulating, not after
-  ctx.folder.remove_stale({"summary.json", "series.csv", "report.html"});
-  const auto seed = static_cast<std::uint64_t>(c.get_int("seed"));
+bool SaccadesExperiment::run(const RunContext& ctx, Results& results) const {
+  auto& out = results_as<SaccadesResults>(results);
+  const SaccadesSettings& settings = out.settings;
+  const auto seed = static_cast<std::uint64_t>(settings.seed);
   std::mt19937_64 rng(seed);
   std::mt19937_64 test_rng(seed ^ 0x7e57'5eed'0000'0000ULL);  // held-out targets: own stream
-  std::unique_ptr<sim::MujocoBody> body = sim::make_icub_platform(platform_params(c));
+  std::unique_ptr<sim::MujocoBody> body = sim::make_icub_platform(settings.robot);
+  const SimTimeKeeper time(out.sim_seconds, *body);
   const body::CameraIntrinsics camera = body->camera_intrinsics(names::kLeftCamera);
-  perception::DevelopingVisionOptions vision_options;
-  vision_options.scaling = c.get_string("vision.scaling") == "physical"
-                               ? perception::VisionScaling::kPhysical
-                               : perception::VisionScaling::kRelativeToMature;
-  const perception::DevelopingVision vision(vision_table(c), camera, vision_options);
-  saccades::WorldOptions world_options;
-  world_options.min_depth = c.get_double("stimuli.min_depth");
-  world_options.max_depth = c.get_double("stimuli.max_depth");
-  world_options.rim_margin_px = c.get_double("stimuli.rim_margin_px");
-  world_options.motion_step_m = c.get_double("stimuli.motion_step_m");
-  world_options.dropout_rate = c.get_double("camera.dropout_rate");
-  world_options.dropout_frames = static_cast<int>(c.get_int("camera.dropout_frames"));
-  world_options.retry_frames = static_cast<int>(c.get_int("camera.retry_frames"));
-  perception::FeatureOptions detector_options;
-  detector_options.canny_low = c.get_double("detectors.canny_low");
-  detector_options.canny_high = c.get_double("detectors.canny_high");
-  detector_options.min_solidity = c.get_double("detectors.min_solidity");
-  detector_options.edge_prune_px = static_cast<int>(c.get_int("detectors.edge_prune_px"));
-  detector_options.edge_gap_px = static_cast<int>(c.get_int("detectors.edge_gap_px"));
-  SaccadeWorld world(*body, vision, detector_options, world_options, seed ^ 0xd809'0000ULL);
-  SaccadeOptions learner_options;
-  learner_options.progress_window = static_cast<int>(c.get_int("saccades.progress_window"));
-  learner_options.fovea_radius_px = c.get_double("saccades.fovea_radius_px");
-  learner_options.max_saccades = static_cast<int>(c.get_int("saccades.max_saccades"));
-  learner_options.neck_babble_share = c.get_double("saccades.neck_babble_share");
-  SaccadeLearner learner(*body, learner_options);
-  SaccadesResults results;
-  Run run{c, ctx, *body, world, learner, results, stimulus_kinds(c)};
-
-  // The schedule: the paper's ten stages from first to last, the neck locked before its stage.
-  const int first = static_cast<int>(c.get_int("lcas.first_stage"));
-  const int last = static_cast<int>(c.get_int("lcas.last_stage"));
-  std::vector<core::Constraints> all = core::paper000_stages();
-  core::lock_until(all, kNeckJoints, static_cast<int>(c.get_int("lcas.neck_free_stage")));
-  std::vector<core::Constraints> schedule(all.begin() + (first - 1), all.begin() + last);
+  const perception::DevelopingVision vision(settings.vision_table(), camera,
+                                            settings.vision_options());
+  SaccadeWorld world(*body, vision, settings.detectors, settings.world, seed ^ 0xd809'0000ULL);
+  SaccadeLearner learner(*body, settings.learner);
+  const std::vector<core::Constraints> schedule = schedule_of(settings);
   core::StageController lcas(schedule);
-  core::SaturationOptions saturation;
-  saturation.window = static_cast<int>(c.get_int("lcas.window"));
-  saturation.threshold = c.get_double("lcas.threshold_px");
-  lcas.watch("saccades", saturation);
-  const int cap = static_cast<int>(c.get_int("lcas.max_fixations"));
-  const int look_every = static_cast<int>(c.get_int("stimuli.look_around_every"));
-  const int stage_targets = static_cast<int>(c.get_int("test.stage_targets"));
-  const int final_targets = static_cast<int>(c.get_int("test.final_targets"));
+  lcas.watch("saccades", settings.saturation);
   const int stage_count = lcas.stage_count();
-  core::Progress progress("saccades", stage_count * cap, ctx.show_progress);
+  core::Progress progress("saccades", stage_count * settings.max_fixations, ctx.show_progress);
+  const CountsKeeper counts(out, lcas, world);
+  Protocol protocol{ctx,     settings, *body,    vision, world,
+                    learner, lcas,     progress, out,    settings.stimulus_kinds(),
+                    camera};
 
-  auto write_outputs = [&] {
-    results.camera = world.counters();
-    results.sim_seconds = body->time();
-    ctx.folder.write_json("summary.json", saccades::summarise(results, c, clock));
-    ctx.folder.write_text("series.csv", results.series.to_csv());
-    saccades::write_report(ctx.folder.file("report.html"), results, c);
-  };
-
-  try {
-    sim::hang_icub_arms(*body);  // out of the toys' way (the hands are edged shapes too)
-    learner.rest();
-    // The report's developed images: one scene, every stage of the schedule.
-    world.show_all_toys();
-    const body::ImageRGB scene = world.capture_raw();
-    for (const core::Constraints& s : schedule) {
-      results.developed_stage.push_back(s.vision_stage);
-      results.developed_png.push_back(
-          perception::encode_png(vision.apply(s.vision_stage, scene).image));
-    }
-    world.clear();
-
-    for (int index = 1; index <= stage_count && !ctx.stop_requested; ++index) {
-      // Apply the stage's constraints.
-      const core::Constraints& k = lcas.constraints();
-      const perception::StageFilter& f = vision.filter(k.vision_stage);
-      world.set_stage(k.vision_stage);
-      const Eigen::Vector2d fov =
-          learner_field_of_view(f, camera.width, camera.height, learner.options());
-      learner.set_field_of_view(fov.x(), fov.y());
-      learner.set_locked_joints(k.locked_joints);
-      run.neck_free = !k.locked("neck_pitch") || !k.locked("neck_yaw");
-      learner.reset_measures();
-
-      StageResult st;
-      st.vision_stage = k.vision_stage;
-      const perception::VisionStage& row = vision.table().at(k.vision_stage);
-      st.age_weeks = row.age_weeks;
-      st.field_deg = row.field_deg;
-      st.acuity_cpd = row.acuity_cpd;
-      st.effective_field_deg = f.field_deg;
-      st.effective_acuity_cpd = f.acuity_cpd;
-      st.field_radius_px = f.field_radius_px;
-      st.blur_sigma_px = f.blur_sigma_px;
-      st.field_of_view_px = fov;
-      results.stages.push_back(st);
-      StageResult& out = results.stages.back();
-
-      // Learning: fixations until LCAS lifts the constraint, or the cap.
-      bool lifted = false;
-      for (int n = 0; n < cap && !ctx.stop_requested; ++n) {
-        if (n % look_every == 0) look_around(*body, run.neck_free, rng);
-        const StimulusKind kind = run.next_kind();
-        ++run.trial;
-        if (!world.present(kind, f.field_radius_px, rng)) {
-          ++out.presentations_failed;
-          continue;
-        }
-        const Fixation fx = learner.fixate(world.locator(), rng);
-        ++out.fixations;
-        if (fx.fixated) ++out.fixated;
-        run.add_row(0, k.vision_stage, n, kind, !fx.lost || fx.saccades > 0, fx.saccades,
-                    fx.fixated, fx.fixated && fx.saccades <= 2, fx.first_error_px, NAN);
-        progress.update(
-            (index - 1) * cap + n,
-            fmt::format("stage {}: fixations {} fields {} error {:.1f}px", k.vision_stage,
-                        out.fixations, learner.retina_field_count(), learner.progress_measure()));
-        if (!learner.progress_ready()) continue;
-        const bool last_stage = index == stage_count;
-        if (lcas.report("saccades", learner.progress_measure(), body->time(), run.trial)) {
-          lifted = true;
-          out.saturated = true;
-          break;
-        }
-        if (last_stage && lcas.finished()) {
-          out.saturated = true;
-          break;
-        }
-      }
-      world.clear();
-      const auto m = learner.measures();
-      out.learning_median_first_error_px = m.median_first_error_px;
-      out.learning_mean_saccades_to_fixate = m.mean_saccades_to_fixate;
-      out.retina_fields = m.retina_fields;
-      out.retina_fields_in_view = learner.retina_fields_in_view();
-      out.eye_fields = m.eye_fields;
-      out.neck_fields = m.neck_fields;
-      out.links = m.links;
-      out.retina_map = retina_fields(learner);
-      if (ctx.stop_requested) break;
-      // The stage's test, with its constraints still in force.
-      out.test = run.test(1, k.vision_stage, stage_targets, test_rng);
-      if (ctx.stop_requested) break;
-      out.complete = true;
-      if (index < stage_count && !lifted) {
-        lcas.force_advance(fmt::format("cap: {} fixations at vision stage {} without saturation",
-                                       cap, k.vision_stage),
-                           body->time(), run.trial);
-      }
-    }
-    results.transitions = lcas.transitions();
-    for (const core::StageTransition& t : results.transitions) {
-      results.transition_forced.push_back(t.learner.empty());
-    }
-    results.lcas_finished = lcas.finished();
-
-    // The final test, at the last stage.
-    if (!ctx.stop_requested && !results.stages.empty() && results.stages.back().complete) {
-      results.final_test = run.test(2, results.stages.back().vision_stage, final_targets, test_rng);
-      results.final_test_run = !ctx.stop_requested;
-    }
-    results.eye_motor_map = motor_fields(learner.eye_motor_map());
-    results.neck_motor_map = motor_fields(learner.neck_motor_map());
-    results.complete = !ctx.stop_requested;
-    progress.finish(results.complete ? "done" : "stopped");
-  } catch (const body::PhysicsError& e) {
-    results.complete = false;
-    results.error = e.what();
-    results.transitions = lcas.transitions();
-    write_outputs();
-    throw;
+  sim::hang_icub_arms(*body);  // out of the toys' way (the hands are edged shapes too)
+  learner.rest();
+  protocol.develop_scene(schedule);
+  for (int index = 1; index <= stage_count && !ctx.stop_requested; ++index) {
+    if (!protocol.run_stage(index, rng, test_rng)) break;
   }
-  write_outputs();
-  return results.complete;
+  out.transitions = lcas.transitions();
+  for (const core::StageTransition& t : out.transitions) {
+    out.transition_forced.push_back(t.learner.empty());
+  }
+  out.lcas_finished = lcas.finished();
+
+  // Step 3: the final test, at the last stage.
+  if (!ctx.stop_requested && !out.stages.empty() && out.stages.back().complete) {
+    out.final_test =
+        protocol.test(2, out.stages.back().vision_stage, settings.final_targets, test_rng);
+    out.final_test_run = !ctx.stop_requested;
+  }
+  out.eye_motor_map = motor_fields(learner.eye_motor_map());
+  out.neck_motor_map = motor_fields(learner.neck_motor_map());
+  const bool finished = !ctx.stop_requested;
+  progress.finish(finished ? "done" : "stopped");
+  return finished;
 }
 
 }  // namespace ontogeny::experiments

@@ -19,13 +19,14 @@
 //     projection of the toy), then a full fixation from the same posture.
 //  3. After the last stage, the final test (test.final_targets targets) the same way:
 //     fixation_success_rate_final is the share of targets fixated within two saccades.
-//  4. summary.json, series.csv (one row per fixation and test trial) and report.html.
+//  4. summary.json, series.csv (one row per fixation and test trial) and report.html, drawn by
+//     SaccadesResults (saccades_results.h); the keys are SaccadesSettings (saccades_settings.h).
 
-#include "experiments/legacy_experiment.h"
+#include "experiments/experiment.h"
 
 namespace ontogeny::experiments {
 
-class SaccadesExperiment final : public LegacyExperiment {
+class SaccadesExperiment final : public Experiment {
  public:
   std::string name() const override { return "saccades"; }
   std::string description() const override {
@@ -34,7 +35,8 @@ class SaccadesExperiment final : public LegacyExperiment {
   }
   core::ConfigSchema schema() const override;
   void validate(const core::Config& config) const override;
-  bool run(const LegacyRunContext& ctx) override;
+  std::unique_ptr<Results> make_results(const core::Config& config) const override;
+  bool run(const RunContext& ctx, Results& results) const override;
 };
 
 }  // namespace ontogeny::experiments

@@ -1,11 +1,13 @@
-#include "experiments/saccades/saccades_report.h"
-
+// report.html of the `saccades` experiment: our counterparts of paper 000's Fig. 2 and its
+// saccade measures per stage.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "experiments/saccades/saccades_results.h"
 #include "report/report.h"
 
 namespace ontogeny::experiments::saccades {
@@ -14,18 +16,6 @@ namespace {
 using report::Axis;
 using report::Circle;
 using report::Series;
-
-nlohmann::json number_or_null(std::optional<double> v) {
-  if (!v || !std::isfinite(*v)) return nullptr;
-  return *v;
-}
-
-template <typename F>
-nlohmann::json per_stage(const SaccadesResults& r, F value) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const StageResult& s : r.stages) a.push_back(value(s));
-  return a;
-}
 
 std::string fmt_opt(std::optional<double> v, const char* spec = "{:.2f}") {
   return v && std::isfinite(*v) ? fmt::format(fmt::runtime(spec), *v) : "n/a";
@@ -75,117 +65,25 @@ void motor_map(report::Report& rep, const std::string& title, const std::vector<
                     "rad); each is linked from the retina field the target was in.");
 }
 
-}  // namespace
-
-nlohmann::json summarise(const SaccadesResults& r, const core::Config& c, const RunClock& clock) {
-  nlohmann::json j = clock.summary_header("saccades", c.get_int("seed"), r.complete, r.sim_seconds);
-  if (!r.error.empty()) j["error"] = r.error;
-  j["vision_scaling"] = c.get_string("vision.scaling");
-  j["stages"] = per_stage(r, [](const StageResult& s) { return s.vision_stage; });
-  j["stages_completed"] = per_stage(r, [](const StageResult& s) { return s.complete; });
-  j["fields_per_stage"] = per_stage(r, [](const StageResult& s) { return s.retina_fields; });
-  j["retina_fields_in_view_per_stage"] =
-      per_stage(r, [](const StageResult& s) { return s.retina_fields_in_view; });
-  j["eye_fields_per_stage"] = per_stage(r, [](const StageResult& s) { return s.eye_fields; });
-  j["neck_fields_per_stage"] = per_stage(r, [](const StageResult& s) { return s.neck_fields; });
-  j["links_per_stage"] = per_stage(r, [](const StageResult& s) { return s.links; });
-  j["saccade_error_px_per_stage"] =
-      per_stage(r, [](const StageResult& s) { return number_or_null(s.test.median_error_px()); });
-  j["saccades_to_fixate_per_stage"] = per_stage(
-      r, [](const StageResult& s) { return number_or_null(s.test.mean_saccades_to_fixate()); });
-  j["fixation_success_rate_per_stage"] = per_stage(
-      r, [](const StageResult& s) { return number_or_null(s.test.success_rate_within_two()); });
-  j["fixation_success_rate_of_presented_per_stage"] = per_stage(
-      r, [](const StageResult& s) { return number_or_null(s.test.success_rate_of_presented()); });
-  j["detection_rate_per_stage"] =
-      per_stage(r, [](const StageResult& s) { return number_or_null(s.test.detection_rate()); });
-  j["stage_test_targets_per_stage"] =
-      per_stage(r, [](const StageResult& s) { return s.test.presented; });
-  j["learning_fixations_per_stage"] =
-      per_stage(r, [](const StageResult& s) { return s.fixations; });
-  j["learning_error_px_per_stage"] =
-      per_stage(r, [](const StageResult& s) { return s.learning_median_first_error_px; });
-  j["learning_saccades_to_fixate_per_stage"] =
-      per_stage(r, [](const StageResult& s) { return s.learning_mean_saccades_to_fixate; });
-  j["stage_saturated"] = per_stage(r, [](const StageResult& s) { return s.saturated; });
-  j["field_deg_per_stage"] = per_stage(r, [](const StageResult& s) { return s.field_deg; });
-  j["acuity_cpd_per_stage"] = per_stage(r, [](const StageResult& s) { return s.acuity_cpd; });
-  j["effective_field_deg_per_stage"] =
-      per_stage(r, [](const StageResult& s) { return s.effective_field_deg; });
-  j["effective_acuity_cpd_per_stage"] =
-      per_stage(r, [](const StageResult& s) { return s.effective_acuity_cpd; });
-  j["field_radius_px_per_stage"] = per_stage(
-      r, [](const StageResult& s) { return number_or_null(s.field_radius_px); });  // inf: null
-  j["blur_sigma_px_per_stage"] = per_stage(r, [](const StageResult& s) { return s.blur_sigma_px; });
-  int failed = 0;
-  for (const StageResult& s : r.stages) failed += s.presentations_failed;
-  j["presentations_failed"] = failed;
-
-  const SaccadeTest& f = r.final_test;
-  j["final_test_run"] = r.final_test_run;
-  j["final_test_stage"] =
-      r.stages.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.stages.back().vision_stage);
-  j["final_test_targets"] = f.planned;
-  j["final_test_presented"] = f.presented;
-  j["final_test_seen"] = f.seen;
-  j["learning_frozen_in_tests"] = true;
-  j["fixation_success_rate_final"] = number_or_null(f.success_rate_within_two());
-  j["fixation_success_rate_final_of_presented"] = number_or_null(f.success_rate_of_presented());
-  j["detection_rate_final"] = number_or_null(f.detection_rate());
-  j["saccade_error_px_final"] = number_or_null(f.median_error_px());
-  j["saccades_to_fixate_final"] = number_or_null(f.mean_saccades_to_fixate());
-  j["fixated_final"] = f.fixated;
-
-  nlohmann::json transitions = nlohmann::json::array();
-  for (std::size_t i = 0; i < r.transitions.size(); ++i) {
-    const core::StageTransition& t = r.transitions[i];
-    const auto vision = [&](int index) {
-      return index >= 1 && index <= static_cast<int>(r.stages.size())
-                 ? nlohmann::json(r.stages[static_cast<std::size_t>(index - 1)].vision_stage)
-                 : nlohmann::json(nullptr);
-    };
-    transitions.push_back({{"from_index", t.from},
-                           {"to_index", t.to},
-                           {"from_vision_stage", vision(t.from)},
-                           {"to_vision_stage", vision(t.to)},
-                           {"sim_time", t.time},
-                           {"step", t.step},
-                           {"learner", t.learner},
-                           {"measure_px", t.measure},
-                           {"lifted", t.lifted},
-                           {"reason", t.reason},
-                           {"forced", i < r.transition_forced.size() && r.transition_forced[i]}});
-  }
-  j["stage_transitions"] = transitions;
-  j["lcas_finished"] = r.lcas_finished;
-
-  j["camera_frames"] = r.camera.frames;
-  j["camera_frames_dropped"] = r.camera.frames_dropped;
-  j["camera_outages"] = r.camera.outages;
-  j["camera_looks_without_frame"] = r.camera.gave_up;
-  j["looks"] = r.camera.looks;
-  j["looks_seen"] = r.camera.looks_seen;
-  return j;
-}
-
-void write_report(const std::filesystem::path& file, const SaccadesResults& r,
-                  const core::Config& c) {
-  report::Report rep("Ontogeny: learned saccades across developing vision (paper 000)");
+// The opening lines: what ran and the final test's headline numbers.
+void overview(report::Report& rep, const SaccadesResults& r, const RunStatus& status) {
   const SaccadeTest& f = r.final_test;
   rep.add_paragraph(fmt::format(
       "Seed {}{}. {} stages run, {} transitions ({} forced by the per-stage cap). Final test at "
       "stage {} with learning frozen: {} of {} held-out targets the detectors saw fixated within "
       "two saccades ({}); {} targets placed; median error after one saccade {} px (320x240). "
       "Camera: {} frames, {} dropped.",
-      c.get_int("seed"), r.complete ? "" : " (stopped early: partial results)", r.stages.size(),
+      r.settings.seed, status.complete ? "" : " (stopped early: partial results)", r.stages.size(),
       r.transitions.size(),
       std::count(r.transition_forced.begin(), r.transition_forced.end(), true),
       r.stages.empty() ? 0 : r.stages.back().vision_stage, f.fixated_within_two, f.seen,
       fmt_opt(f.success_rate_within_two()), f.presented, fmt_opt(f.median_error_px(), "{:.1f}"),
       r.camera.frames, r.camera.frames_dropped));
-  if (!r.error.empty()) rep.add_paragraph("The simulation failed: " + r.error);
+  if (!status.error.empty()) rep.add_paragraph("The simulation failed: " + status.error);
+}
 
-  // Fig. 2: the developed images, and the table behind them.
+// Fig. 2: the developed images, and the table behind them.
+void developing_vision(report::Report& rep, const SaccadesResults& r) {
   rep.add_heading("Developing vision (paper 000 Fig. 2)");
   rep.begin_row();
   for (std::size_t i = 0; i < r.developed_png.size(); ++i) {
@@ -217,7 +115,7 @@ void write_report(const std::filesystem::path& file, const SaccadesResults& r,
                       {.label = "on the camera", .x = x, .y = eff_field}},
                      fmt::format("Scaling: {}. The literature's values are in "
                                  "perception/developing_vision.cc.",
-                                 c.get_string("vision.scaling")));
+                                 r.settings.vision_scaling));
   rep.add_line_chart("Acuity per stage", {.label = "stage"},
                      {.label = "cycles per degree", .min = 0.0},
                      {{.label = "infant (table)", .x = x, .y = acuity, .dashed = true},
@@ -225,8 +123,11 @@ void write_report(const std::filesystem::path& file, const SaccadesResults& r,
                      "Detail finer than this is blurred away (Gaussian, 10% contrast left at the "
                      "limit).");
   rep.end_row();
+}
 
-  // Saccades per stage.
+// The tests at the end of each stage, with learning frozen.
+void saccades_per_stage(report::Report& rep, const SaccadesResults& r) {
+  const std::vector<double> x = stage_axis(r);
   rep.add_heading("Saccades per stage (tests with learning frozen, held-out targets)");
   rep.begin_row();
   rep.add_line_chart(
@@ -257,6 +158,10 @@ void write_report(const std::filesystem::path& file, const SaccadesResults& r,
                                                     return s.test.mean_saccades_to_fixate();
                                                   })}});
   rep.end_row();
+}
+
+// The maps' growth per stage and the progress measure LCAS watched.
+void growth(report::Report& rep, const SaccadesResults& r) {
   std::vector<std::string> stage_names;
   std::vector<double> retina, eye, neck, links;
   for (const StageResult& s : r.stages) {
@@ -275,24 +180,24 @@ void write_report(const std::filesystem::path& file, const SaccadesResults& r,
                      {.label = "links", .y = links}},
                     "At the end of each stage. Paper: \"the learned body maps grow in "
                     "population\" with the progressive improvements to vision.");
-  {
-    std::vector<double> t, measure;
-    const auto phase = r.series.column("phase");
-    const auto pm = r.series.column("progress_measure");
-    for (std::size_t i = 0; i < phase.size(); ++i) {
-      if (phase[i] != 0.0) continue;
-      t.push_back(static_cast<double>(t.size()));
-      measure.push_back(pm[i]);
-    }
-    rep.add_line_chart("LCAS progress measure", {.label = "learning fixation"},
-                       {.label = "rolling median error after one movement, px", .min = 0.0},
-                       {{.label = "progress measure", .x = t, .y = measure}},
-                       "What the learner reports to LCAS after each fixation (its own, detector "
-                       "measured error); a stage ends when it stops falling.");
+  std::vector<double> t, measure;
+  const auto phase = r.series.column("phase");
+  const auto pm = r.series.column("progress_measure");
+  for (std::size_t i = 0; i < phase.size(); ++i) {
+    if (phase[i] != 0.0) continue;
+    t.push_back(static_cast<double>(t.size()));
+    measure.push_back(pm[i]);
   }
+  rep.add_line_chart("LCAS progress measure", {.label = "learning fixation"},
+                     {.label = "rolling median error after one movement, px", .min = 0.0},
+                     {{.label = "progress measure", .x = t, .y = measure}},
+                     "What the learner reports to LCAS after each fixation (its own, detector "
+                     "measured error); a stage ends when it stops falling.");
   rep.end_row();
+}
 
-  // The maps.
+// The retina map at the first, middle and last stage, and the motor maps.
+void maps(report::Report& rep, const SaccadesResults& r) {
   rep.add_heading("The maps");
   rep.begin_row();
   if (!r.stages.empty()) {
@@ -305,8 +210,10 @@ void write_report(const std::filesystem::path& file, const SaccadesResults& r,
   motor_map(rep, "Eye motor map", r.eye_motor_map, "delta version, rad", "delta tilt, rad");
   motor_map(rep, "Neck motor map", r.neck_motor_map, "delta pitch, rad", "delta yaw, rad");
   rep.end_row();
+}
 
-  // LCAS.
+// LCAS: the transitions, and how each stage ended.
+void stage_tables(report::Report& rep, const SaccadesResults& r) {
   rep.add_heading("Stage transitions (LCAS)");
   std::vector<std::vector<std::string>> rows;
   for (std::size_t i = 0; i < r.transitions.size(); ++i) {
@@ -326,7 +233,21 @@ void write_report(const std::filesystem::path& file, const SaccadesResults& r,
   rep.add_table({"stage", "learning fixations", "ended by", "retina fields",
                  "error after one saccade, px", "fixated within 2", "saccades to fixate"},
                 stage_rows);
-  rep.write(file);
+}
+
+}  // namespace
+
+std::string SaccadesResults::report_title() const {
+  return "Ontogeny: learned saccades across developing vision (paper 000)";
+}
+
+void SaccadesResults::draw_report(report::Report& rep, const RunStatus& status) const {
+  overview(rep, *this, status);
+  developing_vision(rep, *this);
+  saccades_per_stage(rep, *this);
+  growth(rep, *this);
+  maps(rep, *this);
+  stage_tables(rep, *this);
 }
 
 }  // namespace ontogeny::experiments::saccades

@@ -1,6 +1,6 @@
 #pragma once
-// What the `saccades` experiment measured: per vision stage and in the final test. Plain data,
-// written to summary.json, series.csv and report.html by the experiment and its report.
+// What the `saccades` experiment measured: per vision stage and in the final test, kept for
+// summary.json, series.csv and report.html (drawn in saccades_report.cc).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -11,6 +11,8 @@
 
 #include "core/run_folder.h"
 #include "core/stage_controller.h"
+#include "experiments/experiment.h"
+#include "experiments/saccades/saccades_settings.h"
 #include "experiments/saccades/saccades_world.h"
 
 namespace ontogeny::experiments::saccades {
@@ -71,9 +73,11 @@ struct StageResult {
   std::vector<MapField> retina_map;  // learned retina fields at the end of the stage
 };
 
-struct SaccadesResults {
-  bool complete = false;
-  std::string error;  // a physics failure's message
+class SaccadesResults final : public Results {
+ public:
+  explicit SaccadesResults(SaccadesSettings s) : settings(std::move(s)) {}
+
+  SaccadesSettings settings;
   std::vector<StageResult> stages;
   SaccadeTest final_test;
   bool final_test_run = false;
@@ -85,13 +89,19 @@ struct SaccadesResults {
   std::vector<int> developed_stage;
   std::vector<MapField> eye_motor_map, neck_motor_map;  // activated fields, rad
   WorldCounters camera;
-  double sim_seconds = 0.0;
   core::SeriesTable series{{"phase", "stage", "trial", "stimulus", "seen", "saccades", "fixated",
                             "within_two", "first_error_px", "true_error_px", "retina_fields",
                             "eye_fields", "neck_fields", "links", "progress_measure", "sim_time"}};
-};
 
-// Median of `v`; nullopt for an empty one.
-std::optional<double> median(std::vector<double> v);
+  // The flat summary: per-stage arrays (one entry per stage run, in schedule order; `stages`
+  // names their vision stages), the final test, the stage transitions and the camera counters.
+  nlohmann::json summary() const override;
+  // series.csv: one row per fixation and test trial.
+  std::vector<TableFile> tables() const override;
+  std::string report_title() const override;
+  // Developed images per stage side by side, the Fig. 2 counterpart (field and acuity per
+  // stage), error, fixation and fields per stage, the retina and motor maps, the transitions.
+  void draw_report(report::Report& report, const RunStatus& status) const override;
+};
 
 }  // namespace ontogeny::experiments::saccades
