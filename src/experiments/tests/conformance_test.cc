@@ -9,5 +9,13 @@ ONTOGENY_EXPERIMENT_CONFORMANCE(HandeyeConformance, "handeye",
                                  "handeye.test_every=2", "handeye.test_positions=2",
                                  "vm.babble_movements=30", "vm.refinements=5"});
 
+// Two stages (9 and 10) of a few fixations each: one stage transition, two stage tests and the
+// final test.
+ONTOGENY_EXPERIMENT_CONFORMANCE(SaccadesConformance, "saccades",
+                                {"lcas.first_stage=9", "lcas.last_stage=10",
+                                 "lcas.max_fixations=6", "lcas.window=2",
+                                 "saccades.progress_window=2", "test.stage_targets=2",
+                                 "test.final_targets=2"});
+
 }  // namespace
 }  // namespace ontogeny::experiments
