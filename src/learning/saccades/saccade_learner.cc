@@ -11,6 +11,7 @@
 
 #include "body/motion.h"
 #include "core/check.h"
+#include "core/stats.h"
 
 namespace ontogeny::learning::saccades {
 namespace {
@@ -26,14 +27,6 @@ int joint_index(const body::JointGroupInfo& group, const std::string& joint) {
   }
   throw std::invalid_argument(fmt::format(
       "SaccadeLearner: group '{}' has no joint '{}' (it has: {})", group.name, joint, names));
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  if (v.size() % 2 == 1) return *mid;
-  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
 }
 
 // A grid over relative movements: +-(joint span) per dimension.
@@ -539,7 +532,7 @@ SaccadeMeasures SaccadeLearner::measures() const {
   m.fixated_within_two = within_two_;
   m.mean_saccades_to_fixate =
       fixated_ > 0 ? static_cast<double>(saccades_to_fixate_) / fixated_ : 0.0;
-  m.median_first_error_px = median(first_errors_);
+  m.median_first_error_px = core::median(first_errors_).value_or(0.0);
   return m;
 }
 
@@ -553,6 +546,8 @@ bool SaccadeLearner::progress_ready() const {
   return recent_errors_.size() >= static_cast<std::size_t>(options_.progress_window);
 }
 
-double SaccadeLearner::progress_measure() const { return median(recent_errors_); }
+double SaccadeLearner::progress_measure() const {
+  return core::median(recent_errors_).value_or(0.0);
+}
 
 }  // namespace ontogeny::learning::saccades
