@@ -15,5 +15,13 @@ ONTOGENY_EXPERIMENT_CONFORMANCE(PasArmConformance, "pas-arm",
                                 {"exploration.steps=2", "smp.epochs=10", "reaching.trials=1",
                                  "reaching.trial_seconds=1"});
 
+// Two stages (9 and 10) of a few fixations each: one stage transition, two stage tests and the
+// final test.
+ONTOGENY_EXPERIMENT_CONFORMANCE(SaccadesConformance, "saccades",
+                                {"lcas.first_stage=9", "lcas.last_stage=10",
+                                 "lcas.max_fixations=6", "lcas.window=2",
+                                 "saccades.progress_window=2", "test.stage_targets=2",
+                                 "test.final_targets=2"});
+
 }  // namespace
 }  // namespace ontogeny::experiments
