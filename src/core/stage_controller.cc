@@ -4,7 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+
+#include "core/check.h"
 
 namespace ontogeny::core {
 namespace {
@@ -50,10 +51,8 @@ std::vector<Constraints> paper000_stages() {
 void lock_until(std::vector<Constraints>& stages, const std::vector<std::string>& joints,
                 int first_free_stage) {
   const int n = static_cast<int>(stages.size());
-  if (first_free_stage < 1 || first_free_stage > n + 1) {
-    throw std::invalid_argument(fmt::format("lock_until: first free stage must be in 1..{}, got {}",
-                                            n + 1, first_free_stage));
-  }
+  ONTOGENY_CHECK(first_free_stage >= 1 && first_free_stage <= n + 1,
+                 "lock_until: first free stage must be in 1..{}, got {}", n + 1, first_free_stage);
   for (int k = 0; k < first_free_stage - 1; ++k) {
     auto& locked = stages[static_cast<std::size_t>(k)].locked_joints;
     for (const std::string& j : joints) {
@@ -65,62 +64,46 @@ void lock_until(std::vector<Constraints>& stages, const std::vector<std::string>
 StageController::StageController(std::vector<Constraints> stages,
                                  std::vector<ArmMovementMix> arm_timeline)
     : stages_(std::move(stages)), arm_timeline_(std::move(arm_timeline)) {
-  if (stages_.empty()) throw std::invalid_argument("StageController: the schedule has no stages");
-  if (arm_timeline_.empty()) {
-    throw std::invalid_argument("StageController: the arm-movement timeline has no rows");
-  }
+  ONTOGENY_CHECK(!stages_.empty(), "StageController: the schedule has no stages");
+  ONTOGENY_CHECK(!arm_timeline_.empty(), "StageController: the arm-movement timeline has no rows");
   const int rows = static_cast<int>(arm_timeline_.size());
   for (std::size_t i = 0; i < stages_.size(); ++i) {
     const Constraints& c = stages_[i];
     const std::size_t stage = i + 1;
-    if (c.vision_stage < 1 || c.vision_stage > kVisionStages) {
-      throw std::invalid_argument(
-          fmt::format("StageController: stage {} has vision stage {}, expected 1..{}", stage,
-                      c.vision_stage, kVisionStages));
-    }
-    if (c.arm_stage < 1 || c.arm_stage > rows) {
-      throw std::invalid_argument(fmt::format(
-          "StageController: stage {} has arm row {}, expected 1..{}", stage, c.arm_stage, rows));
-    }
+    ONTOGENY_CHECK(c.vision_stage >= 1 && c.vision_stage <= kVisionStages,
+                   "StageController: stage {} has vision stage {}, expected 1..{}", stage,
+                   c.vision_stage, kVisionStages);
+    ONTOGENY_CHECK(c.arm_stage >= 1 && c.arm_stage <= rows,
+                   "StageController: stage {} has arm row {}, expected 1..{}", stage, c.arm_stage,
+                   rows);
     if (i == 0) continue;
     // LCAS lifts constraints; it never imposes one again.
     const Constraints& p = stages_[i - 1];
-    if (c.vision_stage < p.vision_stage) {
-      throw std::invalid_argument(fmt::format(
-          "StageController: stage {} lowers the vision stage from {} to {}; a constraint once "
-          "lifted stays lifted",
-          stage, p.vision_stage, c.vision_stage));
-    }
-    if (c.arm_stage < p.arm_stage) {
-      throw std::invalid_argument(
-          fmt::format("StageController: stage {} lowers the arm row from {} to {}", stage,
-                      p.arm_stage, c.arm_stage));
-    }
+    ONTOGENY_CHECK(c.vision_stage >= p.vision_stage,
+                   "StageController: stage {} lowers the vision stage from {} to {}; a constraint "
+                   "once lifted stays lifted",
+                   stage, p.vision_stage, c.vision_stage);
+    ONTOGENY_CHECK(c.arm_stage >= p.arm_stage,
+                   "StageController: stage {} lowers the arm row from {} to {}", stage, p.arm_stage,
+                   c.arm_stage);
     for (const std::string& j : c.locked_joints) {
-      if (!p.locked(j)) {
-        throw std::invalid_argument(fmt::format(
-            "StageController: stage {} locks joint '{}', which stage {} left free", stage, j, i));
-      }
+      ONTOGENY_CHECK(p.locked(j),
+                     "StageController: stage {} locks joint '{}', which stage {} left free", stage,
+                     j, i);
     }
   }
 }
 
 void StageController::watch(const std::string& learner, const SaturationOptions& options) {
-  if (learner.empty()) throw std::invalid_argument("StageController::watch: empty learner name");
-  if (watched_.count(learner) != 0) {
-    throw std::invalid_argument("StageController::watch: learner '" + learner +
-                                "' is already watched");
-  }
-  if (options.window <= 0) {
-    throw std::invalid_argument(
-        fmt::format("StageController::watch('{}'): window must be > 0 reports, got {}", learner,
-                    options.window));
-  }
-  if (!std::isfinite(options.threshold) || options.threshold < 0.0) {
-    throw std::invalid_argument(
-        fmt::format("StageController::watch('{}'): threshold must be a finite number >= 0, got {}",
-                    learner, options.threshold));
-  }
+  ONTOGENY_CHECK(!learner.empty(), "StageController::watch: empty learner name");
+  ONTOGENY_CHECK(watched_.count(learner) == 0,
+                 "StageController::watch: learner '{}' is already watched", learner);
+  ONTOGENY_CHECK(options.window > 0,
+                 "StageController::watch('{}'): window must be > 0 reports, got {}", learner,
+                 options.window);
+  ONTOGENY_CHECK(std::isfinite(options.threshold) && options.threshold >= 0.0,
+                 "StageController::watch('{}'): threshold must be a finite number >= 0, got {}",
+                 learner, options.threshold);
   Watched w;
   w.state.name = learner;
   w.state.options = options;
@@ -128,17 +111,14 @@ void StageController::watch(const std::string& learner, const SaturationOptions&
 }
 
 void StageController::unwatch(const std::string& learner) {
-  if (watched_.erase(learner) == 0) {
-    throw std::invalid_argument("StageController::unwatch: unknown learner '" + learner + "'");
-  }
+  const bool erased = watched_.erase(learner) != 0;
+  ONTOGENY_CHECK(erased, "StageController::unwatch: unknown learner '{}'", learner);
 }
 
 const LearnerState& StageController::learner(const std::string& name) const {
   const auto it = watched_.find(name);
-  if (it == watched_.end()) {
-    throw std::invalid_argument("StageController: unknown learner '" + name +
-                                "' (watched: " + join(learners()) + ")");
-  }
+  ONTOGENY_CHECK(it != watched_.end(), "StageController: unknown learner '{}' (watched: {})", name,
+                 join(learners()));
   return it->second.state;
 }
 
@@ -161,14 +141,12 @@ const ArmMovementMix& StageController::arm_movement() const {
 bool StageController::report(const std::string& learner, double measure, double time,
                              std::int64_t step) {
   const auto it = watched_.find(learner);
-  if (it == watched_.end()) {
-    throw std::invalid_argument("StageController::report: unknown learner '" + learner +
-                                "' (watched: " + join(learners()) + ")");
-  }
-  if (!std::isfinite(measure)) {
-    throw std::invalid_argument(fmt::format(
-        "StageController::report('{}'): the measure must be finite, got {}", learner, measure));
-  }
+  ONTOGENY_CHECK(it != watched_.end(),
+                 "StageController::report: unknown learner '{}' (watched: {})", learner,
+                 join(learners()));
+  ONTOGENY_CHECK(std::isfinite(measure),
+                 "StageController::report('{}'): the measure must be finite, got {}", learner,
+                 measure);
   Watched& w = it->second;
   LearnerState& s = w.state;
   const SaturationOptions& o = s.options;

@@ -55,7 +55,7 @@ struct Constraints {
 // joints for the first stages with lock_until().
 std::vector<Constraints> paper000_stages();
 // Locks `joints` in every stage before `first_free_stage` (1-based); they are released at that
-// stage. Throws std::invalid_argument if first_free_stage is outside 1..stages.size() + 1.
+// stage. first_free_stage outside 1..stages.size() + 1 is a failed check (core::InternalError).
 void lock_until(std::vector<Constraints>& stages, const std::vector<std::string>& joints,
                 int first_free_stage);
 
@@ -90,23 +90,24 @@ struct StageTransition {
 
 class StageController {
  public:
-  // `stages` is the schedule (stage 1 first). `arm_timeline` bounds the arm rows. Throws
-  // std::invalid_argument on an empty schedule, a vision stage outside 1-10, an arm row outside
-  // the timeline, or a stage that adds a constraint (a lower vision stage or arm row, or a joint
-  // locked that the previous stage left free).
+  // `stages` is the schedule (stage 1 first). `arm_timeline` bounds the arm rows. A failed check
+  // (core::InternalError; the caller validates its config first): an empty schedule, a vision
+  // stage outside 1-10, an arm row outside the timeline, or a stage that adds a constraint (a lower
+  // vision stage or arm row, or a joint locked that the previous stage left free).
   explicit StageController(std::vector<Constraints> stages,
                            std::vector<ArmMovementMix> arm_timeline = paper000_arm_timeline());
 
-  // Watches a learner from now on. Throws std::invalid_argument for a duplicate or empty name,
-  // window <= 0, or a negative or non-finite threshold.
+  // Watches a learner from now on. A duplicate or empty name, window <= 0, or a negative or
+  // non-finite threshold is a failed check (core::InternalError).
   void watch(const std::string& learner, const SaturationOptions& options);
-  // Stops watching (an experiment whose learner is done for good). Unknown names throw.
+  // Stops watching (an experiment whose learner is done for good). An unknown name is a failed
+  // check.
   void unwatch(const std::string& learner);
 
   // A learner's progress measure at the reporter's time and step. Returns true if this report
   // lifted a constraint (a transition was logged). At the last stage nothing is lifted; finished()
-  // tells when everything there has saturated. Throws std::invalid_argument for an unknown
-  // learner or a non-finite measure.
+  // tells when everything there has saturated. An unknown learner or a non-finite measure is a
+  // failed check (core::InternalError).
   bool report(const std::string& learner, double measure, double time, std::int64_t step);
   // Lifts the next constraint without saturation (an experiment's time limit for a stage), logged
   // with `reason`. Returns false at the last stage.

@@ -7,6 +7,8 @@
 #include <functional>
 #include <random>
 
+#include "core/check.h"
+
 namespace ontogeny::core {
 namespace {
 
@@ -15,7 +17,7 @@ using ::testing::HasSubstr;
 std::string error_of(const std::function<void()>& f) {
   try {
     f();
-  } catch (const std::invalid_argument& e) {
+  } catch (const InternalError& e) {
     return e.what();
   }
   return "";
@@ -35,7 +37,7 @@ TEST(ArmTimeline, IsTableTwoOfPaper000) {
   EXPECT_EQ(stages[9].arm_stage, 7);  // "7+ (18+ weeks)"
 }
 
-TEST(StageController, BadConfigIsAClearError) {
+TEST(StageController, MisuseIsAFailedCheckThatSaysWhat) {
   EXPECT_THAT(error_of([] { StageController c({}); }), HasSubstr("no stages"));
   EXPECT_THAT(error_of([] {
                 StageController c({{0, {}, 1}});
