@@ -5,8 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <stdexcept>
 #include <string>
+
+#include "core/check.h"
 
 namespace ontogeny::core {
 
@@ -17,21 +18,15 @@ FieldMap FieldMap::grid(std::string name, const Eigen::VectorXd& lower,
                         const Eigen::VectorXd& upper, const std::vector<int>& counts,
                         double radius_cells) {
   const auto dims = static_cast<std::size_t>(lower.size());
-  if (dims == 0 || static_cast<std::size_t>(upper.size()) != dims || counts.size() != dims) {
-    throw std::invalid_argument("FieldMap::grid(" + name +
-                                "): lower, upper and counts need the "
-                                "same non-zero dimension");
-  }
-  if (!(radius_cells > 0.0)) {
-    throw std::invalid_argument("FieldMap::grid(" + name + "): radius must be > 0");
-  }
+  ONTOGENY_CHECK(
+      dims != 0 && static_cast<std::size_t>(upper.size()) == dims && counts.size() == dims,
+      "FieldMap::grid({}): lower, upper and counts need the same non-zero dimension", name);
+  ONTOGENY_CHECK(radius_cells > 0.0, "FieldMap::grid({}): radius must be > 0", name);
   Eigen::VectorXd unit(lower.size());
   for (std::size_t i = 0; i < dims; ++i) {
     const auto d = static_cast<Eigen::Index>(i);
-    if (counts[i] < 1 || !(upper[d] > lower[d])) {
-      throw std::invalid_argument("FieldMap::grid(" + name + "): dimension " + std::to_string(i) +
-                                  " needs count >= 1 and upper > lower");
-    }
+    ONTOGENY_CHECK(counts[i] >= 1 && upper[d] > lower[d],
+                   "FieldMap::grid({}): dimension {} needs count >= 1 and upper > lower", name, i);
     // Eq. 1-2: value in [lower, upper] maps to [0, count-1].
     unit[d] = counts[i] > 1 ? (upper[d] - lower[d]) / (counts[i] - 1) : (upper[d] - lower[d]);
   }
@@ -53,10 +48,9 @@ FieldMap FieldMap::grid(std::string name, const Eigen::VectorXd& lower,
 
 FieldMap FieldMap::polar(std::string name, double max_radius, int rings, int sectors,
                          double overlap) {
-  if (!(max_radius > 0.0) || rings < 1 || sectors < 1 || !(overlap > 0.0)) {
-    throw std::invalid_argument("FieldMap::polar(" + name +
-                                "): needs max_radius > 0, rings >= 1, sectors >= 1, overlap > 0");
-  }
+  ONTOGENY_CHECK(max_radius > 0.0 && rings >= 1 && sectors >= 1 && overlap > 0.0,
+                 "FieldMap::polar({}): needs max_radius > 0, rings >= 1, sectors >= 1, overlap > 0",
+                 name);
   FieldMap map(std::move(name), Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones());
   // Ring k sits at rho_k = R * ((k + 0.5) / rings)^2: quadratic growth toward the periphery.
   auto rho = [&](double k) { return max_radius * std::pow((k + 0.5) / rings, 2.0); };
@@ -99,11 +93,8 @@ void FieldMap::clear_learning() {
 }
 
 void FieldMap::check_dims(const Eigen::VectorXd& v, const char* what) const {
-  if (v.size() != lower_.size()) {
-    throw std::invalid_argument("FieldMap(" + name_ + "): " + what + " has dimension " +
-                                std::to_string(v.size()) + ", expected " +
-                                std::to_string(lower_.size()));
-  }
+  ONTOGENY_CHECK(v.size() == lower_.size(), "FieldMap({}): {} has dimension {}, expected {}", name_,
+                 what, v.size(), lower_.size());
 }
 
 Eigen::VectorXd FieldMap::to_map_units(const Eigen::VectorXd& raw) const {
@@ -189,17 +180,16 @@ int LinkSet::linked_source_count() const {
 }
 
 Eigen::VectorXd merge_motor(const std::vector<WeightedMotor>& values) {
-  if (values.empty()) throw std::invalid_argument("merge_motor: nothing to merge");
+  ONTOGENY_CHECK(!values.empty(), "merge_motor: nothing to merge");
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(values.front().motor.size());
   double total = 0.0;
   for (const WeightedMotor& v : values) {
-    if (v.motor.size() != sum.size()) {
-      throw std::invalid_argument("merge_motor: motor values of different dimensions");
-    }
+    ONTOGENY_CHECK(v.motor.size() == sum.size(),
+                   "merge_motor: motor values of different dimensions");
     sum += v.weight * v.motor;
     total += v.weight;
   }
-  if (!(total > 0.0)) throw std::invalid_argument("merge_motor: weights sum to zero");
+  ONTOGENY_CHECK(total > 0.0, "merge_motor: weights sum to zero");
   return sum / total;
 }
 
@@ -217,9 +207,8 @@ Eigen::VectorXd merge_motor_local_linear(const std::vector<PlacedMotor>& values,
   Eigen::MatrixXd Y(n, mean.size());
   for (Eigen::Index i = 0; i < n; ++i) {
     const PlacedMotor& v = values[static_cast<std::size_t>(i)];
-    if (v.position.size() != dim) {
-      throw std::invalid_argument("merge_motor_local_linear: position of the wrong dimension");
-    }
+    ONTOGENY_CHECK(v.position.size() == dim,
+                   "merge_motor_local_linear: position of the wrong dimension");
     const double s = std::sqrt(std::max(v.weight, 0.0));
     X(i, 0) = s;
     X.row(i).tail(dim) = s * (v.position - at).transpose();

@@ -119,7 +119,8 @@ class LinkSet {
 };
 
 // Paper 001 eq. (13): the motor value of several activated fields is their strength-weighted
-// mean. Throws std::invalid_argument if there is nothing to merge or the weights sum to zero.
+// mean. Nothing to merge, motor values of different sizes or weights that sum to zero are a failed
+// check (core::InternalError).
 struct WeightedMotor {
   double weight = 0.0;
   Eigen::VectorXd motor;

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include "core/check.h"
+
 namespace ontogeny::core {
 namespace {
 
@@ -83,7 +85,12 @@ TEST(FieldMapGrid, WorksInFourDimensions) {
   ASSERT_FALSE(act.empty());
   EXPECT_NEAR(act.front().strength, 1.0, 1e-9);
   EXPECT_NEAR((map.to_raw_units(map.field(act.front().field).centre) - p).norm(), 0.0, 1e-9);
-  EXPECT_THROW(map.covering(Eigen::Vector2d(0, 0)), std::invalid_argument);
+  try {
+    map.covering(Eigen::Vector2d(0, 0));
+    FAIL() << "expected an InternalError";
+  } catch (const InternalError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("FieldMap(arm): input has dimension 2, expected 4"));
+  }
 }
 
 TEST(FieldMapGrid, CentresInBoxSelectsExactlyTheInteriorCentres) {
@@ -171,8 +178,8 @@ TEST(MergeMotor, IsTheWeightedMean) {
   const Eigen::VectorXd scaled =
       merge_motor({{10.0, Eigen::Vector2d(0.0, 4.0)}, {30.0, Eigen::Vector2d(4.0, 0.0)}});
   EXPECT_NEAR((scaled - m).norm(), 0.0, kTight);
-  EXPECT_THROW(merge_motor({}), std::invalid_argument);
-  EXPECT_THROW(merge_motor({{0.0, Eigen::Vector2d(1, 2)}}), std::invalid_argument);
+  EXPECT_THROW(merge_motor({}), InternalError);
+  EXPECT_THROW(merge_motor({{0.0, Eigen::Vector2d(1, 2)}}), InternalError);
 }
 
 TEST(MergeMotor, LocalLinearIsExactForAffineMaps) {
