@@ -3,9 +3,12 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <system_error>
+
+#include "core/check.h"
 
 namespace ontogeny::core {
 
@@ -65,22 +68,19 @@ void RunFolder::write_json(const std::string& name, const nlohmann::json& value)
 SeriesTable::SeriesTable(std::vector<std::string> columns) : columns_(std::move(columns)) {}
 
 void SeriesTable::add_row(const std::vector<double>& values) {
-  if (values.size() != columns_.size()) {
-    throw std::invalid_argument(
-        fmt::format("SeriesTable: row has {} values, expected {}", values.size(), columns_.size()));
-  }
+  ONTOGENY_CHECK(values.size() == columns_.size(), "SeriesTable: row has {} values, expected {}",
+                 values.size(), columns_.size());
   rows_.push_back(values);
 }
 
 std::vector<double> SeriesTable::column(const std::string& name) const {
-  for (std::size_t c = 0; c < columns_.size(); ++c) {
-    if (columns_[c] != name) continue;
-    std::vector<double> out;
-    out.reserve(rows_.size());
-    for (const auto& r : rows_) out.push_back(r[c]);
-    return out;
-  }
-  throw std::invalid_argument("SeriesTable: no column " + name);
+  const auto it = std::find(columns_.begin(), columns_.end(), name);
+  ONTOGENY_CHECK(it != columns_.end(), "SeriesTable: no column {}", name);
+  const auto c = static_cast<std::size_t>(it - columns_.begin());
+  std::vector<double> out;
+  out.reserve(rows_.size());
+  for (const auto& r : rows_) out.push_back(r[c]);
+  return out;
 }
 
 std::string SeriesTable::to_csv() const {

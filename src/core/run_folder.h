@@ -42,10 +42,10 @@ void write_file_atomically(const std::filesystem::path& file, const std::string&
 class SeriesTable {
  public:
   explicit SeriesTable(std::vector<std::string> columns);
-  void add_row(const std::vector<double>& values);  // throws if the width differs
+  void add_row(const std::vector<double>& values);  // a failed check if the width differs
   const std::vector<std::string>& columns() const { return columns_; }
   const std::vector<std::vector<double>>& rows() const { return rows_; }
-  std::vector<double> column(const std::string& name) const;
+  std::vector<double> column(const std::string& name) const;  // a failed check if none
   std::string to_csv() const;
 
  private:

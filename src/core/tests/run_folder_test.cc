@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/check.h"
+
 namespace ontogeny::core {
 namespace {
 
@@ -43,7 +45,7 @@ TEST(SeriesTable, CsvReadsBackToTheSameNumbers) {
   SeriesTable t({"movement", "error"});
   t.add_row({1, 0.1});
   t.add_row({2, 1.0 / 3.0});
-  EXPECT_THROW(t.add_row({1}), std::invalid_argument);
+  EXPECT_THROW(t.add_row({1}), InternalError);
   std::stringstream csv(t.to_csv());
   std::string header, line;
   std::getline(csv, header);
@@ -52,6 +54,7 @@ TEST(SeriesTable, CsvReadsBackToTheSameNumbers) {
   std::getline(csv, line);
   EXPECT_EQ(std::stod(line.substr(line.find(',') + 1)), 1.0 / 3.0);  // shortest round-trip text
   EXPECT_EQ(t.column("error")[1], 1.0 / 3.0);
+  EXPECT_THROW(t.column("speed"), InternalError);
 }
 
 }  // namespace
