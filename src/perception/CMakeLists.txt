@@ -2,6 +2,6 @@
 ontogeny_library(ontogeny_perception
   SOURCES color_blobs.cc developing_vision.cc feature_detectors.cc image_io.cc range_image.cc
   PUBLIC_LIBS ontogeny_body Eigen3::Eigen
-  PRIVATE_LIBS opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE_LIBS ontogeny_core opencv_core opencv_imgproc opencv_imgcodecs)
 
 add_subdirectory(tests)

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
-#include <stdexcept>
+
+#include "core/check.h"
 
 namespace ontogeny::perception {
 namespace {
@@ -35,9 +36,11 @@ cv::Mat threshold_hsv(const body::ImageRGB& image, const HsvRange& r) {
 std::vector<Blob> find_color_blobs(const body::ImageRGB& image, const HsvRange& range,
                                    int min_area) {
   if (image.empty()) return {};
-  if (image.pixels.size() != static_cast<std::size_t>(image.width) * image.height * 3) {
-    throw std::invalid_argument("find_color_blobs: image buffer does not match its size");
-  }
+  const std::size_t bytes = static_cast<std::size_t>(image.width) * image.height * 3;
+  ONTOGENY_CHECK(image.pixels.size() == bytes,
+                 "find_color_blobs: image buffer does not match its size {}x{}: expected {} bytes, "
+                 "got {}",
+                 image.width, image.height, bytes, image.pixels.size());
   const cv::Mat mask = threshold_hsv(image, range);
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);

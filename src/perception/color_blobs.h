@@ -26,7 +26,8 @@ struct Blob {
   int x = 0, y = 0, width = 0, height = 0;  // bounding box, pixels
 };
 
-// Connected regions of `range` with at least `min_area` pixels, largest first.
+// Connected regions of `range` with at least `min_area` pixels, largest first. A buffer that does
+// not match the image's size is a failed check (core::InternalError).
 std::vector<Blob> find_color_blobs(const body::ImageRGB& image, const HsvRange& range,
                                    int min_area);
 

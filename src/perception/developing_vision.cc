@@ -4,7 +4,8 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
-#include <stdexcept>
+
+#include "core/check.h"
 
 namespace ontogeny::perception {
 
@@ -67,9 +68,9 @@ VisionTable VisionTable::infant() {
 }
 
 VisionTable::VisionTable(std::vector<VisionStage> stages) : stages_(std::move(stages)) {
-  if (const std::string problem = validate(stages_); !problem.empty()) {
-    throw std::invalid_argument(problem);
-  }
+  // A table from the config is validated where it is read (a ConfigError naming the keys).
+  const std::string problem = validate(stages_);
+  ONTOGENY_CHECK(problem.empty(), "{}", problem);
 }
 
 std::string VisionTable::validate(const std::vector<VisionStage>& stages) {
@@ -112,10 +113,8 @@ std::string VisionTable::validate(const std::vector<VisionStage>& stages) {
 }
 
 void check_vision_stage(int stage) {
-  if (stage < 1 || stage > kVisionStageCount) {
-    throw std::invalid_argument("vision stage " + std::to_string(stage) + " is outside 1.." +
-                                std::to_string(kVisionStageCount));
-  }
+  ONTOGENY_CHECK(stage >= 1 && stage <= kVisionStageCount, "vision stage {} is outside 1..{}",
+                 stage, kVisionStageCount);
 }
 
 const VisionStage& VisionTable::at(int stage) const {
@@ -134,14 +133,11 @@ std::string DevelopingVisionOptions::validate() const {
 DevelopingVision::DevelopingVision(VisionTable table, const body::CameraIntrinsics& camera,
                                    DevelopingVisionOptions options)
     : table_(std::move(table)), camera_(camera), options_(options) {
-  if (const std::string problem = options_.validate(); !problem.empty()) {
-    throw std::invalid_argument(problem);
-  }
-  if (!(camera.width > 0 && camera.height > 0 && camera.fx > 0 && camera.fy > 0)) {
-    throw std::invalid_argument("developing vision: camera intrinsics must be positive (got " +
-                                std::to_string(camera.width) + "x" + std::to_string(camera.height) +
-                                ", fx " + number(camera.fx) + ", fy " + number(camera.fy) + ")");
-  }
+  const std::string problem = options_.validate();
+  ONTOGENY_CHECK(problem.empty(), "{}", problem);
+  ONTOGENY_CHECK(camera.width > 0 && camera.height > 0 && camera.fx > 0 && camera.fy > 0,
+                 "developing vision: camera intrinsics must be positive (got {}x{}, fx {}, fy {})",
+                 camera.width, camera.height, number(camera.fx), number(camera.fy));
   // Pixels per degree at the image centre, the camera's Nyquist acuity and its half-diagonal.
   const double f = 0.5 * (camera.fx + camera.fy);
   const double px_per_deg = f / kDegPerRad;
@@ -207,13 +203,10 @@ void DevelopingVision::apply(int stage, const body::ImageRGB& in, DevelopedImage
     out->image = body::ImageRGB();
     return;
   }
-  if (in.width != camera_.width || in.height != camera_.height ||
-      in.pixels.size() != static_cast<std::size_t>(in.width) * in.height * 3) {
-    throw std::invalid_argument("developing vision: image is " + std::to_string(in.width) + "x" +
-                                std::to_string(in.height) + ", the camera's is " +
-                                std::to_string(camera_.width) + "x" +
-                                std::to_string(camera_.height));
-  }
+  ONTOGENY_CHECK(in.width == camera_.width && in.height == camera_.height &&
+                     in.pixels.size() == static_cast<std::size_t>(in.width) * in.height * 3,
+                 "developing vision: image is {}x{}, the camera's is {}x{}", in.width, in.height,
+                 camera_.width, camera_.height);
   const StageFilter& fl = filters_[stage - 1];
   out->image.width = in.width;
   out->image.height = in.height;

@@ -31,13 +31,14 @@ class VisionTable {
  public:
   // The default table, from the infant-vision literature (sources in developing_vision.cc).
   static VisionTable infant();
-  // Throws std::invalid_argument with validate()'s message if `stages` is not a valid table.
+  // A failed check (core::InternalError) with validate()'s message if `stages` is not a valid
+  // table; a table from user input is validated first, where it is read.
   explicit VisionTable(std::vector<VisionStage> stages);
 
   // "" if `stages` is a valid table, else a message naming the stage and the value at fault.
   static std::string validate(const std::vector<VisionStage>& stages);
 
-  // Stage `stage` (1..10); throws std::invalid_argument naming the stage if out of range.
+  // Stage `stage` (1..10); a failed check naming the stage if out of range.
   const VisionStage& at(int stage) const;
   const std::vector<VisionStage>& stages() const { return stages_; }
 
@@ -45,7 +46,7 @@ class VisionTable {
   std::vector<VisionStage> stages_;
 };
 
-// Throws std::invalid_argument "vision stage N is outside 1..10" unless 1 <= stage <= 10.
+// A failed check (core::InternalError) "vision stage N is outside 1..10" unless 1 <= stage <= 10.
 void check_vision_stage(int stage);
 
 // How the infant's degrees map onto the camera.
@@ -94,19 +95,20 @@ struct DevelopedImage {
 // all ten stages are made once, in the constructor. apply() is const and thread-compatible.
 class DevelopingVision {
  public:
-  // Throws std::invalid_argument if the options are invalid or the intrinsics are not positive.
+  // A failed check (core::InternalError) if the options are invalid or the intrinsics are not
+  // positive.
   DevelopingVision(VisionTable table, const body::CameraIntrinsics& camera,
                    DevelopingVisionOptions options = {});
 
   const VisionTable& table() const { return table_; }
   const body::CameraIntrinsics& camera() const { return camera_; }
-  // Throws std::invalid_argument for a stage outside 1..10.
+  // A failed check for a stage outside 1..10.
   const StageFilter& filter(int stage) const;
   const std::vector<std::uint8_t>& field_mask(int stage) const;
 
-  // `in` as stage `stage` sees it, into `out` (its buffers are reused). Throws
-  // std::invalid_argument for a stage outside 1..10 or an image whose size is not the camera's;
-  // an empty image (a dropped frame) gives an empty out->image.
+  // `in` as stage `stage` sees it, into `out` (its buffers are reused). A failed
+  // check (core::InternalError) for a stage outside 1..10 or an image whose size is not the
+  // camera's; an empty image (a dropped frame) gives an empty out->image.
   void apply(int stage, const body::ImageRGB& in, DevelopedImage* out) const;
   DevelopedImage apply(int stage, const body::ImageRGB& in) const;
 

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-#include <stdexcept>
+
+#include "core/check.h"
 
 namespace ontogeny::perception {
 
@@ -23,15 +24,11 @@ cv::Mat wrap(const body::ImageRGB& image) {
 
 void check_image(const body::ImageRGB& image, const std::vector<std::uint8_t>* mask,
                  const char* what) {
-  if (image.pixels.size() != static_cast<std::size_t>(image.width) * image.height * 3) {
-    throw std::invalid_argument(std::string(what) + ": image buffer does not match its size " +
-                                std::to_string(image.width) + "x" + std::to_string(image.height));
-  }
-  if (mask && mask->size() != static_cast<std::size_t>(image.width) * image.height) {
-    throw std::invalid_argument(std::string(what) + ": field mask has " +
-                                std::to_string(mask->size()) + " bytes, expected " +
-                                std::to_string(image.width * image.height));
-  }
+  ONTOGENY_CHECK(image.pixels.size() == static_cast<std::size_t>(image.width) * image.height * 3,
+                 "{}: image buffer does not match its size {}x{}", what, image.width, image.height);
+  ONTOGENY_CHECK(!mask || mask->size() == static_cast<std::size_t>(image.width) * image.height,
+                 "{}: field mask has {} bytes, expected {}", what, mask ? mask->size() : 0,
+                 image.width * image.height);
 }
 
 cv::Mat wrap_mask(const std::vector<std::uint8_t>* mask, int width, int height) {
@@ -153,9 +150,9 @@ struct FeatureDetectors::Impl {
 
 FeatureDetectors::FeatureDetectors(FeatureOptions options)
     : options_(std::move(options)), impl_(std::make_unique<Impl>()) {
-  if (const std::string problem = options_.validate(); !problem.empty()) {
-    throw std::invalid_argument(problem);
-  }
+  // Options handed over by code; an experiment turns its config's problems into ConfigErrors.
+  const std::string problem = options_.validate();
+  ONTOGENY_CHECK(problem.empty(), "{}", problem);
 }
 
 FeatureDetectors::~FeatureDetectors() = default;
@@ -411,9 +408,9 @@ std::vector<MotionTarget> FeatureDetectors::motion_targets(
   if (previous.empty() || current.empty()) return {};
   check_image(previous, nullptr, "motion targets");
   check_image(current, field_mask, "motion targets");
-  if (previous.width != current.width || previous.height != current.height) {
-    throw std::invalid_argument("motion targets: consecutive frames differ in size");
-  }
+  ONTOGENY_CHECK(previous.width == current.width && previous.height == current.height,
+                 "motion targets: consecutive frames differ in size ({}x{}, then {}x{})",
+                 previous.width, previous.height, current.width, current.height);
   Impl& w = *impl_;
   return motion_from(options_, wrap(previous), wrap(current),
                      wrap_mask(field_mask, current.width, current.height), w.diff3, w.diff,

@@ -101,7 +101,7 @@ struct FeatureOptions {
 // frame for the next call's motion. Not thread-safe; use one per camera.
 class FeatureDetectors {
  public:
-  // Throws std::invalid_argument if options.validate() fails.
+  // A failed check (core::InternalError) if options.validate() fails.
   explicit FeatureDetectors(FeatureOptions options = {});
   ~FeatureDetectors();
   FeatureDetectors(const FeatureDetectors&) = delete;
@@ -110,8 +110,8 @@ class FeatureDetectors {
   // All four on `image`; motion against the previous call's image (none on the first call, after
   // reset(), or after an image of another size). `field_mask` (width * height bytes, 0 = outside
   // the field), if given, limits every detector to the field. An empty image (a dropped frame)
-  // gives no targets and forgets the previous frame. Throws std::invalid_argument on a buffer
-  // that does not match its size or a mask of the wrong size.
+  // gives no targets and forgets the previous frame. A buffer that does not match its size or a
+  // mask of the wrong size is a failed check (core::InternalError).
   Features detect(const body::ImageRGB& image,
                   const std::vector<std::uint8_t>* field_mask = nullptr);
   Features detect(const DevelopedImage& developed) {

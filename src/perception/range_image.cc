@@ -4,8 +4,9 @@
 #include <array>
 #include <cmath>
 #include <numeric>
-#include <stdexcept>
 #include <unordered_map>
+
+#include "core/check.h"
 
 namespace ontogeny::perception {
 namespace {
@@ -144,25 +145,22 @@ Eigen::Vector3d back_project(const body::CameraIntrinsics& camera, double u, dou
 RangeSegmentation segment_range_image(const RangeFrame& frame, const body::CameraIntrinsics& camera,
                                       const Eigen::Isometry3d& X_RC,
                                       const RangeSegmentationOptions& options) {
-  if (const std::string e = options.validate(); !e.empty()) throw std::invalid_argument(e);
-  if (camera.width <= 0 || camera.height <= 0 || !(camera.fx > 0) || !(camera.fy > 0)) {
-    throw std::invalid_argument("segment_range_image: camera intrinsics must be positive");
-  }
+  const std::string problem = options.validate();
+  ONTOGENY_CHECK(problem.empty(), "{}", problem);
+  ONTOGENY_CHECK(camera.width > 0 && camera.height > 0 && camera.fx > 0 && camera.fy > 0,
+                 "segment_range_image: camera intrinsics must be positive");
   RangeSegmentation out;
   const body::DepthImage& depth = frame.depth;
   if (depth.metres.empty()) return out;  // a dropped frame
   const int W = camera.width, H = camera.height;
   const auto n = static_cast<std::size_t>(W) * H;
-  if (depth.width != W || depth.height != H || depth.metres.size() != n) {
-    throw std::invalid_argument(size_message("depth", n, depth.metres.size()) + " (" +
-                                std::to_string(W) + "x" + std::to_string(H) + ")");
-  }
-  if (!frame.confidence.empty() && frame.confidence.size() != n) {
-    throw std::invalid_argument(size_message("confidence", n, frame.confidence.size()));
-  }
-  if (!frame.amplitude.empty() && frame.amplitude.size() != n) {
-    throw std::invalid_argument(size_message("amplitude", n, frame.amplitude.size()));
-  }
+  // A frame comes from the body's camera, never from a file: a wrong size is a bug.
+  ONTOGENY_CHECK(depth.width == W && depth.height == H && depth.metres.size() == n, "{} ({}x{})",
+                 size_message("depth", n, depth.metres.size()), W, H);
+  ONTOGENY_CHECK(frame.confidence.empty() || frame.confidence.size() == n, "{}",
+                 size_message("confidence", n, frame.confidence.size()));
+  ONTOGENY_CHECK(frame.amplitude.empty() || frame.amplitude.size() == n, "{}",
+                 size_message("amplitude", n, frame.amplitude.size()));
 
   // Steps 1-3: confidence, region of interest, dark pixels.
   std::vector<int> kept;  // pixel indices

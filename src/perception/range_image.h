@@ -86,8 +86,8 @@ struct RangeSegmentation {
 Eigen::Vector3d back_project(const body::CameraIntrinsics& camera, double u, double v,
                              double depth);
 
-// Runs the pipeline above. Throws std::invalid_argument for invalid options, non-positive
-// intrinsics, or channels whose sizes do not match the intrinsics (the message names the
+// Runs the pipeline above. Invalid options, non-positive intrinsics, or channels whose sizes do
+// not match the intrinsics are a failed check (core::InternalError; the message names the
 // channel, expected and found sizes). An empty depth image (a dropped frame) gives no objects.
 RangeSegmentation segment_range_image(const RangeFrame& frame, const body::CameraIntrinsics& camera,
                                       const Eigen::Isometry3d& X_RC,

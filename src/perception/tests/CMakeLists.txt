@@ -1,3 +1,3 @@
 ontogeny_test(perception_tests
   SOURCES color_blobs_test.cc developing_vision_test.cc feature_detectors_test.cc range_image_test.cc
-  LIBS ontogeny_perception)
+  LIBS ontogeny_perception ontogeny_core)

@@ -1,6 +1,9 @@
 #include "perception/color_blobs.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "core/check.h"
 
 namespace ontogeny::perception {
 namespace {
@@ -65,7 +68,13 @@ TEST(ColorBlobs, EmptyFrameGivesNoBlobsAndBadBufferThrows) {
   EXPECT_TRUE(find_color_blobs(body::ImageRGB{}, green(), 1).empty());
   body::ImageRGB broken(10, 10);
   broken.pixels.resize(5);
-  EXPECT_THROW(find_color_blobs(broken, green(), 1), std::invalid_argument);
+  try {
+    find_color_blobs(broken, green(), 1);
+    FAIL() << "expected an InternalError";
+  } catch (const core::InternalError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("does not match its size 10x10: expected 300 bytes, "
+                                               "got 5"));
+  }
 }
 
 TEST(ColorBlobs, NewBlobsAreThoseThatMovedOrAppeared) {

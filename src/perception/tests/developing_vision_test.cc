@@ -9,6 +9,8 @@
 
 #include <cmath>
 
+#include "core/check.h"
+
 namespace ontogeny::perception {
 namespace {
 
@@ -52,20 +54,20 @@ TEST(VisionTable, StageOutsideOneToTenIsAClearError) {
     try {
       t.at(bad);
       FAIL() << "no exception for " << bad;
-    } catch (const std::invalid_argument& e) {
+    } catch (const core::InternalError& e) {
       EXPECT_THAT(e.what(), HasSubstr("vision stage " + std::to_string(bad) + " is outside 1..10"));
     }
   }
   DevelopingVision v(t, icub_camera());
-  EXPECT_THROW(v.filter(11), std::invalid_argument);
-  EXPECT_THROW(v.apply(0, body::ImageRGB(320, 240)), std::invalid_argument);
+  EXPECT_THROW(v.filter(11), core::InternalError);
+  EXPECT_THROW(v.apply(0, body::ImageRGB(320, 240)), core::InternalError);
 }
 
 TEST(VisionTable, NonMonotoneTableNamesTheStageAndValue) {
   auto stages = VisionTable::infant().stages();
   stages[4].acuity_cpd = 2.0;  // stage 5 below stage 4's 2.8
   EXPECT_THAT(problem_of(stages), HasSubstr("stage 5 acuity_cpd = 2 is below stage 4's 2.8"));
-  EXPECT_THROW(VisionTable{stages}, std::invalid_argument);
+  EXPECT_THROW(VisionTable{stages}, core::InternalError);
   stages = VisionTable::infant().stages();
   stages[7].field_deg = 10;
   EXPECT_THAT(problem_of(stages), HasSubstr("stage 8 field_deg = 10 is below stage 7's"));
@@ -137,7 +139,7 @@ TEST(DevelopingVision, OutsideTheFieldIsBlankedInsideIsKept) {
   EXPECT_EQ(d.field_mask[0], 0);
   // A dropped frame stays empty; a wrong size is an error.
   EXPECT_TRUE(v.apply(1, body::ImageRGB()).image.empty());
-  EXPECT_THROW(v.apply(1, body::ImageRGB(160, 120)), std::invalid_argument);
+  EXPECT_THROW(v.apply(1, body::ImageRGB(160, 120)), core::InternalError);
 }
 
 // A vertical sinusoidal grating of `cycles_per_px`, amplitude 100 around 128, on every channel.
@@ -255,9 +257,9 @@ TEST(DevelopingVision, BadOptionsAndCameraAreErrors) {
   DevelopingVisionOptions o;
   o.cutoff_contrast = 1.5;
   EXPECT_THAT(o.validate(), HasSubstr("cutoff_contrast"));
-  EXPECT_THROW(DevelopingVision(VisionTable::infant(), icub_camera(), o), std::invalid_argument);
+  EXPECT_THROW(DevelopingVision(VisionTable::infant(), icub_camera(), o), core::InternalError);
   EXPECT_THROW(DevelopingVision(VisionTable::infant(), body::CameraIntrinsics{}),
-               std::invalid_argument);
+               core::InternalError);
 }
 
 }  // namespace

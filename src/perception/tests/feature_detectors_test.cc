@@ -10,6 +10,8 @@
 #include <cmath>
 #include <random>
 
+#include "core/check.h"
+
 namespace ontogeny::perception {
 namespace {
 
@@ -274,14 +276,19 @@ TEST(FeatureDetectors, BadInputIsAClearError) {
   FeatureOptions o;
   o.bright_value = 2;
   EXPECT_THAT(o.validate(), HasSubstr("bright_value"));
-  EXPECT_THROW(FeatureDetectors{o}, std::invalid_argument);
+  EXPECT_THROW(FeatureDetectors{o}, core::InternalError);
   o = {};
   o.colours[1].s_min = 0.9;
   o.colours[1].s_max = 0.5;
   EXPECT_THAT(o.validate(), HasSubstr("colours[1]"));
   FeatureDetectors d;
   const std::vector<std::uint8_t> small_mask(10, 255);
-  EXPECT_THROW(d.detect(flat(32, 24, 0), &small_mask), std::invalid_argument);
+  try {
+    d.detect(flat(32, 24, 0), &small_mask);
+    FAIL() << "expected an InternalError";
+  } catch (const core::InternalError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("field mask has 10 bytes, expected 768"));
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "perception/range_image.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +9,8 @@
 #include <limits>
 #include <optional>
 #include <random>
+
+#include "core/check.h"
 
 namespace ontogeny::perception {
 namespace {
@@ -325,8 +328,9 @@ TEST(RangeImage, RejectsMismatchedChannelsAndBadOptions) {
   try {
     segment_range_image(f, sr4000(), kOverhead, over_table());
     FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "segment_range_image: confidence has 10 values, expected 25344");
+  } catch (const core::InternalError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr(
+                              "segment_range_image: confidence has 10 values, expected 25344"));
   }
   RangeSegmentationOptions o = over_table();
   o.median_window = 4;
