@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "body/motion.h"
+#include "core/check.h"
 
 namespace ontogeny::learning::handeye {
 namespace {
@@ -47,10 +48,9 @@ VisualSystem::VisualSystem(body::Body& body, VisualSystemOptions options)
                                 options_.vm_rings, options_.vm_sectors, options_.vm_overlap)) {
   const body::CameraIntrinsics k = body_.camera_intrinsics(options_.camera);
   centre_ = {k.cx, k.cy};
-  if (eye_group().size() != 2) {
-    throw std::invalid_argument("VisualSystem: eye group '" + options_.eye_group +
-                                "' must have 2 joints (pan, tilt)");
-  }
+  ONTOGENY_CHECK(eye_group().size() == 2,
+                 "VisualSystem: eye group '{}' must have 2 joints (pan, tilt), got {}",
+                 options_.eye_group, eye_group().size());
 }
 
 const body::JointGroupInfo& VisualSystem::eye_group() const {

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+
+#include "core/check.h"
 
 namespace ontogeny::learning::mtrnn {
 namespace {
@@ -18,12 +19,9 @@ Eigen::VectorXd logit(const Eigen::VectorXd& y) {
 }
 
 void check_sequence(const Sequence& x, int io) {
-  if (x.size() < 2) throw std::invalid_argument("MTRNN: a sequence needs at least 2 patterns");
+  ONTOGENY_CHECK(x.size() >= 2, "MTRNN: a sequence needs at least 2 patterns, got {}", x.size());
   for (const auto& p : x) {
-    if (p.size() != io) {
-      throw std::invalid_argument("MTRNN: pattern of dimension " + std::to_string(p.size()) +
-                                  ", expected " + std::to_string(io));
-    }
+    ONTOGENY_CHECK(p.size() == io, "MTRNN: pattern of dimension {}, expected {}", p.size(), io);
   }
 }
 
@@ -47,9 +45,8 @@ std::string MtrnnConfig::validate() const {
 }
 
 Mtrnn::Mtrnn(const MtrnnConfig& config, std::mt19937_64& rng) : config_(config) {
-  if (const std::string problem = config.validate(); !problem.empty()) {
-    throw std::invalid_argument(problem);
-  }
+  const std::string problem = config.validate();
+  ONTOGENY_CHECK(problem.empty(), "{}", problem);
   const int n = config.neurons();
   const int io = config.io, fc = config.fast_context;
   Eigen::VectorXd tau(n);
@@ -114,9 +111,10 @@ std::vector<Eigen::VectorXd> Mtrnn::predict(const Sequence& x, const Eigen::Vect
 std::vector<Eigen::VectorXd> Mtrnn::continue_after(const Sequence& history,
                                                    const Eigen::VectorXd& context,
                                                    int steps) const {
-  if (history.empty()) throw std::invalid_argument("MTRNN: continue_after needs a history");
+  ONTOGENY_CHECK(!history.empty(), "MTRNN: continue_after needs a history");
   for (const auto& p : history) {
-    if (p.size() != config_.io) throw std::invalid_argument("MTRNN: pattern of wrong dimension");
+    ONTOGENY_CHECK(p.size() == config_.io, "MTRNN: pattern of wrong dimension {}, expected {}",
+                   p.size(), config_.io);
   }
   const int io = config_.io;
   const int n = config_.neurons();
@@ -210,7 +208,7 @@ struct Adam {
 
 TrainingResult train(Mtrnn& net, const std::vector<Sequence>& sequences,
                      const TrainingOptions& options) {
-  if (sequences.empty()) throw std::invalid_argument("MTRNN train: no sequences");
+  ONTOGENY_CHECK(!sequences.empty(), "MTRNN train: no sequences");
   const MtrnnConfig& cfg = net.config();
   TrainingResult result;
   result.initial_contexts.assign(sequences.size(), Eigen::VectorXd::Zero(cfg.context()));

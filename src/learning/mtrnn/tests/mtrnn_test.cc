@@ -1,10 +1,13 @@
 #include "learning/mtrnn/mtrnn.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+
+#include "core/check.h"
 
 namespace ontogeny::learning::mtrnn {
 namespace {
@@ -191,17 +194,22 @@ TEST(Mtrnn, TrainingIsDeterministicUnderASeed) {
   EXPECT_EQ(a.second, b.second);
 }
 
-TEST(Mtrnn, BadInputIsAClearError) {
+TEST(Mtrnn, MisuseIsAFailedCheck) {
   std::mt19937_64 rng(1);
   MtrnnConfig cfg;
   cfg.tau_io = 0.5;
-  EXPECT_THROW(Mtrnn(cfg, rng), std::invalid_argument);
+  EXPECT_THROW(Mtrnn(cfg, rng), core::InternalError);
   cfg = {};
   Mtrnn net(cfg, rng);
-  EXPECT_THROW(net.predict({Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(0.5, 0.5)},
-                           Eigen::VectorXd::Zero(cfg.context()), 1.0),
-               std::invalid_argument);  // IO is 4, the patterns are 2-D
-  EXPECT_THROW(train(net, {}, {}), std::invalid_argument);
+  try {
+    net.predict({Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(0.5, 0.5)},
+                Eigen::VectorXd::Zero(cfg.context()), 1.0);
+    FAIL() << "expected an InternalError";
+  } catch (const core::InternalError& e) {
+    // IO is 4, the patterns are 2-D.
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("MTRNN: pattern of dimension 2, expected 4"));
+  }
+  EXPECT_THROW(train(net, {}, {}), core::InternalError);
 }
 
 }  // namespace
