@@ -1,10 +1,10 @@
 #include "learning/pas/exploration.h"
 
 #include <algorithm>
-#include <stdexcept>
 #include <string>
 
 #include "body/motion.h"
+#include "core/check.h"
 
 namespace ontogeny::learning::pas {
 
@@ -21,13 +21,10 @@ ExplorationData explore_constrained(body::Body& body, const std::string& group,
                                     const ExplorationOptions& options) {
   const body::JointGroupInfo& info = body.joint_group(group);
   const int n = info.size();
-  if (n == 0)
-    throw std::invalid_argument("explore_constrained: group '" + group + "' has no joints");
-  if (home.size() != n || (home.array() < info.lower.array()).any() ||
-      (home.array() > info.upper.array()).any()) {
-    throw std::invalid_argument("explore_constrained: home posture outside the limits of '" +
-                                group + "'");
-  }
+  ONTOGENY_CHECK(n != 0, "explore_constrained: group '{}' has no joints", group);
+  ONTOGENY_CHECK(home.size() == n && !(home.array() < info.lower.array()).any() &&
+                     !(home.array() > info.upper.array()).any(),
+                 "explore_constrained: home posture outside the limits of '{}'", group);
   ExplorationData data;
   data.normaliser = {info.lower, info.upper};
   std::optional<Eigen::VectorXd> last_feature;
@@ -42,11 +39,9 @@ ExplorationData explore_constrained(body::Body& body, const std::string& group,
   // the exploration still completes, and feature_missing says how much of it is blind.
   auto sample = [&]() -> Eigen::VectorXd {
     std::optional<Eigen::VectorXd> v = observe();
-    if (v && v->size() != options.feature_dims) {
-      throw std::invalid_argument("explore_constrained: feature of dimension " +
-                                  std::to_string(v->size()) + ", expected " +
-                                  std::to_string(options.feature_dims));
-    }
+    ONTOGENY_CHECK(!v || v->size() == options.feature_dims,
+                   "explore_constrained: feature of dimension {}, expected {}", v->size(),
+                   options.feature_dims);
     if (v) {
       last_feature = v;
       data.feature_ever_seen = true;

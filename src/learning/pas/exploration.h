@@ -43,8 +43,9 @@ struct ExplorationData {
   JointNormaliser normaliser;
 };
 
-// Runs the exploration on `group` from `home` (radians). Throws std::invalid_argument for a home
-// outside the limits or a group without joints.
+// Runs the exploration on `group` from `home` (radians). A home outside the limits, a group
+// without joints or an observed feature not of options.feature_dims values is a failed check
+// (core::InternalError).
 ExplorationData explore_constrained(body::Body& body, const std::string& group,
                                     const Eigen::VectorXd& home, const FeatureObserver& observe,
                                     const ExplorationOptions& options = {});

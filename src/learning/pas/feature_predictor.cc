@@ -1,7 +1,8 @@
 #include "learning/pas/feature_predictor.h"
 
 #include <cmath>
-#include <stdexcept>
+
+#include "core/check.h"
 
 namespace ontogeny::learning::pas {
 
@@ -14,7 +15,8 @@ FeaturePredictor::FeaturePredictor(const std::vector<mtrnn::Sequence>& trajector
 
 std::vector<Eigen::VectorXd> FeaturePredictor::predict(const mtrnn::Sequence& history,
                                                        int steps) const {
-  if (history.size() < 2) throw std::invalid_argument("TRFP: needs at least 2 observations");
+  ONTOGENY_CHECK(history.size() >= 2, "TRFP: needs at least 2 observations, got {}",
+                 history.size());
   std::size_t best = 0;
   double best_error = INFINITY;
   for (std::size_t c = 0; c < training_.initial_contexts.size(); ++c) {

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+
+#include "core/check.h"
 
 namespace ontogeny::learning::pas {
 
@@ -11,12 +12,10 @@ PredictiveActionSelector::PredictiveActionSelector(const ExplorationData& explor
                                                    const mtrnn::TrainingOptions& training,
                                                    std::mt19937_64& rng, PasOptions options)
     : options_(options), exploration_(exploration), smp_(smp_config, rng) {
-  if (exploration.sequences.empty()) throw std::invalid_argument("PAS: no exploration sequences");
+  ONTOGENY_CHECK(!exploration.sequences.empty(), "PAS: no exploration sequences");
   const int dims = static_cast<int>(exploration.sequences.front().front().size());
-  if (smp_config.io != dims) {
-    throw std::invalid_argument("PAS: SMP has " + std::to_string(smp_config.io) +
-                                " input-output neurons, the patterns have " + std::to_string(dims));
-  }
+  ONTOGENY_CHECK(smp_config.io == dims,
+                 "PAS: SMP has {} input-output neurons, the patterns have {}", smp_config.io, dims);
   training_ = mtrnn::train(smp_, exploration.sequences, training);
   for (std::size_t c = 0; c < exploration.sequences.size(); ++c) {
     const mtrnn::Sequence& seq = exploration.sequences[c];
@@ -44,9 +43,9 @@ double PredictiveActionSelector::recall_error() const {
 PasStep PredictiveActionSelector::select(const Eigen::VectorXd& v_g, const Eigen::VectorXd& v_f_in,
                                          const Eigen::VectorXd& p_in) const {
   const int k = exploration_.feature_dims;
-  if (v_g.size() != k || v_f_in.size() != k) {
-    throw std::invalid_argument("PAS: visual patterns must have dimension " + std::to_string(k));
-  }
+  ONTOGENY_CHECK(v_g.size() == k && v_f_in.size() == k,
+                 "PAS: visual patterns must have dimension {}, got {} and {}", k, v_g.size(),
+                 v_f_in.size());
   const int dofs = static_cast<int>(p_in.size());
   PasStep out;
   out.p_out = p_in;

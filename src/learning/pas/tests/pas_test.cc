@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "body/testing/slewing_joints.h"
+#include "core/check.h"
 #include "learning/pas/exploration.h"
 
 namespace ontogeny::learning::pas {
@@ -86,7 +87,7 @@ TEST(ConstrainedExploration, RecordsTwoSequencesPerDofPlusIdle) {
   EXPECT_NEAR(dq[0], 0.0, 1e-12);
   EXPECT_NEAR(dq[2], 0.0, 1e-12);
   EXPECT_THROW(explore_constrained(body, "neck3", Eigen::Vector3d(5, 0, 0), observe, opt),
-               std::invalid_argument);
+               core::InternalError);
 }
 
 TEST(PredictiveActionSelector, LearnsToTrackFromTheExplorationAlone) {
@@ -187,7 +188,7 @@ TEST(FeaturePredictor, PredictsAHiddenObjectBetterThanHoldingItsLastPosition) {
   std::printf("TRFP: mean error %.4f while hidden (holding the last position: %.4f)\n", err, hold);
   EXPECT_LT(err, 0.03);
   EXPECT_LT(err, 0.5 * hold);
-  EXPECT_THROW(trfp.predict({truth[0]}, 3), std::invalid_argument);
+  EXPECT_THROW(trfp.predict({truth[0]}, 3), core::InternalError);
 }
 
 }  // namespace
