@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "body/body.h"
+#include "core/check.h"
 #include "experiments/legacy_experiment.h"
 #include "experiments/registry.h"
 #include "report/report.h"
@@ -69,9 +70,7 @@ void write_results(const Experiment& experiment, const core::Config& config,
   if (!status.error.empty()) summary["error"] = status.error;
   const nlohmann::json metrics = results.summary();
   for (auto it = metrics.begin(); it != metrics.end(); ++it) {
-    if (summary.contains(it.key())) {
-      throw std::logic_error("summary key '" + it.key() + "' is the runner's");
-    }
+    ONTOGENY_CHECK(!summary.contains(it.key()), "summary key '{}' is the runner's", it.key());
     summary[it.key()] = it.value();
   }
   folder.write_json("summary.json", summary);

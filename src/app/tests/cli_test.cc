@@ -153,29 +153,6 @@ TEST(Cli, ShortHandEyeRunLearnsAndWritesTheRunFolder) {
   EXPECT_THAT(html, HasSubstr("Fig. 9"));
 }
 
-TEST(Cli, SameSeedAndConfigGiveTheSameSummary) {
-  const fs::path a = scratch("determinism_a"), b = scratch("determinism_b");
-  ASSERT_EQ(run("run handeye --seed 4 --out " + a.string() + kShort +
-                " --set handeye.movements=30 --set handeye.test_every=30")
-                .exit_code,
-            0);
-  // The second run repeats the first from its config.json alone.
-  ASSERT_EQ(
-      run("run handeye --quiet --config " + (a / "config.json").string() + " --out " + b.string())
-          .exit_code,
-      0);
-  nlohmann::json sa = read_json(a / "summary.json"), sb = read_json(b / "summary.json");
-  for (auto* s : {&sa, &sb}) {
-    s->erase("wall_seconds");
-    s->erase("real_time_factor");
-  }
-  EXPECT_EQ(sa, sb);
-  std::ifstream ca(a / "series.csv"), cb(b / "series.csv");
-  const std::string csv_a((std::istreambuf_iterator<char>(ca)), {});
-  const std::string csv_b((std::istreambuf_iterator<char>(cb)), {});
-  EXPECT_EQ(csv_a, csv_b);
-}
-
 // Starts `ontogeny run <experiment>` into `out`, interrupts it with SIGINT once it has been
 // simulating for `after`, and returns the exit status (-1 if it did not exit normally).
 int interrupted_run(const std::string& experiment, const fs::path& out,
@@ -294,20 +271,6 @@ TEST(Cli, PasArmNeedsAFreeArmJoint) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("every arm joint is locked"));
   EXPECT_FALSE(fs::exists(out));
-}
-
-TEST(Cli, PasArmIsDeterministic) {
-  const fs::path a = scratch("pas_arm_a"), b = scratch("pas_arm_b");
-  const std::string args = " --quiet --seed 5 --set reaching.trials=2 --set smp.epochs=500";
-  ASSERT_EQ(run("run pas-arm --out " + a.string() + args).exit_code, 0);
-  ASSERT_EQ(run("run pas-arm --out " + b.string() + args).exit_code, 0);
-  nlohmann::json sa = read_json(a / "summary.json"), sb = read_json(b / "summary.json");
-  for (auto* s : {&sa, &sb}) {
-    for (const char* wall : {"wall_seconds", "real_time_factor", "mtrnn_train_wall_seconds"}) {
-      s->erase(wall);
-    }
-  }
-  EXPECT_EQ(sa, sb);
 }
 
 }  // namespace
@@ -448,18 +411,6 @@ TEST(Cli, ScaffoldingLearnsFromGuidanceAndWritesTheRunFolder) {
   const std::string html((std::istreambuf_iterator<char>(report)), {});
   EXPECT_THAT(html, HasSubstr("Fig. 2"));
   EXPECT_THAT(html, HasSubstr("image/png"));
-}
-
-TEST(Cli, ScaffoldingSameSeedSameSummary) {
-  const fs::path a = scratch("scaffolding_a"), b = scratch("scaffolding_b");
-  const std::string args = kShortScaffolding + " --seed 4 --set guided.trials=2";
-  ASSERT_EQ(run("run scaffolding --out " + a.string() + args).exit_code, 0);
-  ASSERT_EQ(run("run scaffolding --out " + b.string() + args).exit_code, 0);
-  nlohmann::json sa = read_json(a / "summary.json"), sb = read_json(b / "summary.json");
-  for (auto* s : {&sa, &sb}) {
-    for (const char* wall : {"wall_seconds", "real_time_factor"}) s->erase(wall);
-  }
-  EXPECT_EQ(sa, sb);
 }
 
 // The true-label diagnostic changes what the classifier is trained on and nothing else, and

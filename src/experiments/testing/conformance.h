@@ -7,6 +7,15 @@
 // StopMidRunLeavesAWholeIncompleteFolder, PhysicsFailureMidRunWritesWhatWasMeasured,
 // BadInputIsRefusedBeforeAnythingIsWritten}. The settings given are the experiment's shortest
 // ones: each case runs the experiment in-process a few times with them.
+//  - the same seed and config (the second run from the first's config.json alone) give the same
+//    summary.json, wall-clock fields aside, and the run reads every key it declares;
+//  - a stop request, and an injected body::PhysicsError, half-way through the run's stop checks
+//    leave a whole folder (JSON parses, CSV rows as wide as their header, the report a closed
+//    page, no temporary file, summary.json written last) marked complete: false, exit codes 130
+//    and 3, the report saying so at its top;
+//  - an unknown key, and for every declared key a value out of range, a bad flag or a choice not
+//    offered, are refused with exit code 2 and a message naming the key, before anything is
+//    written.
 
 #include <gtest/gtest.h>
 
@@ -110,14 +119,20 @@ inline void same_seed_same_summary_and_every_key_read(const std::string& name,
   experiment->validate(config);
   const std::atomic<bool> never{false};
   const auto first = fresh_folder(name, "first");
-  const RunOutcome a =
-      run_in_folder(*experiment, config, core::RunFolder::open(first), StopRequest(never), false);
+  const core::RunFolder folder = core::RunFolder::open(first);
+  folder.write_json("config.json", config.to_json());
+  const RunOutcome a = run_in_folder(*experiment, config, folder, StopRequest(never), false);
   ASSERT_EQ(a.exit_code, kExitComplete) << a.message;
   EXPECT_EQ(config.unread_keys(), std::vector<std::string>{})
       << "declared keys that the run never read: they change nothing";
 
+  // The second run repeats the first from its config.json alone.
   const auto second = fresh_folder(name, "second");
-  const RunOutcome b = run(name, sets, second, StopRequest(never));
+  RunRequest again;
+  again.experiment = name;
+  again.out = second;
+  again.config_file = first / "config.json";
+  const RunOutcome b = run_command(again, StopRequest(never));
   ASSERT_EQ(b.exit_code, kExitComplete) << b.message;
   EXPECT_EQ(summary_without_wall_clock(first), summary_without_wall_clock(second));
   expect_whole_folder(first);
