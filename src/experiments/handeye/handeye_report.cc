@@ -28,7 +28,8 @@ std::string density_colour(int links) {
   return "rgba(150,80,30,0.7)";
 }
 
-void arm_figures(report::Report& r, const ArmResult& a) {
+// Fig. 9, 10, 13 and 16: the arm's movements, links and reaching success over its development.
+void development_figures(report::Report& r, const ArmResult& a) {
   const std::string who = a.arm + " arm";
   std::vector<double> m, rep, ign, pct, nl, ml;
   for (const auto& row : a.rows) {
@@ -83,9 +84,13 @@ void arm_figures(report::Report& r, const ArmResult& a) {
                    {.label = "median error, mm", .min = 0.0},
                    {{.label = "fingertip to object centre", .x = tm, .y = te}},
                    "Over the reaches made (fields with links); not in the paper.");
+}
 
+// Fig. 11, 12, 14, 15 and the links themselves: the linked VMM and HSM fields, in map units
+// (cells) so that fields are circles.
+void field_figures(report::Report& r, const ArmResult& a) {
   if (!a.vmm || !a.hsm) return;
-  // Fig. 11/12: linked fields numbered by link, in map units (cells) so fields are circles.
+  const std::string who = a.arm + " arm";
   std::vector<Circle> vmm_c, hsm_c;
   std::map<int, std::vector<int>> vmm_labels, hsm_labels;
   std::map<int, int> vmm_count, hsm_count;
@@ -163,6 +168,11 @@ void arm_figures(report::Report& r, const ArmResult& a) {
                   {.label = "eye tilt, VMM cell", .min = -1.0, .max = vn}, points, segs,
                   "Green: the eye posture fixating the hand at repeat-movement step 1; the line "
                   "joins it to the centre of the VMM field that holds the link.");
+}
+
+void arm_figures(report::Report& r, const ArmResult& a) {
+  development_figures(r, a);
+  field_figures(r, a);
 }
 
 }  // namespace
