@@ -6,7 +6,7 @@ cmake_minimum_required(VERSION 3.20)
 # file and include that breaks a rule.
 
 set(allowed_core "")
-set(allowed_report "")
+set(allowed_report "core")
 set(allowed_body "core")
 set(allowed_perception "core;body")
 set(allowed_sim "core;body")

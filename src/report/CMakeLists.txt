@@ -1,7 +1,7 @@
 # report: self-contained offline HTML reports; Chart.js (Debian's libjs-chart.js) is inlined.
 ontogeny_library(ontogeny_report
   SOURCES report.cc
-  PRIVATE_LIBS nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS ontogeny_core nlohmann_json::nlohmann_json)
 # Where Chart.js is read from; $ONTOGENY_CHARTJS overrides it at run time.
 target_compile_definitions(ontogeny_report PRIVATE
   ONTOGENY_CHARTJS_PATH="${ONTOGENY_CHARTJS_PATH}"
@@ -9,4 +9,4 @@ target_compile_definitions(ontogeny_report PRIVATE
 
 ontogeny_test(report_tests
   SOURCES tests/report_test.cc
-  LIBS ontogeny_report nlohmann_json::nlohmann_json)
+  LIBS ontogeny_report ontogeny_core nlohmann_json::nlohmann_json)

@@ -16,6 +16,8 @@
 #include <system_error>
 #include <utility>
 
+#include "core/check.h"
+
 #ifndef ONTOGENY_CHARTJS_PATH
 #define ONTOGENY_CHARTJS_PATH "/usr/share/javascript/chart.js/chart.min.js"
 #endif
@@ -25,6 +27,9 @@
 
 namespace ontogeny::report {
 namespace {
+
+// A caller's bug (a misused argument): core::InternalError, as ONTOGENY_CHECK throws.
+[[noreturn]] void throw_bug(const std::string& message) { throw core::InternalError(message); }
 
 using nlohmann::json;
 
@@ -439,7 +444,7 @@ void Report::add_line_chart(const std::string& title, const Axis& x, const Axis&
   json& out = spec["series"] = json::array();
   for (const Series& s : series) {
     if (s.x.size() != s.y.size()) {
-      throw std::invalid_argument("report: line chart '" + title + "', series '" + s.label +
+      throw_bug("report: line chart '" + title + "', series '" + s.label +
                                   "': expected " + std::to_string(s.x.size()) +
                                   " y values (one per x), got " + std::to_string(s.y.size()));
     }
@@ -462,7 +467,7 @@ void Report::add_bar_chart(const std::string& title, const Axis& x, const Axis& 
   json& out = spec["series"] = json::array();
   for (const Series& s : series) {
     if (s.y.size() != categories.size()) {
-      throw std::invalid_argument("report: bar chart '" + title + "', series '" + s.label +
+      throw_bug("report: bar chart '" + title + "', series '" + s.label +
                                   "': expected " + std::to_string(categories.size()) +
                                   " y values (one per category), got " +
                                   std::to_string(s.y.size()));
@@ -484,7 +489,7 @@ void Report::add_field_map(const std::string& title, const Axis& x, const Axis& 
   for (std::size_t i = 0; i < circles.size(); ++i) {
     const Circle& c = circles[i];
     if (c.radius < 0.0) {
-      throw std::invalid_argument("report: field map '" + title + "', circle " + std::to_string(i) +
+      throw_bug("report: field map '" + title + "', circle " + std::to_string(i) +
                                   ": expected a radius >= 0, got " + std::to_string(c.radius));
     }
     json item = {{"x", number(c.x)}, {"y", number(c.y)}, {"r", number(c.radius)}};
@@ -509,7 +514,7 @@ void Report::add_image(const std::string& title, const std::vector<std::uint8_t>
                        const std::string& mime, const std::string& caption) {
   static const std::regex kMime("image/[A-Za-z0-9][A-Za-z0-9.+-]*");
   if (!std::regex_match(mime, kMime)) {
-    throw std::invalid_argument("report: image '" + title +
+    throw_bug("report: image '" + title +
                                 "': expected a media type like image/png, got '" + mime + "'");
   }
   open_figure(title, 0);
@@ -519,13 +524,13 @@ void Report::add_image(const std::string& title, const std::vector<std::uint8_t>
 }
 
 void Report::begin_row() {
-  if (in_row_) throw std::logic_error("report: begin_row() inside a row; rows do not nest");
+  if (in_row_) throw_bug("report: begin_row() inside a row; rows do not nest");
   in_row_ = true;
   body_ += "<div class=\"row\">\n";
 }
 
 void Report::end_row() {
-  if (!in_row_) throw std::logic_error("report: end_row() without begin_row()");
+  if (!in_row_) throw_bug("report: end_row() without begin_row()");
   in_row_ = false;
   body_ += "</div>\n";
 }

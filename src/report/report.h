@@ -12,9 +12,9 @@
 //    class="ontogeny-chart-spec" id="ontogeny-chart-N-spec"> element, N counting from 0 in the
 //    order the charts were added, so tools and tests can read the numbers back.
 //  * Axis values are in the caller's data units; nothing is rescaled.
-//  * Argument errors throw std::invalid_argument ("expected N, got M"); a missing Chart.js or an
-//    unwritable file throws std::runtime_error; begin_row()/end_row() misuse throws
-//    std::logic_error.
+//  * Argument errors are the caller's bugs and throw core::InternalError (a std::logic_error, as
+//    ONTOGENY_CHECK does; "expected N, got M"), begin_row()/end_row() misuse too; a missing
+//    Chart.js or an unwritable file throws std::runtime_error.
 //  * Every member of the option structs has a default, so partial aggregate initialisation
 //    ({.label = "ours", .x = t, .y = v}) compiles cleanly under -Wextra.
 #pragma once
@@ -85,13 +85,13 @@ class Report {
                  const std::vector<std::vector<std::string>>& rows,
                  const std::string& caption = "");
 
-  /// Curves on linear x and y axes. Throws std::invalid_argument when a series' x and y differ in
+  /// Curves on linear x and y axes. Throws core::InternalError when a series' x and y differ in
   /// size.
   void add_line_chart(const std::string& title, const Axis& x, const Axis& y,
                       const std::vector<Series>& series, const std::string& caption = "");
 
   /// Grouped bars, one group per category, one bar per series (its y[i] for categories[i]).
-  /// `x.min`/`x.max` are ignored. Throws std::invalid_argument when a series' y does not have one
+  /// `x.min`/`x.max` are ignored. Throws core::InternalError when a series' y does not have one
   /// value per category.
   void add_bar_chart(const std::string& title, const Axis& x, const Axis& y,
                      const std::vector<std::string>& categories, const std::vector<Series>& series,
@@ -102,20 +102,20 @@ class Report {
   /// axis bound is taken from the circles and segments plus a 5% margin. With `equal_aspect`, one
   /// data unit spans the same pixels on both axes, so circles stay circles: the axis that would
   /// be stretched gets a wider range about its centre. Without it, a circle is drawn as the
-  /// ellipse it is in the axes' units. Throws std::invalid_argument on a negative radius.
+  /// ellipse it is in the axes' units. Throws core::InternalError on a negative radius.
   void add_field_map(const std::string& title, const Axis& x, const Axis& y,
                      const std::vector<Circle>& circles, const std::vector<Segment>& segments = {},
                      const std::string& caption = "", bool equal_aspect = true);
 
   /// An image given as encoded bytes (PNG, JPEG, SVG...), embedded as a base64 data: URI.
-  /// `mime` is its media type, e.g. "image/png"; throws std::invalid_argument unless it looks
+  /// `mime` is its media type, e.g. "image/png"; throws core::InternalError unless it looks
   /// like "image/<subtype>".
   void add_image(const std::string& title, const std::vector<std::uint8_t>& bytes,
                  const std::string& mime, const std::string& caption = "");
 
   /// Figures added between begin_row() and end_row() sit side by side (wrapping when the window
   /// is narrow), e.g. the paper's figure beside ours. Rows do not nest: begin_row() inside a row,
-  /// or end_row() outside one, throws std::logic_error. A row still open when html() runs is
+  /// or end_row() outside one, throws core::InternalError. A row still open when html() runs is
   /// closed there.
   void begin_row();
   void end_row();

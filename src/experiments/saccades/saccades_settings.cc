@@ -137,11 +137,13 @@ perception::VisionTable SaccadesSettings::vision_table() const {
 std::vector<StimulusKind> SaccadesSettings::stimulus_kinds() const {
   std::vector<StimulusKind> kinds;
   for (const std::string& name : stimuli) {
-    try {
-      kinds.push_back(stimulus_from_name(name));
-    } catch (const std::invalid_argument& e) {
-      throw core::ConfigError(std::string("config key 'stimuli.kinds': ") + e.what());
+    const std::optional<StimulusKind> kind = stimulus_from_name(name);
+    if (!kind) {
+      throw core::ConfigError(fmt::format(
+          "config key 'stimuli.kinds': unknown stimulus '{}'; stimuli: colour, bright, edge, motion",
+          name));
     }
+    kinds.push_back(*kind);
   }
   if (kinds.empty()) {
     throw core::ConfigError(

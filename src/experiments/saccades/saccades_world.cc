@@ -67,12 +67,11 @@ const char* stimulus_name(StimulusKind kind) {
   return "?";
 }
 
-StimulusKind stimulus_from_name(const std::string& name) {
+std::optional<StimulusKind> stimulus_from_name(const std::string& name) {
   for (int k = 0; k < kStimulusKindCount; ++k) {
     if (name == stimulus_name(static_cast<StimulusKind>(k))) return static_cast<StimulusKind>(k);
   }
-  throw std::invalid_argument(
-      fmt::format("unknown stimulus '{}'; stimuli: colour, bright, edge, motion", name));
+  return std::nullopt;
 }
 
 SaccadeWorld::SaccadeWorld(sim::MujocoBody& body, const perception::DevelopingVision& vision,

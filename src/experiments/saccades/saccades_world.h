@@ -33,7 +33,7 @@ inline constexpr int kStimulusKindCount = 4;
 // "colour", "bright", "edge", "motion" (config values and report labels).
 const char* stimulus_name(StimulusKind kind);
 // Throws std::invalid_argument listing the names for an unknown one.
-StimulusKind stimulus_from_name(const std::string& name);
+std::optional<StimulusKind> stimulus_from_name(const std::string& name);  // nullopt: no such kind
 
 struct WorldOptions {
   double min_depth = 0.35;           // m from the eye: where the experimenter holds a toy

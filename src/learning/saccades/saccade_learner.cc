@@ -25,8 +25,9 @@ int joint_index(const body::JointGroupInfo& group, const std::string& joint) {
     if (!names.empty()) names += ", ";
     names += j;
   }
-  throw std::invalid_argument(fmt::format(
-      "SaccadeLearner: group '{}' has no joint '{}' (it has: {})", group.name, joint, names));
+  ONTOGENY_CHECK(false, "SaccadeLearner: group '{}' has no joint '{}' (it has: {})", group.name,
+                 joint, names);
+  return -1;
 }
 
 // A grid over relative movements: +-(joint span) per dimension.
@@ -127,12 +128,11 @@ SaccadeLearner::SaccadeLearner(body::Body& body, SaccadeOptions options)
 // --- development --------------------------------------------------------------------------------
 
 void SaccadeLearner::set_field_of_view(double width_px, double height_px) {
-  if (!(width_px > 0.0 && width_px <= options_.retina_width && height_px > 0.0 &&
-        height_px <= options_.retina_height)) {
-    throw std::invalid_argument(fmt::format(
-        "SaccadeLearner::set_field_of_view: expected a size in (0, {}] x (0, {}] px, got {} x {}",
-        options_.retina_width, options_.retina_height, width_px, height_px));
-  }
+  ONTOGENY_CHECK(width_px > 0.0 && width_px <= options_.retina_width && height_px > 0.0 &&
+                     height_px <= options_.retina_height,
+                 "SaccadeLearner::set_field_of_view: expected a size in (0, {}] x (0, {}] px, got "
+                 "{} x {}",
+                 options_.retina_width, options_.retina_height, width_px, height_px);
   fov_ = {width_px, height_px};
   // The fields whose centres the field of view covers; with a wider view, more of them.
   const core::FieldMap& map = retina_eye_.map();
@@ -166,10 +166,9 @@ int SaccadeLearner::retina_field_count() const {
 // --- geometry -----------------------------------------------------------------------------------
 
 Eigen::Vector2d SaccadeLearner::to_retina(const RetinaTarget& t) const {
-  if (t.width <= 0 || t.height <= 0) {
-    throw std::invalid_argument(fmt::format(
-        "SaccadeLearner: the target's image size must be positive, got {}x{}", t.width, t.height));
-  }
+  ONTOGENY_CHECK(t.width > 0 && t.height > 0,
+                 "SaccadeLearner: the target's image size must be positive, got {}x{}", t.width,
+                 t.height);
   const Eigen::Vector2d size(t.width, t.height);
   const Eigen::Vector2d scale(options_.retina_width / size.x(), options_.retina_height / size.y());
   return (t.pixel - 0.5 * size).cwiseProduct(scale);

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "core/check.h"
+
 namespace ontogeny::report {
 namespace {
 
@@ -240,17 +242,17 @@ TEST_F(ReportTest, RejectsMismatchedSizesWithCounts) {
   Report report("bad");
   try {
     report.add_line_chart("c", {}, {}, {{"s", {1.0, 2.0, 3.0}, {1.0, 2.0}}});
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
+    FAIL() << "expected core::InternalError";
+  } catch (const core::InternalError& e) {
     EXPECT_THAT(e.what(), HasSubstr("expected 3"));
     EXPECT_THAT(e.what(), HasSubstr("got 2"));
   }
   EXPECT_THROW(report.add_bar_chart("b", {}, {}, {"a", "b"}, {{"s", {}, {1.0}}}),
-               std::invalid_argument);
+               core::InternalError);
   EXPECT_THROW(report.add_field_map("f", {}, {}, {{0.0, 0.0, -1.0, "", "", ""}}),
-               std::invalid_argument);
-  EXPECT_THROW(report.add_image("i", {1}, "text/html"), std::invalid_argument);
-  EXPECT_THROW(report.add_image("i", {1}, "image/png\" onerror=\"x"), std::invalid_argument);
+               core::InternalError);
+  EXPECT_THROW(report.add_image("i", {1}, "text/html"), core::InternalError);
+  EXPECT_THROW(report.add_image("i", {1}, "image/png\" onerror=\"x"), core::InternalError);
 }
 
 TEST_F(ReportTest, ImagesAreBase64DataUris) {
@@ -269,11 +271,11 @@ TEST_F(ReportTest, ImagesAreBase64DataUris) {
 TEST_F(ReportTest, RowsWrapFiguresAndRejectMisuse) {
   Report report("rows");
   report.begin_row();
-  EXPECT_THROW(report.begin_row(), std::logic_error);
+  EXPECT_THROW(report.begin_row(), core::InternalError);
   report.add_image("paper", {1}, "image/png");
   report.add_image("ours", {2}, "image/png");
   report.end_row();
-  EXPECT_THROW(report.end_row(), std::logic_error);
+  EXPECT_THROW(report.end_row(), core::InternalError);
   const std::string page = report.html();
   EXPECT_TRUE(Contains(page, "<div class=\"row\">\n<figure>"));
 

@@ -196,7 +196,7 @@ TEST(SaccadeLearner, BadInputIsAClearError) {
   auto error_of = [&](SaccadeOptions o) -> std::string {
     try {
       SaccadeLearner l(head, o);
-    } catch (const std::invalid_argument& e) {
+    } catch (const std::exception& e) {  // a failed check, or the Body's UnknownNameError
       return e.what();
     }
     return "";
@@ -215,8 +215,8 @@ TEST(SaccadeLearner, BadInputIsAClearError) {
   EXPECT_THAT(o.validate(), HasSubstr("fovea_radius_px must be > 0, got 0"));
   EXPECT_THROW({ SaccadeLearner l(head, o); }, core::InternalError);
   SaccadeLearner learner(head, {});
-  EXPECT_THROW(learner.set_field_of_view(400, 240), std::invalid_argument);
-  EXPECT_THROW(learner.set_field_of_view(0, 10), std::invalid_argument);
+  EXPECT_THROW(learner.set_field_of_view(400, 240), core::InternalError);
+  EXPECT_THROW(learner.set_field_of_view(0, 10), core::InternalError);
   // A target out of view is an outcome, not an error.
   std::mt19937_64 rng(1);
   const Fixation f = learner.fixate([] { return std::optional<RetinaTarget>(); }, rng);
