@@ -24,7 +24,7 @@ std::vector<GravitySample> scan_samples() {
                                Eigen::AngleAxisd(q[6], Eigen::Vector3d::UnitZ()))
                                   .toRotationMatrix();
     GravitySample s;
-    s.R_WS = R;
+    s.R_BS = R;
     s.force = 0.9 * R.transpose() * Eigen::Vector3d(0, 0, -9.81);
     s.moment = Eigen::Vector3d(0.01, 0, 0.08).cross(s.force);
     out.push_back(s);

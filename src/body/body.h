@@ -2,10 +2,19 @@
 // The Body interface: everything a learner may know about, and do with, its robot.
 //
 // Learners see only this. A MuJoCo robot (sim/) implements it, and so could a real robot: nothing
-// here speaks of physics engines, models or kinematics. Angles are radians, lengths metres,
-// forces newtons, time seconds.
+// here speaks of physics engines or simulation models. What the body reports of its own geometry
+// (force/torque sensor orientations, frame poses and Jacobians) is what a real robot knows from its
+// encoders and its own kinematic model, never ground truth about the world around it. Angles are
+// radians, lengths metres, forces newtons, time seconds.
+//
+// Frames. B is the body's base frame: fixed to the part of the robot that no joint group moves (a
+// torso, a table mount); each implementation says where it lies. Every pose, orientation and
+// Jacobian the body reports is in B, and frame-aware names say so: X_BF is the pose of frame F in
+// B, R_BS the orientation of a sensor frame S in B (its axes as columns), p_BF the position of F's
+// origin in B.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -31,20 +40,22 @@ class PhysicsError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Thrown for a name (group, camera, sensor) the body does not have; the message lists the names
-// that exist.
+// Thrown for a name (group, camera, sensor, frame) the body does not have; the message lists the
+// names that exist.
 class UnknownNameError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
 
-// A six-axis force/torque reading: what the sensor reports, in its own frame, and the sensor
-// frame's orientation in the body's base frame as forward kinematics gives it (a real arm knows
-// it from its encoders). Paper 003's wrist sensor between arm and hand.
+// A six-axis force/torque reading: what the sensor reports, in its own frame S, and S's
+// orientation in the base frame B as forward kinematics gives it (a real arm knows it from its
+// encoders). Paper 003's wrist sensor between arm and hand. Sign: the force and moment that the
+// sensor's base side (the arm) exerts on its far side (the hand); so a hand at rest reads the
+// support of its own weight, and a push on a hand held still reads as its opposite.
 struct ForceTorqueReading {
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // N, sensor frame
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // N m, sensor frame
-  Eigen::Matrix3d R_BS = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();     // N, sensor frame S
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();    // N m, sensor frame S, about S's origin
+  Eigen::Matrix3d R_BS = Eigen::Matrix3d::Identity();  // S's axes as columns in B
 };
 
 class Body {
@@ -83,6 +94,27 @@ class Body {
   virtual ForceTorqueReading force_torque(std::string_view sensor) const {
     throw UnknownNameError("no force/torque sensor '" + std::string(sensor) +
                            "'; this body has none");
+  }
+
+  // --- kinematics -------------------------------------------------------------------------------
+  // Named frames rigidly attached to the body's links (a palm, a wrist sensor), evaluated by the
+  // body's own kinematic model at its current encoder readings. Bodies without a kinematic model
+  // need not override these.
+  virtual std::vector<std::string> frame_names() const { return {}; }
+  // X_BF: the pose of frame F in the base frame B; translation p_BF in metres, rotation R_BF with
+  // F's axes as columns. Throws UnknownNameError for a frame the body lacks (the message lists the
+  // frames it has).
+  virtual Eigen::Isometry3d frame_pose(std::string_view frame) const {
+    throw UnknownNameError("no frame '" + std::string(frame) + "'; this body has none");
+  }
+  // The geometric Jacobian of frame F with respect to the joints of `group`, in B: 6 x group size,
+  // column j for joint j of the group in joint_group(group).joints order; rows 0-2 the velocity of
+  // F's origin, d p_BF / d q_j (m per rad, or per m for a slide joint), rows 3-5 F's angular
+  // velocity in B per unit joint rate (rad per rad, 0 for a slide joint). The other joints are
+  // held; a joint that does not move F has a zero column. Throws UnknownNameError for an unknown
+  // frame or group (the message lists what exists).
+  virtual Eigen::MatrixXd frame_jacobian(std::string_view frame, std::string_view /*group*/) const {
+    throw UnknownNameError("no frame '" + std::string(frame) + "'; this body has none");
   }
 
   // --- time -------------------------------------------------------------------------------------

@@ -57,6 +57,7 @@ std::unique_ptr<MujocoBody> make_handeye_platform(const HandEyePlatformParams& p
                  {n::kEye, {n::kEyePan, n::kEyeTilt}}};
   spec.cameras = {{n::kEyeCamera, p.image_width, p.image_height}};
   spec.touch_sensors = {n::kLeftTouch, n::kRightTouch};
+  spec.frames = {n::kLeftFingertipSite, n::kRightFingertipSite};
   spec.control_period = p.control_period;
   return MujocoBody::from_xml(xml, spec);
 }

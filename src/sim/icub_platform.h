@@ -153,7 +153,8 @@ struct IcubPlatformParams {
 // Renders models/icub/icub_platform.xml (under models_dir()) with `params` and builds the body:
 // the six joint groups of icub_names::kGroups with the joints of kIcubJoints in that order, each
 // minus the locked joints (a group left empty is left out); cameras left_camera and right_camera
-// at image_width x image_height; the twelve touch sensors of icub_names::kTouchSensors.
+// at image_width x image_height; the twelve touch sensors of icub_names::kTouchSensors; frames
+// l_palm_centre and r_palm_centre (kLeftPalmSite, kRightPalmSite).
 // Throws std::invalid_argument if params.validate() fails, ModelError if the model will not load.
 std::unique_ptr<MujocoBody> make_icub_platform(const IcubPlatformParams& params = {});
 

@@ -118,6 +118,11 @@ struct ForceTorque {
   int site = -1;
 };
 
+struct Frame {
+  std::string name;
+  int site = -1;
+};
+
 }  // namespace
 
 struct MujocoBody::Impl {
@@ -128,6 +133,7 @@ struct MujocoBody::Impl {
   std::vector<Camera> cameras;
   std::vector<Sensor> sensors;
   std::vector<ForceTorque> force_torques;
+  std::vector<Frame> frames;
   std::vector<Wrench> wrenches;
   std::unique_ptr<OffscreenRenderer> renderer;
   std::uint64_t steps = 0;
@@ -157,6 +163,7 @@ struct MujocoBody::Impl {
   static const std::string& name_of(const Camera& c) { return c.spec.name; }
   static const std::string& name_of(const Sensor& s) { return s.name; }
   static const std::string& name_of(const ForceTorque& s) { return s.name; }
+  static const std::string& name_of(const Frame& f) { return f.name; }
 
   // Id of a model object by name, or UnknownNameError listing those of that kind.
   int id(mjtObj type, std::string_view name, const char* kind) const {
@@ -167,6 +174,21 @@ struct MujocoBody::Impl {
                                    "'; it has: " + join(model_names(m, type, count_of(m, type))));
     }
     return i;
+  }
+
+  // The Jacobian of site `site` w.r.t. the joints of `g`, world frame (mj_jacSite's columns).
+  Eigen::MatrixXd site_jacobian(int site, const Group& g) const {
+    const int nv = m->nv;
+    std::vector<mjtNum> jacp(3 * nv), jacr(3 * nv);
+    mj_jacSite(m, d, jacp.data(), jacr.data(), site);
+    Eigen::MatrixXd J(6, g.info.size());
+    for (int j = 0; j < g.info.size(); ++j) {
+      for (int k = 0; k < 3; ++k) {
+        J(k, j) = jacp[k * nv + g.dof_adr[j]];
+        J(3 + k, j) = jacr[k * nv + g.dof_adr[j]];
+      }
+    }
+    return J;
   }
 
   void apply_setpoints() {
@@ -398,6 +420,15 @@ std::unique_ptr<MujocoBody> MujocoBody::from_xml(const std::string& mjcf, const 
         {fs.name, m->sensor_adr[f], m->sensor_adr[t], m->sensor_objid[f]});
   }
 
+  for (const auto& fs : spec.frames) {
+    const int sid = mj_name2id(m, mjOBJ_SITE, fs.c_str());
+    if (sid < 0) {
+      throw ModelError("frame '" + fs + "': the model has no site '" + fs +
+                       "'; it has: " + join(model_names(m, mjOBJ_SITE, m->nsite)));
+    }
+    impl->frames.push_back({fs, sid});
+  }
+
   impl->reset_state();
   return std::unique_ptr<MujocoBody>(new MujocoBody(std::move(impl)));
 }
@@ -544,6 +575,30 @@ body::ForceTorqueReading MujocoBody::force_torque(std::string_view sensor) const
   return r;
 }
 
+// --- kinematics ----------------------------------------------------------------------------------
+
+std::vector<std::string> MujocoBody::frame_names() const {
+  std::vector<std::string> names;
+  for (const auto& f : impl_->frames) names.push_back(f.name);
+  return names;
+}
+
+Eigen::Isometry3d MujocoBody::frame_pose(std::string_view frame) const {
+  const Frame& f = impl_->find(impl_->frames, frame, "frame");
+  const mjData* d = impl_->d;
+  // B is the world frame: the site's world pose is X_BF as it stands.
+  Eigen::Isometry3d X_BF = Eigen::Isometry3d::Identity();
+  X_BF.translation() = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * f.site);
+  X_BF.linear() =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * f.site);
+  return X_BF;
+}
+
+Eigen::MatrixXd MujocoBody::frame_jacobian(std::string_view frame, std::string_view group) const {
+  const Frame& f = impl_->find(impl_->frames, frame, "frame");
+  return impl_->site_jacobian(f.site, impl_->find(impl_->groups, group, "joint group"));
+}
+
 // --- time ----------------------------------------------------------------------------------------
 
 double MujocoBody::time() const { return impl_->d->time; }
@@ -664,18 +719,8 @@ Eigen::Matrix3d WorldProbe::site_rotation(std::string_view site_name) const {
 Eigen::MatrixXd WorldProbe::site_jacobian(std::string_view site_name,
                                           std::string_view group) const {
   const int i = body_.impl_->id(mjOBJ_SITE, site_name, "site");
-  const Group& g = body_.impl_->find(body_.impl_->groups, group, "joint group");
-  const int nv = body_.impl_->m->nv;
-  std::vector<mjtNum> jacp(3 * nv), jacr(3 * nv);
-  mj_jacSite(body_.impl_->m, body_.impl_->d, jacp.data(), jacr.data(), i);
-  Eigen::MatrixXd J(6, g.info.size());
-  for (int j = 0; j < g.info.size(); ++j) {
-    for (int k = 0; k < 3; ++k) {
-      J(k, j) = jacp[k * nv + g.dof_adr[j]];
-      J(3 + k, j) = jacr[k * nv + g.dof_adr[j]];
-    }
-  }
-  return J;
+  return body_.impl_->site_jacobian(i,
+                                    body_.impl_->find(body_.impl_->groups, group, "joint group"));
 }
 
 void WorldProbe::set_joint_positions(std::string_view group, const Eigen::VectorXd& q) {

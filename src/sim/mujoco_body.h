@@ -3,8 +3,16 @@
 // the world access that scripted actors and scoring need, world() (sim/world_probe.h; never handed
 // to learners). Does not expose MuJoCo: the engine lives behind a pimpl.
 //
-// Units: radians, metres, seconds, newtons. Positions named p_W are in the MuJoCo world frame
+// Units: radians, metres, seconds, newtons. Positions named p_W are in the MuJoCo world frame W
 // (for the hand-eye platform: z up, table top at z = 0).
+//
+// The base frame. body::Body reports its poses, orientations and Jacobians in the body's base
+// frame B; a MujocoBody's B is the MuJoCo world frame W (X_WB = identity). Every platform in this
+// repository fixes the robot's base to the world (no free joint above its joint groups), so B
+// stays put and the robot's own kinematics (frame_pose, frame_jacobian, force_torque's R_BS) are
+// MuJoCo's world-frame quantities copied unchanged: what the robot knows of itself and what the
+// world probe reports agree bit for bit. A robot whose base moves in the world would need its base
+// named in BodySpec; that is not supported.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -48,14 +56,17 @@ struct BodySpec {
   std::vector<CameraSpec> cameras;
   std::vector<std::string> touch_sensors;  // MJCF <touch> sensor names
   std::vector<ForceTorqueSpec> force_torque_sensors;
+  // MJCF sites that are Body frames (frame_pose, frame_jacobian), under the site's name: the
+  // points of its links whose pose the robot knows from its own kinematics.
+  std::vector<std::string> frames;
   double control_period = 0.01;  // s; a multiple of the model's timestep
 };
 
 class MujocoBody final : public body::Body {
  public:
   // Compiles `mjcf` (MJCF text; it may not reference other files) and checks it against `spec`.
-  // Throws ModelError with MuJoCo's message, or naming the group joint / camera / sensor the
-  // model lacks (listing what it has), or a joint without a position actuator.
+  // Throws ModelError with MuJoCo's message, or naming the group joint / camera / sensor / frame
+  // site the model lacks (listing what it has), or a joint without a position actuator.
   static std::unique_ptr<MujocoBody> from_xml(const std::string& mjcf, const BodySpec& spec);
   ~MujocoBody() override;
   MujocoBody(const MujocoBody&) = delete;
@@ -86,9 +97,17 @@ class MujocoBody final : public body::Body {
   double touch(std::string_view sensor) const override;
 
   std::vector<std::string> force_torque_sensor_names() const override;
-  // MuJoCo's interaction force and torque between the site's body and its parent, in the site
-  // frame; R_BS is the site's orientation in the world frame. Throws UnknownNameError.
+  // MuJoCo's interaction force and torque between the site's body and its parent (the parent's on
+  // the site's body, body::ForceTorqueReading's sign), in the site frame S; R_BS is the site's
+  // orientation in B (= W). Throws UnknownNameError.
   body::ForceTorqueReading force_torque(std::string_view sensor) const override;
+
+  // The frames are the spec's sites: X_BF is the site's pose (MuJoCo's site_xpos, site_xmat) and
+  // the Jacobian MuJoCo's mj_jacSite, both in B (= W), as of the last step or probe change.
+  // Throws UnknownNameError for a frame not in the spec or an unknown group.
+  std::vector<std::string> frame_names() const override;
+  Eigen::Isometry3d frame_pose(std::string_view frame) const override;
+  Eigen::MatrixXd frame_jacobian(std::string_view frame, std::string_view group) const override;
 
   double time() const override;
   // Steps round(seconds / timestep()) times. Throws body::PhysicsError (with the time and step)

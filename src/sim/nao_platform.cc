@@ -87,6 +87,7 @@ std::unique_ptr<MujocoBody> make_nao_platform(const NaoPlatformParams& p) {
   add_group(n::kHead, n::kHeadJoints, n::kHeadJointCount);
   add_group(n::kRightArm, n::kArmJoints, n::kArmJointCount);
   spec.cameras = {{n::kTopCamera, p.image_width, p.image_height}};
+  spec.frames = {n::kArmTipSite};
   spec.control_period = p.control_period;
   return MujocoBody::from_xml(xml, spec);
 }

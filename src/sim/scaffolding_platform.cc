@@ -113,6 +113,8 @@ std::unique_ptr<MujocoBody> make_scaffolding_platform(const ScaffoldingPlatformP
                  {n::kHand, {std::begin(n::kHandJoints), std::end(n::kHandJoints)}}};
   spec.cameras = {{n::kRangeCamera, p.image_width, p.image_height}};
   spec.force_torque_sensors = {{n::kWristForceTorque, "wrist_ft_force", "wrist_ft_torque"}};
+  spec.frames = {n::kWristFtSite, n::kPalmSite};
+  spec.frames.insert(spec.frames.end(), std::begin(n::kFingerSites), std::end(n::kFingerSites));
   spec.control_period = p.control_period;
   auto body = MujocoBody::from_xml(xml, spec);
   body->world().set_body_wrench(n::kCableWrench, n::kHandBody, p.cable_force_W, p.cable_moment_W,

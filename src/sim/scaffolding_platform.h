@@ -40,17 +40,18 @@ inline constexpr const char* kHandJoints[kHandJointCount] = {
 // Cameras and sensors.
 inline constexpr const char* kRangeCamera = "range_camera";
 inline constexpr const char* kWristForceTorque = "wrist_ft";  // Body force/torque sensor
-// Ground truth for scripted actors and scoring (world access only).
+// Body frames (sites; frame_pose, frame_jacobian: what the robot knows from its own kinematics).
 inline constexpr const char* kWristFtSite = "wrist_ft";  // sensor frame: x h_x, y palm normal,
                                                          // z middle finger direction
-inline constexpr const char* kHandBody = "hand";         // everything below the sensor
 inline constexpr const char* kPalmSite = "palm_centre";  // centre of the palm face
+// Ground truth for scripted actors and scoring (world access only).
+inline constexpr const char* kHandBody = "hand";  // everything below the sensor
 inline constexpr const char* kShoulderSite = "shoulder";
 inline constexpr const char* kElbowSite = "elbow";
 inline constexpr const char* kWristSite = "wrist";  // q6's axis, the wrist centre
 inline constexpr const char* kTable = "table";      // geom; its top at kTableTop
 // Sites at the finger joints and tips (paper 003 Sec. II-C: object points within 2 cm of a finger
-// joint are touch points).
+// joint are touch points); Body frames too.
 inline constexpr int kFingerSiteCount = 15;
 inline constexpr const char* kFingerSites[kFingerSiteCount] = {
     "thumb_prox_joint",  "thumb_mid_joint",  "thumb_tip",         "index_prox_joint",
@@ -119,12 +120,12 @@ struct ScaffoldingPlatformParams {
 
 // Renders the model template with `params` and builds the body: joint groups arm (kArmJoints)
 // and hand (kHandJoints), camera range_camera at image_width x image_height, force/torque sensor
-// wrist_ft, no touch sensors; the cable wrench is set (label kCableWrench). The body starts (and
-// reset() returns) with every joint at 0: the arm hanging beside the table's front edge, the hand
-// open. Going straight to a posture over the table would sweep the hand through the table: use
-// WorldProbe::set_joint_positions for setup (e.g. the scan posture kScanInitialDeg). Throws
-// std::invalid_argument if params.validate() fails, ModelError if the model will not load (e.g. two
-// objects of one name).
+// wrist_ft, no touch sensors, frames kWristFtSite, kPalmSite and kFingerSites; the cable wrench is
+// set (label kCableWrench). The body starts (and reset() returns) with every joint at 0: the arm
+// hanging beside the table's front edge, the hand open. Going straight to a posture over the table
+// would sweep the hand through the table: use WorldProbe::set_joint_positions for setup (e.g. the
+// scan posture kScanInitialDeg). Throws std::invalid_argument if params.validate() fails,
+// ModelError if the model will not load (e.g. two objects of one name).
 std::unique_ptr<MujocoBody> make_scaffolding_platform(const ScaffoldingPlatformParams& params = {});
 
 // The caregiver's push and twist on the hand, just below the sensor (so the sensor feels it):

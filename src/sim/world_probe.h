@@ -10,7 +10,10 @@
 //
 // Frames and units. W is the MuJoCo world frame (for the hand-eye platform: z up, table top at
 // z = 0); every position p_W, direction dir_W, force f_W, moment m_W and rotation R_W* here is in
-// Radians, metres, seconds, newtons, kilograms. A name the model lacks throws
+// W. W is also the robot's base frame B (see MujocoBody), so the probe's site_position and
+// site_rotation of a site that is a Body frame equal the robot's own frame_pose bit for bit: the
+// probe is for what the robot cannot know (an object's pose, contacts, another site), and for
+// acting on the world. Radians, metres, seconds, newtons, kilograms. A name the model lacks throws
 // body::UnknownNameError listing the names of that kind it has.
 
 #include <Eigen/Core>
@@ -37,7 +40,8 @@ class WorldProbe {
   // A site's orientation: its axes as the columns of R_WS.
   Eigen::Matrix3d site_rotation(std::string_view site_name) const;
   // The site's Jacobian with respect to the joints of `group`, in the world frame: rows 0-2
-  // d p_W / d q, rows 3-5 the angular velocity per joint rate. 6 x group size.
+  // d p_W / d q, rows 3-5 the angular velocity per joint rate. 6 x group size. (The robot's own
+  // counterpart: body::Body::frame_jacobian on the frames its BodySpec declares.)
   Eigen::MatrixXd site_jacobian(std::string_view site_name, std::string_view group) const;
   // The pose of a body with a free joint (an object): position and orientation in the world.
   // Throws std::invalid_argument if the body has no free joint as its first joint.

@@ -219,7 +219,7 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
       body->advance(settle);
       const body::ForceTorqueReading r = body->force_torque(n::kWristForceTorque);
       gc::GravitySample s;
-      s.R_WS = r.R_BS;
+      s.R_BS = r.R_BS;
       for (int k = 0; k < 3; ++k) {
         s.force[k] = r.force[k] + force_noise(rng);
         s.moment[k] = r.moment[k] + moment_noise(rng);
@@ -562,8 +562,8 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
                             "fx", "fy", "fz", "mx", "my", "mz"});
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const auto& s = samples[i];
-    series.add_row({static_cast<double>(i), s.R_WS(0, 0), s.R_WS(0, 1), s.R_WS(0, 2), s.R_WS(1, 0),
-                    s.R_WS(1, 1), s.R_WS(1, 2), s.R_WS(2, 0), s.R_WS(2, 1), s.R_WS(2, 2),
+    series.add_row({static_cast<double>(i), s.R_BS(0, 0), s.R_BS(0, 1), s.R_BS(0, 2), s.R_BS(1, 0),
+                    s.R_BS(1, 1), s.R_BS(1, 2), s.R_BS(2, 0), s.R_BS(2, 1), s.R_BS(2, 2),
                     s.force.x(), s.force.y(), s.force.z(), s.moment.x(), s.moment.y(),
                     s.moment.z()});
   }

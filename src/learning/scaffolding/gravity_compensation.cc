@@ -23,7 +23,7 @@ std::vector<double> grid(double lo, double hi, double step) {
 }
 
 bool finite(const GravitySample& s) {
-  return s.R_WS.allFinite() && s.force.allFinite() && s.moment.allFinite();
+  return s.R_BS.allFinite() && s.force.allFinite() && s.moment.allFinite();
 }
 
 }  // namespace
@@ -71,10 +71,10 @@ std::vector<Eigen::VectorXd> gravity_scan_poses(const GravityScanOptions& option
   return poses;
 }
 
-Eigen::VectorXd gravity_features(const Eigen::Matrix3d& R_WS, bool offset) {
+Eigen::VectorXd gravity_features(const Eigen::Matrix3d& R_BS, bool offset) {
   Eigen::VectorXd x(offset ? 10 : 9);
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) x[3 * r + c] = R_WS(r, c);
+    for (int c = 0; c < 3; ++c) x[3 * r + c] = R_BS(r, c);
   }
   if (offset) x[9] = 1.0;
   return x;
@@ -106,7 +106,7 @@ GravityModel GravityModel::fit(const std::vector<GravitySample>& samples,
       throw std::invalid_argument(
           fmt::format("GravityModel::fit: sample {} has a non-finite value", k));
     }
-    X.row(i) = gravity_features(s.R_WS, options.offset).transpose();
+    X.row(i) = gravity_features(s.R_BS, options.offset).transpose();
     Y.row(i) << s.force.transpose(), s.moment.transpose();
   }
   // W = X^+ Y (eq. 1): the complete orthogonal decomposition gives the pseudo-inverse solution,
@@ -116,22 +116,22 @@ GravityModel GravityModel::fit(const std::vector<GravitySample>& samples,
   return GravityModel(W.leftCols(3), W.rightCols(3), options.offset);
 }
 
-Eigen::Vector3d GravityModel::predict_force(const Eigen::Matrix3d& R_WS) const {
-  return W_f_.transpose() * gravity_features(R_WS, offset_);
+Eigen::Vector3d GravityModel::predict_force(const Eigen::Matrix3d& R_BS) const {
+  return W_f_.transpose() * gravity_features(R_BS, offset_);
 }
 
-Eigen::Vector3d GravityModel::predict_moment(const Eigen::Matrix3d& R_WS) const {
-  return W_m_.transpose() * gravity_features(R_WS, offset_);
+Eigen::Vector3d GravityModel::predict_moment(const Eigen::Matrix3d& R_BS) const {
+  return W_m_.transpose() * gravity_features(R_BS, offset_);
 }
 
-Eigen::Vector3d GravityModel::external_force(const Eigen::Matrix3d& R_WS,
+Eigen::Vector3d GravityModel::external_force(const Eigen::Matrix3d& R_BS,
                                              const Eigen::Vector3d& force) const {
-  return force - predict_force(R_WS);
+  return force - predict_force(R_BS);
 }
 
-Eigen::Vector3d GravityModel::external_moment(const Eigen::Matrix3d& R_WS,
+Eigen::Vector3d GravityModel::external_moment(const Eigen::Matrix3d& R_BS,
                                               const Eigen::Vector3d& moment) const {
-  return moment - predict_moment(R_WS);
+  return moment - predict_moment(R_BS);
 }
 
 RelativeErrors relative_errors(const GravityModel& model, const std::vector<GravitySample>& samples,
@@ -145,8 +145,8 @@ RelativeErrors relative_errors(const GravityModel& model, const std::vector<Grav
   Eigen::Array3d ref_f = Eigen::Array3d::Zero(), ref_m = Eigen::Array3d::Zero();
   for (int i = 0; i < n; ++i) {
     const GravitySample& s = samples.at(static_cast<std::size_t>(test[i]));
-    out.force.row(i) = (s.force - model.predict_force(s.R_WS)).cwiseAbs().transpose();
-    out.moment.row(i) = (s.moment - model.predict_moment(s.R_WS)).cwiseAbs().transpose();
+    out.force.row(i) = (s.force - model.predict_force(s.R_BS)).cwiseAbs().transpose();
+    out.moment.row(i) = (s.moment - model.predict_moment(s.R_BS)).cwiseAbs().transpose();
     ref_f += s.force.cwiseAbs().array();
     ref_m += s.moment.cwiseAbs().array();
   }

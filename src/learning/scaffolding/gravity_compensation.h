@@ -10,13 +10,14 @@
 //   W_f = X^+ Y_f,   W_m = X^+ Y_m                                                   (eq. 1)
 //
 // so that f_hat(R) = W_f^T vec(R) and m_hat(R) = W_m^T vec(R). A rigid load fits exactly: with
-// gravity g_W and a hand of mass m whose centre of mass sits at c_S in the sensor frame,
-// f_S = m R^T g_W and m_S = c_S x f_S, both linear in the entries of R.
+// gravity g_B and a hand of mass m whose centre of mass sits at c_S in the sensor frame,
+// f_S = m R^T g_B and m_S = c_S x f_S, both linear in the entries of R.
 //
-// Frames and units. R = R_WS: the sensor frame's axes as columns in the world (robot base) frame,
-// the orientation a robot knows from its forward kinematics. Forces are newtons and moments
-// newton-metres, both in the sensor frame, as the sensor reports them. vec(R) is row-major:
-// (R00, R01, R02, R10, ..., R22).
+// Frames and units. R = R_BS: the sensor frame's axes as columns in the robot's base frame B
+// (body::Body's; gravity g_B is constant there), the orientation a robot knows from its forward
+// kinematics (body::ForceTorqueReading::R_BS). Forces are newtons and moments newton-metres,
+// both in the sensor frame, as the sensor reports them. vec(R) is row-major: (R00, R01, R02, R10,
+// ..., R22).
 //
 // The data come from the paper's scan (gravity_scan_poses): from the initial arm posture
 // q = (90, 0, 0, -90, 0, 0, -80) deg, q5 and q6 over [-60, 60] deg and q7 over [-180, 180] deg in
@@ -59,7 +60,7 @@ std::vector<Eigen::VectorXd> gravity_scan_poses(const GravityScanOptions& option
 
 // One reading at rest: the sensor's orientation and what it reported.
 struct GravitySample {
-  Eigen::Matrix3d R_WS = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d R_BS = Eigen::Matrix3d::Identity();
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   // N, sensor frame
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // N m, sensor frame
 };
@@ -71,7 +72,7 @@ struct GravityFitOptions {
 };
 
 // vec(R) row-major, followed by a 1 when `offset` is set: the row of X for R.
-Eigen::VectorXd gravity_features(const Eigen::Matrix3d& R_WS, bool offset);
+Eigen::VectorXd gravity_features(const Eigen::Matrix3d& R_BS, bool offset);
 
 // The learned predictor f_hat(R), m_hat(R). Immutable once fitted.
 class GravityModel {
@@ -85,12 +86,12 @@ class GravityModel {
   static GravityModel fit(const std::vector<GravitySample>& samples,
                           const std::vector<int>& indices, const GravityFitOptions& options = {});
 
-  Eigen::Vector3d predict_force(const Eigen::Matrix3d& R_WS) const;   // N, sensor frame
-  Eigen::Vector3d predict_moment(const Eigen::Matrix3d& R_WS) const;  // N m, sensor frame
+  Eigen::Vector3d predict_force(const Eigen::Matrix3d& R_BS) const;   // N, sensor frame
+  Eigen::Vector3d predict_moment(const Eigen::Matrix3d& R_BS) const;  // N m, sensor frame
   // What the hand's own load does not explain: the reading minus the prediction. This is the
   // caregiver's push that force-guided motion follows.
-  Eigen::Vector3d external_force(const Eigen::Matrix3d& R_WS, const Eigen::Vector3d& force) const;
-  Eigen::Vector3d external_moment(const Eigen::Matrix3d& R_WS, const Eigen::Vector3d& moment) const;
+  Eigen::Vector3d external_force(const Eigen::Matrix3d& R_BS, const Eigen::Vector3d& force) const;
+  Eigen::Vector3d external_moment(const Eigen::Matrix3d& R_BS, const Eigen::Vector3d& moment) const;
 
   // W_f and W_m: one row per input (9, or 10 with the offset), one column per axis.
   const Eigen::MatrixXd& force_weights() const { return W_f_; }

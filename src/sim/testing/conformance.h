@@ -5,11 +5,13 @@
 //                            [] { return make_handeye_platform(); });
 //
 // defines the GoogleTest cases HandEyeDefault.{Loads, NamesAndDimensions, ResetIsDeterministic,
-// NoNaNUnderRandomCommands, RendersFrames}. The factory is the trailing macro argument, so it may
-// contain commas.
+// NoNaNUnderRandomCommands, RendersFrames, Kinematics}. The factory is the trailing macro argument,
+// so it may contain commas.
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <memory>
@@ -29,7 +31,8 @@ struct ConformanceExpectations {
   std::map<std::string, int> groups;  // group name -> number of joints
   std::vector<std::string> cameras;
   std::vector<std::string> touch_sensors;
-  int control_periods = 300;  // length of the random command sequences
+  std::vector<std::string> frames;  // Body frames (frame_names) the experiment uses
+  int control_periods = 300;        // length of the random command sequences
   std::uint64_t seed = 20240601;
 };
 
@@ -174,6 +177,61 @@ inline void check_renders(const BodyFactory& factory, const ConformanceExpectati
   }
 }
 
+// The body's kinematics (body::Body's frames) against two oracles: the world probe's site of the
+// same name (a MujocoBody frame is a site, read bit for bit), and central finite differences of
+// frame_pose for every joint of every group, at the middle of the joint ranges (clear of the
+// limits, which would clamp the steps). Also: each rotation is one, and unknown names throw.
+inline void check_kinematics(const BodyFactory& factory, const ConformanceExpectations& expect) {
+  constexpr double kStep = 1e-6;         // rad or m, finite-difference step
+  constexpr double kJacobianTol = 1e-6;  // per unit joint rate: Jacobian vs finite differences
+  constexpr double kRotationTol = 1e-9;  // |R^T R - I|, |det R - 1|
+  auto body = factory();
+  const auto frames = body->frame_names();
+  for (const auto& f : expect.frames) {
+    EXPECT_NE(std::find(frames.begin(), frames.end(), f), frames.end()) << "frame " << f;
+  }
+  EXPECT_THROW(body->frame_pose("no_such_frame"), body::UnknownNameError);
+  EXPECT_THROW(body->frame_jacobian("no_such_frame", body->joint_group_names().front()),
+               body::UnknownNameError);
+  for (const auto& f : frames) {
+    EXPECT_THROW(body->frame_jacobian(f, "no_such_group"), body::UnknownNameError) << f;
+  }
+  for (const auto& group : body->joint_group_names()) {
+    const auto& g = body->joint_group(group);
+    const Eigen::VectorXd q = 0.5 * (g.lower + g.upper);
+    for (const auto& f : frames) {
+      body->world().set_joint_positions(group, q);
+      const Eigen::Isometry3d X = body->frame_pose(f);
+      const Eigen::Matrix3d R = X.linear();
+      EXPECT_EQ(Eigen::Vector3d(X.translation()), body->world().site_position(f)) << f;
+      EXPECT_EQ(R, body->world().site_rotation(f)) << f;
+      EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), kRotationTol) << f;
+      EXPECT_NEAR(R.determinant(), 1.0, kRotationTol) << f;
+      const Eigen::MatrixXd J = body->frame_jacobian(f, group);
+      ASSERT_EQ(J.rows(), 6) << f;
+      ASSERT_EQ(J.cols(), g.size()) << f << " in " << group;
+      for (int j = 0; j < g.size(); ++j) {
+        auto pose_at = [&](double dq) {
+          Eigen::VectorXd qj = q;
+          qj[j] += dq;
+          body->world().set_joint_positions(group, qj);
+          return body->frame_pose(f);
+        };
+        const Eigen::Isometry3d plus = pose_at(kStep), minus = pose_at(-kStep);
+        const Eigen::Vector3d v = (plus.translation() - minus.translation()) / (2 * kStep);
+        const Eigen::AngleAxisd turn(plus.linear() * minus.linear().transpose());
+        const Eigen::Vector3d w = turn.axis() * turn.angle() / (2 * kStep);
+        EXPECT_LT((J.col(j).head<3>() - v).norm(), kJacobianTol)
+            << f << " joint " << g.joints[j] << ": " << J.col(j).head<3>().transpose() << " vs "
+            << v.transpose();
+        EXPECT_LT((J.col(j).tail<3>() - w).norm(), kJacobianTol)
+            << f << " joint " << g.joints[j] << ": " << J.col(j).tail<3>().transpose() << " vs "
+            << w.transpose();
+      }
+    }
+  }
+}
+
 }  // namespace ontogeny::sim::testing
 
 #define ONTOGENY_SIM_CONFORMANCE(Suite, expectations, ...)                           \
@@ -187,4 +245,7 @@ inline void check_renders(const BodyFactory& factory, const ConformanceExpectati
   TEST(Suite, NoNaNUnderRandomCommands) {                                            \
     ::ontogeny::sim::testing::check_no_nan(__VA_ARGS__, expectations);               \
   }                                                                                  \
-  TEST(Suite, RendersFrames) { ::ontogeny::sim::testing::check_renders(__VA_ARGS__, expectations); }
+  TEST(Suite, RendersFrames) {                                                       \
+    ::ontogeny::sim::testing::check_renders(__VA_ARGS__, expectations);              \
+  }                                                                                  \
+  TEST(Suite, Kinematics) { ::ontogeny::sim::testing::check_kinematics(__VA_ARGS__, expectations); }

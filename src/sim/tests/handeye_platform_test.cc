@@ -29,6 +29,7 @@ testing::ConformanceExpectations handeye_expectations() {
   e.groups = {{n::kLeftArm, 2}, {n::kRightArm, 2}, {n::kEye, 2}};
   e.cameras = {n::kEyeCamera};
   e.touch_sensors = {n::kLeftTouch, n::kRightTouch};
+  e.frames = {n::kLeftFingertipSite, n::kRightFingertipSite};
   return e;
 }
 

@@ -39,6 +39,7 @@ testing::ConformanceExpectations icub_expectations(int arm_joints = 7) {
       {n::kLeftHand, 9}, {n::kRightHand, 9}};
   e.cameras = {n::kLeftCamera, n::kRightCamera};
   e.touch_sensors.assign(std::begin(n::kTouchSensors), std::end(n::kTouchSensors));
+  e.frames = {n::kLeftPalmSite, n::kRightPalmSite};
   return e;
 }
 

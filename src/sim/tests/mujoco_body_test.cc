@@ -5,7 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
+#include <random>
 
 namespace ontogeny::sim {
 namespace {
@@ -275,6 +277,8 @@ TEST(MujocoBodyForceTorque, ReadsTheHandsWeightInTheSensorFrame) {
   const Eigen::Vector3d f_W = r.R_BS * r.force;
   EXPECT_NEAR(f_W.norm(), mg, 1e-3);
   EXPECT_NEAR(std::abs(f_W.z()), mg, 1e-3);
+  // The force is the wrist's on the hand: it holds the hand up.
+  EXPECT_NEAR(f_W.z(), mg, 1e-3);
   // The site is tilted 30 deg about x, so the sensor sees gravity off its axes.
   EXPECT_NEAR(std::abs(r.force.y()), mg * std::sin(M_PI / 6), 1e-3);
   // The moment of the weight: |c x f| with c = (0.05, 0, 0) perpendicular to gravity.
@@ -292,6 +296,164 @@ TEST(MujocoBodyForceTorque, DefaultBodyHasNone) {
   auto body = MujocoBody::from_xml(kModel, good_spec());
   EXPECT_TRUE(body->force_torque_sensor_names().empty());
   EXPECT_THROW(body->force_torque("wrist"), body::UnknownNameError);
+}
+
+// --- kinematics: Body frames on MJCF sites ------------------------------------------------------
+
+// A spatial arm off the world origin: a yaw hinge, a pitch hinge on a tilted link, then a slide
+// and a twist hinge on the forearm, with a tilted tool site (the frame the tests differentiate)
+// and a site on the first link (moved by the yaw only).
+const char* kArmModel = R"(
+<mujoco>
+  <compiler angle="radian"/>
+  <option timestep="0.002"/>
+  <worldbody>
+    <body name="base" pos="0.1 -0.2 0.3" euler="0 0 0.5">
+      <joint name="yaw" type="hinge" axis="0 0 1" range="-2 2" limited="true" damping="1"/>
+      <geom type="capsule" fromto="0 0 0 0 0 0.2" size="0.02" contype="0" conaffinity="0"/>
+      <site name="collar" pos="0.03 0.01 0.1" euler="0.2 0.1 0"/>
+      <body name="upper" pos="0 0 0.2" euler="0.3 0 0">
+        <joint name="pitch" type="hinge" axis="0 1 0" range="-2 2" limited="true" damping="1"/>
+        <geom type="capsule" fromto="0 0 0 0.25 0 0" size="0.02" contype="0" conaffinity="0"/>
+        <body name="fore" pos="0.25 0 0">
+          <joint name="reach" type="slide" axis="1 0 0" range="-0.05 0.1" limited="true"
+                 damping="1"/>
+          <joint name="twist" type="hinge" axis="1 0 0" range="-3 3" limited="true" damping="1"/>
+          <geom type="capsule" fromto="0 0 0 0.15 0 0" size="0.02" contype="0" conaffinity="0"/>
+          <site name="tool" pos="0.15 0.02 -0.03" euler="0.4 -0.2 0.7"/>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <actuator>
+    <position joint="yaw" kp="20"/>
+    <position joint="pitch" kp="20"/>
+    <position joint="reach" kp="200"/>
+    <position joint="twist" kp="5"/>
+  </actuator>
+</mujoco>)";
+
+// Finite differences against the Jacobian: per unit joint rate.
+constexpr double kFdStep = 1e-6;        // rad or m
+constexpr double kJacobianTol = 1e-7;   // Jacobian vs central differences
+constexpr double kRotationTol = 1e-12;  // |R^T R - I| of a frame's rotation
+
+BodySpec arm_spec() {
+  BodySpec spec;
+  spec.groups = {{"arm", {"yaw", "pitch", "reach", "twist"}}, {"wrist", {"twist"}}};
+  spec.frames = {"tool", "collar"};
+  return spec;
+}
+
+Eigen::VectorXd random_posture(const body::JointGroupInfo& g, std::mt19937_64& rng) {
+  Eigen::VectorXd q(g.size());
+  for (int j = 0; j < g.size(); ++j) {
+    // Inside the limits by more than the finite-difference step, so no step is clamped.
+    q[j] = std::uniform_real_distribution<double>(0.9 * g.lower[j], 0.9 * g.upper[j])(rng);
+  }
+  return q;
+}
+
+TEST(MujocoBodyKinematics, FramePoseIsTheSitesPose) {
+  auto body = MujocoBody::from_xml(kArmModel, arm_spec());
+  EXPECT_EQ(body->frame_names(), (std::vector<std::string>{"tool", "collar"}));
+  auto expect_sites = [&] {
+    for (const char* f : {"tool", "collar"}) {
+      const Eigen::Isometry3d X_BF = body->frame_pose(f);
+      // B is the world frame: bit for bit the probe's site.
+      EXPECT_EQ(Eigen::Vector3d(X_BF.translation()), body->world().site_position(f)) << f;
+      EXPECT_EQ(Eigen::Matrix3d(X_BF.linear()), body->world().site_rotation(f)) << f;
+      EXPECT_LT((X_BF.linear().transpose() * X_BF.linear() - Eigen::Matrix3d::Identity()).norm(),
+                kRotationTol);
+      EXPECT_EQ(X_BF.matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
+    }
+  };
+  expect_sites();
+  // After stepping under commands, and after a teleport.
+  Eigen::VectorXd q(4);
+  q << 0.7, -0.4, 0.05, 1.2;
+  body->command_positions("arm", q);
+  body->advance(0.3);
+  expect_sites();
+  body->world().set_joint_positions("arm", -q);
+  expect_sites();
+  // The yaw hinge's axis passes through the base's origin: the collar stays at its distance.
+  EXPECT_NEAR((body->frame_pose("collar").translation() - Eigen::Vector3d(0.1, -0.2, 0.3)).norm(),
+              Eigen::Vector3d(0.03, 0.01, 0.1).norm(), 1e-12);
+}
+
+TEST(MujocoBodyKinematics, JacobianMatchesFiniteDifferencesOfThePose) {
+  auto body = MujocoBody::from_xml(kArmModel, arm_spec());
+  const auto& arm = body->joint_group("arm");
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::VectorXd q = random_posture(arm, rng);
+    for (const char* f : {"tool", "collar"}) {
+      body->world().set_joint_positions("arm", q);
+      const Eigen::MatrixXd J = body->frame_jacobian(f, "arm");
+      ASSERT_EQ(J.rows(), 6);
+      ASSERT_EQ(J.cols(), 4);
+      // The one-joint group's column is the arm's column of that joint, bit for bit.
+      const Eigen::MatrixXd J_wrist = body->frame_jacobian(f, "wrist");
+      ASSERT_EQ(J_wrist.cols(), 1);
+      EXPECT_EQ(J_wrist.col(0), J.col(3)) << f;
+      for (int j = 0; j < arm.size(); ++j) {
+        auto pose_at = [&](double dq) {
+          Eigen::VectorXd qj = q;
+          qj[j] += dq;
+          body->world().set_joint_positions("arm", qj);
+          return body->frame_pose(f);
+        };
+        const Eigen::Isometry3d plus = pose_at(kFdStep), minus = pose_at(-kFdStep);
+        // Position: d p_BF / d q_j. Orientation: the rotation vector of R(q+h) R(q-h)^T over 2h,
+        // the angular velocity in B per unit rate.
+        const Eigen::Vector3d v = (plus.translation() - minus.translation()) / (2 * kFdStep);
+        const Eigen::AngleAxisd turn(plus.linear() * minus.linear().transpose());
+        const Eigen::Vector3d w = turn.axis() * turn.angle() / (2 * kFdStep);
+        EXPECT_LT((J.col(j).head<3>() - v).norm(), kJacobianTol)
+            << f << " joint " << arm.joints[j] << ": " << J.col(j).head<3>().transpose() << " vs "
+            << v.transpose();
+        EXPECT_LT((J.col(j).tail<3>() - w).norm(), kJacobianTol)
+            << f << " joint " << arm.joints[j] << ": " << J.col(j).tail<3>().transpose() << " vs "
+            << w.transpose();
+      }
+    }
+  }
+  // Closed form where it is plain: the slide moves the tool along its axis without turning it;
+  // only the yaw moves the collar, about the world's z.
+  body->world().set_joint_positions("arm", random_posture(arm, rng));
+  const Eigen::MatrixXd J_tool = body->frame_jacobian("tool", "arm");
+  EXPECT_NEAR(J_tool.col(2).head<3>().norm(), 1.0, 1e-12);
+  EXPECT_EQ(J_tool.col(2).tail<3>(), Eigen::Vector3d::Zero());
+  const Eigen::MatrixXd J_collar = body->frame_jacobian("collar", "arm");
+  EXPECT_EQ(J_collar.rightCols(3), Eigen::MatrixXd::Zero(6, 3));
+  EXPECT_TRUE(J_collar.col(0).tail<3>().isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+}
+
+TEST(MujocoBodyKinematics, UnknownNamesListWhatExists) {
+  auto body = MujocoBody::from_xml(kArmModel, arm_spec());
+  EXPECT_THAT(message_of<body::UnknownNameError>([&] { body->frame_pose("nose"); }),
+              AllOf(HasSubstr("'nose'"), HasSubstr("tool"), HasSubstr("collar")));
+  EXPECT_THAT(message_of<body::UnknownNameError>([&] { body->frame_jacobian("nose", "arm"); }),
+              AllOf(HasSubstr("'nose'"), HasSubstr("tool")));
+  EXPECT_THAT(message_of<body::UnknownNameError>([&] { body->frame_jacobian("tool", "leg"); }),
+              AllOf(HasSubstr("'leg'"), HasSubstr("arm"), HasSubstr("wrist")));
+  // A spec frame the model lacks: named, with the model's sites.
+  BodySpec spec = arm_spec();
+  spec.frames = {"tool", "palm"};
+  EXPECT_THAT(message_of<ModelError>([&] { MujocoBody::from_xml(kArmModel, spec); }),
+              AllOf(HasSubstr("'palm'"), HasSubstr("tool"), HasSubstr("collar")));
+}
+
+// A body whose spec declares no frames has none, and says so.
+TEST(MujocoBodyKinematics, BodyWithoutFramesHasNone) {
+  auto body = MujocoBody::from_xml(kModel, good_spec());
+  EXPECT_TRUE(body->frame_names().empty());
+  EXPECT_THAT(message_of<body::UnknownNameError>([&] { body->frame_pose("tip_site"); }),
+              HasSubstr("'tip_site'"));
+  EXPECT_THROW(body->frame_jacobian("tip_site", "arm"), body::UnknownNameError);
+  // The site is still there for the world probe.
+  EXPECT_NO_THROW(body->world().site_position("tip_site"));
 }
 
 }  // namespace

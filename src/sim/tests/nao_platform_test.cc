@@ -35,6 +35,7 @@ testing::ConformanceExpectations nao_expectations(int arm_joints = 5) {
   testing::ConformanceExpectations e;
   e.groups = {{n::kHead, 2}, {n::kRightArm, arm_joints}};
   e.cameras = {n::kTopCamera};
+  e.frames = {n::kArmTipSite};
   return e;
 }
 

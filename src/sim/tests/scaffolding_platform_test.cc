@@ -38,6 +38,8 @@ testing::ConformanceExpectations scaffolding_expectations() {
   testing::ConformanceExpectations e;
   e.groups = {{n::kArm, n::kArmJointCount}, {n::kHand, n::kHandJointCount}};
   e.cameras = {n::kRangeCamera};
+  e.frames = {n::kWristFtSite, n::kPalmSite};
+  e.frames.insert(e.frames.end(), std::begin(n::kFingerSites), std::end(n::kFingerSites));
   return e;
 }
 

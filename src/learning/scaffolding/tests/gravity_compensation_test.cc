@@ -30,15 +30,15 @@ Eigen::Matrix3d wrist_rotation(const Eigen::VectorXd& q) {
          AngleAxisd(q[6], Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
-// A rigid hand below the sensor: f_S = m R^T g_W, m_S = c_S x f_S.
+// A rigid hand below the sensor: f_S = m R^T g_B, m_S = c_S x f_S.
 struct RigidHand {
   double mass = 0.9;                           // kg
   Eigen::Vector3d com_S{0.01, -0.005, 0.08};   // m
-  Eigen::Vector3d gravity_W{0.0, 0.0, -9.81};  // m/s^2
+  Eigen::Vector3d gravity_B{0.0, 0.0, -9.81};  // m/s^2
   GravitySample sample(const Eigen::Matrix3d& R) const {
     GravitySample s;
-    s.R_WS = R;
-    s.force = mass * R.transpose() * gravity_W;
+    s.R_BS = R;
+    s.force = mass * R.transpose() * gravity_B;
     s.moment = com_S.cross(s.force);
     return s;
   }
@@ -110,8 +110,8 @@ TEST(GravityFit, RecoversAKnownLinearModelExactly) {
   std::vector<GravitySample> samples;
   for (int i = 0; i < 60; ++i) {
     GravitySample s;
-    s.R_WS = random_rotation(rng);
-    const Eigen::VectorXd x = gravity_features(s.R_WS, false);
+    s.R_BS = random_rotation(rng);
+    const Eigen::VectorXd x = gravity_features(s.R_BS, false);
     s.force = W_f.transpose() * x;
     s.moment = W_m.transpose() * x;
     samples.push_back(s);
@@ -140,8 +140,8 @@ TEST(GravityFit, RigidHandOnThePaperScanIsExact) {
     q[5] = u56(rng);
     q[6] = u7(rng);
     const GravitySample truth = hand.sample(wrist_rotation(q));
-    EXPECT_LT(model.external_force(truth.R_WS, truth.force).norm(), kExact);
-    EXPECT_LT(model.external_moment(truth.R_WS, truth.moment).norm(), kExact);
+    EXPECT_LT(model.external_force(truth.R_BS, truth.force).norm(), kExact);
+    EXPECT_LT(model.external_moment(truth.R_BS, truth.moment).norm(), kExact);
   }
 }
 
@@ -159,8 +159,8 @@ TEST(GravityFit, OffsetInputLearnsAConstantSensorBias) {
   const GravityModel plain = GravityModel::fit(samples);
   double worst_with = 0.0, worst_plain = 0.0;
   for (const auto& s : samples) {
-    worst_with = std::max(worst_with, biased.external_force(s.R_WS, s.force).norm());
-    worst_plain = std::max(worst_plain, plain.external_force(s.R_WS, s.force).norm());
+    worst_with = std::max(worst_with, biased.external_force(s.R_BS, s.force).norm());
+    worst_plain = std::max(worst_plain, plain.external_force(s.R_BS, s.force).norm());
   }
   EXPECT_LT(worst_with, kExact);
   EXPECT_GT(worst_plain, 0.05);  // eq. 1 alone cannot hold a constant
@@ -200,7 +200,7 @@ TEST(GravityFit, NoiseErrorShrinksWithMoreData) {
     double sq = 0.0;
     for (int i = 0; i < 200; ++i) {
       const GravitySample t = hand.sample(random_rotation(test_rng));
-      sq += model.external_force(t.R_WS, t.force).squaredNorm();
+      sq += model.external_force(t.R_BS, t.force).squaredNorm();
     }
     return std::sqrt(sq / 200);
   };
