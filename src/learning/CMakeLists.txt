@@ -13,6 +13,7 @@ ontogeny_library(ontogeny_learning
     scaffolding/force_guidance.cc
     scaffolding/gravity_compensation.cc
     scaffolding/handle_classifier.cc
+    scaffolding/reach_controller.cc
   PUBLIC_LIBS ontogeny_body ontogeny_perception ontogeny_core)
 
 add_subdirectory(handeye/tests)

@@ -243,14 +243,14 @@ bool ScaffoldingExperiment::run(const RunContext& ctx) {
   // The trials' options from the config.
   namespace st = scaffolding;
   st::TrialOptions topt;
-  topt.gains.k_p = c.get_double("guidance.k_p");
-  topt.gains.k_theta = c.get_double("guidance.k_theta");
-  topt.gains.max_step = 0.01;  // rad per control period: 1 rad/s at most
-  topt.force_deadband = c.get_double("guidance.force_deadband");
+  topt.reach.gains.k_p = c.get_double("guidance.k_p");
+  topt.reach.gains.k_theta = c.get_double("guidance.k_theta");
+  topt.reach.gains.max_step = 0.01;  // rad per control period: 1 rad/s at most
+  topt.reach.force_deadband = c.get_double("guidance.force_deadband");
   topt.reach_seconds = c.get_double("guided.reach_seconds");
   topt.carry_back = c.get_double("robot.carry_back");
-  topt.yield_to_guidance = c.get_bool("robot.yield_to_guidance");
-  topt.safety_force = c.get_double("robot.safety_force");
+  topt.reach.yield_to_guidance = c.get_bool("robot.yield_to_guidance");
+  topt.reach.safety_force = c.get_double("robot.safety_force");
   topt.segmentation = segmentation_options(c);
   topt.caregiver.help_probability = c.get_double("caregiver.help_probability");
   topt.caregiver.aim_noise = c.get_double("caregiver.aim_noise");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 #include "body/body.h"
 #include "sim/scaffolding_platform.h"
@@ -17,44 +18,24 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// The side-grasp hand frame whose palm normal h_y is `normal` (horizontal): fingers h_z =
-// h_y x z, thumb up (h_x = h_y x h_z points down). With normal +y: fingers +x, the posture of the
-// platform's grasp test.
-Eigen::Matrix3d hand_facing(const Eigen::Vector3d& normal) {
-  Eigen::Matrix3d R;
-  R.col(1) = normal.normalized();
-  R.col(2) = R.col(1).cross(Eigen::Vector3d::UnitZ()).normalized();
-  R.col(0) = R.col(1).cross(R.col(2));
-  return R;
-}
-
-// Rotation vector taking R to R_goal (world frame), small-angle form.
-Eigen::Vector3d orientation_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_goal) {
-  return 0.5 * (R.col(0).cross(R_goal.col(0)) + R.col(1).cross(R_goal.col(1)) +
-                R.col(2).cross(R_goal.col(2)));
-}
-
-Eigen::Vector3d clip(const Eigen::Vector3d& v, double max) {
-  const double norm = v.norm();
-  return norm > max ? Eigen::Vector3d(v * (max / norm)) : v;
-}
-
-// Soft deadband: readings below `band` are zero, larger ones lose `band` of their magnitude.
-Eigen::Vector3d deadband(const Eigen::Vector3d& v, double band) {
-  const double norm = v.norm();
-  return norm <= band ? Eigen::Vector3d::Zero() : Eigen::Vector3d(v * (1.0 - band / norm));
+// The platform's arm as the robot's reach sees it (Body frames and sensor).
+const gc::ArmParts& arm_parts() {
+  static const gc::ArmParts parts{n::kArm, n::kPalmSite, n::kWristFtSite, n::kWristForceTorque};
+  return parts;
 }
 
 // One damped-least-squares step of the palm towards p_goal and the hand towards R_goal.
-Eigen::VectorXd reach_step(const sim::MujocoBody& body, const Eigen::Vector3d& p_goal,
+Eigen::VectorXd reach_step(const body::Body& body, const Eigen::Vector3d& p_goal,
                            const Eigen::Matrix3d& R_goal, double max_move, double max_turn) {
-  Eigen::Matrix<double, 6, 1> e;
-  e.head<3>() = clip(p_goal - body.world().site_position(n::kPalmSite), max_move);
-  e.tail<3>() =
-      clip(orientation_error(body.world().site_rotation(n::kWristFtSite), R_goal), max_turn);
-  const Eigen::MatrixXd J = body.world().site_jacobian(n::kPalmSite, n::kArm);
-  const Eigen::MatrixXd A = J * J.transpose() + 1e-3 * Eigen::MatrixXd::Identity(6, 6);
-  return J.transpose() * A.ldlt().solve(e);
+  return gc::reach_step(body, arm_parts(), p_goal, R_goal, max_move, max_turn);
+}
+
+// The robot's own kinematics: where its palm is and how its hand is turned (base frame).
+Eigen::Vector3d palm_position(const body::Body& body) {
+  return body.frame_pose(n::kPalmSite).translation();
+}
+Eigen::Matrix3d hand_rotation(const body::Body& body) {
+  return body.frame_pose(n::kWristFtSite).linear();
 }
 
 // Scripted setup: teleports the arm so that the palm is at p with the hand at R.
@@ -75,9 +56,8 @@ Eigen::VectorXd place_arm(sim::MujocoBody& body, const Eigen::Vector3d& p,
   return body.joint_positions(n::kArm);
 }
 
-Eigen::VectorXd clamp_to_limits(const sim::MujocoBody& body, Eigen::VectorXd q) {
-  const auto& info = body.joint_group(n::kArm);
-  return q.cwiseMax(info.lower).cwiseMin(info.upper);
+Eigen::VectorXd clamp_to_limits(const body::Body& body, Eigen::VectorXd q) {
+  return gc::clamp_to_limits(body, n::kArm, std::move(q));
 }
 
 // The closed hand: thumb in opposition and curled, fingers curled (the grasp test's posture).
@@ -101,7 +81,7 @@ Perceived perceive(sim::MujocoBody& body, const Eigen::Isometry3d& X_RC,
   out.frame = sim::capture_range(body, n::kRangeCamera, sim::RangeCameraOptions{}, rng);
   out.seg = perception::segment_range_image(out.frame, body.camera_intrinsics(n::kRangeCamera),
                                             X_RC, options);
-  const Eigen::Vector3d palm = body.world().site_position(n::kPalmSite);
+  const Eigen::Vector3d palm = palm_position(body);
   for (std::size_t i = 0; i < out.seg.objects.size(); ++i) {
     if ((out.seg.objects[i].centroid_R - palm).norm() > 0.15) {
       out.object = static_cast<int>(i);
@@ -113,28 +93,20 @@ Perceived perceive(sim::MujocoBody& body, const Eigen::Isometry3d& X_RC,
 
 // The sensor's gravity-compensated vertical load, N (positive: the hand is pulled down, so the
 // wrist holds it up harder).
-double vertical_load(const sim::MujocoBody& body, const gc::GravityModel& gravity) {
+double vertical_load(const body::Body& body, const gc::GravityModel& gravity) {
   const body::ForceTorqueReading r = body.force_torque(n::kWristForceTorque);
   return (r.R_BS * gravity.external_force(r.R_BS, r.force)).z();
 }
 
+// The finger sites' positions (kFingerSites order) from the robot's kinematics, for the first
+// touch.
+std::vector<Eigen::Vector3d> finger_positions(const body::Body& body) {
+  std::vector<Eigen::Vector3d> out;
+  for (const char* s : n::kFingerSites) out.push_back(body.frame_pose(s).translation());
+  return out;
+}
+
 }  // namespace
-
-ReachPath::ReachPath(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double seconds,
-                     double period, bool yield)
-    : start_(start), end_(end), seconds_(seconds), period_(period), yield_(yield) {
-  if (!(seconds > 0.0) || !(period > 0.0)) {
-    throw std::invalid_argument("ReachPath: seconds and period must be > 0");
-  }
-}
-
-double ReachPath::progress() const { return std::min(1.0, elapsed_ * period_ / seconds_); }
-
-Eigen::Vector3d ReachPath::step(bool pushed) {
-  const double tau = progress();
-  if (!(yield_ && pushed)) ++elapsed_;
-  return start_ + (end_ - start_) * (tau * tau * (3.0 - 2.0 * tau)) + shift_;
-}
 
 TurnedTrajectory turn_trajectory(const std::vector<Eigen::VectorXd>& q, int close_step,
                                  const Eigen::Vector3d& from_centre,
@@ -149,8 +121,8 @@ TurnedTrajectory turn_trajectory(const std::vector<Eigen::VectorXd>& q, int clos
   std::vector<Eigen::Matrix3d> R(q.size());
   for (std::size_t k = 0; k < q.size(); ++k) {
     body->world().set_joint_positions(n::kArm, q[k]);
-    p[k] = body->world().site_position(n::kPalmSite);
-    R[k] = body->world().site_rotation(n::kWristFtSite);
+    p[k] = palm_position(*body);
+    R[k] = hand_rotation(*body);
   }
   Eigen::Vector3d shift = to_centre - from_centre;
   shift.z() = 0.0;
@@ -186,11 +158,10 @@ TurnedTrajectory turn_trajectory(const std::vector<Eigen::VectorXd>& q, int clos
       qk = clamp_to_limits(*body, qk + dq);
     }
     body->world().set_joint_positions(n::kArm, qk);
-    out.max_position_error = std::max(out.max_position_error,
-                                      (body->world().site_position(n::kPalmSite) - p_goal).norm());
-    out.max_orientation_error =
-        std::max(out.max_orientation_error,
-                 orientation_error(body->world().site_rotation(n::kWristFtSite), R_goal).norm());
+    out.max_position_error =
+        std::max(out.max_position_error, (palm_position(*body) - p_goal).norm());
+    out.max_orientation_error = std::max(
+        out.max_orientation_error, gc::orientation_error(hand_rotation(*body), R_goal).norm());
     out.q.push_back(qk);
   }
   return out;
@@ -301,7 +272,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
   const std::string& name = setup.object->name;
   const double dt = body->control_period();
   const Eigen::Isometry3d X_RC = range_camera_pose();
-  const Eigen::Matrix3d R0 = hand_facing(Eigen::Vector3d::UnitY());  // the fixed orientation
+  const Eigen::Matrix3d R0 = gc::hand_facing(Eigen::Vector3d::UnitY());  // the fixed orientation
   // Draws of the caregiver, made whether or not it guides, so that a trial's perception noise
   // does not depend on the condition.
   std::normal_distribution<double> aim(0.0, o.caregiver.aim_noise);
@@ -358,7 +329,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
       d.z() = 0.0;
       d = Eigen::AngleAxisd(aim_turn, Eigen::Vector3d::UnitZ()) * d.normalized();
       d_care = d;
-      R_care = hand_facing(-d);
+      R_care = gc::hand_facing(-d);
       p_care = bar + o.caregiver.grasp_out * d - o.caregiver.grasp_back * R_care.col(2) +
                Eigen::Vector3d(0, 0, o.caregiver.grasp_height) + aim_offset;
     }
@@ -367,19 +338,17 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
     // The reach (or a replayed trajectory) until the first touch.
     gc::FirstTouchDetector touch(o.touch);
     Eigen::VectorXd q_cmd = q_start;  // the servos' set-points (the arm sags a little below)
-    // The default reach: the palm's path from where it is to the object's centre; guidance
-    // shifts it and turns the hand (R_goal).
-    ReachPath path(body->world().site_position(n::kPalmSite), out.centroid, o.path_seconds, dt,
-                   o.yield_to_guidance);
-    Eigen::Matrix3d R_goal = R0;
+    // The robot's reach: the palm's path from where it is to the object's centre, the hand at R0;
+    // guidance shifts the path and turns the hand.
+    gc::GuidedReach reach(*body, arm_parts(), gravity, out.centroid, R0, o.reach);
     const int reach_steps = static_cast<int>(std::lround(o.reach_seconds / dt));
     const bool replay = setup.replay != nullptr;
     const int steps = replay ? setup.replay_close_step : reach_steps;
     bool helping = false, holding = false;
     int window = -1;
-    Eigen::Vector3d f_ext = Eigen::Vector3d::Zero(), m_ext = Eigen::Vector3d::Zero();
     for (int k = 0; k < steps; ++k) {
       const double t = k * dt;
+      // The caregiver (scripted; it sees the world): pushes the palm towards its grasp.
       if (guided) {
         const int w = static_cast<int>(t / o.caregiver.help_window);
         if (w != window) window = w, helping = helps(care_rng);
@@ -389,11 +358,12 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
         }
         if (holding) e_care -= o.caregiver.hold_press * d_care;
         if (helping || holding) {
-          const Eigen::Vector3d f = clip(o.caregiver.force_gain * e_care, o.caregiver.max_force);
-          const Eigen::Vector3d m =
-              clip(o.caregiver.moment_gain *
-                       orientation_error(body->world().site_rotation(n::kWristFtSite), R_care),
-                   o.caregiver.max_moment);
+          const Eigen::Vector3d f =
+              gc::clip_norm(o.caregiver.force_gain * e_care, o.caregiver.max_force);
+          const Eigen::Vector3d m = gc::clip_norm(
+              o.caregiver.moment_gain *
+                  gc::orientation_error(body->world().site_rotation(n::kWristFtSite), R_care),
+              o.caregiver.max_moment);
           sim::set_caregiver_wrench(*body, f, m);
         } else {
           sim::clear_caregiver_wrench(*body);
@@ -403,45 +373,22 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
         q_cmd = (*setup.replay)[static_cast<std::size_t>(k)];
       } else {
         // The robot: its own reach plus what the compensated sensor reading asks for.
-        const body::ForceTorqueReading r = body->force_torque(n::kWristForceTorque);
-        // MuJoCo's sensor reads the wrist's force on the hand: a push on the hand reads as its
-        // opposite, so the applied force and moment are minus the compensated reading.
-        const Eigen::Vector3d f_raw = -gravity.external_force(r.R_BS, r.force);
-        const Eigen::Vector3d m_raw = -gravity.external_moment(r.R_BS, r.moment);
-        // A low-pass filter: the arm's own accelerations load the sensor too, and following
-        // them would feed back into more acceleration.
-        const double alpha = std::min(1.0, dt / o.filter_seconds);
-        if (k == 0) f_ext = f_raw, m_ext = m_raw;
-        f_ext += alpha * (f_raw - f_ext);
-        m_ext += alpha * (m_raw - m_ext);
-        if (f_ext.norm() > o.safety_force) {
-          q_cmd = body->joint_positions(n::kArm);
+        gc::GuidedReach::Step s = reach.step(*body, q_cmd);
+        q_cmd = std::move(s.q);
+        if (s.stopped) {
           body->command_positions(n::kArm, q_cmd);
           sim::clear_caregiver_wrench(*body);
           out.aborted = true;
           out.note = "caregiver force beyond the safety limit";
           break;
         }
-        const Eigen::Vector3d f_push = deadband(f_ext, o.force_deadband);
-        const gc::HandMotion motion =
-            gc::hand_motion(r.R_BS, f_push, deadband(m_ext, o.moment_deadband), o.gains);
-        const Eigen::MatrixXd J = body->world().site_jacobian(n::kWristFtSite, n::kArm);
-        Eigen::MatrixXd J_hz(3, J.cols());
-        for (int j = 0; j < J.cols(); ++j) {
-          J_hz.col(j) = J.block<3, 1>(3, j).cross(r.R_BS.col(2));
-        }
-        q_cmd += gc::joint_step(J.topRows(3), J_hz, motion, o.gains);
-        path.shift(motion.dp);
-        R_goal = R_goal * gc::rotation_xyz(motion.dtheta);
-        const Eigen::Vector3d p_goal = path.step(f_push.squaredNorm() > 0.0);
-        q_cmd += reach_step(*body, p_goal, R_goal, o.reach_speed * dt, o.turn_speed * dt);
       }
       q_cmd = clamp_to_limits(*body, q_cmd);
       body->command_positions(n::kArm, q_cmd);
       out.trajectory.push_back(q_cmd);
       body->advance(dt);
       out.measured.push_back(body->joint_positions(n::kArm));
-      if (touch.update(body->time(), out.points, sim::finger_site_positions(*body))) {
+      if (touch.update(body->time(), out.points, finger_positions(*body))) {
         out.touched = true;
         if (!replay) break;
       }
@@ -477,9 +424,9 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
       }
     } else {
       // Straight up, then back towards the shoulder (horizontally), the hand's orientation held.
-      const Eigen::Matrix3d R_hold = body->world().site_rotation(n::kWristFtSite);
+      const Eigen::Matrix3d R_hold = hand_rotation(*body);
       auto move_palm = [&](const Eigen::Vector3d& by, int move_steps) {
-        const Eigen::Vector3d from = body->world().site_position(n::kPalmSite);
+        const Eigen::Vector3d from = palm_position(*body);
         for (int i = 1; i <= move_steps; ++i) {
           const Eigen::Vector3d goal = from + by * (double(i) / move_steps);
           q_cmd = clamp_to_limits(*body, q_cmd + reach_step(*body, goal, R_hold, 0.01, 0.02));
@@ -490,7 +437,7 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
         }
       };
       move_palm(Eigen::Vector3d(0, 0, o.lift_height), lift_steps);
-      Eigen::Vector3d back = -body->world().site_position(n::kPalmSite);
+      Eigen::Vector3d back = -palm_position(*body);
       back.z() = 0.0;
       move_palm(o.carry_back * back.normalized(),
                 std::max(1, static_cast<int>(std::lround(o.carry_seconds / dt))));

@@ -2,7 +2,8 @@
 // One reach-grasp-lift trial of experiment `scaffolding` (paper 003, Sec. II and III-A, C): the
 // robot perceives the object in its range image, reaches for it (its default: the object's centre
 // with a fixed hand orientation), yields to the wrist force/torque sensor's gravity-compensated
-// reading (force-guided motion, Sec. II-B.1), closes the fingers on the first touch (Sec. II-C)
+// reading (force-guided motion, Sec. II-B.1; both learning/scaffolding/reach_controller.h, on the
+// robot's Body alone), closes the fingers on the first touch (Sec. II-C)
 // and lifts, then carries the object back towards its body (so that hand and object leave the
 // camera's view of the object's place); success is judged by perception (the table is seen
 // again where the object stood) and the sensor's load. A simulated caregiver (scripted, sim
@@ -20,6 +21,7 @@
 #include "learning/scaffolding/first_touch.h"
 #include "learning/scaffolding/force_guidance.h"
 #include "learning/scaffolding/gravity_compensation.h"
+#include "learning/scaffolding/reach_controller.h"
 #include "perception/range_image.h"
 #include "sim/object_file.h"
 #include "sim/range_camera.h"
@@ -56,17 +58,10 @@ struct CaregiverOptions {
 perception::RangeSegmentationOptions table_segmentation();
 
 struct TrialOptions {
-  // The experiment's guidance gains (guidance.k_p, guidance.k_theta; 1 rad/s at most).
-  learning::scaffolding::GuidanceGains gains{.k_p = 0.0002, .k_theta = 0.01, .max_step = 0.01};
-  double force_deadband = 1.0;   // N: compensated readings below this are noise, not a push
-  double moment_deadband = 0.3;  // N m
-  double filter_seconds = 0.1;   // time constant of the low-pass filter on the reading
-  double path_seconds = 3.0;     // the default reach's path to the object's centre
-  double reach_speed = 0.3;      // m/s: the palm's fastest tracking of its path
-  double turn_speed = 0.8;       // rad/s of the hand towards its goal orientation
-  double reach_seconds = 8.0;    // the reach gives up (and closes) after this
-  // The robot's own path waits while the wrist feels a push (the caregiver leads, it follows).
-  bool yield_to_guidance = true;
+  // The robot's reach and force-guided motion (its path to the object's perceived centre, the
+  // guidance gains, the sensor's filter and deadbands, the safety stop).
+  learning::scaffolding::GuidedReachOptions reach;
+  double reach_seconds = 8.0;  // the reach gives up (and closes) after this
   double close_seconds = 0.8;
   double lift_height = 0.15;  // m
   double lift_seconds = 1.5;
@@ -76,7 +71,6 @@ struct TrialOptions {
   double carry_back = 0.15;    // m
   double carry_seconds = 1.0;  // s
   double hold_seconds = 0.5;
-  double safety_force = 40.0;   // N: a caregiver push beyond this stops the arm
   double min_load = 0.8;        // N of vertical load gained for "lifted" (a mug is 1.5-4 N)
   double min_table_seen = 0.5;  // share of the object's former pixels that now show the table
   learning::scaffolding::FirstTouchOptions touch;
@@ -122,30 +116,6 @@ struct TrialResult {
   int close_step = -1;
   body::ImageRGB before, after;  // range images, object pixels red, first touch yellow
   std::string note;
-};
-
-// The default reach's own path (Sec. II-A: a reach trajectory from the robot's kinematics and the
-// object's centre): the palm from `start` to `end` along a straight line, timed by the
-// smoothstep 3 tau^2 - 2 tau^3 with tau = elapsed / seconds (so it starts and arrives at rest),
-// then waiting at `end`; plus the displacements guidance asked for (shift), which stay when the
-// caregiver lets go. With `yield`, a control period in which the wrist feels a push does not
-// count as elapsed: the robot's own path waits while the caregiver leads. Throws
-// std::invalid_argument for seconds or period not > 0.
-class ReachPath {
- public:
-  ReachPath(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double seconds, double period,
-            bool yield);
-  // The palm's goal for this control period; afterwards the path advances one period, unless
-  // `pushed` and yielding.
-  Eigen::Vector3d step(bool pushed);
-  void shift(const Eigen::Vector3d& dp) { shift_ += dp; }
-  double progress() const;  // tau in [0, 1]
-
- private:
-  Eigen::Vector3d start_, end_, shift_ = Eigen::Vector3d::Zero();
-  double seconds_, period_;
-  bool yield_;
-  int elapsed_ = 0;  // control periods
 };
 
 // Runs one trial on a fresh platform. Never throws for physics trouble (recorded instead).

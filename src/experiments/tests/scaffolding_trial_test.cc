@@ -151,47 +151,6 @@ TEST(ScaffoldingMeasuredReplay, SetPointsBringTheArmToTheMeasuredPostures) {
   EXPECT_THROW(measured_replay(recorded, measured, close, blend, 0), std::invalid_argument);
 }
 
-TEST(ScaffoldingReachPath, FollowsTheSmoothstepFromStartToEndAndWaitsThere) {
-  const Eigen::Vector3d a(0.3, -0.15, 0.95), b(0.55, 0.0, 0.8);
-  const double seconds = 3.0, period = 0.01;
-  ReachPath path(a, b, seconds, period, true);
-  for (int k = 0; k < 400; ++k) {
-    const double tau = std::min(1.0, k * period / seconds);
-    const Eigen::Vector3d expected = a + (b - a) * (3.0 * tau * tau - 2.0 * tau * tau * tau);
-    ASSERT_LT((path.step(false) - expected).norm(), 1e-12) << "period " << k;
-  }
-  EXPECT_EQ(path.progress(), 1.0);
-  // Halfway in time is halfway in space (the smoothstep's symmetry); its speed there is 1.5 times
-  // the mean speed, a finite-difference check of the timing.
-  ReachPath half(a, b, seconds, period, true);
-  for (int k = 0; k < 150; ++k) half.step(false);
-  const Eigen::Vector3d mid = half.step(false), next = half.step(false);
-  EXPECT_LT((mid - 0.5 * (a + b)).norm(), 1e-12);
-  EXPECT_NEAR((next - mid).norm() / period, 1.5 * (b - a).norm() / seconds, 1e-3);
-}
-
-TEST(ScaffoldingReachPath, AYieldingPathWaitsWhilePushedAndKeepsTheShift) {
-  const Eigen::Vector3d a(0.3, -0.15, 0.95), b(0.55, 0.0, 0.8), dp(0.0, 0.01, 0.0);
-  ReachPath yielding(a, b, 1.0, 0.01, true), firm(a, b, 1.0, 0.01, false);
-  int unpushed = 0;
-  for (int k = 0; k < 60; ++k) {
-    const bool pushed = k % 3 != 0;  // pushed two periods in three
-    unpushed += pushed ? 0 : 1;
-    yielding.step(pushed);
-    firm.step(pushed);
-  }
-  EXPECT_NEAR(yielding.progress(), unpushed * 0.01, 1e-12);
-  EXPECT_NEAR(firm.progress(), 0.6, 1e-12);
-  // A shift moves every later goal by itself, pushed or not.
-  ReachPath shifted(a, b, 1.0, 0.01, true), plain(a, b, 1.0, 0.01, true);
-  shifted.shift(dp);
-  for (int k = 0; k < 5; ++k) {
-    EXPECT_LT((shifted.step(k == 2) - plain.step(k == 2) - dp).norm(), 1e-12);
-  }
-  EXPECT_THROW(ReachPath(a, b, 0.0, 0.01, true), std::invalid_argument);
-  EXPECT_THROW(ReachPath(a, b, 1.0, -0.01, true), std::invalid_argument);
-}
-
 // The learned gravity model of a coarse scan (30 deg steps), enough for the trials' guidance.
 const learning::scaffolding::GravityModel& coarse_gravity() {
   static const learning::scaffolding::GravityModel model = [] {
