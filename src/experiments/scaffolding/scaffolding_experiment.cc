@@ -219,7 +219,7 @@ bool ScaffoldingExperiment::run(const LegacyRunContext& ctx) {
       body->advance(settle);
       const body::ForceTorqueReading r = body->force_torque(n::kWristForceTorque);
       gc::GravitySample s;
-      s.R_WS = r.R_BS;
+      s.R_BS = r.R_BS;
       for (int k = 0; k < 3; ++k) {
         s.force[k] = r.force[k] + force_noise(rng);
         s.moment[k] = r.moment[k] + moment_noise(rng);
@@ -243,14 +243,14 @@ bool ScaffoldingExperiment::run(const LegacyRunContext& ctx) {
   // The trials' options from the config.
   namespace st = scaffolding;
   st::TrialOptions topt;
-  topt.gains.k_p = c.get_double("guidance.k_p");
-  topt.gains.k_theta = c.get_double("guidance.k_theta");
-  topt.gains.max_step = 0.01;  // rad per control period: 1 rad/s at most
-  topt.force_deadband = c.get_double("guidance.force_deadband");
+  topt.reach.gains.k_p = c.get_double("guidance.k_p");
+  topt.reach.gains.k_theta = c.get_double("guidance.k_theta");
+  topt.reach.gains.max_step = 0.01;  // rad per control period: 1 rad/s at most
+  topt.reach.force_deadband = c.get_double("guidance.force_deadband");
   topt.reach_seconds = c.get_double("guided.reach_seconds");
   topt.carry_back = c.get_double("robot.carry_back");
-  topt.yield_to_guidance = c.get_bool("robot.yield_to_guidance");
-  topt.safety_force = c.get_double("robot.safety_force");
+  topt.reach.yield_to_guidance = c.get_bool("robot.yield_to_guidance");
+  topt.reach.safety_force = c.get_double("robot.safety_force");
   topt.segmentation = segmentation_options(c);
   topt.caregiver.help_probability = c.get_double("caregiver.help_probability");
   topt.caregiver.aim_noise = c.get_double("caregiver.aim_noise");
@@ -562,8 +562,8 @@ bool ScaffoldingExperiment::run(const LegacyRunContext& ctx) {
                             "fx", "fy", "fz", "mx", "my", "mz"});
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const auto& s = samples[i];
-    series.add_row({static_cast<double>(i), s.R_WS(0, 0), s.R_WS(0, 1), s.R_WS(0, 2), s.R_WS(1, 0),
-                    s.R_WS(1, 1), s.R_WS(1, 2), s.R_WS(2, 0), s.R_WS(2, 1), s.R_WS(2, 2),
+    series.add_row({static_cast<double>(i), s.R_BS(0, 0), s.R_BS(0, 1), s.R_BS(0, 2), s.R_BS(1, 0),
+                    s.R_BS(1, 1), s.R_BS(1, 2), s.R_BS(2, 0), s.R_BS(2, 1), s.R_BS(2, 2),
                     s.force.x(), s.force.y(), s.force.z(), s.moment.x(), s.moment.y(),
                     s.moment.z()});
   }
