@@ -21,6 +21,9 @@ ontogeny_library(ontogeny_experiments
     saccades/saccades_settings.cc
     saccades/saccades_world.cc
     scaffolding/scaffolding_experiment.cc
+    scaffolding/scaffolding_report.cc
+    scaffolding/scaffolding_results.cc
+    scaffolding/scaffolding_settings.cc
     scaffolding/scaffolding_trial.cc
   PUBLIC_LIBS ontogeny_core
   PRIVATE_LIBS ontogeny_learning ontogeny_sim ontogeny_perception ontogeny_report fmt::fmt)

@@ -11,12 +11,15 @@
 //  3. the handle classifier trained on the first-touch voxels of the guided lifts and scored
 //     against the handle geoms on those lifts and on the novel objects;
 //  4. autonomous lifts of the training mug in new orientations by the lookup table.
-// Writes summary.json, series.csv (the gravity samples), trials.csv and report.html.
-#include "experiments/legacy_experiment.h"
+// summary.json, series.csv (the gravity samples), trials.csv and report.html are drawn by
+// ScaffoldingResults (scaffolding_results.h); the keys are ScaffoldingSettings
+// (scaffolding_settings.h).
+
+#include "experiments/experiment.h"
 
 namespace ontogeny::experiments {
 
-class ScaffoldingExperiment : public LegacyExperiment {
+class ScaffoldingExperiment final : public Experiment {
  public:
   std::string name() const override { return "scaffolding"; }
   std::string description() const override {
@@ -27,7 +30,8 @@ class ScaffoldingExperiment : public LegacyExperiment {
   // Loads every object file (the repo's and objects.extra_dir's): a malformed file is a
   // ConfigError naming the file and the problem, before anything is written.
   void validate(const core::Config& config) const override;
-  bool run(const LegacyRunContext& ctx) override;
+  std::unique_ptr<Results> make_results(const core::Config& config) const override;
+  bool run(const RunContext& ctx, Results& results) const override;
 };
 
 }  // namespace ontogeny::experiments
