@@ -23,5 +23,13 @@ ONTOGENY_EXPERIMENT_CONFORMANCE(SaccadesConformance, "saccades",
                                  "saccades.progress_window=2", "test.stage_targets=2",
                                  "test.final_targets=2"});
 
+// A coarse gravity scan (63 postures, one cross-validation repeat), one guided and one unguided
+// trial of one mug, two novel objects and one autonomous lift: every phase runs (the seed's
+// guided lift is touched, so the classifier trains and the table has an entry).
+ONTOGENY_EXPERIMENT_CONFORMANCE(ScaffoldingConformance, "scaffolding",
+                                {"gravity.step_deg=60", "gravity.repeats=1", "guided.trials=1",
+                                 "autonomous.trials=1", "objects.training=mug_medium",
+                                 "objects.novel=mug_small,ball"});
+
 }  // namespace
 }  // namespace ontogeny::experiments
