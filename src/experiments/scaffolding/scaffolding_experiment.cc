@@ -191,8 +191,7 @@ class Protocol {
         if (ctx_.stop_requested) break;
         const st::TrialSetup setup{model, at_, yaw_draw_(rng_), false, true};
         std::mt19937_64 trial_rng(rng_());
-        const st::TrialResult r = st::run_trial(setup, topt_, *gravity_, trial_rng);
-        out_.sim_seconds += r.sim_seconds;
+        const st::TrialResult r = run_trial(setup, trial_rng);
         if (!r.seen) {
           skip_unseen(*model, "skipped");
           continue;
@@ -243,11 +242,19 @@ class Protocol {
   }
 
  private:
+  // Runs one trial on a fresh platform; its simulated time joins the run's, once per trial in
+  // the order the trials run.
+  st::TrialResult run_trial(const st::TrialSetup& setup, std::mt19937_64& trial_rng) {
+    st::TrialResult r = st::run_trial(setup, topt_, *gravity_, trial_rng);
+    out_.sim_seconds += r.sim_seconds;
+    return r;
+  }
+
   // One guided (condition 1) or unguided (condition 0) trial of pair `i`.
   void guided_trial(int i, int condition, const sim::ObjectModel& model, double yaw) {
     const st::TrialSetup setup{&model, at_, yaw, condition == st::kGuided};
     std::mt19937_64 trial_rng(rng_());
-    const st::TrialResult r = st::run_trial(setup, topt_, *gravity_, trial_rng);
+    const st::TrialResult r = run_trial(setup, trial_rng);
     const Touch touch = record(i, condition, model, yaw, r);
     if (r.seen) {
       if (condition == st::kGuided) {
@@ -289,8 +296,7 @@ class Protocol {
     const double yaw = yaw_draw_(rng_);
     std::mt19937_64 trial_rng(rng_());
     const st::TrialSetup look{&mug, at_, yaw, false, true};
-    const st::TrialResult seen = st::run_trial(look, topt_, *gravity_, trial_rng);
-    out_.sim_seconds += seen.sim_seconds;
+    const st::TrialResult seen = run_trial(look, trial_rng);
     if (!seen.seen) return;
     const gc::VoxelCloud v = gc::voxelize(seen.points, s_.voxel);
     const auto offset =
@@ -310,7 +316,7 @@ class Protocol {
                                false,
                                s_.turn_replay ? &turned.q : &table_.trajectory(entry).q,
                                table_close_[static_cast<std::size_t>(entry)]};
-    const st::TrialResult r = st::run_trial(setup, topt_, *gravity_, trial_rng);
+    const st::TrialResult r = run_trial(setup, trial_rng);
     record(index, st::kAutonomous, mug, yaw, r);
     ++out_.autonomous_done;
     out_.autonomous_lifts += r.lifted ? 1 : 0;
@@ -334,8 +340,7 @@ class Protocol {
                                centre, angle);
   }
 
-  // A trial's row of trials.csv, its counts and its simulated time; an object out of view is
-  // reported and skipped.
+  // A trial's row of trials.csv and its counts; an object out of view is reported and skipped.
   Touch record(int index, int condition, const sim::ObjectModel& model, double yaw,
                const st::TrialResult& r) {
     Touch t;
@@ -354,7 +359,6 @@ class Protocol {
                          t.points ? double(t.on_handle) / t.points : std::nan("")});
     out_.aborted += r.aborted ? 1 : 0;
     out_.physics_failed += r.physics_failed ? 1 : 0;
-    out_.sim_seconds += r.sim_seconds;
     if (!r.seen) skip_unseen(model, "trial skipped");
     return t;
   }
