@@ -19,14 +19,6 @@ void bind_seed(core::Keys& keys, std::int64_t& seed) {
   keys.integer("seed", seed, 0, 2147483647, "random seed; same seed and config, same summary.json");
 }
 
-core::ConfigSchema common_schema() {
-  struct Common {
-    std::int64_t seed = 1;
-    void bind(core::Keys& k) { bind_seed(k, seed); }
-  };
-  return core::declare_keys<Common>();
-}
-
 SimTimeKeeper::SimTimeKeeper(double& total, const body::Body& body)
     : total_(total), body_(body), start_(body.time()) {}
 

@@ -46,7 +46,6 @@ class StopRequest {
   explicit operator bool() const { return requested(); }
   bool load() const { return requested(); }
   std::int64_t checks() const { return checks_; }  // how often requested() was asked
-  const std::atomic<bool>& flag() const { return *flag_; }
 
  private:
   const std::atomic<bool>* flag_;
@@ -105,7 +104,8 @@ class Experiment {
   virtual ~Experiment() = default;
   virtual std::string name() const = 0;
   virtual std::string description() const = 0;
-  // Every key the protocol reads, "seed" included (common_schema()).
+  // Every key the protocol reads, "seed" included: core::declare_keys of the experiment's
+  // settings, whose bind() starts with bind_seed().
   virtual core::ConfigSchema schema() const = 0;
   // Checks that need several keys at once, or files the keys name; throws core::ConfigError.
   // Runs before anything is written.
@@ -118,9 +118,7 @@ class Experiment {
   virtual bool run(const RunContext& ctx, Results& results) const = 0;
 };
 
-// Keys every experiment has.
-core::ConfigSchema common_schema();
-// Binds the key every experiment has, "seed" (in common_schema() too); call it first in bind().
+// Binds the key every experiment has, "seed"; call it first in a settings struct's bind().
 void bind_seed(core::Keys& keys, std::int64_t& seed);
 
 // `results` as the experiment's own kind (a bug, not bad input, if it is another).

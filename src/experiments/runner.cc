@@ -8,7 +8,6 @@
 
 #include "body/body.h"
 #include "core/check.h"
-#include "experiments/legacy_experiment.h"
 #include "experiments/registry.h"
 #include "report/report.h"
 
@@ -76,22 +75,6 @@ void write_results(const Experiment& experiment, const core::Config& config,
   folder.write_json("summary.json", summary);
 }
 
-// TEMPORARY: an experiment not yet on the skeleton writes its own files.
-RunOutcome run_legacy(const Experiment& experiment, const core::Config& config,
-                      const core::RunFolder& folder, const StopRequest& stop, bool show_progress) {
-  auto& legacy = const_cast<LegacyExperiment&>(dynamic_cast<const LegacyExperiment&>(experiment));
-  RunOutcome out;
-  out.folder = folder.path();
-  try {
-    out.complete = legacy.run(LegacyRunContext{config, folder, stop.flag(), show_progress});
-    out.exit_code = out.complete ? kExitComplete : kExitStopped;
-  } catch (const body::PhysicsError& e) {
-    out.exit_code = kExitSimulationFailed;
-    out.message = e.what();
-  }
-  return out;
-}
-
 }  // namespace
 
 void require_plotting_library() {
@@ -109,7 +92,6 @@ RunOutcome run_in_folder(const Experiment& experiment, const core::Config& confi
   const auto start = std::chrono::steady_clock::now();
   require_plotting_library();  // fail before simulating, not after
   std::unique_ptr<Results> results = experiment.make_results(config);
-  if (!results) return run_legacy(experiment, config, folder, stop, show_progress);
   folder.remove_stale(run_files(*results));
 
   RunStatus status;

@@ -503,7 +503,6 @@ TEST(Cli, ScaffoldingCaregiverForceBeyondTheSafetyLimitAbortsTheTrial) {
   const nlohmann::json s = read_json(out / "summary.json");
   EXPECT_EQ(s["complete"], true);
   EXPECT_GE(s["trials_aborted"].get<int>(), 1);
-  EXPECT_EQ(s["trials_physics_failed"], 0);
 }
 
 }  // namespace

@@ -354,11 +354,10 @@ class Protocol {
     });
     out_.trials.add_row({double(index), double(condition), double(object - objects_.begin()), yaw,
                          r.seen ? 1.0 : 0.0, r.touched ? 1.0 : 0.0, r.lifted ? 1.0 : 0.0,
-                         r.aborted ? 1.0 : 0.0, r.physics_failed ? 1.0 : 0.0, r.table_seen,
+                         r.aborted ? 1.0 : 0.0, r.table_seen,
                          r.load_gain, r.rise_true, double(t.points),
                          t.points ? double(t.on_handle) / t.points : std::nan("")});
     out_.aborted += r.aborted ? 1 : 0;
-    out_.physics_failed += r.physics_failed ? 1 : 0;
     if (!r.seen) skip_unseen(model, "trial skipped");
     return t;
   }

@@ -20,10 +20,10 @@ void overview(report::Report& rep, const ScaffoldingResults& r) {
   rep.add_paragraph(fmt::format(
       "Seed {}. Gravity scan: {} postures, noise {} N / {} N m; eq. 1 by two-fold "
       "cross-validation with {} repeats. {} guided trials ({} lifted) and {} unguided centre "
-      "grasps ({} lifted); {} aborted for force, {} physics failures. Classifier from {} "
+      "grasps ({} lifted); {} aborted for force. Classifier from {} "
       "guided lifts; {} of {} autonomous lifts.",
       s.seed, r.samples.size(), s.force_noise, s.moment_noise, s.cv.repeats, r.guided_done,
-      r.guided_lifts, r.unguided_done, r.unguided_lifts, r.aborted, r.physics_failed,
+      r.guided_lifts, r.unguided_done, r.unguided_lifts, r.aborted,
       r.classifier_interactions, r.autonomous_lifts, r.autonomous_done));
 }
 

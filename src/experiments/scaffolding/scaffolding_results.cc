@@ -58,7 +58,6 @@ nlohmann::json ScaffoldingResults::summary() const {
   out["unguided_trials"] = unguided_done;
   out["unguided_lift_success_rate"] = number_or_null(rate(unguided_lifts, unguided_done));
   out["trials_aborted"] = aborted;
-  out["trials_physics_failed"] = physics_failed;
   out["first_touch_on_handle_fraction"] = number_or_null(rate(touch_on_handle, touch_total));
   out["classifier_interactions"] = classifier_interactions;
   out["classifier_labels"] =

@@ -51,11 +51,11 @@ class ScaffoldingResults final : public Results {
 
   // 2. The trials: one row each, and the counts over them.
   core::SeriesTable trials{{"trial", "condition", "object", "yaw_deg", "seen", "touched", "lifted",
-                            "aborted", "physics_failed", "table_seen", "load_gain", "rise_true",
+                            "aborted", "table_seen", "load_gain", "rise_true",
                             "touch_points", "touch_on_handle"}};
   int guided_done = 0, guided_lifts = 0;  // trials in which the object was seen
   int unguided_done = 0, unguided_lifts = 0;
-  int aborted = 0, physics_failed = 0;  // over every trial
+  int aborted = 0;  // over every trial
   // First-touch points of the successful guided lifts, and those on a handle geom.
   int touch_total = 0, touch_on_handle = 0;
   std::vector<TrialImage> trial_images;

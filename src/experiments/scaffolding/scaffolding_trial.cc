@@ -263,222 +263,260 @@ body::ImageRGB draw_range(const body::RangeFrame& frame, const std::vector<Eigen
   return img;
 }
 
-TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
-                      const gc::GravityModel& gravity, std::mt19937_64& rng) {
-  TrialResult out;
-  sim::ScaffoldingPlatformParams params;
-  params.objects = {{*setup.object, setup.at, setup.yaw_deg}};
-  auto body = sim::make_scaffolding_platform(params);
-  const std::string& name = setup.object->name;
-  const double dt = body->control_period();
-  const Eigen::Isometry3d X_RC = range_camera_pose();
-  const Eigen::Matrix3d R0 = gc::hand_facing(Eigen::Vector3d::UnitY());  // the fixed orientation
-  // Draws of the caregiver, made whether or not it guides, so that a trial's perception noise
-  // does not depend on the condition.
-  std::normal_distribution<double> aim(0.0, o.caregiver.aim_noise);
-  std::normal_distribution<double> aim_deg(0.0, o.caregiver.aim_noise_deg);
-  const Eigen::Vector3d aim_offset(aim(rng), aim(rng), aim(rng));
-  const double aim_turn = aim_deg(rng) * kDeg;
-  std::bernoulli_distribution helps(o.caregiver.help_probability);
-  std::mt19937_64 care_rng(rng());
+namespace {
 
-  try {
-    // Start: the hand open, back and above the table's front, clear of the camera's view of the
-    // object; a moment for the object to settle.
-    const Eigen::VectorXd q_start =
-        place_arm(*body, setup.at + Eigen::Vector3d(-0.25, -0.15, 0.2), R0);
-    body->advance(0.3);
-    const Perceived before = perceive(*body, X_RC, o.segmentation, rng);
-    if (before.object < 0) {
-      out.note = "not seen";
-      out.sim_seconds = body->time();
-      return out;
+// One trial on its own platform, a method per phase. Physics trouble is not caught here: a
+// body::PhysicsError ends the run, and the runner writes what the trials before it measured.
+class Trial {
+ public:
+  Trial(const TrialSetup& setup, const TrialOptions& o, const gc::GravityModel& gravity,
+        std::mt19937_64& rng)
+      : setup_(setup), o_(o), gravity_(gravity), rng_(rng), body_(make_body(setup)) {
+    // Draws of the caregiver, made whether or not it guides, so that a trial's perception noise
+    // does not depend on the condition.
+    std::normal_distribution<double> aim(0.0, o.caregiver.aim_noise);
+    std::normal_distribution<double> aim_deg(0.0, o.caregiver.aim_noise_deg);
+    aim_offset_ = Eigen::Vector3d(aim(rng), aim(rng), aim(rng));
+    aim_turn_ = aim_deg(rng) * kDeg;
+    helps_ = std::bernoulli_distribution(o.caregiver.help_probability);
+    care_rng_.seed(rng());
+  }
+
+  TrialResult run() {
+    if (look() && !setup_.perceive_only) {
+      const double load_before = vertical_load(*body_, gravity_);
+      const double z0 = object_height();
+      aim_caregiver();
+      reach_until_touch();
+      if (!out_.aborted) {
+        close_and_lift();
+        judge(load_before, z0);
+      }
     }
-    out.seen = true;
-    const perception::ObjectCloud& cloud = before.seg.objects[before.object];
-    out.points = cloud.points_R;
-    out.pixels = cloud.pixels;
-    out.centroid = cloud.centroid_R;
-    // Ground truth per pixel: the geom its ray meets first.
-    const std::set<std::string> handles(setup.object->handle_geoms.begin(),
-                                        setup.object->handle_geoms.end());
-    const auto cam = body->camera_intrinsics(n::kRangeCamera);
-    for (const Eigen::Vector2i& px : cloud.pixels) {
+    out_.sim_seconds = body_->time();
+    return std::move(out_);
+  }
+
+ private:
+  static std::unique_ptr<sim::MujocoBody> make_body(const TrialSetup& setup) {
+    sim::ScaffoldingPlatformParams params;
+    params.objects = {{*setup.object, setup.at, setup.yaw_deg}};
+    return sim::make_scaffolding_platform(params);
+  }
+  const perception::ObjectCloud& cloud() const { return before_.seg.objects[before_.object]; }
+  double object_height() const {
+    return body_->world().free_body_pose(setup_.object->name).translation().z();
+  }
+  void record_step() {
+    out_.trajectory.push_back(q_cmd_);
+    body_->advance(dt_);
+    out_.measured.push_back(body_->joint_positions(n::kArm));
+  }
+
+  // Start: the hand open, back and above the table's front, clear of the camera's view of the
+  // object; a moment for the object to settle; the object perceived, with the ground truth per
+  // pixel (the geom its ray meets first). False if the object is not seen.
+  bool look() {
+    q_cmd_ = place_arm(*body_, setup_.at + Eigen::Vector3d(-0.25, -0.15, 0.2), R0_);
+    body_->advance(0.3);
+    before_ = perceive(*body_, X_RC_, o_.segmentation, rng_);
+    if (before_.object < 0) {
+      out_.note = "not seen";
+      return false;
+    }
+    out_.seen = true;
+    out_.points = cloud().points_R;
+    out_.pixels = cloud().pixels;
+    out_.centroid = cloud().centroid_R;
+    const std::set<std::string> handles(setup_.object->handle_geoms.begin(),
+                                        setup_.object->handle_geoms.end());
+    const auto cam = body_->camera_intrinsics(n::kRangeCamera);
+    for (const Eigen::Vector2i& px : cloud().pixels) {
       const Eigen::Vector3d ray_C((px.x() + 0.5 - cam.cx) / cam.fx,
                                   (px.y() + 0.5 - cam.cy) / cam.fy, 1.0);
-      const auto geom = body->world().ray_geom(X_RC.translation(), X_RC.linear() * ray_C);
-      out.true_handle.push_back(geom && handles.count(*geom) > 0);
+      const auto geom = body_->world().ray_geom(X_RC_.translation(), X_RC_.linear() * ray_C);
+      out_.true_handle.push_back(geom && handles.count(*geom) > 0);
     }
-    if (setup.perceive_only) {
-      out.before = draw_range(before.frame, cloud.pixels, {});
-      out.sim_seconds = body->time();
-      return out;
-    }
-    const double load_before = vertical_load(*body, gravity);
-    const double z0 = body->world().free_body_pose(name).translation().z();
+    if (setup_.perceive_only) out_.before = draw_range(before_.frame, cloud().pixels, {});
+    return true;
+  }
 
-    // The caregiver's target: the palm outside the handle's bar, the fingers along it.
-    Eigen::Vector3d p_care = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d R_care = R0;
-    Eigen::Vector3d d_care = Eigen::Vector3d::Zero();  // from the object's centre to its handle
-    if (setup.object->has_handle()) {
-      Eigen::Vector3d bar = Eigen::Vector3d::Zero();
-      for (const auto& g : setup.object->handle_geoms) bar += body->world().geom_position(g);
-      bar /= static_cast<double>(setup.object->handle_geoms.size());
-      Eigen::Vector3d d = bar - body->world().free_body_pose(name).translation();
-      d.z() = 0.0;
-      d = Eigen::AngleAxisd(aim_turn, Eigen::Vector3d::UnitZ()) * d.normalized();
-      d_care = d;
-      R_care = gc::hand_facing(-d);
-      p_care = bar + o.caregiver.grasp_out * d - o.caregiver.grasp_back * R_care.col(2) +
-               Eigen::Vector3d(0, 0, o.caregiver.grasp_height) + aim_offset;
-    }
-    const bool guided = setup.guided && setup.object->has_handle();
+  // The caregiver's target: the palm outside the handle's bar, the fingers along it.
+  void aim_caregiver() {
+    guided_ = setup_.guided && setup_.object->has_handle();
+    if (!setup_.object->has_handle()) return;
+    Eigen::Vector3d bar = Eigen::Vector3d::Zero();
+    for (const auto& g : setup_.object->handle_geoms) bar += body_->world().geom_position(g);
+    bar /= static_cast<double>(setup_.object->handle_geoms.size());
+    Eigen::Vector3d d = bar - body_->world().free_body_pose(setup_.object->name).translation();
+    d.z() = 0.0;
+    d = Eigen::AngleAxisd(aim_turn_, Eigen::Vector3d::UnitZ()) * d.normalized();
+    d_care_ = d;
+    R_care_ = gc::hand_facing(-d);
+    p_care_ = bar + o_.caregiver.grasp_out * d - o_.caregiver.grasp_back * R_care_.col(2) +
+              Eigen::Vector3d(0, 0, o_.caregiver.grasp_height) + aim_offset_;
+  }
 
-    // The reach (or a replayed trajectory) until the first touch.
-    gc::FirstTouchDetector touch(o.touch);
-    Eigen::VectorXd q_cmd = q_start;  // the servos' set-points (the arm sags a little below)
-    // The robot's reach: the palm's path from where it is to the object's centre, the hand at R0;
-    // guidance shifts the path and turns the hand.
-    gc::GuidedReach reach(*body, arm_parts(), gravity, out.centroid, R0, o.reach);
-    const int reach_steps = static_cast<int>(std::lround(o.reach_seconds / dt));
-    const bool replay = setup.replay != nullptr;
-    const int steps = replay ? setup.replay_close_step : reach_steps;
-    bool helping = false, holding = false;
-    int window = -1;
+  // The caregiver (scripted; it sees the world) at time t: pushes the palm towards its grasp.
+  void push_as_caregiver(double t) {
+    const int w = static_cast<int>(t / o_.caregiver.help_window);
+    if (w != window_) window_ = w, helping_ = helps_(care_rng_);
+    Eigen::Vector3d e_care = p_care_ - body_->world().site_position(n::kPalmSite);
+    if (o_.caregiver.hold_radius > 0.0 && e_care.norm() < o_.caregiver.hold_radius) {
+      holding_ = true;
+    }
+    if (holding_) e_care -= o_.caregiver.hold_press * d_care_;
+    if (helping_ || holding_) {
+      const Eigen::Vector3d f =
+          gc::clip_norm(o_.caregiver.force_gain * e_care, o_.caregiver.max_force);
+      const Eigen::Vector3d m = gc::clip_norm(
+          o_.caregiver.moment_gain *
+              gc::orientation_error(body_->world().site_rotation(n::kWristFtSite), R_care_),
+          o_.caregiver.max_moment);
+      sim::set_caregiver_wrench(*body_, f, m);
+    } else {
+      sim::clear_caregiver_wrench(*body_);
+    }
+  }
+
+  // The reach (or a replayed trajectory) until the first touch. The robot's reach: the palm's
+  // path from where it is to the object's centre, the hand at R0; guidance shifts the path and
+  // turns the hand.
+  void reach_until_touch() {
+    gc::FirstTouchDetector touch(o_.touch);
+    gc::GuidedReach reach(*body_, arm_parts(), gravity_, out_.centroid, R0_, o_.reach);
+    const bool replay = setup_.replay != nullptr;
+    const int steps =
+        replay ? setup_.replay_close_step : static_cast<int>(std::lround(o_.reach_seconds / dt_));
     for (int k = 0; k < steps; ++k) {
-      const double t = k * dt;
-      // The caregiver (scripted; it sees the world): pushes the palm towards its grasp.
-      if (guided) {
-        const int w = static_cast<int>(t / o.caregiver.help_window);
-        if (w != window) window = w, helping = helps(care_rng);
-        Eigen::Vector3d e_care = p_care - body->world().site_position(n::kPalmSite);
-        if (o.caregiver.hold_radius > 0.0 && e_care.norm() < o.caregiver.hold_radius) {
-          holding = true;
-        }
-        if (holding) e_care -= o.caregiver.hold_press * d_care;
-        if (helping || holding) {
-          const Eigen::Vector3d f =
-              gc::clip_norm(o.caregiver.force_gain * e_care, o.caregiver.max_force);
-          const Eigen::Vector3d m = gc::clip_norm(
-              o.caregiver.moment_gain *
-                  gc::orientation_error(body->world().site_rotation(n::kWristFtSite), R_care),
-              o.caregiver.max_moment);
-          sim::set_caregiver_wrench(*body, f, m);
-        } else {
-          sim::clear_caregiver_wrench(*body);
-        }
-      }
+      if (guided_) push_as_caregiver(k * dt_);
       if (replay) {
-        q_cmd = (*setup.replay)[static_cast<std::size_t>(k)];
+        q_cmd_ = (*setup_.replay)[static_cast<std::size_t>(k)];
       } else {
         // The robot: its own reach plus what the compensated sensor reading asks for.
-        gc::GuidedReach::Step s = reach.step(*body, q_cmd);
-        q_cmd = std::move(s.q);
+        gc::GuidedReach::Step s = reach.step(*body_, q_cmd_);
+        q_cmd_ = std::move(s.q);
         if (s.stopped) {
-          body->command_positions(n::kArm, q_cmd);
-          sim::clear_caregiver_wrench(*body);
-          out.aborted = true;
-          out.note = "caregiver force beyond the safety limit";
+          body_->command_positions(n::kArm, q_cmd_);
+          sim::clear_caregiver_wrench(*body_);
+          out_.aborted = true;
+          out_.note = "caregiver force beyond the safety limit";
           break;
         }
       }
-      q_cmd = clamp_to_limits(*body, q_cmd);
-      body->command_positions(n::kArm, q_cmd);
-      out.trajectory.push_back(q_cmd);
-      body->advance(dt);
-      out.measured.push_back(body->joint_positions(n::kArm));
-      if (touch.update(body->time(), out.points, finger_positions(*body))) {
-        out.touched = true;
+      q_cmd_ = clamp_to_limits(*body_, q_cmd_);
+      body_->command_positions(n::kArm, q_cmd_);
+      record_step();
+      if (touch.update(body_->time(), out_.points, finger_positions(*body_))) {
+        out_.touched = true;
         if (!replay) break;
       }
     }
-    sim::clear_caregiver_wrench(*body);
-    out.first_touch.assign(out.points.size(), false);
+    sim::clear_caregiver_wrench(*body_);
+    out_.first_touch.assign(out_.points.size(), false);
     if (touch.touched()) {
-      for (int i : touch.touched_points()) out.first_touch[static_cast<std::size_t>(i)] = true;
+      for (int i : touch.touched_points()) out_.first_touch[static_cast<std::size_t>(i)] = true;
     }
-    if (out.aborted) {
-      out.sim_seconds = body->time();
-      out.before = draw_range(before.frame, cloud.pixels, {});
-      return out;
-    }
+    if (out_.aborted) out_.before = draw_range(before_.frame, cloud().pixels, {});
+  }
 
-    // Close the fingers, then lift.
-    out.close_step = static_cast<int>(out.trajectory.size());
-    const Eigen::VectorXd open = body->joint_positions(n::kHand);
-    const int close_steps = std::max(1, static_cast<int>(std::lround(o.close_seconds / dt)));
+  // Close the fingers, then lift: the replay's recorded lift, or straight up and back towards
+  // the shoulder (horizontally), the hand's orientation held.
+  void close_and_lift() {
+    out_.close_step = static_cast<int>(out_.trajectory.size());
+    const Eigen::VectorXd open = body_->joint_positions(n::kHand);
+    const int close_steps = std::max(1, static_cast<int>(std::lround(o_.close_seconds / dt_)));
     for (int i = 1; i <= close_steps; ++i) {
-      body->command_positions(n::kHand, open + (closed_hand() - open) * (double(i) / close_steps));
-      body->advance(dt);
+      body_->command_positions(n::kHand,
+                               open + (closed_hand() - open) * (double(i) / close_steps));
+      body_->advance(dt_);
     }
-    body->advance(0.2);
-    const int lift_steps = std::max(1, static_cast<int>(std::lround(o.lift_seconds / dt)));
-    if (replay) {
-      for (std::size_t k = setup.replay_close_step; k < setup.replay->size(); ++k) {
-        q_cmd = (*setup.replay)[k];
-        body->command_positions(n::kArm, q_cmd);
-        out.trajectory.push_back(q_cmd);
-        body->advance(dt);
-        out.measured.push_back(body->joint_positions(n::kArm));
+    body_->advance(0.2);
+    if (setup_.replay) {
+      for (std::size_t k = setup_.replay_close_step; k < setup_.replay->size(); ++k) {
+        q_cmd_ = (*setup_.replay)[k];
+        body_->command_positions(n::kArm, q_cmd_);
+        record_step();
       }
     } else {
-      // Straight up, then back towards the shoulder (horizontally), the hand's orientation held.
-      const Eigen::Matrix3d R_hold = hand_rotation(*body);
+      const Eigen::Matrix3d R_hold = hand_rotation(*body_);
       auto move_palm = [&](const Eigen::Vector3d& by, int move_steps) {
-        const Eigen::Vector3d from = palm_position(*body);
+        const Eigen::Vector3d from = palm_position(*body_);
         for (int i = 1; i <= move_steps; ++i) {
           const Eigen::Vector3d goal = from + by * (double(i) / move_steps);
-          q_cmd = clamp_to_limits(*body, q_cmd + reach_step(*body, goal, R_hold, 0.01, 0.02));
-          body->command_positions(n::kArm, q_cmd);
-          out.trajectory.push_back(q_cmd);
-          body->advance(dt);
-          out.measured.push_back(body->joint_positions(n::kArm));
+          q_cmd_ = clamp_to_limits(*body_, q_cmd_ + reach_step(*body_, goal, R_hold, 0.01, 0.02));
+          body_->command_positions(n::kArm, q_cmd_);
+          record_step();
         }
       };
-      move_palm(Eigen::Vector3d(0, 0, o.lift_height), lift_steps);
-      Eigen::Vector3d back = -palm_position(*body);
+      move_palm(Eigen::Vector3d(0, 0, o_.lift_height),
+                std::max(1, static_cast<int>(std::lround(o_.lift_seconds / dt_))));
+      Eigen::Vector3d back = -palm_position(*body_);
       back.z() = 0.0;
-      move_palm(o.carry_back * back.normalized(),
-                std::max(1, static_cast<int>(std::lround(o.carry_seconds / dt))));
+      move_palm(o_.carry_back * back.normalized(),
+                std::max(1, static_cast<int>(std::lround(o_.carry_seconds / dt_))));
     }
-    body->advance(o.hold_seconds);
+    body_->advance(o_.hold_seconds);
+  }
 
-    // Success: the table seen again where the object stood, and the load on the sensor.
-    out.load_gain = vertical_load(*body, gravity) - load_before;
-    const Perceived after = perceive(*body, X_RC, o.segmentation, rng);
+  // Success: the table seen again where the object stood, and the load on the sensor.
+  void judge(double load_before, double z0) {
+    out_.load_gain = vertical_load(*body_, gravity_) - load_before;
+    const Perceived after = perceive(*body_, X_RC_, o_.segmentation, rng_);
     int table = 0;
-    for (const Eigen::Vector2i& px : cloud.pixels) {
+    for (const Eigen::Vector2i& px : cloud().pixels) {
       const std::size_t i = static_cast<std::size_t>(px.y()) * after.frame.depth.width + px.x();
-      const float d0 = before.frame.depth.metres[i], d1 = after.frame.depth.metres[i];
-      const bool dark =
-          !after.frame.amplitude.empty() && after.frame.amplitude[i] < o.segmentation.min_amplitude;
+      const float d0 = before_.frame.depth.metres[i], d1 = after.frame.depth.metres[i];
+      const bool dark = !after.frame.amplitude.empty() &&
+                        after.frame.amplitude[i] < o_.segmentation.min_amplitude;
       if (dark || d1 <= 0.0f || d1 > d0 + 0.03f) ++table;
     }
-    out.table_seen = cloud.pixels.empty() ? 0.0 : double(table) / cloud.pixels.size();
-    out.lifted = out.table_seen >= o.min_table_seen && out.load_gain >= o.min_load;
-    out.rise_true = body->world().free_body_pose(name).translation().z() - z0;
+    out_.table_seen = cloud().pixels.empty() ? 0.0 : double(table) / cloud().pixels.size();
+    out_.lifted = out_.table_seen >= o_.min_table_seen && out_.load_gain >= o_.min_load;
+    out_.rise_true = object_height() - z0;
     std::vector<Eigen::Vector2i> touched_px;
-    for (std::size_t i = 0; i < out.points.size(); ++i) {
-      if (out.first_touch[i]) touched_px.push_back(cloud.pixels[i]);
+    for (std::size_t i = 0; i < out_.points.size(); ++i) {
+      if (out_.first_touch[i]) touched_px.push_back(cloud().pixels[i]);
     }
-    out.before = draw_range(before.frame, cloud.pixels, touched_px);
+    out_.before = draw_range(before_.frame, cloud().pixels, touched_px);
     std::vector<Eigen::Vector2i> after_px;
     for (const auto& obj : after.seg.objects) {
       after_px.insert(after_px.end(), obj.pixels.begin(), obj.pixels.end());
     }
-    out.after = draw_range(after.frame, after_px, {});
-    if (!out.trajectory.empty() && !out.trajectory.back().allFinite()) {
-      out.physics_failed = true;
-      out.lifted = false;
+    out_.after = draw_range(after.frame, after_px, {});
+    if (!out_.trajectory.empty() && !out_.trajectory.back().allFinite()) {
+      throw body::PhysicsError("scaffolding trial: the arm's last set-point is not finite");
     }
-  } catch (const body::PhysicsError& e) {
-    out.physics_failed = true;
-    out.lifted = false;
-    out.note = std::string("physics: ") + e.what();
   }
-  out.sim_seconds = body->time();
-  return out;
+
+  const TrialSetup& setup_;
+  const TrialOptions& o_;
+  const gc::GravityModel& gravity_;
+  std::mt19937_64& rng_;
+  std::unique_ptr<sim::MujocoBody> body_;
+  const double dt_ = body_->control_period();
+  const Eigen::Isometry3d X_RC_ = range_camera_pose();
+  const Eigen::Matrix3d R0_ = gc::hand_facing(Eigen::Vector3d::UnitY());  // the fixed orientation
+  Eigen::Vector3d aim_offset_ = Eigen::Vector3d::Zero();
+  double aim_turn_ = 0.0;
+  std::bernoulli_distribution helps_;
+  std::mt19937_64 care_rng_;
+  TrialResult out_;
+  Perceived before_;
+  Eigen::VectorXd q_cmd_;  // the servos' set-points (the arm sags a little below)
+  // The caregiver's target and its state.
+  Eigen::Vector3d p_care_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_care_ = R0_;
+  Eigen::Vector3d d_care_ = Eigen::Vector3d::Zero();  // from the object's centre to its handle
+  bool guided_ = false, helping_ = false, holding_ = false;
+  int window_ = -1;
+};
+
+}  // namespace
+
+TrialResult run_trial(const TrialSetup& setup, const TrialOptions& o,
+                      const gc::GravityModel& gravity, std::mt19937_64& rng) {
+  return Trial(setup, o, gravity, rng).run();
 }
 
 }  // namespace ontogeny::experiments::scaffolding

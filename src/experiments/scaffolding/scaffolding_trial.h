@@ -94,7 +94,6 @@ struct TrialSetup {
 struct TrialResult {
   bool seen = false;            // the object was found in the range image
   bool aborted = false;         // the caregiver pushed beyond the safety limit
-  bool physics_failed = false;  // PhysicsError or NaN: recorded as a failure
   bool touched = false;         // the first touch was detected before the fingers closed
   bool lifted = false;          // table seen again and load gained
   double table_seen = 0.0;      // share of the object's former pixels now seeing the table
@@ -118,7 +117,8 @@ struct TrialResult {
   std::string note;
 };
 
-// Runs one trial on a fresh platform. Never throws for physics trouble (recorded instead).
+// Runs one trial on a fresh platform. Throws body::PhysicsError when the simulation fails (or
+// the arm's set-points turn non-finite): the run ends there, and what was measured is written.
 TrialResult run_trial(const TrialSetup& setup, const TrialOptions& options,
                       const learning::scaffolding::GravityModel& gravity, std::mt19937_64& rng);
 

@@ -186,7 +186,7 @@ TEST(ScaffoldingCaregiver, HoldingTheWristMakesLiftsThatBeginWithAFirstTouchOnTh
       const TrialSetup setup{&mug, sim::kDefaultObjectPosition, yaw, true};
       const TrialResult r = run_trial(setup, o, coarse_gravity(), rng);
       ASSERT_TRUE(r.seen);
-      ASSERT_FALSE(r.aborted || r.physics_failed) << "trial " << trial;
+      ASSERT_FALSE(r.aborted) << "trial " << trial;
       if (!(r.touched && r.lifted)) continue;
       ++touched_lifts[hold];
       if (!hold) continue;
