@@ -15,7 +15,7 @@ ontogeny_library(ontogeny_sim
   PUBLIC_LIBS ontogeny_body
   # libEGL is dlopen'ed only when ONTOGENY_GL=egl (see offscreen_renderer.cc): linking it would
   # make MuJoCo's GL loader pick EGL over OSMesa and break the default backend.
-  PRIVATE_LIBS mujoco::mujoco ${OSMESA_LIBRARY} ${CMAKE_DL_LIBS})
+  PRIVATE_LIBS ontogeny_core mujoco::mujoco ${OSMESA_LIBRARY} ${CMAKE_DL_LIBS})
 target_compile_definitions(ontogeny_sim PRIVATE ONTOGENY_MODELS_DIR="${ONTOGENY_MODELS_DIR}")
 
 # Conformance kit for any MujocoBody (header-only, GoogleTest): sim/testing/conformance.h.

@@ -4,8 +4,8 @@
 #include <locale>
 #include <map>
 #include <sstream>
-#include <stdexcept>
 
+#include "core/check.h"
 #include "sim/model_template.h"
 
 namespace ontogeny::sim {
@@ -31,9 +31,10 @@ std::string HandEyePlatformParams::validate() const {
 }
 
 std::unique_ptr<MujocoBody> make_handeye_platform(const HandEyePlatformParams& p) {
-  if (const std::string problem = p.validate(); !problem.empty()) {
-    throw std::invalid_argument("hand-eye platform: " + problem);
-  }
+  // The params come from code or from config the experiment has validated (require_valid), so
+  // a problem is the caller's bug.
+  const std::string problem = p.validate();
+  ONTOGENY_CHECK(problem.empty(), "hand-eye platform: {}", problem);
   const double deg = M_PI / 180.0;
   const std::map<std::string, std::string> values = {
       {"upper_arm_length", template_number(p.upper_arm_length)},

@@ -72,7 +72,8 @@ inline constexpr double kHandEyeProbeRadius = 0.012;
 // Renders models/handeye/platform.xml (under models_dir()) with `params` and builds the body:
 // joint groups left_arm, right_arm, eye; camera eye; touch sensors left_touch, right_touch;
 // frames left_fingertip, right_fingertip (the fingertip sites).
-// Throws std::invalid_argument if params.validate() fails, ModelError if the model will not load.
+// Params that fail validate() are a failed check (core::InternalError: callers validate user input
+// first); throws ModelError if the model will not load.
 std::unique_ptr<MujocoBody> make_handeye_platform(const HandEyePlatformParams& params = {});
 
 }  // namespace ontogeny::sim

@@ -4,8 +4,8 @@
 #include <map>
 #include <numbers>
 #include <set>
-#include <stdexcept>
 
+#include "core/check.h"
 #include "sim/model_template.h"
 
 namespace ontogeny::sim {
@@ -64,9 +64,10 @@ std::string IcubPlatformParams::validate() const {
 }
 
 std::unique_ptr<MujocoBody> make_icub_platform(const IcubPlatformParams& p) {
-  if (const std::string problem = p.validate(); !problem.empty()) {
-    throw std::invalid_argument("iCub platform: " + problem);
-  }
+  // The params come from code or from config the experiment has validated (require_valid), so
+  // a problem is the caller's bug.
+  const std::string problem = p.validate();
+  ONTOGENY_CHECK(problem.empty(), "iCub platform: {}", problem);
   std::map<std::string, std::string> values = {
       {"upper_arm_length", template_number(p.arm_link_scale * kIcubUpperArmLength)},
       {"forearm_length", template_number(p.arm_link_scale * kIcubForearmLength)},

@@ -155,7 +155,8 @@ struct IcubPlatformParams {
 // minus the locked joints (a group left empty is left out); cameras left_camera and right_camera
 // at image_width x image_height; the twelve touch sensors of icub_names::kTouchSensors; frames
 // l_palm_centre and r_palm_centre (kLeftPalmSite, kRightPalmSite).
-// Throws std::invalid_argument if params.validate() fails, ModelError if the model will not load.
+// Params that fail validate() are a failed check (core::InternalError: callers validate user input
+// first); throws ModelError if the model will not load.
 std::unique_ptr<MujocoBody> make_icub_platform(const IcubPlatformParams& params = {});
 
 // Puts both arms hanging at the sides (shoulder roll 10 deg, elbow at its lower limit), the hands

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <utility>
 
+#include "core/check.h"
 #include "sim/offscreen_renderer.h"
 
 namespace ontogeny::sim {
@@ -461,15 +462,10 @@ Eigen::VectorXd MujocoBody::joint_velocities(std::string_view group) const {
 
 namespace {
 void check_command(const Group& g, const Eigen::VectorXd& x, const char* what) {
-  if (x.size() != g.info.size()) {
-    throw std::invalid_argument(std::string(what) + " for joint group '" + g.info.name +
-                                "': expected " + std::to_string(g.info.size()) + " values, got " +
-                                std::to_string(x.size()));
-  }
-  if (!x.allFinite()) {
-    throw std::invalid_argument(std::string(what) + " for joint group '" + g.info.name +
-                                "' contains a non-finite value");
-  }
+  ONTOGENY_CHECK(x.size() == g.info.size(), "{} for joint group '{}': expected {} values, got {}",
+                 what, g.info.name, g.info.size(), x.size());
+  ONTOGENY_CHECK(x.allFinite(), "{} for joint group '{}' contains a non-finite value", what,
+                 g.info.name);
 }
 }  // namespace
 
@@ -607,10 +603,8 @@ double MujocoBody::timestep() const { return impl_->m->opt.timestep; }
 std::uint64_t MujocoBody::physics_steps() const { return impl_->steps; }
 
 void MujocoBody::advance(double seconds) {
-  if (!(seconds >= 0) || !std::isfinite(seconds)) {
-    throw std::invalid_argument("advance: seconds must be finite and >= 0, got " +
-                                std::to_string(seconds));
-  }
+  ONTOGENY_CHECK(seconds >= 0 && std::isfinite(seconds),
+                 "advance: seconds must be finite and >= 0, got {}", seconds);
   Impl& s = *impl_;
   const double dt = s.m->opt.timestep;
   const long n = std::lround(seconds / dt);
@@ -640,10 +634,8 @@ void MujocoBody::reset() { impl_->reset_state(); }
 void WorldProbe::set_mocap_position(std::string_view body_name, const Eigen::Vector3d& p_W) {
   const int b = body_.impl_->id(mjOBJ_BODY, body_name, "body");
   const int mocap = body_.impl_->m->body_mocapid[b];
-  if (mocap < 0) {
-    throw std::invalid_argument("body '" + std::string(body_name) + "' is not a mocap body");
-  }
-  if (!p_W.allFinite()) throw std::invalid_argument("set_mocap_position: non-finite position");
+  ONTOGENY_CHECK(mocap >= 0, "body '{}' is not a mocap body", body_name);
+  ONTOGENY_CHECK(p_W.allFinite(), "set_mocap_position: non-finite position");
   for (int k = 0; k < 3; ++k) body_.impl_->d->mocap_pos[3 * mocap + k] = p_W[k];
   // Recompute positions, contacts and sensors so readers and the next step see the new pose.
   body_.impl_->forward();
@@ -739,9 +731,7 @@ void WorldProbe::set_joint_positions(std::string_view group, const Eigen::Vector
 namespace {
 int free_joint_of(const mjModel* m, int body, std::string_view name) {
   const int j = m->body_jntadr[body];
-  if (j < 0 || m->jnt_type[j] != mjJNT_FREE) {
-    throw std::invalid_argument("body '" + std::string(name) + "' has no free joint");
-  }
+  ONTOGENY_CHECK(j >= 0 && m->jnt_type[j] == mjJNT_FREE, "body '{}' has no free joint", name);
   return j;
 }
 }  // namespace
@@ -759,10 +749,8 @@ Eigen::Isometry3d WorldProbe::free_body_pose(std::string_view body_name) const {
 void WorldProbe::set_free_body_pose(std::string_view body_name, const Eigen::Isometry3d& X_WB) {
   const int b = body_.impl_->id(mjOBJ_BODY, body_name, "body");
   const int j = free_joint_of(body_.impl_->m, b, body_name);
-  if (!X_WB.matrix().allFinite()) {
-    throw std::invalid_argument("set_free_body_pose: non-finite pose for '" +
-                                std::string(body_name) + "'");
-  }
+  ONTOGENY_CHECK(X_WB.matrix().allFinite(), "set_free_body_pose: non-finite pose for '{}'",
+                 body_name);
   mjtNum* q = body_.impl_->d->qpos + body_.impl_->m->jnt_qposadr[j];
   const Eigen::Quaterniond r(X_WB.rotation());
   const Eigen::Vector3d p = X_WB.translation();
@@ -790,10 +778,8 @@ void WorldProbe::set_body_wrench(std::string_view label, std::string_view body_n
                                  const Eigen::Vector3d& f_W, const Eigen::Vector3d& m_W,
                                  const Eigen::Vector3d& p_B) {
   const int b = body_.impl_->id(mjOBJ_BODY, body_name, "body");
-  if (!f_W.allFinite() || !m_W.allFinite() || !p_B.allFinite()) {
-    throw std::invalid_argument("set_body_wrench '" + std::string(label) +
-                                "': non-finite force, moment or point");
-  }
+  ONTOGENY_CHECK(f_W.allFinite() && m_W.allFinite() && p_B.allFinite(),
+                 "set_body_wrench '{}': non-finite force, moment or point", label);
   Wrench w{std::string(label), b, f_W, m_W, p_B};
   auto it = std::find_if(body_.impl_->wrenches.begin(), body_.impl_->wrenches.end(),
                          [&](const Wrench& x) { return x.label == label; });

@@ -78,7 +78,7 @@ class MujocoBody final : public body::Body {
   Eigen::VectorXd joint_positions(std::string_view group) const override;
   Eigen::VectorXd joint_velocities(std::string_view group) const override;
   // Sets the servo set-points (clamped to the joint limits) and cancels velocity commands.
-  // Throws std::invalid_argument on a wrong size or a non-finite value.
+  // A wrong size or a non-finite value is a failed check (core::InternalError).
   void command_positions(std::string_view group, const Eigen::VectorXd& q) override;
   // The set-point moves from where it is at `qdot` rad/s during advance(), and stops at limits.
   void command_velocities(std::string_view group, const Eigen::VectorXd& qdot) override;
@@ -112,7 +112,8 @@ class MujocoBody final : public body::Body {
   double time() const override;
   // Steps round(seconds / timestep()) times. Throws body::PhysicsError (with the time and step)
   // on NaN/Inf in qpos/qvel/qacc, a MuJoCo warning, or a joint speed above 1e3; after that the
-  // state is meaningless until reset(). Throws std::invalid_argument on negative/non-finite input.
+  // state is meaningless until reset(). Negative or non-finite seconds are a failed check
+  // (core::InternalError).
   void advance(double seconds) override;
   double control_period() const override;
 

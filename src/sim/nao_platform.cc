@@ -5,8 +5,8 @@
 #include <map>
 #include <set>
 #include <sstream>
-#include <stdexcept>
 
+#include "core/check.h"
 #include "sim/model_template.h"
 
 namespace ontogeny::sim {
@@ -51,9 +51,10 @@ std::string NaoPlatformParams::validate() const {
 }
 
 std::unique_ptr<MujocoBody> make_nao_platform(const NaoPlatformParams& p) {
-  if (const std::string problem = p.validate(); !problem.empty()) {
-    throw std::invalid_argument("NAO platform: " + problem);
-  }
+  // The params come from code or from config the experiment has validated (require_valid), so
+  // a problem is the caller's bug.
+  const std::string problem = p.validate();
+  ONTOGENY_CHECK(problem.empty(), "NAO platform: {}", problem);
   // Arm link vectors, scaled as a whole so the arm's shape is kept.
   const double s = p.arm_link_scale;
   std::map<std::string, std::string> values = {

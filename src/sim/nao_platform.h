@@ -99,8 +99,9 @@ struct NaoPlatformParams {
 // Renders models/nao/nao_platform.xml (under models_dir()) with `params` and builds the body:
 // joint groups head {HeadYaw, HeadPitch} and right_arm {RShoulderPitch, RShoulderRoll, RElbowYaw,
 // RElbowRoll, RWristYaw}, each minus the locked joints (a group left empty is left out); camera
-// top_camera; no touch sensors; frame arm_tip (kArmTipSite). Throws std::invalid_argument if
-// params.validate() fails, ModelError if the model will not load.
+// top_camera; no touch sensors; frame arm_tip (kArmTipSite). Params that fail validate() are a
+// failed check (core::InternalError: callers validate user input first); throws ModelError if the
+// model will not load.
 std::unique_ptr<MujocoBody> make_nao_platform(const NaoPlatformParams& params = {});
 
 }  // namespace ontogeny::sim

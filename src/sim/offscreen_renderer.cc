@@ -12,6 +12,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "core/check.h"
+
 namespace ontogeny::sim {
 
 namespace {
@@ -233,9 +235,9 @@ OffscreenRenderer::~OffscreenRenderer() = default;
 void OffscreenRenderer::render(const mjModel_* model, mjData_* data, int camera_id, int width,
                                int height, std::uint8_t* rgb, float* depth) {
   Impl& r = *impl_;
-  if (width > r.buffer_width || height > r.buffer_height) {
-    throw std::logic_error("OffscreenRenderer: image larger than the offscreen buffer");
-  }
+  ONTOGENY_CHECK(width <= r.buffer_width && height <= r.buffer_height,
+                 "OffscreenRenderer: image larger than the offscreen buffer ({}x{}, buffer {}x{})",
+                 width, height, r.buffer_width, r.buffer_height);
   r.make_current();
   mjr_setBuffer(mjFB_OFFSCREEN, &r.context);
   r.camera.fixedcamid = camera_id;

@@ -3,8 +3,8 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
+#include "core/check.h"
 #include "sim/model_template.h"
 
 namespace ontogeny::sim {
@@ -27,9 +27,8 @@ std::string RangeCameraOptions::validate() const {
 
 body::RangeFrame capture_range(MujocoBody& body, std::string_view camera,
                                const RangeCameraOptions& o, std::mt19937_64& rng) {
-  if (const std::string problem = o.validate(); !problem.empty()) {
-    throw std::invalid_argument("range camera: " + problem);
-  }
+  const std::string problem = o.validate();
+  ONTOGENY_CHECK(problem.empty(), "range camera: {}", problem);
   const body::CameraIntrinsics k = body.camera_intrinsics(camera);
   body::ImageRGB rgb;
   body::DepthImage truth;

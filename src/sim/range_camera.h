@@ -40,8 +40,8 @@ struct RangeCameraOptions {
 
 // Renders `camera` of `body` and returns the range frame described above (width x height of the
 // camera). Draws exactly width x height normal deviates from `rng`, one per pixel in row-major
-// order, so frames are reproducible from the seed. Throws std::invalid_argument for invalid
-// options, body::UnknownNameError for an unknown camera.
+// order, so frames are reproducible from the seed. Invalid options are a failed check
+// (core::InternalError); throws body::UnknownNameError for an unknown camera.
 body::RangeFrame capture_range(MujocoBody& body, std::string_view camera,
                                const RangeCameraOptions& options, std::mt19937_64& rng);
 

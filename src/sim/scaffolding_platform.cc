@@ -5,8 +5,8 @@
 #include <map>
 #include <set>
 #include <sstream>
-#include <stdexcept>
 
+#include "core/check.h"
 #include "sim/model_template.h"
 
 namespace ontogeny::sim {
@@ -78,9 +78,10 @@ std::string ScaffoldingPlatformParams::validate() const {
 }
 
 std::unique_ptr<MujocoBody> make_scaffolding_platform(const ScaffoldingPlatformParams& p) {
-  if (const std::string problem = p.validate(); !problem.empty()) {
-    throw std::invalid_argument("scaffolding platform: " + problem);
-  }
+  // The params come from code or from config the experiment has validated (require_valid), so
+  // a problem is the caller's bug.
+  const std::string problem = p.validate();
+  ONTOGENY_CHECK(problem.empty(), "scaffolding platform: {}", problem);
   // The camera looks along its -z with y up: x = forward x world up, y = x x forward.
   const Eigen::Vector3d forward = (p.camera_target - p.camera_position).normalized();
   const Eigen::Vector3d x = forward.cross(Eigen::Vector3d::UnitZ()).normalized();

@@ -124,8 +124,9 @@ struct ScaffoldingPlatformParams {
 // set (label kCableWrench). The body starts (and reset() returns) with every joint at 0: the arm
 // hanging beside the table's front edge, the hand open. Going straight to a posture over the table
 // would sweep the hand through the table: use WorldProbe::set_joint_positions for setup (e.g. the
-// scan posture kScanInitialDeg). Throws std::invalid_argument if params.validate() fails,
-// ModelError if the model will not load (e.g. two objects of one name).
+// scan posture kScanInitialDeg). Params that fail validate() are a failed check
+// (core::InternalError: callers validate user input first); throws ModelError if the model will
+// not load (e.g. two objects of one name).
 std::unique_ptr<MujocoBody> make_scaffolding_platform(const ScaffoldingPlatformParams& params = {});
 
 // The caregiver's push and twist on the hand, just below the sensor (so the sensor feels it):

@@ -3,7 +3,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+
+#include "core/check.h"
 
 namespace ontogeny::sim {
 
@@ -58,18 +59,15 @@ std::string RandomScriptOptions::validate() const {
 ScriptedPerson::ScriptedPerson(const Eigen::Vector3d& start_W, std::vector<Waypoint> waypoints,
                                Interpolation interpolation)
     : start_(start_W), waypoints_(std::move(waypoints)), interpolation_(interpolation) {
-  if (!start_.allFinite()) throw std::invalid_argument("ScriptedPerson: non-finite start");
+  ONTOGENY_CHECK(start_.allFinite(), "ScriptedPerson: non-finite start");
   double t = 0;
   for (std::size_t i = 0; i < waypoints_.size(); ++i) {
     const Waypoint& w = waypoints_[i];
-    if (!w.p_W.allFinite() || !(std::isfinite(w.duration) && w.duration >= 0) ||
-        !(std::isfinite(w.pause) && w.pause >= 0)) {
-      throw std::invalid_argument("ScriptedPerson: waypoint " + std::to_string(i) +
-                                  " needs a finite position and finite duration, pause >= 0; got "
-                                  "duration " +
-                                  std::to_string(w.duration) + ", pause " +
-                                  std::to_string(w.pause));
-    }
+    ONTOGENY_CHECK(w.p_W.allFinite() && std::isfinite(w.duration) && w.duration >= 0 &&
+                       std::isfinite(w.pause) && w.pause >= 0,
+                   "ScriptedPerson: waypoint {} needs a finite position and finite duration, "
+                   "pause >= 0; got duration {}, pause {}",
+                   i, w.duration, w.pause);
     t += w.duration;
     arrival_.push_back(t);
     t += w.pause;
@@ -105,16 +103,12 @@ double ScriptedPerson::arrival_time(int i) const {
 
 ScriptedPerson ScriptedPerson::random_script(std::mt19937_64& rng, const PositionBox& box,
                                              int n_waypoints, const RandomScriptOptions& o) {
-  if (n_waypoints < 1) {
-    throw std::invalid_argument("random_script: n_waypoints = " + std::to_string(n_waypoints) +
-                                "; expected >= 1");
-  }
-  if (!(box.lo.allFinite() && box.hi.allFinite() && (box.lo.array() < box.hi.array()).all())) {
-    throw std::invalid_argument("random_script: the box needs lo < hi on every axis");
-  }
-  if (const std::string problem = o.validate(); !problem.empty()) {
-    throw std::invalid_argument("random_script: " + problem);
-  }
+  ONTOGENY_CHECK(n_waypoints >= 1, "random_script: n_waypoints = {}; expected >= 1", n_waypoints);
+  ONTOGENY_CHECK(
+      box.lo.allFinite() && box.hi.allFinite() && (box.lo.array() < box.hi.array()).all(),
+      "random_script: the box needs lo < hi on every axis");
+  const std::string problem = o.validate();
+  ONTOGENY_CHECK(problem.empty(), "random_script: {}", problem);
   auto random_point = [&] {
     Eigen::Vector3d p;
     for (int k = 0; k < 3; ++k) p[k] = uniform(rng, box.lo[k], box.hi[k]);
@@ -194,17 +188,13 @@ std::vector<Waypoint> ScriptedPerson::occluder_pass(const Eigen::Vector3d& p_cam
   const Eigen::Vector3d ray = p_occluder_W - p_camera_W;
   // Across the line of sight, horizontally.
   const Eigen::Vector3d across = ray.cross(Eigen::Vector3d::UnitZ());
-  if (!(ray.norm() > 0 && across.norm() > 1e-9 * ray.norm())) {
-    throw std::invalid_argument(
-        "occluder_pass: the line of sight from the camera to the occluder must be non-zero and "
-        "not vertical");
-  }
-  if (!(behind > 0 && half_length > 0 && approach_duration >= 0 && pass_duration > 0 &&
-        pause >= 0)) {
-    throw std::invalid_argument(
-        "occluder_pass: needs behind > 0, half_length > 0, pass_duration > 0, approach_duration "
-        ">= 0, pause >= 0");
-  }
+  ONTOGENY_CHECK(ray.norm() > 0 && across.norm() > 1e-9 * ray.norm(),
+                 "occluder_pass: the line of sight from the camera to the occluder must be "
+                 "non-zero and not vertical");
+  ONTOGENY_CHECK(
+      behind > 0 && half_length > 0 && approach_duration >= 0 && pass_duration > 0 && pause >= 0,
+      "occluder_pass: needs behind > 0, half_length > 0, pass_duration > 0, approach_duration "
+      ">= 0, pause >= 0");
   const Eigen::Vector3d mid = p_occluder_W + behind * ray.normalized();
   const Eigen::Vector3d side = half_length * across.normalized();
   return {Waypoint{mid - side, approach_duration, pause}, Waypoint{mid + side, pass_duration, 0.0}};

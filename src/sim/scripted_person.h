@@ -58,8 +58,8 @@ struct RandomScriptOptions {
 
 class ScriptedPerson {
  public:
-  // Starts at `start_W` at t = 0 and plays `waypoints` in order. Throws std::invalid_argument on
-  // a negative or non-finite duration or pause, or a non-finite position.
+  // Starts at `start_W` at t = 0 and plays `waypoints` in order. A negative or non-finite duration
+  // or pause, or a non-finite position, is a failed check (core::InternalError).
   ScriptedPerson(const Eigen::Vector3d& start_W, std::vector<Waypoint> waypoints,
                  Interpolation interpolation = Interpolation::kMinimumJerk);
 
@@ -83,7 +83,8 @@ class ScriptedPerson {
   // pauses, sudden moves and depth changes as `options` draws them; if n_waypoints >= 3 it has
   // at least one of each. Deterministic for the state of `rng` (its own arithmetic on the raw
   // 64-bit output, not std:: distributions, so the script is the same on every standard library).
-  // Throws std::invalid_argument on n_waypoints < 1, an empty or inverted box, or bad options.
+  // n_waypoints < 1, an empty or inverted box, or bad options are a failed check
+  // (core::InternalError).
   static ScriptedPerson random_script(std::mt19937_64& rng, const PositionBox& box, int n_waypoints,
                                       const RandomScriptOptions& options = {});
 
@@ -91,8 +92,8 @@ class ScriptedPerson {
   // approach_duration, then pause), then across to B in pass_duration. The midpoint of A-B lies
   // on the ray from the camera through the occluder's centre, `behind` metres beyond the
   // centre; A and B lie half_length either side of it, horizontally and across the line of
-  // sight. Both interpolations pass the midpoint at half the pass. Throws std::invalid_argument
-  // if the line of sight is zero or vertical, or on a non-positive length or duration.
+  // sight. Both interpolations pass the midpoint at half the pass. A zero or vertical line of
+  // sight, or a non-positive length or duration, is a failed check (core::InternalError).
   static std::vector<Waypoint> occluder_pass(const Eigen::Vector3d& p_camera_W,
                                              const Eigen::Vector3d& p_occluder_W, double behind,
                                              double half_length, double approach_duration,

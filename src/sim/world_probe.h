@@ -44,7 +44,7 @@ class WorldProbe {
   // counterpart: body::Body::frame_jacobian on the frames its BodySpec declares.)
   Eigen::MatrixXd site_jacobian(std::string_view site_name, std::string_view group) const;
   // The pose of a body with a free joint (an object): position and orientation in the world.
-  // Throws std::invalid_argument if the body has no free joint as its first joint.
+  // A body without a free joint as its first joint is a failed check (core::InternalError).
   Eigen::Isometry3d free_body_pose(std::string_view body_name) const;
   // The total mass of a body and its descendants, kg, and their centre of mass, world frame.
   double subtree_mass(std::string_view body_name) const;
@@ -75,20 +75,22 @@ class WorldProbe {
 
   // --- scripted actors and setup ----------------------------------------------------------------
   // Moves a mocap body (its MJCF <body mocap="true">) to p_W; kinematics are updated at once.
-  // Throws std::invalid_argument for a body that is not a mocap body or a non-finite position.
+  // A body that is not a mocap body or a non-finite position is a failed check
+  // (core::InternalError).
   void set_mocap_position(std::string_view body_name, const Eigen::Vector3d& p_W);
   // Teleports the joints of `group` to q (clamped to the limits) with zero velocity, sets their
   // servo set-points there, and updates kinematics at once (mj_forward). For scripted setup (a
-  // scan posture, a test), not for control. Throws std::invalid_argument on a wrong size.
+  // scan posture, a test), not for control. A wrong size or a non-finite value is a failed
+  // check (core::InternalError).
   void set_joint_positions(std::string_view group, const Eigen::VectorXd& q);
   // Moves a free body to X_WB with zero velocity; kinematics, contacts and sensors are updated.
-  // Throws std::invalid_argument for a body without a free joint or a non-finite pose.
+  // A body without a free joint or a non-finite pose is a failed check (core::InternalError).
   void set_free_body_pose(std::string_view body_name, const Eigen::Isometry3d& X_WB);
   // An external wrench that persists across steps until replaced or cleared, under `label` (one
   // wrench per label; e.g. "cable", "caregiver"). Before every physics step the force f_W (N,
   // world frame) acts at the body-fixed point p_B (m, in the frame of body `body_name`) and the
   // moment m_W (N m, world frame) is added; all labels on a body sum (MuJoCo's xfrc_applied).
-  // MujocoBody::reset() keeps them. Throws std::invalid_argument on a non-finite value.
+  // MujocoBody::reset() keeps them. A non-finite value is a failed check (core::InternalError).
   void set_body_wrench(std::string_view label, std::string_view body_name,
                        const Eigen::Vector3d& f_W, const Eigen::Vector3d& m_W,
                        const Eigen::Vector3d& p_B = Eigen::Vector3d::Zero());

@@ -7,4 +7,4 @@ ontogeny_test(sim_tests
     nao_platform_test.cc
     scaffolding_platform_test.cc
     scripted_person_test.cc
-  LIBS ontogeny_sim ontogeny_sim_testing)
+  LIBS ontogeny_sim ontogeny_sim_testing ontogeny_core)

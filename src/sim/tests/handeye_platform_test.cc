@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/check.h"
 #include "sim/model_template.h"
 #include "sim/testing/conformance.h"
 
@@ -81,7 +82,7 @@ TEST(HandEyePlatform, ValidateNamesTheField) {
   EXPECT_EQ(p.validate(), "");
   p.forearm_length = -1;
   EXPECT_THAT(p.validate(), HasSubstr("forearm_length"));
-  EXPECT_THROW(make_handeye_platform(p), std::invalid_argument);
+  EXPECT_THROW(make_handeye_platform(p), core::InternalError);  // the caller's bug
 }
 
 TEST(HandEyePlatform, TemplateHasExactlyThePlaceholdersWeFill) {

@@ -14,6 +14,7 @@
 #include <optional>
 #include <random>
 
+#include "core/check.h"
 #include "sim/model_template.h"
 #include "sim/testing/conformance.h"
 #include "sim/testing/pixels.h"
@@ -84,7 +85,7 @@ TEST(IcubPlatform, ValidateNamesTheField) {
   EXPECT_EQ(p.validate(), "");
   p.camera_fovy = 200;
   EXPECT_THAT(p.validate(), HasSubstr("camera_fovy"));
-  EXPECT_THROW(make_icub_platform(p), std::invalid_argument);
+  EXPECT_THROW(make_icub_platform(p), core::InternalError);  // the caller's bug
   p = {};
   p.image_width = 0;
   EXPECT_THAT(p.validate(), HasSubstr("image_width"));
@@ -99,7 +100,7 @@ TEST(IcubPlatform, UnknownLockedJointListsTheJoints) {
   try {
     make_icub_platform(p);
     FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
+  } catch (const core::InternalError& e) {
     const std::string msg = e.what();
     EXPECT_THAT(msg, HasSubstr("'LElbowYaw'"));
     for (const auto& j : kIcubJoints) EXPECT_THAT(msg, HasSubstr(j.joint));

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <random>
 
+#include "core/check.h"
+
 namespace ontogeny::sim {
 namespace {
 
@@ -131,12 +133,19 @@ TEST(MujocoBody, UnknownNamesListWhatExists) {
 
 TEST(MujocoBody, BadCommandsAreRejected) {
   auto body = MujocoBody::from_xml(kModel, good_spec());
-  EXPECT_THROW(body->command_positions("arm", Eigen::VectorXd::Zero(2)), std::invalid_argument);
-  EXPECT_THROW(body->command_positions("arm", Eigen::VectorXd::Constant(1, NAN)),
-               std::invalid_argument);
-  EXPECT_THROW(body->command_velocities("arm", Eigen::VectorXd::Constant(1, INFINITY)),
-               std::invalid_argument);
-  EXPECT_THROW(body->advance(-1), std::invalid_argument);
+  // The caller's bugs: failed checks (core::InternalError).
+  using core::InternalError;
+  EXPECT_THAT(
+      message_of<InternalError>([&] { body->command_positions("arm", Eigen::VectorXd::Zero(2)); }),
+      HasSubstr("position command for joint group 'arm': expected 1 values, got 2"));
+  EXPECT_THAT(message_of<InternalError>(
+                  [&] { body->command_positions("arm", Eigen::VectorXd::Constant(1, NAN)); }),
+              HasSubstr("position command for joint group 'arm' contains a non-finite value"));
+  EXPECT_THAT(message_of<InternalError>(
+                  [&] { body->command_velocities("arm", Eigen::VectorXd::Constant(1, INFINITY)); }),
+              HasSubstr("velocity command for joint group 'arm' contains a non-finite value"));
+  EXPECT_THAT(message_of<InternalError>([&] { body->advance(-1); }),
+              HasSubstr("advance: seconds must be finite and >= 0, got -1"));
 }
 
 TEST(MujocoBody, PositionCommandIsReachedAndClamped) {
@@ -186,8 +195,9 @@ TEST(MujocoBody, MocapAndWorldAccess) {
   body->world().set_mocap_position("box", Eigen::Vector3d(0.1, -0.2, 0.05));
   EXPECT_EQ(body->world().body_position("box"), Eigen::Vector3d(0.1, -0.2, 0.05));
   EXPECT_FALSE(body->world().in_contact("bar", "floor"));
-  EXPECT_THROW(body->world().set_mocap_position("link", Eigen::Vector3d::Zero()),
-               std::invalid_argument);
+  EXPECT_THAT(message_of<core::InternalError>(
+                  [&] { body->world().set_mocap_position("link", Eigen::Vector3d::Zero()); }),
+              HasSubstr("body 'link' is not a mocap body"));
   // Tip site at (0.2, 0, 0.2) at zero angles: closed form.
   EXPECT_TRUE(
       body->world().site_position("tip_site").isApprox(Eigen::Vector3d(0.2, 0, 0.2), 1e-12));

@@ -13,6 +13,7 @@
 #include <optional>
 #include <random>
 
+#include "core/check.h"
 #include "sim/model_template.h"
 #include "sim/testing/conformance.h"
 #include "sim/testing/pixels.h"
@@ -131,7 +132,7 @@ TEST(NaoPlatform, ValidateNamesTheField) {
   EXPECT_EQ(p.validate(), "");
   p.arm_link_scale = 0;
   EXPECT_THAT(p.validate(), HasSubstr("arm_link_scale"));
-  EXPECT_THROW(make_nao_platform(p), std::invalid_argument);
+  EXPECT_THROW(make_nao_platform(p), core::InternalError);  // the caller's bug
   p = locked({n::kRElbowYaw, n::kRElbowYaw});
   EXPECT_THAT(p.validate(), HasSubstr("twice"));
 }
@@ -140,7 +141,7 @@ TEST(NaoPlatform, UnknownLockedJointListsTheJoints) {
   try {
     make_nao_platform(locked({"LElbowYaw"}));
     FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
+  } catch (const core::InternalError& e) {
     const std::string msg = e.what();
     EXPECT_THAT(msg, HasSubstr("'LElbowYaw'"));
     for (const auto& h : kNaoHomeDeg) EXPECT_THAT(msg, HasSubstr(h.joint));

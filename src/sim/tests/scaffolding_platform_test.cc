@@ -18,6 +18,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/check.h"
 #include "sim/model_template.h"
 #include "sim/testing/conformance.h"
 
@@ -83,7 +84,7 @@ TEST(ScaffoldingPlatform, ValidateNamesTheField) {
   p = with_mug();
   p.objects.push_back(p.objects[0]);
   EXPECT_THAT(p.validate(), HasSubstr("placed twice"));
-  EXPECT_THROW(make_scaffolding_platform(p), std::invalid_argument);
+  EXPECT_THROW(make_scaffolding_platform(p), core::InternalError);  // the caller's bug
 }
 
 TEST(ScaffoldingPlatform, JointsGroupsAndScanPosture) {

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "core/check.h"
 #include "sim/nao_platform.h"
 
 namespace ontogeny::sim {
@@ -72,21 +73,22 @@ TEST(ScriptedPerson, InterpolationShapes) {
 }
 
 TEST(ScriptedPerson, RejectsBadLegs) {
+  // The caller's bugs: failed checks (core::InternalError).
   EXPECT_THROW(ScriptedPerson(Eigen::Vector3d::Zero(), {{Eigen::Vector3d::Zero(), -1.0, 0.0}}),
-               std::invalid_argument);
+               core::InternalError);
   EXPECT_THROW(ScriptedPerson(Eigen::Vector3d::Zero(), {{Eigen::Vector3d::Zero(), 1.0, NAN}}),
-               std::invalid_argument);
+               core::InternalError);
   // A jump (duration 0) is allowed.
   const ScriptedPerson jump(Eigen::Vector3d::Zero(), {{Eigen::Vector3d(1, 0, 0), 0.0, 1.0}});
   EXPECT_EQ(jump.position_at(0.5), Eigen::Vector3d(1, 0, 0));
   std::mt19937_64 rng(1);
-  EXPECT_THROW(ScriptedPerson::random_script(rng, {}, 3), std::invalid_argument);
+  EXPECT_THROW(ScriptedPerson::random_script(rng, {}, 3), core::InternalError);
   RandomScriptOptions bad;
   bad.min_pause = 3;
   try {
     ScriptedPerson::random_script(rng, {Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()}, 3, bad);
     FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
+  } catch (const core::InternalError& e) {
     EXPECT_THAT(e.what(), HasSubstr("min_pause"));
   }
 }
@@ -194,7 +196,7 @@ TEST(ScriptedPerson, OccluderPassHidesTheMarkerHalfway) {
 TEST(ScriptedPerson, OccluderPassRejectsAVerticalLineOfSight) {
   EXPECT_THROW(ScriptedPerson::occluder_pass(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d::Zero(), 0.1,
                                              0.1, 1, 1),
-               std::invalid_argument);
+               core::InternalError);
 }
 
 }  // namespace
