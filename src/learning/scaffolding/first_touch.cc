@@ -1,14 +1,12 @@
 #include "learning/scaffolding/first_touch.h"
 
-#include <stdexcept>
+#include "core/check.h"
 
 namespace ontogeny::learning::scaffolding {
 
 FirstTouchDetector::FirstTouchDetector(FirstTouchOptions options) : options_(options) {
-  if (!(options_.closeness > 0) || options_.min_points < 1 || !(options_.min_duration >= 0)) {
-    throw std::invalid_argument(
-        "first touch: closeness must be > 0, min_points >= 1, min_duration >= 0");
-  }
+  ONTOGENY_CHECK(options_.closeness > 0 && options_.min_points >= 1 && options_.min_duration >= 0,
+                 "first touch: closeness must be > 0, min_points >= 1, min_duration >= 0");
 }
 
 const std::vector<int>& FirstTouchDetector::touched_points() const {

@@ -18,6 +18,7 @@ struct FirstTouchOptions {
 
 class FirstTouchDetector {
  public:
+  // closeness not > 0, min_points < 1 or min_duration < 0 is a failed check (core::InternalError).
   explicit FirstTouchDetector(FirstTouchOptions options = {});
 
   // One time step: `object_points` (robot frame) and the finger joints' positions. Returns true

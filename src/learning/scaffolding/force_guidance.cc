@@ -1,7 +1,8 @@
 #include "learning/scaffolding/force_guidance.h"
 
 #include <Eigen/Geometry>
-#include <stdexcept>
+
+#include "core/check.h"
 
 namespace ontogeny::learning::scaffolding {
 
@@ -25,9 +26,9 @@ HandMotion hand_motion(const Eigen::Matrix3d& hand, const Eigen::Vector3d& f_app
 
 Eigen::VectorXd joint_step(const Eigen::MatrixXd& J_p, const Eigen::MatrixXd& J_hz,
                            const HandMotion& motion, const GuidanceGains& gains) {
-  if (J_p.rows() != 3 || J_hz.rows() != 3 || J_p.cols() != J_hz.cols() || J_p.cols() == 0) {
-    throw std::invalid_argument("joint_step: Jacobians must be 3 x n with the same n > 0");
-  }
+  ONTOGENY_CHECK(J_p.rows() == 3 && J_hz.rows() == 3 && J_p.cols() == J_hz.cols() && J_p.cols() > 0,
+                 "joint_step: Jacobians must be 3 x n with the same n > 0, got {} x {} and {} x {}",
+                 J_p.rows(), J_p.cols(), J_hz.rows(), J_hz.cols());
   const Eigen::Index n = J_p.cols();
   Eigen::MatrixXd J(6, n);
   J << J_p, J_hz;

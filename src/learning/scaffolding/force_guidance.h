@@ -46,7 +46,8 @@ HandMotion hand_motion(const Eigen::Matrix3d& hand, const Eigen::Vector3d& f_app
 
 // dq for an arm whose hand position and finger direction have Jacobians `J_p` and `J_hz`
 // (3 x n each, world frame). The last joint (index n-1) turns about h_z, so it gets k_z dtheta_z
-// in place of its J^T term. Every component is clipped to +-max_step.
+// in place of its J^T term. Every component is clipped to +-max_step. Jacobians of other shapes
+// are a failed check (core::InternalError).
 Eigen::VectorXd joint_step(const Eigen::MatrixXd& J_p, const Eigen::MatrixXd& J_hz,
                            const HandMotion& motion, const GuidanceGains& gains);
 

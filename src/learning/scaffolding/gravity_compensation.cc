@@ -6,7 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <stdexcept>
+
+#include "core/check.h"
 
 namespace ontogeny::learning::scaffolding {
 namespace {
@@ -48,7 +49,8 @@ std::string GravityScanOptions::validate() const {
 }
 
 std::vector<Eigen::VectorXd> gravity_scan_poses(const GravityScanOptions& options) {
-  if (const std::string e = options.validate(); !e.empty()) throw std::invalid_argument(e);
+  const std::string problem = options.validate();
+  ONTOGENY_CHECK(problem.empty(), "{}", problem);
   const std::vector<double> q56 =
       grid(-options.q56_limit_deg, options.q56_limit_deg, options.step_deg);
   const std::vector<double> q7 =
@@ -89,7 +91,7 @@ GravityModel GravityModel::fit(const std::vector<GravitySample>& samples,
 
 GravityModel GravityModel::fit(const std::vector<GravitySample>& samples,
                                const std::vector<int>& indices, const GravityFitOptions& options) {
-  if (indices.empty()) throw std::invalid_argument("GravityModel::fit: no samples");
+  ONTOGENY_CHECK(!indices.empty(), "GravityModel::fit: no samples");
   const int inputs = options.offset ? 10 : 9;
   const int n = static_cast<int>(indices.size());
   // X: one flattened orientation per row; Y = [Y_f Y_m].
@@ -97,15 +99,10 @@ GravityModel GravityModel::fit(const std::vector<GravitySample>& samples,
   Eigen::MatrixXd Y(n, 6);
   for (int i = 0; i < n; ++i) {
     const int k = indices[i];
-    if (k < 0 || k >= static_cast<int>(samples.size())) {
-      throw std::invalid_argument(
-          fmt::format("GravityModel::fit: index {} outside the {} samples", k, samples.size()));
-    }
+    ONTOGENY_CHECK(k >= 0 && k < static_cast<int>(samples.size()),
+                   "GravityModel::fit: index {} outside the {} samples", k, samples.size());
     const GravitySample& s = samples[k];
-    if (!finite(s)) {
-      throw std::invalid_argument(
-          fmt::format("GravityModel::fit: sample {} has a non-finite value", k));
-    }
+    ONTOGENY_CHECK(finite(s), "GravityModel::fit: sample {} has a non-finite value", k);
     X.row(i) = gravity_features(s.R_BS, options.offset).transpose();
     Y.row(i) << s.force.transpose(), s.moment.transpose();
   }
@@ -160,10 +157,8 @@ RelativeErrors relative_errors(const GravityModel& model, const std::vector<Grav
 }
 
 std::vector<TwoFoldSplit> two_fold_splits(int n, int repeats, std::mt19937_64& rng) {
-  if (n < 0 || repeats < 0) {
-    throw std::invalid_argument(
-        fmt::format("two_fold_splits: n and repeats must be >= 0, got {} and {}", n, repeats));
-  }
+  ONTOGENY_CHECK(n >= 0 && repeats >= 0,
+                 "two_fold_splits: n and repeats must be >= 0, got {} and {}", n, repeats);
   std::vector<TwoFoldSplit> splits;
   splits.reserve(static_cast<std::size_t>(repeats));
   std::vector<int> perm(static_cast<std::size_t>(n));
@@ -185,10 +180,8 @@ std::vector<TwoFoldSplit> two_fold_splits(int n, int repeats, std::mt19937_64& r
 }
 
 ErrorHistogram error_histogram(const std::vector<double>& values, int bins, double max) {
-  if (bins < 1 || !(max > 0.0)) {
-    throw std::invalid_argument(
-        fmt::format("error_histogram: bins must be >= 1 and max > 0, got {} and {}", bins, max));
-  }
+  ONTOGENY_CHECK(bins >= 1 && max > 0.0,
+                 "error_histogram: bins must be >= 1 and max > 0, got {} and {}", bins, max);
   ErrorHistogram h;
   h.max = max;
   h.fraction.assign(static_cast<std::size_t>(bins), 0.0);
@@ -223,12 +216,10 @@ std::string CrossValidationOptions::validate() const {
 
 GravityCrossValidation cross_validate_gravity(const std::vector<GravitySample>& samples,
                                               const CrossValidationOptions& options) {
-  if (const std::string e = options.validate(); !e.empty()) throw std::invalid_argument(e);
+  const std::string problem = options.validate();
+  ONTOGENY_CHECK(problem.empty(), "{}", problem);
   const int n = static_cast<int>(samples.size());
-  if (n < 2) {
-    throw std::invalid_argument(
-        fmt::format("cross_validate_gravity: need at least 2 samples, got {}", n));
-  }
+  ONTOGENY_CHECK(n >= 2, "cross_validate_gravity: need at least 2 samples, got {}", n);
   std::mt19937_64 rng(options.seed);
   const std::vector<TwoFoldSplit> splits = two_fold_splits(n, options.repeats, rng);
 

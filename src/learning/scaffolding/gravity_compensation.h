@@ -52,8 +52,8 @@ struct GravityScanOptions {
 // The scan's arm postures, radians, 7 joints each: q1..q4 at the initial posture, (q5, q6, q7)
 // on the grid, q7 varying fastest, then q6, then q5. Both ends of each range are included
 // (the paper's [-180, +180]: q7 = -180 and +180 give the same orientation, as on the robot).
-// With the defaults: 13 x 13 x 37 = 6253 postures. Throws std::invalid_argument with
-// validate()'s message.
+// With the defaults: 13 x 13 x 37 = 6253 postures. Options that fail validate() are a failed
+// check (core::InternalError) with its message.
 std::vector<Eigen::VectorXd> gravity_scan_poses(const GravityScanOptions& options = {});
 
 // --- samples and the fit ----------------------------------------------------------------------
@@ -78,8 +78,8 @@ Eigen::VectorXd gravity_features(const Eigen::Matrix3d& R_BS, bool offset);
 class GravityModel {
  public:
   // Least squares by the pseudo-inverse (eq. 1; the minimum-norm solution where the scan does not
-  // determine every weight, e.g. too few samples). Throws std::invalid_argument for no samples, an
-  // index out of range or a non-finite value, naming the sample.
+  // determine every weight, e.g. too few samples). No samples, an index out of range or a
+  // non-finite value is a failed check (core::InternalError) naming the sample.
   static GravityModel fit(const std::vector<GravitySample>& samples,
                           const GravityFitOptions& options = {});
   // The same on a subset of `samples` (indices into it), without copying.
@@ -167,7 +167,7 @@ struct GravityCrossValidation {
 };
 
 // Two-fold cross-validation with `repeats` random halvings: each half is fitted and tested on
-// the other. Throws std::invalid_argument for invalid options or fewer than 2 samples.
+// the other. Invalid options or fewer than 2 samples are a failed check (core::InternalError).
 GravityCrossValidation cross_validate_gravity(const std::vector<GravitySample>& samples,
                                               const CrossValidationOptions& options = {});
 

@@ -7,8 +7,9 @@
 #include <cmath>
 #include <map>
 #include <numeric>
-#include <stdexcept>
 #include <unordered_map>
+
+#include "core/check.h"
 
 namespace ontogeny::learning::scaffolding {
 namespace {
@@ -83,9 +84,7 @@ double cdf_distance(const std::vector<double>& F_ref, const std::vector<double>&
 
 void check_points(const Points& points, const char* who) {
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!points[i].allFinite()) {
-      throw std::invalid_argument(fmt::format("{}: point {} is not finite", who, i));
-    }
+    ONTOGENY_CHECK(points[i].allFinite(), "{}: point {} is not finite", who, i);
   }
 }
 
@@ -94,9 +93,7 @@ void check_points(const Points& points, const char* who) {
 // --- voxels -----------------------------------------------------------------------------------
 
 VoxelCloud voxelize(const Points& points, double size) {
-  if (!(size > 0.0) || !std::isfinite(size)) {
-    throw std::invalid_argument(fmt::format("voxelize: size must be > 0, got {}", size));
-  }
+  ONTOGENY_CHECK(size > 0.0 && std::isfinite(size), "voxelize: size must be > 0, got {}", size);
   check_points(points, "voxelize");
   // Ordered map: voxels come out sorted by cell, independent of the point order.
   std::map<Cell, int> index;
@@ -119,10 +116,9 @@ VoxelCloud voxelize(const Points& points, double size) {
 }
 
 std::vector<bool> voxel_labels(const VoxelCloud& voxels, const std::vector<bool>& point_marked) {
-  if (point_marked.size() != voxels.voxel_of.size()) {
-    throw std::invalid_argument(fmt::format("voxel_labels: {} labels for {} points",
-                                            point_marked.size(), voxels.voxel_of.size()));
-  }
+  ONTOGENY_CHECK(point_marked.size() == voxels.voxel_of.size(),
+                 "voxel_labels: {} labels for {} points", point_marked.size(),
+                 voxels.voxel_of.size());
   std::vector<bool> marked(voxels.centres.size(), false);
   for (std::size_t i = 0; i < point_marked.size(); ++i) {
     if (point_marked[i]) marked[static_cast<std::size_t>(voxels.voxel_of[i])] = true;
@@ -164,17 +160,16 @@ std::string HandleClassifierOptions::validate() const {
 }
 
 HandleClassifier::HandleClassifier(HandleClassifierOptions options) : options_(options) {
-  if (const std::string e = options_.validate(); !e.empty()) throw std::invalid_argument(e);
+  const std::string problem = options_.validate();
+  ONTOGENY_CHECK(problem.empty(), "{}", problem);
   handle_counts_.assign(static_cast<std::size_t>(options_.bins), 0.0);
   body_counts_ = handle_counts_;
 }
 
 void HandleClassifier::add_interaction(const LabelledObject& object) {
-  if (object.handle.size() != object.voxels.size()) {
-    throw std::invalid_argument(
-        fmt::format("HandleClassifier::add_interaction: {} labels for {} voxels",
-                    object.handle.size(), object.voxels.size()));
-  }
+  ONTOGENY_CHECK(object.handle.size() == object.voxels.size(),
+                 "HandleClassifier::add_interaction: {} labels for {} voxels", object.handle.size(),
+                 object.voxels.size());
   check_points(object.voxels, "HandleClassifier::add_interaction");
   // Omega_H and Omega_B of this interaction: every voxel's distances to the object (eq. 2).
   const auto counts = neighbour_distance_counts(object.voxels, options_.delta, options_.bins);
@@ -209,12 +204,9 @@ const std::vector<double>& HandleClassifier::interaction_body_histogram(int i) c
 }
 
 std::vector<double> HandleClassifier::voxel_histogram(const Points& voxels, int index) const {
-  if (index < 0 || index >= static_cast<int>(voxels.size())) {
-    throw std::invalid_argument(
-        fmt::format("HandleClassifier::voxel_histogram: index {} outside "
-                    "the {} voxels",
-                    index, voxels.size()));
-  }
+  ONTOGENY_CHECK(index >= 0 && index < static_cast<int>(voxels.size()),
+                 "HandleClassifier::voxel_histogram: index {} outside the {} voxels", index,
+                 voxels.size());
   std::vector<double> c(static_cast<std::size_t>(options_.bins), 0.0);
   for (int j = 0; j < static_cast<int>(voxels.size()); ++j) {
     if (j == index) continue;
@@ -227,9 +219,7 @@ std::vector<double> HandleClassifier::voxel_histogram(const Points& voxels, int 
 }
 
 std::vector<VoxelDecision> HandleClassifier::classify(const Points& voxels) const {
-  if (!trained()) {
-    throw std::logic_error("HandleClassifier::classify: no handle and body distances learned yet");
-  }
+  ONTOGENY_CHECK(trained(), "HandleClassifier::classify: no handle and body distances learned yet");
   check_points(voxels, "HandleClassifier::classify");
   const std::vector<double> F_H = cumulative(p_handle());
   const std::vector<double> F_B = cumulative(p_body());
@@ -286,10 +276,8 @@ double LabelScore::false_fraction() const {
 }
 
 LabelScore score_labels(const std::vector<bool>& predicted, const std::vector<bool>& truth) {
-  if (predicted.size() != truth.size()) {
-    throw std::invalid_argument(fmt::format("score_labels: {} predictions for {} true labels",
-                                            predicted.size(), truth.size()));
-  }
+  ONTOGENY_CHECK(predicted.size() == truth.size(),
+                 "score_labels: {} predictions for {} true labels", predicted.size(), truth.size());
   LabelScore s;
   for (std::size_t i = 0; i < truth.size(); ++i) {
     if (predicted[i] && truth[i]) ++s.true_positive;
@@ -304,13 +292,9 @@ LabelScore score_labels(const std::vector<bool>& predicted, const std::vector<bo
 
 std::vector<std::vector<int>> marked_regions(const Points& voxels, const std::vector<bool>& marked,
                                              double link) {
-  if (marked.size() != voxels.size()) {
-    throw std::invalid_argument(
-        fmt::format("marked_regions: {} labels for {} voxels", marked.size(), voxels.size()));
-  }
-  if (!(link > 0.0)) {
-    throw std::invalid_argument(fmt::format("marked_regions: link must be > 0, got {}", link));
-  }
+  ONTOGENY_CHECK(marked.size() == voxels.size(), "marked_regions: {} labels for {} voxels",
+                 marked.size(), voxels.size());
+  ONTOGENY_CHECK(link > 0.0, "marked_regions: link must be > 0, got {}", link);
   // Union-find over the marked voxels, linked through the spatial hash.
   std::vector<int> idx;
   Points pts;
@@ -361,7 +345,7 @@ double angle_between_azimuths(double a, double b) {
 }
 
 void GraspLookupTable::add(const Eigen::Vector3d& offset, ArmTrajectory trajectory) {
-  if (!offset.allFinite()) throw std::invalid_argument("GraspLookupTable::add: offset not finite");
+  ONTOGENY_CHECK(offset.allFinite(), "GraspLookupTable::add: offset not finite");
   offsets_.push_back(offset);
   trajectories_.push_back(std::move(trajectory));
 }

@@ -53,12 +53,12 @@ struct VoxelCloud {
   double size = 0.0;
 };
 // Voxels are ordered by their integer (x, y, z) cell, x slowest, so a cloud gives the same voxels
-// in the same order whatever the order of its points. Throws std::invalid_argument for a size
-// that is not positive or a non-finite point.
+// in the same order whatever the order of its points. A size that is not positive or a non-finite
+// point is a failed check (core::InternalError).
 VoxelCloud voxelize(const Points& points, double size);
 
 // A voxel label from point labels: a voxel is marked when at least one of its points is.
-// Throws std::invalid_argument if `point_marked` does not have one entry per point.
+// A `point_marked` without one entry per point is a failed check (core::InternalError).
 std::vector<bool> voxel_labels(const VoxelCloud& voxels, const std::vector<bool>& point_marked);
 
 // --- the classifier ---------------------------------------------------------------------------
@@ -109,11 +109,11 @@ struct VoxelDecision {
 // (Fig. 4 b, c). add_interaction() changes it; everything else is const.
 class HandleClassifier {
  public:
-  // Throws std::invalid_argument with validate()'s message.
+  // Options that fail validate() are a failed check (core::InternalError) with its message.
   explicit HandleClassifier(HandleClassifierOptions options = {});
 
-  // Adds Omega_H and Omega_B of one interaction (eq. 2). Throws std::invalid_argument when the
-  // labels do not match the voxels. An interaction without handle (or without body) voxels adds
+  // Adds Omega_H and Omega_B of one interaction (eq. 2). Labels that do not match the voxels are a
+  // failed check (core::InternalError). An interaction without handle (or without body) voxels adds
   // only to the other histogram.
   void add_interaction(const LabelledObject& object);
 
@@ -132,7 +132,7 @@ class HandleClassifier {
   // voxel's own histogram, without pooling.
   std::vector<double> voxel_histogram(const Points& voxels, int index) const;
 
-  // Labels every voxel of an object. Throws std::logic_error if not trained().
+  // Labels every voxel of an object. Not trained() is a failed check (core::InternalError).
   std::vector<VoxelDecision> classify(const Points& voxels) const;
   // The same, labels only.
   std::vector<bool> handle_labels(const Points& voxels) const;
@@ -161,7 +161,7 @@ struct LabelScore {
   // handle, the false_handle_fraction of issue 4.
   double false_fraction() const;
 };
-// Throws std::invalid_argument if the two lists differ in length.
+// Two lists of different lengths are a failed check (core::InternalError).
 LabelScore score_labels(const std::vector<bool>& predicted, const std::vector<bool>& truth);
 
 // --- regions and the lookup table -------------------------------------------------------------
@@ -201,7 +201,7 @@ struct LookupMatch {
 class GraspLookupTable {
  public:
   explicit GraspLookupTable(LookupKey key = LookupKey::kRelativePosition) : key_(key) {}
-  // Throws std::invalid_argument for a non-finite offset.
+  // A non-finite offset is a failed check (core::InternalError).
   void add(const Eigen::Vector3d& offset, ArmTrajectory trajectory);
   // The entry nearest to `offset` (first one on ties); nullopt when the table is empty.
   std::optional<LookupMatch> nearest(const Eigen::Vector3d& offset) const;

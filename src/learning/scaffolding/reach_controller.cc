@@ -1,8 +1,9 @@
 #include "learning/scaffolding/reach_controller.h"
 
 #include <algorithm>
-#include <stdexcept>
 #include <utility>
+
+#include "core/check.h"
 
 namespace ontogeny::learning::scaffolding {
 
@@ -52,9 +53,7 @@ Eigen::VectorXd reach_step(const body::Body& body, const ArmParts& parts,
 ReachPath::ReachPath(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double seconds,
                      double period, bool yield)
     : start_(start), end_(end), seconds_(seconds), period_(period), yield_(yield) {
-  if (!(seconds > 0.0) || !(period > 0.0)) {
-    throw std::invalid_argument("ReachPath: seconds and period must be > 0");
-  }
+  ONTOGENY_CHECK(seconds > 0.0 && period > 0.0, "ReachPath: seconds and period must be > 0");
 }
 
 double ReachPath::progress() const { return std::min(1.0, elapsed_ * period_ / seconds_); }

@@ -64,8 +64,8 @@ Eigen::VectorXd reach_step(const body::Body& body, const ArmParts& parts,
 // smoothstep 3 tau^2 - 2 tau^3 with tau = elapsed / seconds (so it starts and arrives at rest),
 // then waiting at `end`; plus the displacements guidance asked for (shift), which stay when the
 // caregiver lets go. With `yield`, a control period in which the wrist feels a push does not
-// count as elapsed: the robot's own path waits while the caregiver leads. Throws
-// std::invalid_argument for seconds or period not > 0.
+// count as elapsed: the robot's own path waits while the caregiver leads. Seconds or period not
+// > 0 are a failed check (core::InternalError).
 class ReachPath {
  public:
   ReachPath(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double seconds, double period,

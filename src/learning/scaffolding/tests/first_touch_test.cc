@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/check.h"
+
 namespace ontogeny::learning::scaffolding {
 namespace {
 
@@ -48,7 +50,7 @@ TEST(FirstTouch, AGrazeWithTooFewPointsIsNoTouch) {
   const std::vector<Eigen::Vector3d> graze = {{-0.005, -0.005, 0.015}};
   for (double t = 0.0; t < 1.0; t += 0.05) EXPECT_FALSE(d.update(t, object, graze));
   EXPECT_FALSE(d.touched());
-  EXPECT_THROW(FirstTouchDetector(FirstTouchOptions{0.0, 15, 0.3}), std::invalid_argument);
+  EXPECT_THROW(FirstTouchDetector(FirstTouchOptions{0.0, 15, 0.3}), core::InternalError);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include "core/check.h"
+
 namespace ontogeny::learning::scaffolding {
 namespace {
 
@@ -75,8 +77,8 @@ TEST(ForceGuidance, StepsAreClippedAndBadJacobiansRejected) {
   const Eigen::MatrixXd Jp = Eigen::MatrixXd::Ones(3, 4), Jh = Eigen::MatrixXd::Zero(3, 4);
   const Eigen::VectorXd dq = joint_step(Jp, Jh, m, g);
   EXPECT_LE(dq.cwiseAbs().maxCoeff(), 0.01);
-  EXPECT_THROW(joint_step(Eigen::MatrixXd::Ones(2, 4), Jh, m, g), std::invalid_argument);
-  EXPECT_THROW(joint_step(Jp, Eigen::MatrixXd::Ones(3, 5), m, g), std::invalid_argument);
+  EXPECT_THROW(joint_step(Eigen::MatrixXd::Ones(2, 4), Jh, m, g), core::InternalError);
+  EXPECT_THROW(joint_step(Jp, Eigen::MatrixXd::Ones(3, 5), m, g), core::InternalError);
 }
 
 }  // namespace

@@ -1,11 +1,14 @@
 #include "learning/scaffolding/gravity_compensation.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
 #include <set>
+
+#include "core/check.h"
 
 namespace ontogeny::learning::scaffolding {
 namespace {
@@ -82,7 +85,7 @@ TEST(GravityScan, RejectsBadOptions) {
   GravityScanOptions o;
   o.step_deg = 0.0;
   EXPECT_EQ(o.validate(), "GravityScanOptions: step_deg must be > 0, got 0");
-  EXPECT_THROW(gravity_scan_poses(o), std::invalid_argument);
+  EXPECT_THROW(gravity_scan_poses(o), core::InternalError);
   o = {};
   o.q56_limit_deg = -5;
   EXPECT_EQ(o.validate(), "GravityScanOptions: q56_limit_deg must be >= 0, got -5");
@@ -171,11 +174,12 @@ TEST(GravityFit, NamesTheBadSample) {
   samples[4].force.x() = std::nan("");
   try {
     GravityModel::fit(samples);
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "GravityModel::fit: sample 4 has a non-finite value");
+    FAIL() << "expected core::InternalError";
+  } catch (const core::InternalError& e) {
+    EXPECT_THAT(e.what(),
+                ::testing::HasSubstr("GravityModel::fit: sample 4 has a non-finite value"));
   }
-  EXPECT_THROW(GravityModel::fit({}), std::invalid_argument);
+  EXPECT_THROW(GravityModel::fit({}), core::InternalError);
 }
 
 // With noisy readings the weights converge: the prediction error against the noise-free truth
@@ -281,8 +285,8 @@ TEST(GravityCrossValidation, RejectsBadOptions) {
   CrossValidationOptions o;
   o.repeats = 0;
   EXPECT_EQ(o.validate(), "CrossValidationOptions: repeats must be >= 1, got 0");
-  EXPECT_THROW(cross_validate_gravity(std::vector<GravitySample>(10), o), std::invalid_argument);
-  EXPECT_THROW(cross_validate_gravity(std::vector<GravitySample>(1)), std::invalid_argument);
+  EXPECT_THROW(cross_validate_gravity(std::vector<GravitySample>(10), o), core::InternalError);
+  EXPECT_THROW(cross_validate_gravity(std::vector<GravitySample>(1)), core::InternalError);
 }
 
 TEST(ErrorHistogramTest, SharesSumToOneWithOverflow) {

@@ -1,5 +1,6 @@
 #include "learning/scaffolding/handle_classifier.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -7,6 +8,8 @@
 #include <cstdio>
 #include <numeric>
 #include <random>
+
+#include "core/check.h"
 
 namespace ontogeny::learning::scaffolding {
 namespace {
@@ -158,7 +161,7 @@ TEST(Voxelize, BinsPointsIndependentlyOfOrder) {
   EXPECT_TRUE(va.centres[0].isApprox(Eigen::Vector3d(0.0025, 0.0025, 0.0025)));
   EXPECT_TRUE(va.centres[1].isApprox(Eigen::Vector3d(0.0125, 0.0025, -0.0025)));
   EXPECT_EQ(voxel_labels(va, {false, true, false}), (std::vector<bool>{true, false}));
-  EXPECT_THROW(voxelize(a, 0.0), std::invalid_argument);
+  EXPECT_THROW(voxelize(a, 0.0), core::InternalError);
 }
 
 // The spatial hash must agree with brute force.
@@ -344,17 +347,18 @@ TEST(HandleClassifier, IsInvariantToRigidMotion) {
 TEST(HandleClassifier, ChecksInputAndState) {
   HandleClassifier c;
   EXPECT_FALSE(c.trained());
-  EXPECT_THROW(c.classify({{0, 0, 0}}), std::logic_error);
+  EXPECT_THROW(c.classify({{0, 0, 0}}), core::InternalError);
   try {
     c.add_interaction({{{0, 0, 0}, {1, 0, 0}}, {true}});
     FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "HandleClassifier::add_interaction: 1 labels for 2 voxels");
+  } catch (const core::InternalError& e) {
+    EXPECT_THAT(e.what(),
+                ::testing::HasSubstr("HandleClassifier::add_interaction: 1 labels for 2 voxels"));
   }
   HandleClassifierOptions o;
   o.delta = -1;
   EXPECT_EQ(o.validate(), "HandleClassifierOptions: delta must be > 0 metres, got -1");
-  EXPECT_THROW(HandleClassifier{o}, std::invalid_argument);
+  EXPECT_THROW(HandleClassifier{o}, core::InternalError);
 }
 
 TEST(LabelScoreTest, CountsAndRatios) {
@@ -430,7 +434,7 @@ TEST(GraspLookup, RelativePositionKeyIsEuclidean) {
   EXPECT_EQ(m->index, 0);
   EXPECT_NEAR(m->distance, std::hypot(0.01, 0.01), 1e-12);
   EXPECT_EQ(t.nearest({0.02, 0.02, 0.04})->index, 2);
-  EXPECT_THROW(t.add({std::nan(""), 0, 0}, {}), std::invalid_argument);
+  EXPECT_THROW(t.add({std::nan(""), 0, 0}, {}), core::InternalError);
 }
 
 // End to end on the synthetic mug: the lookup picks the stored lift whose handle placement is

@@ -10,9 +10,9 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <stdexcept>
 
 #include "body/testing/slewing_joints.h"
+#include "core/check.h"
 
 namespace ontogeny::learning::scaffolding {
 namespace {
@@ -214,8 +214,8 @@ TEST(ScaffoldingReachPath, AYieldingPathWaitsWhilePushedAndKeepsTheShift) {
   for (int k = 0; k < 5; ++k) {
     EXPECT_LT((shifted.step(k == 2) - plain.step(k == 2) - dp).norm(), kPathTol);
   }
-  EXPECT_THROW(ReachPath(a, b, 0.0, 0.01, true), std::invalid_argument);
-  EXPECT_THROW(ReachPath(a, b, 1.0, -0.01, true), std::invalid_argument);
+  EXPECT_THROW(ReachPath(a, b, 0.0, 0.01, true), core::InternalError);
+  EXPECT_THROW(ReachPath(a, b, 1.0, -0.01, true), core::InternalError);
 }
 
 // Nobody pushes: the palm follows its own path to the target, the hand keeps its orientation.
