@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <stdexcept>
 #include <utility>
 
 #include "body/body.h"
+#include "core/check.h"
 #include "sim/scaffolding_platform.h"
 
 namespace ontogeny::experiments::scaffolding {
@@ -111,9 +111,9 @@ std::vector<Eigen::Vector3d> finger_positions(const body::Body& body) {
 TurnedTrajectory turn_trajectory(const std::vector<Eigen::VectorXd>& q, int close_step,
                                  const Eigen::Vector3d& from_centre,
                                  const Eigen::Vector3d& to_centre, double angle) {
-  if (close_step < 1 || close_step > static_cast<int>(q.size())) {
-    throw std::invalid_argument("turn_trajectory: close_step must be in [1, trajectory size]");
-  }
+  ONTOGENY_CHECK(close_step >= 1 && close_step <= static_cast<int>(q.size()),
+                 "turn_trajectory: close_step must be in [1, trajectory size], got {} for size {}",
+                 close_step, q.size());
   TurnedTrajectory out;
   auto body = sim::make_scaffolding_platform({});
   // The recorded palm poses.
@@ -171,13 +171,11 @@ std::vector<Eigen::VectorXd> measured_replay(const std::vector<Eigen::VectorXd>&
                                              const std::vector<Eigen::VectorXd>& measured,
                                              int close_step, int blend_steps, int every,
                                              double settle_seconds) {
-  if (measured.empty() || set_points.size() != measured.size() || close_step < 0 ||
-      close_step > static_cast<int>(measured.size()) || blend_steps < 0 || every < 1 ||
-      !(settle_seconds > 0)) {
-    throw std::invalid_argument(
-        "measured_replay: set-points and measured postures must be non-empty and as many, "
-        "close_step in [0, size], blend_steps >= 0, every >= 1, settle > 0");
-  }
+  ONTOGENY_CHECK(!measured.empty() && set_points.size() == measured.size() && close_step >= 0 &&
+                     close_step <= static_cast<int>(measured.size()) && blend_steps >= 0 &&
+                     every >= 1 && settle_seconds > 0,
+                 "measured_replay: set-points and measured postures must be non-empty and as "
+                 "many, close_step in [0, size], blend_steps >= 0, every >= 1, settle > 0");
   // The sag at every `every`-th posture (and the last): the arm told to go there on an empty
   // platform, left to settle.
   auto body = sim::make_scaffolding_platform({});

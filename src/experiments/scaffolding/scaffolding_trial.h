@@ -133,7 +133,8 @@ TrialResult run_trial(const TrialSetup& setup, const TrialOptions& options,
 // hand comes round the object instead of jumping; the lift and carry keep the recorded
 // displacements from the close in the robot frame, the hand turned by `angle`. Each pose is
 // solved by damped least squares, within the joint limits, from the previous solution moved by the
-// recorded step. No turn and no move give the recorded set-points back.
+// recorded step. No turn and no move give the recorded set-points back. A close_step outside
+// [1, q.size()] is a failed check (core::InternalError).
 struct TurnedTrajectory {
   std::vector<Eigen::VectorXd> q;
   double max_position_error = 0.0;     // m: the palm's worst miss of its turned path
@@ -152,8 +153,9 @@ TurnedTrajectory turn_trajectory(const std::vector<Eigen::VectorXd>& q, int clos
 // added. Over the last `blend_steps` before `close_step` the result blends linearly into the
 // recorded set-points, and from the close on (the fingers close and the arm lifts, the caregiver
 // no longer pushing) it is the recorded set-points: where the arm sprang back to when the
-// caregiver let go, and where the fingers closed. Throws std::invalid_argument for empty or
-// unequal lists, close_step outside [0, size], blend_steps < 0, every < 1 or settle_seconds <= 0.
+// caregiver let go, and where the fingers closed. Empty or unequal lists, close_step outside
+// [0, size], blend_steps < 0, every < 1 or settle_seconds <= 0 are a failed check
+// (core::InternalError).
 std::vector<Eigen::VectorXd> measured_replay(const std::vector<Eigen::VectorXd>& set_points,
                                              const std::vector<Eigen::VectorXd>& measured,
                                              int close_step, int blend_steps = 20, int every = 10,

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
-#include <stdexcept>
 
+#include "core/check.h"
 #include "learning/scaffolding/gravity_compensation.h"
 #include "sim/object_file.h"
 #include "sim/scaffolding_platform.h"
@@ -108,8 +108,8 @@ TEST(ScaffoldingTurnTrajectory, PalmPathTurnsAboutTheObjectAndKeepsTheLiftsDispl
 TEST(ScaffoldingTurnTrajectory, ACloseOutsideTheTrajectoryThrows) {
   const auto q = straight_trajectory(10, 20);
   const Eigen::Vector3d c = sim::kDefaultObjectPosition;
-  EXPECT_THROW(turn_trajectory(q, 0, c, c, 0.1), std::invalid_argument);
-  EXPECT_THROW(turn_trajectory(q, 21, c, c, 0.1), std::invalid_argument);
+  EXPECT_THROW(turn_trajectory(q, 0, c, c, 0.1), core::InternalError);
+  EXPECT_THROW(turn_trajectory(q, 21, c, c, 0.1), core::InternalError);
 }
 
 TEST(ScaffoldingMeasuredReplay, SetPointsBringTheArmToTheMeasuredPostures) {
@@ -145,10 +145,10 @@ TEST(ScaffoldingMeasuredReplay, SetPointsBringTheArmToTheMeasuredPostures) {
         << "posture " << k;
   }
   EXPECT_GT(largest_sag, 5.0 * kSagTolerance);  // the sag is real, so the test can fail
-  EXPECT_THROW(measured_replay({}, {}, 0), std::invalid_argument);
-  EXPECT_THROW(measured_replay(recorded, {measured[0]}, 0), std::invalid_argument);
-  EXPECT_THROW(measured_replay(recorded, measured, 27), std::invalid_argument);
-  EXPECT_THROW(measured_replay(recorded, measured, close, blend, 0), std::invalid_argument);
+  EXPECT_THROW(measured_replay({}, {}, 0), core::InternalError);
+  EXPECT_THROW(measured_replay(recorded, {measured[0]}, 0), core::InternalError);
+  EXPECT_THROW(measured_replay(recorded, measured, 27), core::InternalError);
+  EXPECT_THROW(measured_replay(recorded, measured, close, blend, 0), core::InternalError);
 }
 
 // The learned gravity model of a coarse scan (30 deg steps), enough for the trials' guidance.
