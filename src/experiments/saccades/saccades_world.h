@@ -32,8 +32,8 @@ enum class StimulusKind { kColour = 0, kBright = 1, kEdge = 2, kMotion = 3 };
 inline constexpr int kStimulusKindCount = 4;
 // "colour", "bright", "edge", "motion" (config values and report labels).
 const char* stimulus_name(StimulusKind kind);
-// Throws std::invalid_argument listing the names for an unknown one.
-std::optional<StimulusKind> stimulus_from_name(const std::string& name);  // nullopt: no such kind
+// The kind of that name; nullopt for an unknown name (the settings report it as bad input).
+std::optional<StimulusKind> stimulus_from_name(const std::string& name);
 
 struct WorldOptions {
   double min_depth = 0.35;           // m from the eye: where the experimenter holds a toy

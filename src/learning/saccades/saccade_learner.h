@@ -136,14 +136,14 @@ struct SaccadeMeasures {
 class SaccadeLearner {
  public:
   // `options` must be valid (validate() == ""; otherwise core::InternalError: callers that take
-  // options from user input check them first). Throws UnknownNameError / std::invalid_argument
-  // when the body lacks a named group or joint.
+  // options from user input check them first). Throws UnknownNameError when the body lacks a
+  // named group, and fails a check (core::InternalError) when a group lacks a named joint.
   SaccadeLearner(body::Body& body, SaccadeOptions options);
 
   // --- development ------------------------------------------------------------------------------
   // The visible part of the reference image, centred, in retina px (at most the whole image).
-  // Retina fields outside it are neither learned nor used. Throws std::invalid_argument if not
-  // in (0, retina size].
+  // Retina fields outside it are neither learned nor used. A size outside (0, retina size] is a
+  // failed check (core::InternalError).
   void set_field_of_view(double width_px, double height_px);
   Eigen::Vector2d field_of_view() const { return fov_; }
   // Joints held still (LCAS constraints); names of the four joints the learner moves.
