@@ -15,6 +15,10 @@ bool StopRequest::requested() const {
   return flag_->load();
 }
 
+bool StopRequest::was_requested() const {
+  return flag_->load() || (trigger_at_ > 0 && !fail_ && checks_ >= trigger_at_);
+}
+
 void bind_seed(core::Keys& keys, std::int64_t& seed) {
   keys.integer("seed", seed, 0, 2147483647, "random seed; same seed and config, same summary.json");
 }

@@ -43,6 +43,8 @@ class StopRequest {
       : flag_(&flag), trigger_at_(checks), fail_(fail) {}
 
   bool requested() const;
+  // Whether a stop was requested, without counting as a check (for the runner, after the run).
+  bool was_requested() const;
   explicit operator bool() const { return requested(); }
   bool load() const { return requested(); }
   std::int64_t checks() const { return checks_; }  // how often requested() was asked

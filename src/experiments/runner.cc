@@ -101,7 +101,7 @@ RunOutcome run_in_folder(const Experiment& experiment, const core::Config& confi
   } catch (const body::PhysicsError& e) {
     status.error = e.what();
   }
-  const bool stopped = stop.requested();
+  const bool stopped = stop.was_requested();
   status.complete = finished && !stopped && status.error.empty();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
