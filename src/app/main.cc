@@ -1,7 +1,8 @@
 // The `ontogeny` program: run an experiment, list experiments and their keys.
 //
 // Exit codes: 0 done; 2 bad input (nothing written); 3 the simulation failed (what was measured
-// is written, marked incomplete); 130 stopped by Ctrl-C (likewise written, marked incomplete).
+// is written, marked incomplete); 4 the protocol could not do all its parts with this config
+// (likewise); 130 stopped by Ctrl-C (likewise).
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -50,6 +51,12 @@ int run_experiment(ex::RunRequest request, bool quiet) {
       std::fprintf(stderr, "ontogeny: the simulation failed: %s\n", out.message.c_str());
       std::fprintf(stderr, "ontogeny: partial results (complete: false) in %s\n",
                    out.folder.c_str());
+      break;
+    case ex::kExitIncomplete:
+      std::fprintf(stderr,
+                   "ontogeny: %s could not carry out every part of its protocol with this config; "
+                   "what it did is in %s (complete: false; summary.json says what is missing)\n",
+                   request.experiment.c_str(), out.folder.c_str());
       break;
     default:
       std::printf("%s: %s\nreport: %s\n", request.experiment.c_str(),

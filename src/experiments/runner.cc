@@ -111,9 +111,11 @@ RunOutcome run_in_folder(const Experiment& experiment, const core::Config& confi
   out.complete = status.complete;
   out.folder = folder.path();
   out.message = status.error;
+  // 130 means a stop request and nothing else.
   out.exit_code = !status.error.empty() ? kExitSimulationFailed
                   : status.complete     ? kExitComplete
-                                        : kExitStopped;
+                  : stopped             ? kExitStopped
+                                        : kExitIncomplete;
   return out;
 }
 

@@ -26,7 +26,8 @@ namespace ontogeny::experiments {
 inline constexpr int kExitComplete = 0;
 inline constexpr int kExitBadInput = 2;          // nothing was written
 inline constexpr int kExitSimulationFailed = 3;  // what was measured is written, incomplete
-inline constexpr int kExitStopped = 130;         // likewise
+inline constexpr int kExitIncomplete = 4;  // ran, but the protocol could not do all its parts
+inline constexpr int kExitStopped = 130;   // stopped by a request; what was measured is written
 
 // One `ontogeny run` command line.
 struct RunRequest {

@@ -273,6 +273,20 @@ TEST(Cli, PasArmNeedsAFreeArmJoint) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// A valid config under which the protocol cannot do all its parts (arms too short to reach any
+// place the person can show) is exit 4 with the folder written, never 130: 130 means a stop.
+TEST(Cli, PasArmWithNoPlaceToReachSaysSoAndIsNotAStop) {
+  const fs::path out = scratch("pas_arm_no_places");
+  const Result r = run("run pas-arm --quiet --out " + out.string() +
+                       " --set robot.arm_link_scale=0.5 --set smp.epochs=10");
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("could not carry out every part of its protocol"));
+  const nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["complete"], false);
+  EXPECT_EQ(s["reach_targets_found"], 0);
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+}
+
 }  // namespace
 
 namespace {
