@@ -223,6 +223,17 @@ TEST(Cli, PasHeadLearnsToTrackAndEvade) {
   EXPECT_TRUE(fs::exists(out / "report.html"));
 }
 
+// Checked with the rest of the config, before anything is written (it used to fail after
+// config.json was written, with exit 1 and no key named).
+TEST(Cli, PasHeadNeedsAFreeHeadJoint) {
+  const fs::path out = scratch("pas_head_all_locked");
+  const Result r =
+      run("run pas-head --out " + out.string() + " --set robot.locked_joints=HeadYaw,HeadPitch");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("robot.locked_joints: every head joint is locked"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Cli, PasHeadRejectsAJointThatDoesNotExist) {
   const fs::path out = scratch("pas_head_bad");
   const Result r = run("run pas-head --out " + out.string() + " --set robot.locked_joints=Neck");

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -33,7 +34,15 @@ core::ConfigSchema PasHeadExperiment::schema() const {
 }
 
 void PasHeadExperiment::validate(const core::Config& c) const {
-  core::require_valid(core::read_keys<PasHeadSettings>(c).robot, "robot.");
+  const PasHeadSettings settings = core::read_keys<PasHeadSettings>(c);
+  core::require_valid(settings.robot, "robot.");
+  const auto& locked = settings.robot.locked_joints;
+  const bool every_head_joint_locked = std::all_of(
+      std::begin(names::kHeadJoints), std::end(names::kHeadJoints),
+      [&](const char* j) { return std::find(locked.begin(), locked.end(), j) != locked.end(); });
+  if (every_head_joint_locked) {
+    throw core::ConfigError("robot.locked_joints: every head joint is locked; pas-head needs one");
+  }
 }
 
 std::unique_ptr<Results> PasHeadExperiment::make_results(const core::Config& c) const {
