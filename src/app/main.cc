@@ -52,6 +52,9 @@ int run_experiment(ex::RunRequest request, bool quiet) {
       std::fprintf(stderr, "ontogeny: partial results (complete: false) in %s\n",
                    out.folder.c_str());
       break;
+    case ex::kExitCannotWrite:
+      std::fprintf(stderr, "ontogeny: could not write the results: %s\n", out.message.c_str());
+      break;
     case ex::kExitIncomplete:
       std::fprintf(stderr,
                    "ontogeny: %s could not carry out every part of its protocol with this config; "

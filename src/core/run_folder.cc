@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <fstream>
 #include <system_error>
@@ -31,20 +33,32 @@ RunFolder RunFolder::open(const std::filesystem::path& path) {
 }
 
 void write_file_atomically(const std::filesystem::path& file, const std::string& content) {
-  const auto tmp = file.string() + ".tmp" + std::to_string(::getpid());
+  // A temporary name unique to this process and call, beside the target so that the rename stays
+  // on one file system and is atomic.
+  static std::atomic<unsigned> counter{0};
+  const auto tmp = file.string() + ".tmp" + std::to_string(::getpid()) + "-" +
+                   std::to_string(counter++);
+  // Whatever fails, the temporary file goes and the message says which file and why.
+  const auto fail = [&](const std::string& why) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw RunFolderError(fmt::format("cannot write '{}': {}", file.string(), why));
+  };
+  const auto reason = [] {
+    return errno != 0 ? std::error_code(errno, std::generic_category()).message()
+                      : std::string("the write failed");
+  };
   {
+    errno = 0;
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out || !out.write(content.data(), static_cast<std::streamsize>(content.size())) ||
-        !out.flush()) {
-      throw RunFolderError(fmt::format("cannot write '{}'", file.string()));
-    }
+    if (!out) fail(reason());
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.close();  // flushes: a full disk shows here at the latest
+    if (!out) fail(reason());
   }
   std::error_code ec;
   std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw RunFolderError(fmt::format("cannot write '{}': {}", file.string(), ec.message()));
-  }
+  if (ec) fail(ec.message());
 }
 
 void RunFolder::write_text(const std::string& name, const std::string& content) const {

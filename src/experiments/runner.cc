@@ -105,9 +105,18 @@ RunOutcome run_in_folder(const Experiment& experiment, const core::Config& confi
   status.complete = finished && !stopped && status.error.empty();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_results(experiment, config, *results, status, stopped, wall, folder);
-
   RunOutcome out;
+  try {
+    write_results(experiment, config, *results, status, stopped, wall, folder);
+  } catch (const core::RunFolderError& e) {
+    // summary.json comes last, so the folder has none: it does not claim to be whole.
+    out.exit_code = kExitCannotWrite;
+    out.folder = folder.path();
+    out.message = fmt::format("{}; the run folder holds no summary.json, so it is incomplete",
+                              e.what());
+    return out;
+  }
+
   out.complete = status.complete;
   out.folder = folder.path();
   out.message = status.error;

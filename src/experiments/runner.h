@@ -24,6 +24,7 @@ namespace ontogeny::experiments {
 
 // Exit codes of `ontogeny run`.
 inline constexpr int kExitComplete = 0;
+inline constexpr int kExitCannotWrite = 1;  // the results could not be written (a full disk)
 inline constexpr int kExitBadInput = 2;          // nothing was written
 inline constexpr int kExitSimulationFailed = 3;  // what was measured is written, incomplete
 inline constexpr int kExitIncomplete = 4;  // ran, but the protocol could not do all its parts

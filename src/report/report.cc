@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "core/check.h"
+#include "core/run_folder.h"
 
 #ifndef ONTOGENY_CHARTJS_PATH
 #define ONTOGENY_CHARTJS_PATH "/usr/share/javascript/chart.js/chart.min.js"
@@ -557,27 +558,7 @@ std::string Report::html() const {
 }
 
 void Report::write(const std::filesystem::path& file) const {
-  const std::string page = html();
-  // A temporary name unique to this process and call, in the target's directory so that the
-  // rename stays on one file system and is atomic.
-  static std::atomic<unsigned> counter{0};
-  std::filesystem::path temp = file;
-  temp += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  const auto fail = [&](const std::string& why) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw std::runtime_error("report: cannot write '" + file.string() + "': " + why);
-  };
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out.is_open()) fail(std::error_code(errno, std::generic_category()).message());
-    out.write(page.data(), static_cast<std::streamsize>(page.size()));
-    out.close();
-    if (!out) fail("write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, file, ec);
-  if (ec) fail(ec.message());
+  core::write_file_atomically(file, html());
 }
 
 void Report::open_figure(const std::string& title, int width_px) {

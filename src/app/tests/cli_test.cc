@@ -11,6 +11,7 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -99,6 +100,33 @@ TEST(Cli, BadConfigValuesNameTheKeyAndWriteNothing) {
     EXPECT_EQ(r.exit_code, 2) << c.set;
     EXPECT_THAT(r.output, HasSubstr(c.message));
     EXPECT_FALSE(fs::exists(out)) << c.set;
+  }
+}
+
+// A full disk: the write that fails names its file and the reason, leaves no temporary file, and
+// the folder holds no summary.json, so it never claims to be whole. Needs root to mount a small
+// tmpfs (CI runs as root); skipped otherwise.
+TEST(Cli, AFullDiskNamesTheFileAndLeavesNoSummaryNorTemporaryFile) {
+  const fs::path disk = scratch("full_disk");
+  fs::create_directories(disk);
+  const std::string mount = "mount -t tmpfs -o size=48k tmpfs " + disk.string() + " 2>/dev/null";
+  if (::geteuid() != 0 || std::system(mount.c_str()) != 0) GTEST_SKIP() << "needs root";
+  struct Unmount {
+    fs::path dir;
+    ~Unmount() { (void)std::system(("umount " + dir.string()).c_str()); }
+  } unmount{disk};
+  const fs::path out = disk / "run";
+  const Result r = run("run handeye --quiet --out " + out.string() +
+                       " --set handeye.arms=left --set handeye.movements=2 "
+                       "--set handeye.test_positions=1 --set vm.babble_movements=10 "
+                       "--set vm.refinements=2");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("could not write the results: cannot write '"));
+  EXPECT_THAT(r.output, HasSubstr("No space left on device"));
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  for (const auto& entry : fs::directory_iterator(out)) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos)
+        << "temporary file left: " << entry.path();
   }
 }
 
