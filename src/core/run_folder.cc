@@ -1,6 +1,8 @@
 #include "core/run_folder.h"
 
 #include <fmt/format.h>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -29,7 +31,39 @@ RunFolder RunFolder::open(const std::filesystem::path& path) {
     }
   }
   std::filesystem::remove(probe, ec);
-  return RunFolder(path);
+  return RunFolder(path, lock(path));
+}
+
+struct RunFolder::Lock {
+  int fd = -1;
+  ~Lock() {
+    if (fd >= 0) ::close(fd);  // releases the flock
+  }
+};
+
+// The folder's lock, or a RunFolderError naming the process that holds it.
+std::shared_ptr<const RunFolder::Lock> RunFolder::lock(const std::filesystem::path& path) {
+  const auto file = path / ".ontogeny.lock";
+  auto held = std::make_shared<Lock>();
+  held->fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (held->fd < 0) {
+    throw RunFolderError(fmt::format("cannot lock output folder '{}': {}", path.string(),
+                                     std::error_code(errno, std::generic_category()).message()));
+  }
+  if (::flock(held->fd, LOCK_EX | LOCK_NB) != 0) {
+    std::ifstream in(file);
+    std::string holder;
+    std::getline(in, holder);
+    throw RunFolderError(fmt::format(
+        "output folder '{}' is in use by another run (process {}); choose another --out",
+        path.string(), holder.empty() ? "unknown" : holder));
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  // The holder's process id, for the message of a refused run; the lock holds without it.
+  if (::ftruncate(held->fd, 0) == 0) {
+    [[maybe_unused]] const ssize_t written = ::write(held->fd, pid.data(), pid.size());
+  }
+  return held;
 }
 
 void write_file_atomically(const std::filesystem::path& file, const std::string& content) {

@@ -4,6 +4,7 @@
 // run that is interrupted never leaves a half-written file behind.
 
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -18,8 +19,10 @@ class RunFolderError : public std::runtime_error {
 
 class RunFolder {
  public:
-  // Creates `path` (and parents) if needed and proves it writable by writing and removing a probe
-  // file. Throws RunFolderError naming the path. Call before any simulation starts.
+  // Creates `path` (and parents) if needed, proves it writable by writing and removing a probe
+  // file, and locks it for this process (flock on its `.ontogeny.lock`, held while any copy of
+  // the RunFolder lives), so that two runs never write into one folder. Throws RunFolderError
+  // naming the path, or the process that holds the lock. Call before any simulation starts.
   static RunFolder open(const std::filesystem::path& path);
 
   const std::filesystem::path& path() const { return path_; }
@@ -31,8 +34,12 @@ class RunFolder {
   void write_json(const std::string& name, const nlohmann::json& value) const;
 
  private:
-  explicit RunFolder(std::filesystem::path path) : path_(std::move(path)) {}
+  struct Lock;
+  static std::shared_ptr<const Lock> lock(const std::filesystem::path& path);
+  RunFolder(std::filesystem::path path, std::shared_ptr<const Lock> lock)
+      : path_(std::move(path)), lock_(std::move(lock)) {}
   std::filesystem::path path_;
+  std::shared_ptr<const Lock> lock_;
 };
 
 // Writes `content` to `file` through a temporary sibling and a rename. Throws RunFolderError.

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <stdexcept>
@@ -38,6 +39,23 @@ std::vector<std::string> run_files(const Results& fresh) {
   for (const TableFile& t : fresh.tables()) names.push_back(t.file);
   for (const JsonFile& d : fresh.documents()) names.push_back(d.file);
   return names;
+}
+
+// A reused folder may hold only the files a run of this experiment writes (which the run
+// replaces), never another run's: the first other file in `dir`, if any.
+std::optional<std::string> foreign_file(const std::filesystem::path& dir,
+                                        const Experiment& experiment, const core::Config& config) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return std::nullopt;
+  std::vector<std::string> ours = run_files(*experiment.make_results(config));
+  ours.insert(ours.end(), {"config.json", ".ontogeny.lock"});
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && std::find(ours.begin(), ours.end(), name) == ours.end()) {
+      return name;
+    }
+  }
+  return std::nullopt;
 }
 
 void write_report(const Results& results, const RunStatus& status, const core::RunFolder& folder,
@@ -155,6 +173,12 @@ RunOutcome run_command(const RunRequest& request, const StopRequest& stop) {
           ? std::filesystem::path(fmt::format("runs/{}-seed{}", experiment->name(),
                                               config->get_int("seed")))
           : request.out;
+  if (const auto foreign = foreign_file(out, *experiment, *config)) {
+    return refused(fmt::format(
+        "output folder '{}' holds '{}', which is not a file of a {} run; choose an empty folder "
+        "or another --out (nothing was changed)",
+        out.string(), *foreign, experiment->name()));
+  }
   std::optional<core::RunFolder> folder;
   try {
     folder = core::RunFolder::open(out);

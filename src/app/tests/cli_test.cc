@@ -214,6 +214,50 @@ void expect_partial_results(const fs::path& out) {
   EXPECT_TRUE(fs::exists(out / "series.csv"));
 }
 
+// Two runs into one folder: the second is refused, naming the first's process, and the first
+// runs on undisturbed (it used to end with one run's config.json beside the other's summary).
+TEST(Cli, ASecondRunIntoAFolderInUseIsRefusedNamingTheHolder) {
+  const fs::path out = scratch("locked");
+  const pid_t first = fork();
+  ASSERT_GE(first, 0);
+  if (first == 0) {
+    const int devnull = open("/dev/null", O_WRONLY);
+    dup2(devnull, STDOUT_FILENO);
+    dup2(devnull, STDERR_FILENO);
+    execl(ONTOGENY_BINARY, ONTOGENY_BINARY, "run", "handeye", "--quiet", "--out", out.c_str(),
+          nullptr);
+    _exit(127);
+  }
+  for (int i = 0; i < 200 && !fs::exists(out / "config.json"); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  const Result second = run("run handeye --quiet --seed 2 --out " + out.string());
+  kill(first, SIGINT);
+  int status = 0;
+  waitpid(first, &status, 0);
+  EXPECT_EQ(second.exit_code, 2) << second.output;
+  EXPECT_THAT(second.output, HasSubstr("is in use by another run (process " +
+                                       std::to_string(first) + ")"));
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(read_json(out / "config.json")["seed"], 1);  // the first run's, untouched
+  EXPECT_EQ(read_json(out / "summary.json")["seed"], 1);
+}
+
+// A folder that holds another run's file is refused before anything is written: never a mixed
+// folder (another experiment's memory.json beside the new results).
+TEST(Cli, AFolderHoldingAnotherRunsFileIsRefusedAndLeftAlone) {
+  const fs::path out = scratch("foreign");
+  fs::create_directories(out);
+  std::ofstream(out / "memory.json") << "{}";
+  const Result r = run("run pas-head --quiet --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("holds 'memory.json', which is not a file of a pas-head run"));
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"memory.json"});
+}
+
 TEST(Cli, CtrlCStopsTheRunAndKeepsWhatWasMeasured) {
   const fs::path out = scratch("interrupted");
   EXPECT_EQ(interrupted_run("handeye", out, std::chrono::milliseconds(2500)), 130);

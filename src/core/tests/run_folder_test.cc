@@ -2,7 +2,9 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -18,10 +20,31 @@ TEST(RunFolder, WritesFilesAtomically) {
   folder.write_json("summary.json", {{"complete", true}});
   std::ifstream in(folder.file("summary.json"));
   EXPECT_EQ(nlohmann::json::parse(in)["complete"], true);
-  // Only the file itself is left: no probe, no temporary.
-  int files = 0;
-  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(folder.path())) ++files;
-  EXPECT_EQ(files, 1);
+  // Only the file itself is left beside the folder's lock: no probe, no temporary.
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(folder.path())) {
+    names.push_back(e.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{".ontogeny.lock", "summary.json"}));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RunFolder, AFolderInUseIsRefusedNamingTheHolderUntilItIsReleased) {
+  const auto dir = std::filesystem::temp_directory_path() / "ontogeny_run_folder_lock_test";
+  std::filesystem::remove_all(dir);
+  {
+    const RunFolder first = RunFolder::open(dir);
+    const RunFolder copy = first;  // copies share the lock
+    try {
+      RunFolder::open(dir);
+      FAIL() << "expected a RunFolderError";
+    } catch (const RunFolderError& e) {
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("is in use by another run (process " +
+                                                 std::to_string(::getpid()) + ")"));
+    }
+  }
+  EXPECT_NO_THROW(RunFolder::open(dir));  // released with the last copy
   std::filesystem::remove_all(dir);
 }
 
