@@ -146,10 +146,4 @@ std::vector<WorldProbe::Contact> hand_object_contacts(const MujocoBody& body,
   return out;
 }
 
-std::vector<Eigen::Vector3d> finger_site_positions(const MujocoBody& body) {
-  std::vector<Eigen::Vector3d> out;
-  for (const char* s : n::kFingerSites) out.push_back(body.world().site_position(s));
-  return out;
-}
-
 }  // namespace ontogeny::sim

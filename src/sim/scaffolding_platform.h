@@ -139,7 +139,4 @@ void clear_caregiver_wrench(MujocoBody& body);
 std::vector<WorldProbe::Contact> hand_object_contacts(const MujocoBody& body,
                                                       const std::string& object);
 
-// The finger sites' positions (kFingerSites order), world frame.
-std::vector<Eigen::Vector3d> finger_site_positions(const MujocoBody& body);
-
 }  // namespace ontogeny::sim

@@ -34,8 +34,11 @@ learning::mtrnn::MtrnnConfig table_one_network(int io, int fast_context, int slo
 }
 
 SmpRecord smp_record(const learning::pas::ExplorationData& exploration,
-                     const learning::pas::PredictiveActionSelector& pas) {
+                     const learning::pas::PredictiveActionSelector& pas,
+                     std::chrono::steady_clock::time_point training_started) {
   SmpRecord r;
+  r.train_wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - training_started).count();
   r.samples = exploration.samples;
   r.sequences = static_cast<int>(exploration.sequences.size());
   r.feature_missing = exploration.feature_missing;

@@ -4,6 +4,7 @@
 // keys are bound in pas_settings.h.)
 
 #include <Eigen/Core>
+#include <chrono>
 #include <optional>
 #include <vector>
 
@@ -48,8 +49,11 @@ struct SmpRecord {
   std::optional<double> recall_error;  // the SMP's recall against the recorded sequences
   double train_wall_seconds = 0.0;     // wall-clock time of the SMP's training (not reproducible)
 };
+// What the exploration and the just-trained SMP give; `training_started` is when the PAS (and so
+// the SMP's training) began, for train_wall_seconds.
 SmpRecord smp_record(const learning::pas::ExplorationData& exploration,
-                     const learning::pas::PredictiveActionSelector& pas);
+                     const learning::pas::PredictiveActionSelector& pas,
+                     std::chrono::steady_clock::time_point training_started);
 
 // How far ahead a prediction holds: predicted[i] (made at step i) against seen[i + lag] for lag
 // 0..max_lag, over the steps where counted[i] and the later frame saw the feature. error[lag]

@@ -308,9 +308,7 @@ bool PasArmExperiment::run(const RunContext& ctx, Results& results) const {
   const auto smp_cfg = nao_world::table_one_network(3 + out.arm_dofs, 15, 5);
   const auto train_start = std::chrono::steady_clock::now();
   const PredictiveActionSelector pas(exploration, smp_cfg, settings.smp, rng, settings.pas);
-  out.smp = nao_world::smp_record(exploration, pas);
-  out.smp.train_wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - train_start).count();
+  out.smp = nao_world::smp_record(exploration, pas, train_start);
   body::move_joints(*body, arm, home);
 
   // 2. Reaching. The person's places, then one trial per place.

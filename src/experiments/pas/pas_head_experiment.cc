@@ -279,9 +279,7 @@ bool PasHeadExperiment::run(const RunContext& ctx, Results& results) const {
   const auto smp_cfg = nao_world::table_one_network(2 + body->joint_group(head).size(), 5, 5);
   const auto train_start = std::chrono::steady_clock::now();
   PredictiveActionSelector pas(exploration, smp_cfg, settings.smp, rng, settings.pas);
-  out.smp = nao_world::smp_record(exploration, pas);
-  out.smp.train_wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - train_start).count();
+  out.smp = nao_world::smp_record(exploration, pas, train_start);
   body::move_joints(*body, head, home);
 
   // 2. The TRFP learns how the cup moves, from passes watched with the head at rest.
