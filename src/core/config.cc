@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -51,6 +54,38 @@ std::size_t distance(const std::string& a, const std::string& b) {
 }
 
 std::string fmt_number(double v) { return fmt::format("{:g}", v); }
+
+// User text quoted in a message, cut so that a hostile megabyte never fills the terminal.
+std::string shorten(const std::string& text) {
+  constexpr std::size_t kMax = 80;
+  return text.size() <= kMax ? text : text.substr(0, kMax) + "...";
+}
+
+// A whole-text decimal integer; nullopt if it is not one, `overflow` if it has too many digits.
+std::optional<std::int64_t> parse_integer(const std::string& text, bool* overflow) {
+  std::int64_t v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  *overflow = ec == std::errc::result_out_of_range;
+  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return v;
+}
+
+// A whole-text decimal number, denormals included; nullopt if it is not one, `overflow` if its
+// magnitude is beyond a double's (1e400).
+std::optional<double> parse_number(const std::string& text, bool* overflow) {
+  *overflow = false;
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size()) return std::nullopt;
+  // strtod flags underflow with ERANGE too, but a denormal or zero is a fine number.
+  if (errno == ERANGE && std::isinf(v)) {
+    *overflow = true;
+    return std::nullopt;
+  }
+  return v;
+}
 
 }  // namespace
 
@@ -135,28 +170,83 @@ Config::Config(const ConfigSchema& schema) : schema_(schema) {
   for (const KeySpec& k : schema_.keys()) values_[k.key] = k.default_value;
 }
 
+namespace {
+
+// A config file is a few kilobytes of settings; these bounds refuse a hostile one (a huge file, a
+// document nested thousands of levels deep) before it costs memory or stack.
+constexpr std::uintmax_t kMaxConfigFileBytes = 1 << 20;
+constexpr int kMaxConfigDepth = 16;
+
+// The file's text, or a ConfigError naming the file: missing, not a regular file, too large.
+std::string read_config_text(const std::filesystem::path& file) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (ec || !std::filesystem::exists(status)) {
+    throw ConfigError(fmt::format("cannot read config file '{}': no such file", file.string()));
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    throw ConfigError(fmt::format("config file '{}' is not a regular file (a directory?)",
+                                  file.string()));
+  }
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec || size > kMaxConfigFileBytes) {
+    throw ConfigError(fmt::format("config file '{}' is larger than {} bytes; a config is a few "
+                                  "kilobytes of settings",
+                                  file.string(), kMaxConfigFileBytes));
+  }
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  if (!in || (!(text << in.rdbuf()) && size > 0)) {
+    throw ConfigError(fmt::format("cannot read config file '{}'", file.string()));
+  }
+  return text.str();
+}
+
+// Parses a config document, refusing nesting deeper than kMaxConfigDepth as it goes.
+nlohmann::json parse_config_text(const std::string& text) {
+  const auto limit_depth = [](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+    if (depth > kMaxConfigDepth) {
+      throw ConfigError(fmt::format("nested more than {} levels deep", kMaxConfigDepth));
+    }
+    return true;
+  };
+  return nlohmann::json::parse(text, limit_depth);
+}
+
+}  // namespace
+
+void Config::apply_file(const std::filesystem::path& file) {
+  apply_text(read_config_text(file), file.string());
+}
+
+void Config::apply_text(const std::string& text, const std::string& source) {
+  const auto in_file = [&](const std::string& what) {
+    return ConfigError(fmt::format("config file '{}': {}", source, what));
+  };
+  nlohmann::json doc;
+  try {
+    doc = parse_config_text(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw in_file(fmt::format("not valid JSON: {}", e.what()));
+  } catch (const ConfigError& e) {
+    throw in_file(e.what());
+  }
+  if (!doc.is_object()) throw in_file("must hold a JSON object");
+  try {
+    apply_json(doc);
+  } catch (const ConfigError& e) {
+    throw in_file(e.what());
+  }
+}
+
 Config Config::resolve(const ConfigSchema& schema, const std::optional<std::filesystem::path>& file,
                        const std::vector<std::string>& overrides) {
   Config config(schema);
-  if (file) {
-    std::ifstream in(*file);
-    if (!in) throw ConfigError(fmt::format("cannot read config file '{}'", file->string()));
-    nlohmann::json doc;
-    try {
-      doc = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw ConfigError(
-          fmt::format("config file '{}' is not valid JSON: {}", file->string(), e.what()));
-    }
-    if (!doc.is_object()) {
-      throw ConfigError(fmt::format("config file '{}' must hold a JSON object", file->string()));
-    }
-    config.apply_json(doc);
-  }
+  if (file) config.apply_file(*file);
   for (const std::string& item : overrides) {
     const auto eq = item.find('=');
     if (eq == std::string::npos || eq == 0) {
-      throw ConfigError(fmt::format("--set expects key=value, got '{}'", item));
+      throw ConfigError(fmt::format("--set expects key=value, got '{}'", shorten(item)));
     }
     config.set_from_text(trim(item.substr(0, eq)), trim(item.substr(eq + 1)));
   }
@@ -168,13 +258,14 @@ const KeySpec& Config::spec(const std::string& key) const {
   std::string best;
   std::size_t best_d = 4;  // suggest only close matches
   for (const KeySpec& k : schema_.keys()) {
+    if (key.size() > 100) break;  // no key is that long; the edit distance would cost
     const std::size_t d = distance(key, k.key);
     if (d < best_d) {
       best_d = d;
       best = k.key;
     }
   }
-  std::string msg = fmt::format("unknown config key '{}'", key);
+  std::string msg = fmt::format("unknown config key '{}'", shorten(key));
   if (!best.empty()) msg += fmt::format(" (did you mean '{}'?)", best);
   msg += "; run `ontogeny list` for the keys";
   throw ConfigError(msg);
@@ -186,14 +277,14 @@ void Config::store(const KeySpec& s, ConfigValue v) {
                                                : std::get<double>(v);
     if (!std::isfinite(x) || (s.min && x < *s.min) || (s.max && x > *s.max)) {
       throw ConfigError(fmt::format("config key '{}': {} is out of range; allowed: {}", s.key,
-                                    format_value(v), s.allowed()));
+                                    shorten(format_value(v)), s.allowed()));
     }
   }
   if (s.type == ValueType::kString && !s.choices.empty()) {
     const auto& str = std::get<std::string>(v);
     if (std::find(s.choices.begin(), s.choices.end(), str) == s.choices.end()) {
-      throw ConfigError(fmt::format("config key '{}': '{}' is not allowed; allowed: {}", s.key, str,
-                                    s.allowed()));
+      throw ConfigError(fmt::format("config key '{}': '{}' is not allowed; allowed: {}", s.key,
+                                    shorten(str), s.allowed()));
     }
   }
   values_[s.key] = std::move(v);
@@ -203,7 +294,11 @@ void Config::set_from_text(const std::string& key, const std::string& text) {
   const KeySpec& s = spec(key);
   auto bad = [&]() {
     return ConfigError(
-        fmt::format("config key '{}': expected {}, got '{}'", key, s.allowed(), text));
+        fmt::format("config key '{}': expected {}, got '{}'", key, s.allowed(), shorten(text)));
+  };
+  auto too_large = [&]() {
+    return ConfigError(fmt::format("config key '{}': '{}' is too large to be a number; allowed: {}",
+                                   key, shorten(text), s.allowed()));
   };
   switch (s.type) {
     case ValueType::kBool:
@@ -211,26 +306,18 @@ void Config::set_from_text(const std::string& key, const std::string& text) {
       if (text == "false" || text == "0") return store(s, false);
       throw bad();
     case ValueType::kInt: {
-      std::size_t used = 0;
-      std::int64_t v = 0;
-      try {
-        v = std::stoll(text, &used);
-      } catch (const std::exception&) {
-        throw bad();
-      }
-      if (used != text.size()) throw bad();
-      return store(s, v);
+      bool overflow = false;
+      const auto v = parse_integer(text, &overflow);
+      if (overflow) throw too_large();
+      if (!v) throw bad();
+      return store(s, *v);
     }
     case ValueType::kDouble: {
-      std::size_t used = 0;
-      double v = 0;
-      try {
-        v = std::stod(text, &used);
-      } catch (const std::exception&) {
-        throw bad();
-      }
-      if (used != text.size()) throw bad();
-      return store(s, v);
+      bool overflow = false;
+      const auto v = parse_number(text, &overflow);
+      if (overflow) throw too_large();
+      if (!v) throw bad();
+      return store(s, *v);
     }
     case ValueType::kString:
       return store(s, text);
@@ -250,7 +337,7 @@ void Config::set_from_json(const std::string& key, const nlohmann::json& j) {
   const KeySpec& s = spec(key);
   auto bad = [&]() {
     return ConfigError(
-        fmt::format("config key '{}': expected {}, got {}", key, s.allowed(), j.dump()));
+        fmt::format("config key '{}': expected {}, got {}", key, s.allowed(), shorten(j.dump())));
   };
   switch (s.type) {
     case ValueType::kBool:

@@ -75,6 +75,11 @@ class Config {
   void set_from_text(const std::string& key, const std::string& text);
   void set_from_json(const std::string& key, const nlohmann::json& value);
   void apply_json(const nlohmann::json& nested, const std::string& prefix = "");
+  // Reads, parses (bounded in size and depth) and applies a config file; every problem's message
+  // names the file.
+  void apply_file(const std::filesystem::path& file);
+  // The same for a config document already in memory; `source` names it in messages.
+  void apply_text(const std::string& text, const std::string& source);
 
   bool get_bool(const std::string& key) const;
   std::int64_t get_int(const std::string& key) const;

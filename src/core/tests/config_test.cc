@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fstream>
 
 namespace ontogeny::core {
@@ -16,7 +18,8 @@ ConfigSchema schema() {
       .add_double("robot.forearm_length", 0.25, 0.05, 1.0, "metres")
       .add_bool("report.enabled", true, "write report.html")
       .add_string("vision.mode", "fovea", {"fovea", "periphery"}, "which sensor")
-      .add_string_list("robot.locked_joints", {}, "joints held fixed");
+      .add_string_list("robot.locked_joints", {}, "joints held fixed")
+      .add_double("noise.sigma", 0.01, 0.0, 1.0, "metres");
   return s;
 }
 
@@ -80,10 +83,83 @@ TEST(Config, FileErrorsNameTheFile) {
               HasSubstr("config key 'robot.forearm_length': expected a number"));
   { std::ofstream(path) << "{not json"; }
   EXPECT_THAT(error_of([&] { Config::resolve(schema(), path, {}); }),
-              HasSubstr("is not valid JSON"));
+              HasSubstr(": not valid JSON"));
   std::filesystem::remove(path);
   EXPECT_THAT(error_of([&] { Config::resolve(schema(), path, {}); }),
               HasSubstr("cannot read config file"));
+}
+
+// A scratch file holding `text`, removed when the test ends.
+struct ScratchFile {
+  std::filesystem::path path;
+  explicit ScratchFile(const std::string& text)
+      : path(std::filesystem::temp_directory_path() /
+             ("ontogeny_config_test_" + std::to_string(::getpid()) + ".json")) {
+    std::ofstream(path) << text;
+  }
+  ~ScratchFile() { std::filesystem::remove(path); }
+};
+
+TEST(Config, NumbersAtTheEdgesOfADouble) {
+  // A denormal is a number (in range here), a value beyond a double's range says so, and an
+  // integer with too many digits is never saturated into a different value.
+  const Config c = Config::resolve(schema(), std::nullopt, {"noise.sigma=1e-320"});
+  EXPECT_GT(c.get_double("noise.sigma"), 0.0);
+  EXPECT_LT(c.get_double("noise.sigma"), 1e-300);
+  EXPECT_THAT(error_of([] { Config::resolve(schema(), std::nullopt, {"noise.sigma=1e400"}); }),
+              HasSubstr("config key 'noise.sigma': '1e400' is too large to be a number"));
+  EXPECT_THAT(error_of([] { Config::resolve(schema(), std::nullopt, {"noise.sigma=nan"}); }),
+              HasSubstr("nan is out of range"));
+  EXPECT_THAT(error_of([] { Config::resolve(schema(), std::nullopt, {"seed=99999999999999999999"}); }),
+              HasSubstr("config key 'seed': '99999999999999999999' is too large"));
+  EXPECT_THAT(error_of([] { Config::resolve(schema(), std::nullopt, {"seed= 5x"}); }),
+              HasSubstr("got '5x'"));
+}
+
+TEST(Config, HostileFilesAreRefusedNamingTheFile) {
+  {
+    // 50,000 levels deep: refused at the depth limit, fast, without recursion on the stack.
+    ScratchFile deep(std::string(50000, '[') + std::string(50000, ']'));
+    EXPECT_THAT(error_of([&] { Config::resolve(schema(), deep.path, {}); }),
+                HasSubstr("nested more than 16 levels deep"));
+    ScratchFile deep_objects([] {
+      std::string t;
+      for (int i = 0; i < 50000; ++i) t += "{\"a\":";
+      return t + "1" + std::string(50000, '}');
+    }());
+    const std::string e = error_of([&] { Config::resolve(schema(), deep_objects.path, {}); });
+    EXPECT_THAT(e, HasSubstr("config file '" + deep_objects.path.string() + "'"));
+    EXPECT_THAT(e, HasSubstr("nested more than 16 levels deep"));
+  }
+  {
+    ScratchFile huge("{\"seed\": 1" + std::string(2 << 20, ' ') + "}");
+    EXPECT_THAT(error_of([&] { Config::resolve(schema(), huge.path, {}); }),
+                HasSubstr("is larger than 1048576 bytes"));
+  }
+  {
+    ScratchFile overflow("{\"noise\": {\"sigma\": 1e400}}");
+    const std::string e = error_of([&] { Config::resolve(schema(), overflow.path, {}); });
+    EXPECT_THAT(e, HasSubstr("config file '" + overflow.path.string() + "': not valid JSON"));
+    EXPECT_THAT(e, HasSubstr("number overflow"));
+  }
+  {
+    ScratchFile long_key("{\"" + std::string(100000, 'k') + "\": 1}");
+    const std::string e = error_of([&] { Config::resolve(schema(), long_key.path, {}); });
+    EXPECT_THAT(e, HasSubstr("unknown config key 'kkkk"));
+    EXPECT_LT(e.size(), 400u) << "a hostile key is quoted short";
+  }
+  EXPECT_THAT(error_of([] {
+                Config::resolve(schema(), std::filesystem::temp_directory_path(), {});
+              }),
+              HasSubstr("is not a regular file (a directory?)"));
+  {
+    ScratchFile empty("");
+    EXPECT_THAT(error_of([&] { Config::resolve(schema(), empty.path, {}); }),
+                HasSubstr("not valid JSON"));
+    ScratchFile array("[1, 2]");
+    EXPECT_THAT(error_of([&] { Config::resolve(schema(), array.path, {}); }),
+                HasSubstr("must hold a JSON object"));
+  }
 }
 
 }  // namespace
