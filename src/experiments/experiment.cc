@@ -1,8 +1,11 @@
 #include "experiments/experiment.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "body/body.h"
+#include "sim/errors.h"
 
 namespace ontogeny::experiments {
 
@@ -17,6 +20,14 @@ bool StopRequest::requested() const {
 
 bool StopRequest::was_requested() const {
   return flag_->load() || (trigger_at_ > 0 && !fail_ && checks_ >= trigger_at_);
+}
+
+void require_model_builds(const std::function<void()>& build) {
+  try {
+    build();
+  } catch (const sim::ModelError& e) {
+    throw core::ConfigError(fmt::format("the model cannot be built: {}", e.what()));
+  }
 }
 
 void bind_seed(core::Keys& keys, std::int64_t& seed) {

@@ -48,6 +48,11 @@ class StopRequest {
   explicit operator bool() const { return requested(); }
   bool load() const { return requested(); }
   std::int64_t checks() const { return checks_; }  // how often requested() was asked
+  // requested() as a callback, for a learner's long loop (training, cross-validation) that
+  // polls it; the StopRequest must outlive the callback.
+  std::function<bool()> as_callback() const {
+    return [this] { return requested(); };
+  }
 
  private:
   const std::atomic<bool>* flag_;
@@ -55,6 +60,13 @@ class StopRequest {
   bool fail_ = false;
   mutable std::int64_t checks_ = 0;
 };
+
+// A learner's options with the run's stop request as their `stop_requested` callback.
+template <class Options>
+Options stoppable(Options options, const StopRequest& stop) {
+  options.stop_requested = stop.as_callback();
+  return options;
+}
 
 struct RunContext {
   const core::Config& config;
@@ -122,6 +134,11 @@ class Experiment {
 
 // Binds the key every experiment has, "seed"; call it first in a settings struct's bind().
 void bind_seed(core::Keys& keys, std::int64_t& seed);
+
+// For validate(): calls `build` (which makes the platform a run will use, from the config) and
+// turns a model MuJoCo rejects into a core::ConfigError, so that a bad model file or a morphology
+// MuJoCo cannot compile is refused before anything is written.
+void require_model_builds(const std::function<void()>& build);
 
 // `results` as the experiment's own kind (a bug, not bad input, if it is another).
 template <class R>

@@ -5,7 +5,9 @@ ontogeny_library(ontogeny_sim
     handeye_platform.cc
     icub_platform.cc
     model_template.cc
+    mjcf_compiler.cc
     mujoco_body.cc
+    mujoco_errors.cc
     nao_platform.cc
     object_file.cc
     offscreen_renderer.cc

@@ -1,15 +1,16 @@
 #include "sim/mujoco_body.h"
 
+#include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <mutex>
 #include <sstream>
 #include <utility>
 
 #include "core/check.h"
+#include "sim/mjcf_compiler.h"
 #include "sim/offscreen_renderer.h"
 
 namespace ontogeny::sim {
@@ -18,16 +19,6 @@ namespace {
 
 // Joint speeds above this (rad/s or m/s) mean the simulation has blown up, not that it moves.
 constexpr double kAbsurdSpeed = 1e3;
-
-// MuJoCo's default warning handler prints and appends to MUJOCO_LOG.TXT in the working directory;
-// we detect warnings through mjData::warning and report them as PhysicsError instead, so keep the
-// last text for the message and stay quiet.
-thread_local std::string g_last_warning;
-void capture_warning(const char* msg) { g_last_warning = msg ? msg : ""; }
-void install_mujoco_hooks() {
-  static std::once_flag once;
-  std::call_once(once, [] { mju_user_warning = capture_warning; });
-}
 
 const char* warning_name(int i) {
   switch (i) {
@@ -249,7 +240,7 @@ struct MujocoBody::Impl {
       if (d->warning[i].number != warnings_seen[i]) {
         warnings_seen[i] = d->warning[i].number;
         fail(std::string("MuJoCo warning ") + warning_name(i) + ", index " +
-             std::to_string(d->warning[i].lastinfo) + ": " + g_last_warning);
+             std::to_string(d->warning[i].lastinfo) + ": " + last_mujoco_warning());
       }
     }
     for (int i = 0; i < m->nq; ++i) {
@@ -282,28 +273,15 @@ MujocoBody::MujocoBody(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 MujocoBody::~MujocoBody() = default;
 
 std::unique_ptr<MujocoBody> MujocoBody::from_xml(const std::string& mjcf, const BodySpec& spec) {
-  install_mujoco_hooks();
+  install_mujoco_handlers();
   auto impl = std::make_unique<Impl>();
   impl->spec = spec;
 
-  // Compile from memory through MuJoCo's virtual file system (no temp files).
-  {
-    auto vfs = std::make_unique<mjVFS>();  // ~2 MB: keep it off the stack
-    mj_defaultVFS(vfs.get());
-    const char* file = "ontogeny_model.xml";
-    if (mj_makeEmptyFileVFS(vfs.get(), file, static_cast<int>(mjcf.size())) != 0) {
-      throw ModelError("MuJoCo: cannot make a virtual file for the model");
-    }
-    const int index = mj_findFileVFS(vfs.get(), file);
-    std::memcpy(vfs->filedata[index], mjcf.data(), mjcf.size());
-    char error[1024] = "";
-    impl->m = mj_loadXML(file, vfs.get(), error, sizeof(error));
-    mj_deleteVFS(vfs.get());
-    if (!impl->m) throw ModelError(std::string("MuJoCo cannot load the model: ") + error);
-  }
+  std::string error;
+  impl->m = compile_mjcf(mjcf, "ontogeny_model.xml", &error);
+  if (!impl->m) throw ModelError("MuJoCo cannot load the model: " + error);
   mjModel* m = impl->m;
-  impl->d = mj_makeData(m);
-  if (!impl->d) throw ModelError("MuJoCo: cannot allocate mjData");
+  impl->d = mj_makeData(m);  // a failed allocation throws OutOfMemory (mujoco_errors.cc)
 
   // The control period must be a whole number of physics steps.
   const double ratio = spec.control_period / m->opt.timestep;
@@ -620,8 +598,13 @@ void MujocoBody::advance(double seconds) {
     s.apply_setpoints();
     const double t_before = s.d->time;
     if (!s.wrenches.empty()) s.apply_wrenches();
-    mj_step2(s.m, s.d);
-    mj_step1(s.m, s.d);
+    try {
+      mj_step2(s.m, s.d);
+      mj_step1(s.m, s.d);
+    } catch (const MujocoError& e) {
+      throw body::PhysicsError(fmt::format("physics failure in step {} (body time {} s): {}",
+                                           s.steps, t_before, e.what()));
+    }
     ++s.steps;
     s.check_state(t_before);
   }

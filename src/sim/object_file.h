@@ -12,6 +12,7 @@
 // elements (<asset>, <default>, ...) are not supported: a geom chooses its colour with rgba.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -19,6 +20,17 @@
 #include "sim/errors.h"
 
 namespace ontogeny::sim {
+
+// What an object file may describe: something a hand can grasp, that sits on the table. The
+// masses are those MuJoCo computes for the file alone (default density 1000 kg/m^3, twice the
+// platform's), so the bounds are loose on purpose; they refuse a typo (1000 m, 1e6 kg), not an
+// unusual object.
+inline constexpr double kMinObjectSize = 0.005;       // m, largest extent of the bounding box
+inline constexpr double kMaxObjectSize = 1.0;         // m
+inline constexpr double kMinObjectMass = 1e-3;        // kg
+inline constexpr double kMaxObjectMass = 50.0;        // kg
+inline constexpr double kBasePlaneTolerance = 1e-3;   // m that geometry may reach below z = 0
+inline constexpr std::uintmax_t kMaxObjectFileBytes = 1 << 20;
 
 struct ObjectModel {
   std::string name;  // the body's name, the file's stem
@@ -33,10 +45,15 @@ struct ObjectModel {
 };
 
 // Reads and checks one object file. Throws ModelError whose message starts with
-// "object file 'PATH': " and names the problem: unreadable, MuJoCo rejects it (MuJoCo's message),
-// not exactly one top-level body, a body not named like the file, joints in it, no mass, an
+// "object file 'PATH': " and names the problem: unreadable, empty or too large, MuJoCo rejects it
+// (MuJoCo's message), not exactly one top-level body, a body not named like the file, joints in
+// it, a number that is not finite, an implausible size or mass, geometry below the base plane, no
+// geom the camera can see, a geom type other than sphere/capsule/cylinder/box/ellipsoid, an
 // unnamed geom, or unsupported top-level elements.
 ObjectModel load_object_file(const std::filesystem::path& file);
+// The same checks for an object file's text already in memory; `file` names it (its stem is the
+// body's name) in messages.
+ObjectModel parse_object_file(const std::string& text, const std::filesystem::path& file);
 
 // Every *.xml file directly in `dir`, sorted by name (objects.extra_dir). Throws ModelError if
 // `dir` is not a readable directory.

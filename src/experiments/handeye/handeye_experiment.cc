@@ -33,7 +33,9 @@ core::ConfigSchema HandEyeExperiment::schema() const {
 }
 
 void HandEyeExperiment::validate(const core::Config& c) const {
-  core::require_valid(core::read_keys<HandEyeSettings>(c).robot);
+  const HandEyeSettings settings = core::read_keys<HandEyeSettings>(c);
+  core::require_valid(settings.robot);
+  require_model_builds([&] { sim::make_handeye_platform(settings.robot); });
 }
 
 std::unique_ptr<Results> HandEyeExperiment::make_results(const core::Config& c) const {
@@ -163,11 +165,11 @@ ReachTest reach_test(World& world, VisualSystem& vision, HandEyeLearner& learner
 // One saccade to toys at random places, from the resting eye: the error it leaves (px), and
 // whether a full fixation needs at most two saccades.
 void evaluate_saccades(sim::MujocoBody& body, World& world, VisualSystem& vision, int trials,
-                       std::mt19937_64& rng, handeye::VmResult& out) {
+                       std::mt19937_64& rng, const StopRequest& stop, handeye::VmResult& out) {
   std::uniform_real_distribution<double> ux(-0.6, 0.6), uy(0.05, 0.5);
   int fixated = 0, tried = 0;
   vision.set_online_learning(false);
-  for (int t = 0; t < trials; ++t) {
+  for (int t = 0; t < trials && !stop; ++t) {
     vision.rest();
     const auto before = vision.look();
     world.place(0, {ux(rng), uy(rng)});
@@ -286,7 +288,7 @@ void learn_vm(sim::MujocoBody& body, World& world, VisualSystem& vision,
   out.samples = babble.samples;
   out.fields_learned = babble.fields_learned;
   out.vm = vision.vm();
-  evaluate_saccades(body, world, vision, 20, rng, out);
+  evaluate_saccades(body, world, vision, 20, rng, ctx.stop_requested, out);
 }
 
 }  // namespace

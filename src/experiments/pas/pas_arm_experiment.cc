@@ -40,6 +40,7 @@ void PasArmExperiment::validate(const core::Config& c) const {
   if (every_arm_joint_locked) {
     throw core::ConfigError("robot.locked_joints: every arm joint is locked; pas-arm needs one");
   }
+  require_model_builds([&] { sim::make_nao_platform(settings.robot); });
 }
 
 std::unique_ptr<Results> PasArmExperiment::make_results(const core::Config& c) const {
@@ -303,11 +304,16 @@ bool PasArmExperiment::run(const RunContext& ctx, Results& results) const {
 
   // 1. Constrained exploration of the arm, watching the arm tip; the SMP.
   const auto exploration = learning::pas::explore_constrained(
-      *body, arm, home, [&] { return observe(*body).tip; }, settings.exploration);
+      *body, arm, home, [&] { return observe(*body).tip; },
+      stoppable(settings.exploration, ctx.stop_requested));
+  if (exploration.stopped) return false;
   // Table I, SMP arm: N_IO = 3 + N, 15, 5; tau 7, 20, 20.
   const auto smp_cfg = nao_world::table_one_network(3 + out.arm_dofs, 15, 5);
   const auto train_start = std::chrono::steady_clock::now();
-  const PredictiveActionSelector pas(exploration, smp_cfg, settings.smp, rng, settings.pas);
+  const PredictiveActionSelector pas(
+      exploration, smp_cfg, stoppable(settings.smp, ctx.stop_requested), rng,
+      settings.pas);
+  if (pas.training().stopped) return false;
   out.smp = nao_world::smp_record(exploration, pas, train_start);
   body::move_joints(*body, arm, home);
 

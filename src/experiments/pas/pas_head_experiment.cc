@@ -43,6 +43,7 @@ void PasHeadExperiment::validate(const core::Config& c) const {
   if (every_head_joint_locked) {
     throw core::ConfigError("robot.locked_joints: every head joint is locked; pas-head needs one");
   }
+  require_model_builds([&] { sim::make_nao_platform(settings.robot); });
 }
 
 std::unique_ptr<Results> PasHeadExperiment::make_results(const core::Config& c) const {
@@ -108,10 +109,11 @@ Eigen::Vector3d set_scene(sim::MujocoBody& body) {
 // TRFP's training trajectories.
 std::vector<learning::mtrnn::Sequence> watch_cup_passes(sim::MujocoBody& body,
                                                         const Eigen::Vector3d& cup_home, int count,
-                                                        std::mt19937_64& rng) {
+                                                        std::mt19937_64& rng,
+                                                        const StopRequest& stop) {
   std::vector<learning::mtrnn::Sequence> trajectories;
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int k = 0; k < count; ++k) {
+  for (int k = 0; k < count && !stop; ++k) {
     const Eigen::Vector3d a = cup_home + Eigen::Vector3d(0.0, 0.12 * u(rng), 0.08 * u(rng));
     const Eigen::Vector3d b = cup_home + Eigen::Vector3d(0.0, 0.12 * u(rng), 0.08 * u(rng));
     const sim::ScriptedPerson pass(a, {{b, 1.0, 0.0}}, sim::Interpolation::kLinear);
@@ -272,21 +274,31 @@ bool PasHeadExperiment::run(const RunContext& ctx, Results& results) const {
   const Eigen::Vector3d cup_home = set_scene(*body);
   const Eigen::VectorXd home = body->joint_positions(head);
 
-  // 1. Constrained exploration and the SMP.
+  // 1. Constrained exploration and the SMP (each polls the stop request as it goes).
   const auto exploration = learning::pas::explore_constrained(
-      *body, head, home, [&] { return observe_cup(*body); }, settings.exploration);
+      *body, head, home, [&] { return observe_cup(*body); },
+      stoppable(settings.exploration, ctx.stop_requested));
+  if (exploration.stopped) return false;
   // Table I, SMP head: N_IO = 2 + N, 5, 5; tau 7, 20, 20.
   const auto smp_cfg = nao_world::table_one_network(2 + body->joint_group(head).size(), 5, 5);
   const auto train_start = std::chrono::steady_clock::now();
-  PredictiveActionSelector pas(exploration, smp_cfg, settings.smp, rng, settings.pas);
+  PredictiveActionSelector pas(exploration, smp_cfg,
+                               stoppable(settings.smp, ctx.stop_requested), rng,
+                               settings.pas);
+  if (pas.training().stopped) return false;
   out.smp = nao_world::smp_record(exploration, pas, train_start);
   body::move_joints(*body, head, home);
 
   // 2. The TRFP learns how the cup moves, from passes watched with the head at rest.
-  const auto trajectories = watch_cup_passes(*body, cup_home, settings.trfp_trajectories, rng);
+  const auto trajectories =
+      watch_cup_passes(*body, cup_home, settings.trfp_trajectories, rng, ctx.stop_requested);
+  if (ctx.stop_requested.was_requested()) return false;
   learning::mtrnn::MtrnnConfig trfp_cfg = smp_cfg;  // Table I, TRFP head: 2, 5, 5; tau 7, 20, 20
   trfp_cfg.io = 2;
-  const FeaturePredictor trfp(trajectories, trfp_cfg, settings.trfp_training(), rng);
+  const FeaturePredictor trfp(trajectories, trfp_cfg,
+                              stoppable(settings.trfp_training(), ctx.stop_requested),
+                              rng);
+  if (trfp.training().stopped) return false;
   out.trfp_trajectories = static_cast<int>(trajectories.size());
   out.trfp_final_loss = trfp.training().loss_per_epoch.back();
 

@@ -38,6 +38,7 @@ core::ConfigSchema SaccadesExperiment::schema() const {
 void SaccadesExperiment::validate(const core::Config& c) const {
   const SaccadesSettings s = core::read_keys<SaccadesSettings>(c);
   core::require_valid(s.robot, "robot.");
+  require_model_builds([&] { sim::make_icub_platform(s.robot); });
   s.vision_table();
   s.stimulus_kinds();
   if (s.first_stage > s.last_stage) {

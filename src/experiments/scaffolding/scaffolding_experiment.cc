@@ -58,10 +58,21 @@ std::vector<NamedObject> load_objects(const ScaffoldingSettings& s) {
 
 void ScaffoldingExperiment::validate(const core::Config& c) const {
   const ScaffoldingSettings s = core::read_keys<ScaffoldingSettings>(c);
+  std::vector<NamedObject> objects;
   try {
-    if (load_objects(s).empty()) throw core::ConfigError("objects: no objects to perceive");
+    objects = load_objects(s);
   } catch (const sim::ModelError& e) {
     throw core::ConfigError(e.what());
+  }
+  if (objects.empty()) throw core::ConfigError("objects: no objects to perceive");
+  // Each object in the platform, as a trial places it: an object file whose geoms name a class
+  // the platform lacks, say, compiles alone but not there.
+  for (const NamedObject& o : objects) {
+    require_model_builds([&] {
+      sim::ScaffoldingPlatformParams params;
+      params.objects = {{o.model, s.object_position(), s.yaw_min}};
+      sim::make_scaffolding_platform(params);
+    });
   }
   core::require_valid(s.scan, "gravity.");
   if (s.training.empty()) {
@@ -138,8 +149,11 @@ class Protocol {
   // Table I and Fig. 2: two-fold cross-validation of eq. 1; then eq. 1 fitted to every sample,
   // the model the trials compensate the sensor's reading with.
   void fit_gravity() {
-    const gc::CrossValidationOptions cv = s_.cross_validation();
-    if (out_.samples.size() >= 2) out_.table_one = gc::cross_validate_gravity(out_.samples, cv);
+    const gc::CrossValidationOptions cv = stoppable(s_.cross_validation(), ctx_.stop_requested);
+    if (out_.samples.size() >= 2 && !ctx_.stop_requested.was_requested()) {
+      gc::GravityCrossValidation table = gc::cross_validate_gravity(out_.samples, cv);
+      if (!table.stopped) out_.table_one = std::move(table);  // a stopped one is not Table I
+    }
     gravity_ = out_.samples.empty() ? gc::GravityModel::fit({gc::GravitySample{}}, cv.fit)
                                     : gc::GravityModel::fit(out_.samples, cv.fit);
   }
@@ -192,6 +206,7 @@ class Protocol {
         const st::TrialSetup setup{model, at_, yaw_draw_(rng_), false, true};
         std::mt19937_64 trial_rng(rng_());
         const st::TrialResult r = run_trial(setup, trial_rng);
+        if (r.stopped) break;
         if (!r.seen) {
           skip_unseen(*model, "skipped");
           continue;
@@ -244,7 +259,9 @@ class Protocol {
  private:
   // Runs one trial on a fresh platform; its simulated time joins the run's, once per trial in
   // the order the trials run.
-  st::TrialResult run_trial(const st::TrialSetup& setup, std::mt19937_64& trial_rng) {
+  // A trial that a stop request ended (`stopped`) is not counted by its caller.
+  st::TrialResult run_trial(st::TrialSetup setup, std::mt19937_64& trial_rng) {
+    setup.stop_requested = ctx_.stop_requested.as_callback();
     st::TrialResult r = st::run_trial(setup, topt_, *gravity_, trial_rng);
     out_.sim_seconds += r.sim_seconds;
     return r;
@@ -255,6 +272,7 @@ class Protocol {
     const st::TrialSetup setup{&model, at_, yaw, condition == st::kGuided};
     std::mt19937_64 trial_rng(rng_());
     const st::TrialResult r = run_trial(setup, trial_rng);
+    if (r.stopped) return;
     const Touch touch = record(i, condition, model, yaw, r);
     if (r.seen) {
       if (condition == st::kGuided) {
@@ -297,7 +315,7 @@ class Protocol {
     std::mt19937_64 trial_rng(rng_());
     const st::TrialSetup look{&mug, at_, yaw, false, true};
     const st::TrialResult seen = run_trial(look, trial_rng);
-    if (!seen.seen) return;
+    if (seen.stopped || !seen.seen) return;
     const gc::VoxelCloud v = gc::voxelize(seen.points, s_.voxel);
     const auto offset =
         gc::largest_region_offset(v.centres, handle_cubes(seen.points, v), region_link());
@@ -317,6 +335,7 @@ class Protocol {
                                s_.turn_replay ? &turned.q : &table_.trajectory(entry).q,
                                table_close_[static_cast<std::size_t>(entry)]};
     const st::TrialResult r = run_trial(setup, trial_rng);
+    if (r.stopped) return;
     record(index, st::kAutonomous, mug, yaw, r);
     ++out_.autonomous_done;
     out_.autonomous_lifts += r.lifted ? 1 : 0;

@@ -1,0 +1,82 @@
+// The object-file loader fuzzed: every mutated file either loads or is refused with a ModelError
+// naming the file; nothing else (no other exception, no crash, no hang, no MuJoCo prompt or log
+// file).
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/testing/mutation_fuzzer.h"
+#include "sim/object_file.h"
+
+namespace ontogeny::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(ObjectFuzz, EveryMutatedFileLoadsOrIsRefusedNamingTheFile) {
+  std::vector<std::string> seeds;
+  for (const char* name : {"mug_medium", "pan", "box", "ball"}) {
+    seeds.push_back(read(objects_dir() / (std::string(name) + ".xml")));
+  }
+  const std::vector<std::string> tokens{
+      "<",         ">",        "/>",          "</body>",   "<body name=\"x\">", "<geom ",
+      "size=\"",   "\"",       "nan",         "1e400",     "-1",                "1e-320",
+      "type=\"plane\"", "<joint/>", "<asset/>", "<!--", "-->", "pos=\"0 0 -1\"",
+      "rgba=\"0 0 0 0\"", "mass=\"0\"", "group=\"5\"", "\xff\xfe", "&amp;", "<![CDATA["};
+  core::testing::MutationFuzzer fuzz(seeds, tokens, 20261217);
+  const fs::path dir =
+      fs::temp_directory_path() / ("ontogeny_object_fuzz_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir);  // where a MUJOCO_LOG.TXT would appear
+  const fs::path file = dir / "thing.xml";
+  const long inputs = core::testing::fuzz_inputs(10000);
+  long loaded = 0, refused = 0;
+  double slowest = 0.0;
+  for (long i = 0; i < inputs; ++i) {
+    std::string text = fuzz.next();
+    // Most seeds name their body after their own file: rename so that some inputs stay valid.
+    for (const char* name : {"mug_medium", "pan", "box", "ball"}) {
+      for (std::size_t at = text.find(std::string("\"") + name + "\"");
+           at != std::string::npos; at = text.find(std::string("\"") + name + "\"")) {
+        text.replace(at + 1, std::string(name).size(), "thing");
+      }
+    }
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      parse_object_file(text, file);
+      ++loaded;
+    } catch (const ModelError& e) {
+      ++refused;
+      ASSERT_NE(std::string(e.what()).find("object file '" + file.string() + "'"),
+                std::string::npos)
+          << "input " << i << ": " << e.what();
+    }
+    slowest = std::max(
+        slowest, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  EXPECT_FALSE(fs::exists(dir / "MUJOCO_LOG.TXT"));
+  fs::current_path(cwd);
+  fs::remove_all(dir);
+  std::printf("object fuzz: %ld inputs, %ld loaded, %ld refused, slowest %.1f ms\n", inputs,
+              loaded, refused, 1e3 * slowest);
+  EXPECT_GT(refused, 0);
+  EXPECT_GT(loaded, 0);
+  EXPECT_LT(slowest, 5.0) << "an input took seconds: a hang in the making";
+}
+
+}  // namespace
+}  // namespace ontogeny::sim
