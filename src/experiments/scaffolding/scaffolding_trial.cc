@@ -281,6 +281,19 @@ class Trial {
   }
 
   TrialResult run() {
+    try {
+      run_phases();
+    } catch (const Stopped&) {
+      out_.stopped = true;
+    }
+    out_.sim_seconds = body_->time();
+    return std::move(out_);
+  }
+
+ private:
+  struct Stopped {};  // thrown by record_step when the run's stop request comes mid-trial
+
+  void run_phases() {
     if (look() && !setup_.perceive_only) {
       const double load_before = vertical_load(*body_, gravity_);
       const double z0 = object_height();
@@ -291,11 +304,8 @@ class Trial {
         judge(load_before, z0);
       }
     }
-    out_.sim_seconds = body_->time();
-    return std::move(out_);
   }
 
- private:
   static std::unique_ptr<sim::MujocoBody> make_body(const TrialSetup& setup) {
     sim::ScaffoldingPlatformParams params;
     params.objects = {{*setup.object, setup.at, setup.yaw_deg}};
@@ -306,6 +316,7 @@ class Trial {
     return body_->world().free_body_pose(setup_.object->name).translation().z();
   }
   void record_step() {
+    if (setup_.stop_requested && setup_.stop_requested()) throw Stopped{};
     out_.trajectory.push_back(q_cmd_);
     body_->advance(dt_);
     out_.measured.push_back(body_->joint_positions(n::kArm));

@@ -14,6 +14,7 @@
 #include <Eigen/Geometry>
 #include <optional>
 #include <random>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -89,9 +90,13 @@ struct TrialSetup {
   // index at which the fingers close.
   const std::vector<Eigen::VectorXd>* replay = nullptr;
   int replay_close_step = -1;
+  // Asked every control period of the reach, close, lift and carry; true ends the trial there
+  // with TrialResult::stopped set (a trial lasts seconds: a stop should not wait for its end).
+  std::function<bool()> stop_requested = nullptr;
 };
 
 struct TrialResult {
+  bool stopped = false;         // TrialSetup::stop_requested ended it: nothing to count
   bool seen = false;            // the object was found in the range image
   bool aborted = false;         // the caregiver pushed beyond the safety limit
   bool touched = false;         // the first touch was detected before the fingers closed

@@ -217,6 +217,10 @@ TrainingResult train(Mtrnn& net, const std::vector<Sequence>& sequences,
   Adam adam_w, adam_b;
   std::vector<Adam> adam_c(sequences.size());
   for (int epoch = 1; epoch <= options.epochs; ++epoch) {
+    if (options.stop_requested && options.stop_requested()) {
+      result.stopped = true;
+      break;
+    }
     Parameters g{Eigen::MatrixXd::Zero(cfg.neurons(), cfg.neurons()),
                  Eigen::VectorXd::Zero(cfg.neurons())};
     double loss = 0.0;

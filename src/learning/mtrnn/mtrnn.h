@@ -23,6 +23,7 @@
 // option and one the finite-difference test checks exactly.
 
 #include <Eigen/Core>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -96,12 +97,16 @@ struct TrainingOptions {
   double beta1 = 0.9, beta2 = 0.999, epsilon = 1e-8;
   double teacher_forcing = 1.0;
   double target_loss = 0.0;  // stop early when the mean loss per step falls below this
+  // Asked before every epoch (tens of microseconds apart); true ends training where it is, with
+  // TrainingResult::stopped set. Unset: train every epoch. A run's stop request goes here.
+  std::function<bool()> stop_requested = nullptr;
 };
 
 struct TrainingResult {
   std::vector<double> loss_per_epoch;             // mean squared error per step and dimension
   std::vector<Eigen::VectorXd> initial_contexts;  // one per sequence, for recall
   int epochs = 0;
+  bool stopped = false;  // TrainingOptions::stop_requested ended it before `epochs`
 };
 
 // Learns the weights and one initial context state per sequence. Deterministic given the

@@ -56,6 +56,10 @@ ExplorationData explore_constrained(body::Body& body, const std::string& group,
   };
   // One recorded excursion: a ramp of set-points from home toward `target`, sampled at 20 Hz.
   auto excursion = [&](const Eigen::VectorXd& target, int dof, int direction) {
+    if (data.stopped || (options.stop_requested && options.stop_requested())) {
+      data.stopped = true;
+      return;
+    }
     go_home();
     mtrnn::Sequence seq;
     seq.push_back(sample());

@@ -23,6 +23,9 @@ struct ExplorationOptions {
   int steps = 10;               // samples after the home sample on each excursion
   double sample_period = 0.05;  // s: 20 Hz, the paper's joint sampling and PAS update rate
   int feature_dims = 2;         // dimension of v_f
+  // Asked before every excursion; true ends the exploration there, with ExplorationData::stopped
+  // set (its sequences are then too few for a PAS). Unset: every excursion runs.
+  std::function<bool()> stop_requested = nullptr;
 };
 
 // Maps joint positions to [0, 1] by the group's limits, and back.
@@ -40,6 +43,7 @@ struct ExplorationData {
   int samples = 0;          // patterns recorded
   int feature_missing = 0;  // samples where the feature was not seen (previous value kept)
   bool feature_ever_seen = false;
+  bool stopped = false;  // ExplorationOptions::stop_requested ended it early
   JointNormaliser normaliser;
 };
 

@@ -241,6 +241,10 @@ GravityCrossValidation cross_validate_gravity(const std::vector<GravitySample>& 
         std::clamp(static_cast<int>(v / h.max * bins), 0, bins - 1))] += 1.0;
   };
   for (const TwoFoldSplit& split : splits) {
+    if (options.stop_requested && options.stop_requested()) {
+      out.stopped = true;
+      break;
+    }
     for (int fold = 0; fold < 2; ++fold) {
       const std::vector<int>& train = fold == 0 ? split.first : split.second;
       const std::vector<int>& test = fold == 0 ? split.second : split.first;

@@ -31,6 +31,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -149,6 +150,9 @@ struct CrossValidationOptions {
   int histogram_bins = 40;
   double histogram_max = 0.4;  // relative error (0.4 = 40 %)
   double min_reference = 1e-9;
+  // Asked before every repeat (about a millisecond apart); true ends the cross-validation with
+  // GravityCrossValidation::stopped set. Unset: every repeat runs.
+  std::function<bool()> stop_requested = nullptr;
   std::string validate() const;
 };
 
@@ -164,6 +168,7 @@ struct GravityCrossValidation {
   std::vector<double> fold_moment_mean;  // mean E^M per fold
   int folds = 0;
   int samples = 0;
+  bool stopped = false;  // CrossValidationOptions::stop_requested ended it early
 };
 
 // Two-fold cross-validation with `repeats` random halvings: each half is fitted and tested on

@@ -153,6 +153,29 @@ TEST(Mtrnn, LearnsKnownSequencesToAStatedError) {
   }
 }
 
+TEST(Mtrnn, TrainingStopsAtTheEpochTheStopIsRequested) {
+  // Property: asked before every epoch, a stop after k answers ends training after k epochs,
+  // and those k epochs are the first k of an unstopped training (same weights path).
+  std::mt19937_64 rng_a(3), rng_b(3);
+  MtrnnConfig cfg;
+  cfg.io = 2;
+  Mtrnn stopped_net(cfg, rng_a), full_net(cfg, rng_b);
+  const auto sequences = known_sequences();
+  TrainingOptions opt;
+  opt.epochs = 200;
+  int asked = 0;
+  opt.stop_requested = [&] { return ++asked > 37; };
+  const TrainingResult stopped = train(stopped_net, sequences, opt);
+  EXPECT_TRUE(stopped.stopped);
+  EXPECT_EQ(stopped.epochs, 37);
+  EXPECT_EQ(asked, 38);
+  opt.stop_requested = nullptr;
+  const TrainingResult full = train(full_net, sequences, opt);
+  EXPECT_FALSE(full.stopped);
+  EXPECT_EQ(full.epochs, 200);
+  for (int e = 0; e < 37; ++e) EXPECT_EQ(stopped.loss_per_epoch[e], full.loss_per_epoch[e]);
+}
+
 TEST(Mtrnn, ContinueAfterAgreesWithPredictAndGenerate) {
   // Two implementations agree: feeding a one-pattern history and continuing closed loop is
   // generate(); continuing after a full history matches the open-loop prediction's last step.

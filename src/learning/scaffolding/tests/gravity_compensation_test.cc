@@ -281,6 +281,21 @@ TEST(GravityCrossValidation, NoisyErrorMatchesTheNoiseFloor) {
   EXPECT_EQ(again.fold_moment_mean, cv.fold_moment_mean);
 }
 
+TEST(GravityCrossValidation, AStopEndsItBetweenRepeats) {
+  // Asked before every repeat: a stop after 3 answers leaves 3 repeats' folds, and says so.
+  const std::vector<GravitySample> samples = scan_samples(RigidHand{}, 7);
+  CrossValidationOptions o;
+  o.repeats = 50;
+  int asked = 0;
+  o.stop_requested = [&] { return ++asked > 3; };
+  const GravityCrossValidation cv = cross_validate_gravity(samples, o);
+  EXPECT_TRUE(cv.stopped);
+  EXPECT_EQ(cv.folds, 6);
+  EXPECT_EQ(asked, 4);
+  o.stop_requested = nullptr;
+  EXPECT_FALSE(cross_validate_gravity(samples, o).stopped);
+}
+
 TEST(GravityCrossValidation, RejectsBadOptions) {
   CrossValidationOptions o;
   o.repeats = 0;
