@@ -1,21 +1,28 @@
 // The `ontogeny` program: run an experiment, list experiments and their keys.
 //
-// Exit codes: 0 done; 2 bad input (nothing written); 3 the simulation failed (what was measured
-// is written, marked incomplete); 4 the protocol could not do all its parts with this config
-// (likewise); 130 stopped by Ctrl-C (likewise).
+// Exit codes: 0 done; 1 the results could not be written, or the environment failed (out of
+// memory, no GL, a crash): the folder has no summary.json; 2 bad input (nothing written); 3 the
+// simulation failed (what was measured is written, marked incomplete); 4 the protocol could not
+// do all its parts with this config (likewise); 130 stopped by Ctrl-C (likewise; a second Ctrl-C
+// exits at once, leaving no summary.json). docs/development.md has the table.
 
 #include <fmt/format.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <vector>
 
 #include "core/config.h"
+#include "core/run_folder.h"
 #include "experiments/registry.h"
 #include "experiments/runner.h"
+#include "sim/errors.h"
 
 namespace {
 
@@ -24,7 +31,55 @@ namespace ex = ontogeny::experiments;
 
 // Written by the signal handler, read by the experiment between steps.
 std::atomic<bool> g_stop{false};
-extern "C" void on_sigint(int) { g_stop = true; }
+
+void say(const char* text) { (void)!::write(STDERR_FILENO, text, std::strlen(text)); }
+
+// The first Ctrl-C asks the run to stop and write what it measured; a second one exits at once,
+// removing the temporary file of a write in progress (the folder then has no summary.json, so it
+// does not claim to be whole). Only async-signal-safe calls here.
+extern "C" void on_stop_signal(int) {
+  if (!g_stop.exchange(true)) return;
+  ontogeny::core::remove_unfinished_write();
+  say("\nontogeny: stopped at once (second stop request); the run folder has no summary.json\n");
+  ::_exit(ex::kExitStopped);
+}
+
+// A crash inside a library (OSMesa's rasteriser does not check every allocation, and crashes
+// when the address space runs out) ends with one line and exit 1, not a bare "Segmentation
+// fault"; the message is composed at start-up, since a handler cannot format.
+char g_crash_message[512];
+extern "C" void on_crash(int) {
+  ontogeny::core::remove_unfinished_write();
+  say(g_crash_message);
+  ::_exit(1);
+}
+
+// The address-space limit, if one is set: a likely cause of a library's failure.
+std::string memory_hint() {
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return "";
+  return fmt::format(" (the address space is limited to {} KiB by ulimit -v: out of memory?)",
+                     limit.rlim_cur / 1024);
+}
+
+void install_crash_handler() {
+#if !defined(__SANITIZE_ADDRESS__)  // ASan reports crashes itself, better
+  const std::string hint = memory_hint();
+  std::snprintf(g_crash_message, sizeof(g_crash_message),
+                "\nontogeny: crashed%s; the run folder has no summary.json\n",
+                hint.empty() ? " (a bug, or out of memory)" : hint.c_str());
+  // Its own stack, so that a stack overflow can still report.
+  static std::vector<char> stack(64 * 1024);
+  stack_t ss{};
+  ss.ss_sp = stack.data();
+  ss.ss_size = stack.size();
+  ::sigaltstack(&ss, nullptr);
+  struct sigaction sa {};
+  sa.sa_handler = on_crash;
+  sa.sa_flags = SA_ONSTACK | SA_RESETHAND;
+  for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE}) ::sigaction(sig, &sa, nullptr);
+#endif
+}
 
 int list_experiments() {
   for (const auto& e : ex::all_experiments()) {
@@ -39,8 +94,8 @@ int list_experiments() {
 }
 
 int run_experiment(ex::RunRequest request, bool quiet) {
-  std::signal(SIGINT, on_sigint);
-  std::signal(SIGTERM, on_sigint);
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   request.show_progress = !quiet && ::isatty(STDERR_FILENO) == 1;
   const ex::RunOutcome out = ex::run_command(request, ex::StopRequest(g_stop));
   switch (out.exit_code) {
@@ -72,21 +127,30 @@ int run_experiment(ex::RunRequest request, bool quiet) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ontogeny::sim::install_mujoco_handlers();
+  install_crash_handler();
   CLI::App app{"Ontogeny: robots that develop sensorimotor skills the way infants do"};
   app.require_subcommand(1);
   ex::RunRequest args;
-  std::optional<std::int64_t> seed;
-  std::string out, config_file;
+  std::string seed, out, config_file;
   bool quiet = false;
   CLI::App* run = app.add_subcommand("run", "run an experiment and write its run folder");
   run->add_option("experiment", args.experiment, "experiment name (see `ontogeny list`)")
       ->required();
+  // Text, checked by the config like --set seed=N: CLI11 would saturate an overlong number.
   run->add_option("--seed", seed, "random seed (same as --set seed=N)");
   run->add_option("--out", out, "run folder (default runs/EXPERIMENT-seedN)");
   run->add_option("--config", config_file, "a config.json to start from");
   run->add_option("--set", args.sets, "override a config key: --set key=value (repeatable)");
   run->add_flag("--quiet", quiet, "no progress bar");
   CLI::App* list = app.add_subcommand("list", "name the experiments and their settable keys");
+  // CLI11 would only say "A subcommand is required": name the word typed.
+  if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "run" &&
+      std::string(argv[1]) != "list") {
+    std::fprintf(stderr, "ontogeny: unknown command '%s'; commands: run, list (see --help)\n",
+                 argv[1]);
+    return ex::kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -98,14 +162,18 @@ int main(int argc, char** argv) {
   try {
     if (*list) return list_experiments();
     if (*run) {
-      args.seed = seed;
+      if (!seed.empty()) args.sets.push_back("seed=" + seed);
       args.out = out;
       if (!config_file.empty()) args.config_file = config_file;
       return run_experiment(args, quiet);
     }
+  } catch (const std::bad_alloc& e) {
+    std::fprintf(stderr, "ontogeny: out of memory (%s); the run folder has no summary.json\n",
+                 e.what());
+    return 1;
   } catch (const std::exception& e) {
     // Anything else is a bug or an environment problem (no GL, missing model files): say what.
-    std::fprintf(stderr, "ontogeny: error: %s\n", e.what());
+    std::fprintf(stderr, "ontogeny: error: %s%s\n", e.what(), memory_hint().c_str());
     return 1;
   }
   return 0;

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <system_error>
 
@@ -66,12 +67,35 @@ std::shared_ptr<const RunFolder::Lock> RunFolder::lock(const std::filesystem::pa
   return held;
 }
 
+namespace {
+
+// The temporary file of the write in progress, for remove_unfinished_write(): a fixed buffer and
+// an atomic flag, which a signal handler may read. Writes come from one thread (the runner's).
+char g_unfinished[4096];
+std::atomic<bool> g_unfinished_set{false};
+
+struct UnfinishedWrite {
+  explicit UnfinishedWrite(const std::string& tmp) {
+    if (tmp.size() >= sizeof(g_unfinished)) return;  // no path that long on Linux anyway
+    std::memcpy(g_unfinished, tmp.c_str(), tmp.size() + 1);
+    g_unfinished_set = true;
+  }
+  ~UnfinishedWrite() { g_unfinished_set = false; }
+};
+
+}  // namespace
+
+void remove_unfinished_write() noexcept {
+  if (g_unfinished_set) ::unlink(g_unfinished);
+}
+
 void write_file_atomically(const std::filesystem::path& file, const std::string& content) {
   // A temporary name unique to this process and call, beside the target so that the rename stays
   // on one file system and is atomic.
   static std::atomic<unsigned> counter{0};
   const auto tmp = file.string() + ".tmp" + std::to_string(::getpid()) + "-" +
                    std::to_string(counter++);
+  const UnfinishedWrite unfinished(tmp);
   // Whatever fails, the temporary file goes and the message says which file and why.
   const auto fail = [&](const std::string& why) {
     std::error_code ignored;

@@ -45,6 +45,10 @@ class RunFolder {
 // Writes `content` to `file` through a temporary sibling and a rename. Throws RunFolderError.
 void write_file_atomically(const std::filesystem::path& file, const std::string& content);
 
+// Removes the temporary file of a write_file_atomically in progress, if any. Async-signal-safe:
+// for a handler that exits at once (a second Ctrl-C, a crash), so that no partial file stays.
+void remove_unfinished_write() noexcept;
+
 // A table of numbers with named columns, written as CSV. Rows are added in order.
 class SeriesTable {
  public:
