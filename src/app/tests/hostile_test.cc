@@ -330,6 +330,10 @@ class Hostile : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Hostile, IsHandledWithOneClearMessage) {
   const Case& c = GetParam();
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer reserves terabytes of address space: no run starts under ulimit -v.
+  if (!c.shell_prefix.empty()) GTEST_SKIP() << "address-space limits and ASan do not mix";
+#endif
   const fs::path dir = case_dir(c.name);
   if (c.setup) c.setup(dir);
   const Result r = run_in(dir, c.shell_prefix, replace_all(c.args, "{dir}", dir.string()));
