@@ -30,7 +30,10 @@
   <visual>
     <global offwidth="640" offheight="480"/>
     <headlight ambient="0.3 0.3 0.3" diffuse="0.4 0.4 0.4" specular="0 0 0"/>
-    <quality shadowsize="0"/>
+    <!-- Speed (issue 18): no multisampling. MuJoCo's default 4x offscreen multisampling
+         costs about half of each frame under llvmpipe; the detectors threshold colour and
+         take blob centroids, which anti-aliased edges barely move (docs/performance.md). -->
+    <quality shadowsize="0" offsamples="0"/>
   </visual>
 
   <asset>
