@@ -21,3 +21,8 @@ ontogeny_target_options(ontogeny_bench_icub_vision)
 add_executable(ontogeny_bench_scaffolding bench_scaffolding.cc)
 target_link_libraries(ontogeny_bench_scaffolding PRIVATE ontogeny_learning benchmark::benchmark)
 ontogeny_target_options(ontogeny_bench_scaffolding)
+
+# Where each experiment's wall time goes (a plain harness: one protocol run is the unit).
+add_executable(ontogeny_bench_profile bench_profile.cc)
+target_link_libraries(ontogeny_bench_profile PRIVATE ontogeny_experiments ontogeny_core fmt::fmt)
+ontogeny_target_options(ontogeny_bench_profile)

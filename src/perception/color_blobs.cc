@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/check.h"
+#include "core/profile.h"
 
 namespace ontogeny::perception {
 namespace {
@@ -13,7 +14,10 @@ cv::Mat threshold_hsv(const body::ImageRGB& image, const HsvRange& r) {
   const cv::Mat rgb(image.height, image.width, CV_8UC3,
                     const_cast<std::uint8_t*>(image.pixels.data()));
   cv::Mat hsv;
-  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);  // 8-bit: H in [0,180), S and V in [0,255]
+  {
+    const core::ProfileScope scope(core::ProfileSection::kImageConversion);
+    cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  }  // 8-bit: H in [0,180), S and V in [0,255]
   auto h8 = [](double deg) { return deg / 2.0; };
   auto u8 = [](double unit) { return unit * 255.0; };
   cv::Mat mask;
@@ -36,6 +40,7 @@ cv::Mat threshold_hsv(const body::ImageRGB& image, const HsvRange& r) {
 std::vector<Blob> find_color_blobs(const body::ImageRGB& image, const HsvRange& range,
                                    int min_area) {
   if (image.empty()) return {};
+  const core::ProfileScope scope(core::ProfileSection::kDetectors);
   const std::size_t bytes = static_cast<std::size_t>(image.width) * image.height * 3;
   ONTOGENY_CHECK(image.pixels.size() == bytes,
                  "find_color_blobs: image buffer does not match its size {}x{}: expected {} bytes, "

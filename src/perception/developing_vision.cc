@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/check.h"
+#include "core/profile.h"
 
 namespace ontogeny::perception {
 
@@ -196,6 +197,7 @@ const std::vector<std::uint8_t>& DevelopingVision::field_mask(int stage) const {
 }
 
 void DevelopingVision::apply(int stage, const body::ImageRGB& in, DevelopedImage* out) const {
+  const core::ProfileScope scope(core::ProfileSection::kImageConversion);
   check_vision_stage(stage);
   out->stage = stage;
   out->field_mask = masks_[stage - 1];

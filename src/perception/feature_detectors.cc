@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/check.h"
+#include "core/profile.h"
 
 namespace ontogeny::perception {
 
@@ -353,6 +354,7 @@ Features FeatureDetectors::detect(const body::ImageRGB& image,
     w.has_previous = false;
     return f;
   }
+  const core::ProfileScope scope(core::ProfileSection::kDetectors);
   check_image(image, field_mask, "feature detectors");
   const cv::Mat rgb = wrap(image);
   const cv::Mat field = wrap_mask(field_mask, image.width, image.height);

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/check.h"
+#include "core/profile.h"
 
 namespace ontogeny::perception {
 namespace {
@@ -145,6 +146,7 @@ Eigen::Vector3d back_project(const body::CameraIntrinsics& camera, double u, dou
 RangeSegmentation segment_range_image(const RangeFrame& frame, const body::CameraIntrinsics& camera,
                                       const Eigen::Isometry3d& X_RC,
                                       const RangeSegmentationOptions& options) {
+  const core::ProfileScope scope(core::ProfileSection::kDetectors);
   const std::string problem = options.validate();
   ONTOGENY_CHECK(problem.empty(), "{}", problem);
   ONTOGENY_CHECK(camera.width > 0 && camera.height > 0 && camera.fx > 0 && camera.fy > 0,

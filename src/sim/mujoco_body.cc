@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "core/check.h"
+#include "core/profile.h"
 #include "sim/offscreen_renderer.h"
 
 namespace ontogeny::sim {
@@ -532,6 +533,7 @@ void MujocoBody::capture_rgb_depth(std::string_view camera, body::ImageRGB* rgb_
            depth.metres.data());
   // The depth buffer holds window z in [0,1], hyperbolic in distance; invert the perspective
   // projection: z = n / (1 - b (1 - n/f)). b = 1 is the far plane: nothing there.
+  const core::ProfileScope scope(core::ProfileSection::kImageConversion);
   const double n = r.znear(), f = r.zfar();
   for (float& b : depth.metres) {
     b = b >= 1.0f ? 0.0f : static_cast<float>(n / (1.0 - b * (1.0 - n / f)));
@@ -608,6 +610,7 @@ void MujocoBody::advance(double seconds) {
   Impl& s = *impl_;
   const double dt = s.m->opt.timestep;
   const long n = std::lround(seconds / dt);
+  const core::ProfileScope scope(core::ProfileSection::kPhysics);
   // mj_step1 has already run for the current state (mj_forward at reset, the previous loop
   // otherwise), so step2 + step1 integrates and leaves positions, sites and cameras consistent
   // with qpos for the readers, at the cost of one mj_step. (Euler integrator only.)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/check.h"
+#include "core/profile.h"
 
 namespace ontogeny::sim {
 
@@ -241,11 +242,21 @@ void OffscreenRenderer::render(const mjModel_* model, mjData_* data, int camera_
   r.make_current();
   mjr_setBuffer(mjFB_OFFSCREEN, &r.context);
   r.camera.fixedcamid = camera_id;
-  mjv_updateScene(model, data, &r.option, nullptr, &r.camera, mjCAT_ALL, &r.scene);
+  {
+    const core::ProfileScope scope(core::ProfileSection::kSceneUpdate);
+    mjv_updateScene(model, data, &r.option, nullptr, &r.camera, mjCAT_ALL, &r.scene);
+  }
   const mjrRect viewport = {0, 0, width, height};
-  mjr_render(viewport, &r.scene, &r.context);
+  {
+    const core::ProfileScope scope(core::ProfileSection::kRasterise);
+    mjr_render(viewport, &r.scene, &r.context);
+    // The GL queues the frame; only a profile waits for it here, so that the wait is charged to
+    // rasterisation rather than to the readback that would wait for it anyway.
+    if (core::profiling_enabled()) mjr_finish();
+  }
 
   // OpenGL rows come bottom first; the Body interface wants the top row first.
+  const core::ProfileScope scope(core::ProfileSection::kReadback);
   const std::size_t row = static_cast<std::size_t>(width) * 3;
   r.rgb_scratch.resize(row * height);
   if (depth) r.depth_scratch.resize(static_cast<std::size_t>(width) * height);

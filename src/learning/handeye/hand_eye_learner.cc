@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "body/motion.h"
+#include "core/profile.h"
 
 namespace ontogeny::learning::handeye {
 
@@ -75,6 +76,7 @@ std::optional<MemoryEntry> HandEyeLearner::move_and_follow(const Eigen::VectorXd
 }
 
 MovementOutcome HandEyeLearner::learn_movement(std::mt19937_64& rng, int movement) {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   MovementOutcome out;
   const body::JointGroupInfo& arm = body_.joint_group(options_.arm_group);
 
@@ -169,6 +171,7 @@ std::optional<Eigen::VectorXd> HandEyeLearner::linked_motor(
 }
 
 ReachOutcome HandEyeLearner::reach(const std::vector<Stimulus>& before) {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   ReachOutcome out;
   const std::vector<Stimulus> after = vision_.look();
   const std::vector<Stimulus> fresh = vision_.changes(before, after);

@@ -6,6 +6,7 @@
 
 #include "body/motion.h"
 #include "core/check.h"
+#include "core/profile.h"
 
 namespace ontogeny::learning::handeye {
 namespace {
@@ -112,6 +113,7 @@ void VisualSystem::record_sample(const Eigen::Vector2d& retina, const Eigen::Vec
 
 BabbleStats VisualSystem::learn_by_babbling(int movements, int refinements, std::mt19937_64& rng,
                                             const std::function<bool()>& stop) {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   auto stopped = [&] { return stop && stop(); };
   BabbleStats stats;
   const body::JointGroupInfo& eye = eye_group();
@@ -212,6 +214,7 @@ std::optional<Eigen::Vector2d> VisualSystem::pvs(const Eigen::Vector2d& eye,
 Fixation VisualSystem::fixate(const Eigen::Vector2d& retina) { return fixate(retina, look()); }
 
 Fixation VisualSystem::fixate(const Eigen::Vector2d& retina, const std::vector<Stimulus>& view) {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   Fixation out;
   Eigen::Vector2d x = retina;
   std::vector<Stimulus> before = view;

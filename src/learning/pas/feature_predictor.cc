@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "core/profile.h"
 
 namespace ontogeny::learning::pas {
 
@@ -10,11 +11,13 @@ FeaturePredictor::FeaturePredictor(const std::vector<mtrnn::Sequence>& trajector
                                    const mtrnn::MtrnnConfig& config,
                                    const mtrnn::TrainingOptions& training, std::mt19937_64& rng)
     : net_(config, rng) {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   training_ = mtrnn::train(net_, trajectories, training);
 }
 
 std::vector<Eigen::VectorXd> FeaturePredictor::predict(const mtrnn::Sequence& history,
                                                        int steps) const {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   ONTOGENY_CHECK(history.size() >= 2, "TRFP: needs at least 2 observations, got {}",
                  history.size());
   std::size_t best = 0;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "core/profile.h"
 
 namespace ontogeny::learning::pas {
 
@@ -12,6 +13,7 @@ PredictiveActionSelector::PredictiveActionSelector(const ExplorationData& explor
                                                    const mtrnn::TrainingOptions& training,
                                                    std::mt19937_64& rng, PasOptions options)
     : options_(options), exploration_(exploration), smp_(smp_config, rng) {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   ONTOGENY_CHECK(!exploration.sequences.empty(), "PAS: no exploration sequences");
   const int dims = static_cast<int>(exploration.sequences.front().front().size());
   ONTOGENY_CHECK(smp_config.io == dims,
@@ -42,6 +44,7 @@ double PredictiveActionSelector::recall_error() const {
 
 PasStep PredictiveActionSelector::select(const Eigen::VectorXd& v_g, const Eigen::VectorXd& v_f_in,
                                          const Eigen::VectorXd& p_in) const {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   const int k = exploration_.feature_dims;
   ONTOGENY_CHECK(v_g.size() == k && v_f_in.size() == k,
                  "PAS: visual patterns must have dimension {}, got {} and {}", k, v_g.size(),

@@ -11,6 +11,7 @@
 
 #include "body/motion.h"
 #include "core/check.h"
+#include "core/profile.h"
 #include "core/stats.h"
 
 namespace ontogeny::learning::saccades {
@@ -299,6 +300,7 @@ void SaccadeLearner::link_success(const Eigen::Vector2d& retina, const Eigen::Ve
 
 SaccadeResult SaccadeLearner::babble(const TargetLocator& locate, std::mt19937_64& rng,
                                      bool neck_only) {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   SaccadeResult out;
   const auto b = observe(locate);
   if (!b) return out;
@@ -382,6 +384,7 @@ std::optional<Eigen::Vector2d> SaccadeLearner::recentring_shift(const Eigen::Vec
 }
 
 SaccadeResult SaccadeLearner::saccade(const TargetLocator& locate) {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   SaccadeResult out;
   auto x = observe(locate);
   if (!x) return out;
@@ -468,6 +471,7 @@ SaccadeResult SaccadeLearner::saccade(const TargetLocator& locate) {
 }
 
 Fixation SaccadeLearner::fixate(const TargetLocator& locate, std::mt19937_64& rng) {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   Fixation out;
   auto x = observe(locate);
   if (!x) {

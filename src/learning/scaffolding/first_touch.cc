@@ -1,6 +1,7 @@
 #include "learning/scaffolding/first_touch.h"
 
 #include "core/check.h"
+#include "core/profile.h"
 
 namespace ontogeny::learning::scaffolding {
 
@@ -22,6 +23,7 @@ void FirstTouchDetector::reset() {
 
 bool FirstTouchDetector::update(double time, const std::vector<Eigen::Vector3d>& object_points,
                                 const std::vector<Eigen::Vector3d>& finger_joints) {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   if (touched_) return false;  // the first touch only
   if (near_since_.size() != finger_joints.size()) near_since_.assign(finger_joints.size(), {});
   const double r2 = options_.closeness * options_.closeness;

@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "core/check.h"
+#include "core/profile.h"
 
 namespace ontogeny::learning::scaffolding {
 namespace {
@@ -91,6 +92,7 @@ GravityModel GravityModel::fit(const std::vector<GravitySample>& samples,
 
 GravityModel GravityModel::fit(const std::vector<GravitySample>& samples,
                                const std::vector<int>& indices, const GravityFitOptions& options) {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   ONTOGENY_CHECK(!indices.empty(), "GravityModel::fit: no samples");
   const int inputs = options.offset ? 10 : 9;
   const int n = static_cast<int>(indices.size());
@@ -216,6 +218,7 @@ std::string CrossValidationOptions::validate() const {
 
 GravityCrossValidation cross_validate_gravity(const std::vector<GravitySample>& samples,
                                               const CrossValidationOptions& options) {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   const std::string problem = options.validate();
   ONTOGENY_CHECK(problem.empty(), "{}", problem);
   const int n = static_cast<int>(samples.size());

@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "core/check.h"
+#include "core/profile.h"
 
 namespace ontogeny::learning::scaffolding {
 namespace {
@@ -167,6 +168,7 @@ HandleClassifier::HandleClassifier(HandleClassifierOptions options) : options_(o
 }
 
 void HandleClassifier::add_interaction(const LabelledObject& object) {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   ONTOGENY_CHECK(object.handle.size() == object.voxels.size(),
                  "HandleClassifier::add_interaction: {} labels for {} voxels", object.handle.size(),
                  object.voxels.size());
@@ -219,6 +221,7 @@ std::vector<double> HandleClassifier::voxel_histogram(const Points& voxels, int 
 }
 
 std::vector<VoxelDecision> HandleClassifier::classify(const Points& voxels) const {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   ONTOGENY_CHECK(trained(), "HandleClassifier::classify: no handle and body distances learned yet");
   check_points(voxels, "HandleClassifier::classify");
   const std::vector<double> F_H = cumulative(p_handle());

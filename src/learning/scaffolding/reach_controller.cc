@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "core/check.h"
+#include "core/profile.h"
 
 namespace ontogeny::learning::scaffolding {
 
@@ -76,6 +77,7 @@ GuidedReach::GuidedReach(const body::Body& body, ArmParts parts, const GravityMo
       R_goal_(R_goal) {}
 
 GuidedReach::Step GuidedReach::step(const body::Body& body, const Eigen::VectorXd& q_cmd) {
+  const core::ProfileScope scope(core::ProfileSection::kLearner);
   const GuidedReachOptions& o = options_;
   const body::ForceTorqueReading r = body.force_torque(parts_.wrist_sensor);
   // The sensor reads the wrist's force on the hand: a push on the hand reads as its opposite,
