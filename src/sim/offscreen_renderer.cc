@@ -5,7 +5,6 @@
 #include <dlfcn.h>
 #include <mujoco/mujoco.h>
 
-#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -187,12 +186,14 @@ OffscreenRenderer::OffscreenRenderer(const mjModel_* model_in, int max_width, in
     : impl_(std::make_unique<Impl>()) {
   Impl& r = *impl_;
   r.backend = chosen_backend();
-  // mjr_makeContext sizes the offscreen buffer from the model; enlarge it on a private copy of
-  // the visual settings rather than asking every model to get it right.
+  // mjr_makeContext sizes the offscreen buffer from the model; size it to the largest camera on
+  // a private copy of the visual settings rather than asking every model to get it right. No
+  // larger: the models' 640x480 behind 320x240 cameras cost pas-head about 5% more CPU time under
+  // llvmpipe, for the same images (docs/performance.md).
   mjModel* model = mj_copyModel(nullptr, model_in);
   if (!model) throw std::runtime_error("MuJoCo: cannot copy the model for rendering");
-  model->vis.global.offwidth = std::max(model->vis.global.offwidth, max_width);
-  model->vis.global.offheight = std::max(model->vis.global.offheight, max_height);
+  model->vis.global.offwidth = max_width;
+  model->vis.global.offheight = max_height;
   r.buffer_width = model->vis.global.offwidth;
   r.buffer_height = model->vis.global.offheight;
   r.znear = model->vis.map.znear * model->stat.extent;

@@ -17,8 +17,8 @@ namespace ontogeny::sim {
 
 class OffscreenRenderer {
  public:
-  // Makes the GL and MuJoCo render contexts for `model`; the offscreen buffer is enlarged to at
-  // least max_width x max_height. Throws std::runtime_error if no GL context can be made.
+  // Makes the GL and MuJoCo render contexts for `model`; the offscreen buffer is max_width x
+  // max_height (the model's offwidth and offheight are ignored). Throws std::runtime_error if no GL context can be made.
   OffscreenRenderer(const mjModel_* model, int max_width, int max_height);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
