@@ -5,7 +5,6 @@
 #include <dlfcn.h>
 #include <mujoco/mujoco.h>
 
-#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "core/check.h"
+#include "core/profile.h"
 
 namespace ontogeny::sim {
 
@@ -186,12 +186,14 @@ OffscreenRenderer::OffscreenRenderer(const mjModel_* model_in, int max_width, in
     : impl_(std::make_unique<Impl>()) {
   Impl& r = *impl_;
   r.backend = chosen_backend();
-  // mjr_makeContext sizes the offscreen buffer from the model; enlarge it on a private copy of
-  // the visual settings rather than asking every model to get it right.
+  // mjr_makeContext sizes the offscreen buffer from the model; size it to the largest camera on
+  // a private copy of the visual settings rather than asking every model to get it right. No
+  // larger: the models' 640x480 behind 320x240 cameras cost pas-head about 5% more CPU time under
+  // llvmpipe, for the same images (docs/performance.md).
   mjModel* model = mj_copyModel(nullptr, model_in);
   if (!model) throw std::runtime_error("MuJoCo: cannot copy the model for rendering");
-  model->vis.global.offwidth = std::max(model->vis.global.offwidth, max_width);
-  model->vis.global.offheight = std::max(model->vis.global.offheight, max_height);
+  model->vis.global.offwidth = max_width;
+  model->vis.global.offheight = max_height;
   r.buffer_width = model->vis.global.offwidth;
   r.buffer_height = model->vis.global.offheight;
   r.znear = model->vis.map.znear * model->stat.extent;
@@ -241,11 +243,21 @@ void OffscreenRenderer::render(const mjModel_* model, mjData_* data, int camera_
   r.make_current();
   mjr_setBuffer(mjFB_OFFSCREEN, &r.context);
   r.camera.fixedcamid = camera_id;
-  mjv_updateScene(model, data, &r.option, nullptr, &r.camera, mjCAT_ALL, &r.scene);
+  {
+    const core::ProfileScope scope(core::ProfileSection::kSceneUpdate);
+    mjv_updateScene(model, data, &r.option, nullptr, &r.camera, mjCAT_ALL, &r.scene);
+  }
   const mjrRect viewport = {0, 0, width, height};
-  mjr_render(viewport, &r.scene, &r.context);
+  {
+    const core::ProfileScope scope(core::ProfileSection::kRasterise);
+    mjr_render(viewport, &r.scene, &r.context);
+    // The GL queues the frame; only a profile waits for it here, so that the wait is charged to
+    // rasterisation rather than to the readback that would wait for it anyway.
+    if (core::profiling_enabled()) mjr_finish();
+  }
 
   // OpenGL rows come bottom first; the Body interface wants the top row first.
+  const core::ProfileScope scope(core::ProfileSection::kReadback);
   const std::size_t row = static_cast<std::size_t>(width) * 3;
   r.rgb_scratch.resize(row * height);
   if (depth) r.depth_scratch.resize(static_cast<std::size_t>(width) * height);
