@@ -94,8 +94,6 @@ int list_experiments() {
 }
 
 int run_experiment(ex::RunRequest request, bool quiet) {
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
   request.show_progress = !quiet && ::isatty(STDERR_FILENO) == 1;
   const ex::RunOutcome out = ex::run_command(request, ex::StopRequest(g_stop));
   switch (out.exit_code) {
@@ -127,6 +125,10 @@ int run_experiment(ex::RunRequest request, bool quiet) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // First, so that a Ctrl-C during start-up (model builds take a fraction of a second) is a stop
+  // request like any other, not the default death.
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   ontogeny::sim::install_mujoco_handlers();
   install_crash_handler();
   CLI::App app{"Ontogeny: robots that develop sensorimotor skills the way infants do"};

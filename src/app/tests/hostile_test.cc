@@ -70,7 +70,7 @@ Result run_in(const fs::path& dir, const std::string& prefix, const std::string&
   std::array<char, 4096> buf{};
   while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
   const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);  // -N: killed
   return r;
 }
 
@@ -386,7 +386,7 @@ Stopped signal_after(pid_t pid, std::chrono::milliseconds delay, int signal,
   int status = 0;
   waitpid(pid, &status, 0);
   Stopped s;
-  s.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  s.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);  // -N: killed
   s.seconds_after_signal =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
   return s;
