@@ -210,18 +210,39 @@ void check_top_level_elements(const std::string& text, const std::filesystem::pa
   }
 }
 
-// The <body> element as it goes into a platform (see ObjectModel::body_xml).
-std::string platform_body_xml(const std::string& text, const std::string& name) {
+// `text` without its <!-- --> comments (an unclosed one runs to the end).
+std::string without_comments(std::string text) {
+  for (std::size_t at = text.find("<!--"); at != std::string::npos; at = text.find("<!--", at)) {
+    const std::size_t end = text.find("-->", at + 4);
+    text.erase(at, end == std::string::npos ? std::string::npos : end + 3 - at);
+  }
+  return text;
+}
+
+// The <body> element as it goes into a platform (see ObjectModel::body_xml); nullopt if the text
+// does not hold it plainly (a self-closing worldbody or body, CDATA) for the splice.
+std::optional<std::string> platform_body_xml(const std::string& file_text,
+                                             const std::string& name) {
   // The body text: from the first <body to the end of the worldbody.
+  const std::string text = without_comments(file_text);
   const std::size_t wb = text.find("<worldbody");
   const std::size_t wb_open_end = text.find('>', wb);
   const std::size_t wb_close = text.find("</worldbody>", wb_open_end);
+  if (wb == std::string::npos || wb_open_end == std::string::npos ||
+      wb_close == std::string::npos) {
+    return std::nullopt;
+  }
   std::string inner = text.substr(wb_open_end + 1, wb_close - wb_open_end - 1);
   const std::size_t body_open = inner.find("<body");
   const std::size_t body_tag_end = inner.find('>', body_open);
+  if (body_open == std::string::npos || body_tag_end == std::string::npos ||
+      inner[body_tag_end - 1] == '/' || inner.find("<![CDATA[") != std::string::npos) {
+    return std::nullopt;
+  }
   std::string tag = inner.substr(body_open, body_tag_end - body_open + 1);
   std::string rest = inner.substr(body_tag_end + 1);
   const std::size_t last_close = rest.rfind("</body>");
+  if (last_close == std::string::npos) return std::nullopt;
   rest = rest.substr(0, last_close + 7);
   // The top body's pose is the platform's to set.
   static const std::regex pose(R"(\s(pos|quat|euler|axisangle|xyaxes|zaxis)\s*=\s*"[^"]*")");
@@ -257,7 +278,12 @@ ObjectModel parse_object_file(const std::string& text, const std::filesystem::pa
   const int top = check_structure(m, file, out.name);
   check_geometry(m, file, top);
   collect_geoms(m, file, out);
-  out.body_xml = platform_body_xml(text, out.name);
+  const std::optional<std::string> body = platform_body_xml(text, out.name);
+  if (!body) {
+    throw object_error(file, "its <body> cannot be spliced into a platform: write it plainly as "
+                             "<body ...> ... </body> inside <worldbody> ... </worldbody>");
+  }
+  out.body_xml = *body;
   return out;
 }
 

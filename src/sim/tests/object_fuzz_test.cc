@@ -1,6 +1,6 @@
-// The object-file loader fuzzed: every mutated file either loads or is refused with a ModelError
-// naming the file; nothing else (no other exception, no crash, no hang, no MuJoCo prompt or log
-// file).
+// The object-file loader fuzzed: every mutated file either loads, and then its body compiles
+// spliced into a world, or is refused with a ModelError naming the file; nothing else (no other
+// exception, no crash, no hang, no MuJoCo prompt or log file).
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -11,7 +11,10 @@
 #include <fstream>
 #include <sstream>
 
+#include <mujoco/mujoco.h>
+
 #include "core/testing/mutation_fuzzer.h"
+#include "sim/mjcf_compiler.h"
 #include "sim/object_file.h"
 
 namespace ontogeny::sim {
@@ -57,13 +60,25 @@ TEST(ObjectFuzz, EveryMutatedFileLoadsOrIsRefusedNamingTheFile) {
     }
     const auto start = std::chrono::steady_clock::now();
     try {
-      parse_object_file(text, file);
+      const ObjectModel object = parse_object_file(text, file);
       ++loaded;
+      // A loaded object splices into a platform: its body compiles under a world with the
+      // platform's "object" class.
+      std::string error;
+      mjModel* m = compile_mjcf(
+          "<mujoco><default><default class=\"object\"/></default><worldbody>" + object.body_xml +
+              "</worldbody></mujoco>",
+          "spliced.xml", &error);
+      ASSERT_NE(m, nullptr) << "input " << i << " loaded but does not splice: " << error << "\n"
+                            << text;
+      mj_deleteModel(m);
     } catch (const ModelError& e) {
       ++refused;
       ASSERT_NE(std::string(e.what()).find("object file '" + file.string() + "'"),
                 std::string::npos)
           << "input " << i << ": " << e.what();
+    } catch (const std::exception& e) {
+      FAIL() << "input " << i << " threw " << e.what() << "\n" << text;
     }
     slowest = std::max(
         slowest, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
