@@ -93,5 +93,23 @@ TEST(ObjectFuzz, EveryMutatedFileLoadsOrIsRefusedNamingTheFile) {
   EXPECT_LT(slowest, 5.0) << "an input took seconds: a hang in the making";
 }
 
+// Regression cases from the fuzzer: a worldbody commented out before the real one made the splice
+// read an empty worldbody and throw std::out_of_range from substr (an exit 1 "error:" instead of
+// a load or a refusal naming the file).
+TEST(ObjectFuzzRegression, ACommentedOutWorldbodyIsNotTakenForTheRealOne) {
+  const std::string body =
+      R"(<body name="thing"><geom name="g" type="box" size="0.03 0.03 0.03" pos="0 0 0.03"/></body>)";
+  const ObjectModel plain =
+      parse_object_file("<mujoco><worldbody>" + body + "</worldbody></mujoco>", "thing.xml");
+  const ObjectModel commented = parse_object_file(
+      "<mujoco><!-- <worldbody></worldbody> --><worldbody>" + body + "</worldbody></mujoco>",
+      "thing.xml");
+  EXPECT_EQ(commented.body_xml, plain.body_xml);
+  // A comment opened inside the worldbody and closed after it hides nothing MuJoCo reads.
+  EXPECT_NO_THROW(parse_object_file("<mujoco><worldbody><!-- a note -->" + body +
+                                        "<!-- </body> --></worldbody></mujoco>",
+                                    "thing.xml"));
+}
+
 }  // namespace
 }  // namespace ontogeny::sim
