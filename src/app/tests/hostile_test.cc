@@ -373,9 +373,14 @@ struct Stopped {
   double seconds_after_signal = 0.0;
 };
 
-// Sends `signal` after `delay` (and again `second_after` later, if set), then waits.
-Stopped signal_after(pid_t pid, std::chrono::milliseconds delay, int signal,
+// Sends `signal` `delay` after the run has begun (its config.json is written: the program has
+// loaded and installed its handlers, which a loaded machine can take seconds to reach), and again
+// `second_after` later if set, then waits.
+Stopped signal_after(pid_t pid, const fs::path& out, std::chrono::milliseconds delay, int signal,
                      std::chrono::milliseconds second_after = std::chrono::milliseconds(-1)) {
+  for (int i = 0; i < 2000 && !fs::exists(out / "config.json"); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   std::this_thread::sleep_for(delay);
   const auto sent = std::chrono::steady_clock::now();
   kill(pid, signal);
@@ -395,7 +400,7 @@ Stopped signal_after(pid_t pid, std::chrono::milliseconds delay, int signal,
 struct SignalCase {
   std::string name;
   std::vector<std::string> args;  // after "run"; --out is added
-  int delay_ms;
+  int delay_ms;  // after the run has begun
   int signal = SIGINT;
   int second_after_ms = -1;
 };
@@ -415,7 +420,7 @@ TEST_P(StopSignal, EndsTheRunPromptlyAndLeavesAnHonestFolder) {
   args.insert(args.end(), c.args.begin(), c.args.end());
   args.insert(args.end(), {"--quiet", "--out", (dir / "out").string()});
   const pid_t pid = start(dir, args);
-  const Stopped s = signal_after(pid, std::chrono::milliseconds(c.delay_ms), c.signal,
+  const Stopped s = signal_after(pid, dir / "out", std::chrono::milliseconds(c.delay_ms), c.signal,
                                  std::chrono::milliseconds(c.second_after_ms));
   EXPECT_EQ(s.exit_code, 130);
   EXPECT_LT(s.seconds_after_signal, 2.0);
@@ -428,7 +433,7 @@ TEST_P(StopSignal, EndsTheRunPromptlyAndLeavesAnHonestFolder) {
 INSTANTIATE_TEST_SUITE_P(
     Phases, StopSignal,
     ::testing::Values(
-        SignalCase{"HandeyeBabbling", {"handeye"}, 400},
+        SignalCase{"HandeyeBabbling", {"handeye"}, 200},
         SignalCase{"HandeyeSaccadeTest", {"handeye", "--set", "vm.babble_movements=20"}, 900},
         SignalCase{"HandeyeDeveloping", {"handeye"}, 3000},
         // Long trainings, so the signal lands in them: once ignored until training ended.
