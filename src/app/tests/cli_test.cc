@@ -19,26 +19,17 @@
 #include <string>
 #include <thread>
 
+#include "run_program.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
+using Result = ontogeny::app_testing::ProgramResult;
 
 Result run(const std::string& args) {
-  const std::string cmd = std::string(ONTOGENY_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return ontogeny::app_testing::run_shell(std::string(ONTOGENY_BINARY) + " " + args + " 2>&1");
 }
 
 // Per-process folders, so two test runs on one machine never share files.

@@ -23,6 +23,8 @@
 #include <thread>
 #include <vector>
 
+#include "run_program.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -54,24 +56,13 @@ std::string replace_all(std::string text, const std::string& from, const std::st
   return text;
 }
 
-struct Result {
-  int exit_code = -1;
-  std::string output;
-};
+using Result = ontogeny::app_testing::ProgramResult;
 
 // Runs the program in `dir` (its working directory, so a MUJOCO_LOG.TXT would land there) with
 // stdin closed, so a prompt cannot wait.
 Result run_in(const fs::path& dir, const std::string& prefix, const std::string& args) {
-  const std::string cmd = "cd '" + dir.string() + "' && " + prefix + "exec " + ONTOGENY_BINARY +
-                          " " + args + " </dev/null 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);  // -N: killed
-  return r;
+  return ontogeny::app_testing::run_shell("cd '" + dir.string() + "' && " + prefix + "exec " +
+                                          ONTOGENY_BINARY + " " + args + " </dev/null 2>&1");
 }
 
 fs::path case_dir(const std::string& name) {

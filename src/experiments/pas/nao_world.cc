@@ -1,7 +1,11 @@
 #include "experiments/pas/nao_world.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+
+#include "core/config.h"
 
 namespace ontogeny::experiments::nao_world {
 
@@ -31,6 +35,18 @@ learning::mtrnn::MtrnnConfig table_one_network(int io, int fast_context, int slo
   cfg.tau_fast = 20;
   cfg.tau_slow = 20;
   return cfg;
+}
+
+void require_a_free_joint(const std::vector<std::string>& locked,
+                          std::span<const char* const> joints, const char* part,
+                          const char* experiment) {
+  const bool all_locked = std::all_of(joints.begin(), joints.end(), [&](const char* j) {
+    return std::find(locked.begin(), locked.end(), j) != locked.end();
+  });
+  if (all_locked) {
+    throw core::ConfigError(fmt::format(
+        "robot.locked_joints: every {} joint is locked; {} needs one", part, experiment));
+  }
 }
 
 SmpRecord smp_record(const learning::pas::ExplorationData& exploration,

@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <chrono>
 #include <optional>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "learning/mtrnn/mtrnn.h"
@@ -38,6 +40,12 @@ bool looks_whole(const perception::Blob& blob, double fill = 0.8);
 // An MTRNN of paper 002's Table I: io / fast / slow context neurons; every network there has
 // time constants 7 (io), 20 (fast) and 20 (slow).
 learning::mtrnn::MtrnnConfig table_one_network(int io, int fast_context, int slow_context);
+
+// For validate(): a core::ConfigError naming robot.locked_joints when it locks every one of
+// `joints`, the `part` (head, arm) that `experiment` learns to move.
+void require_a_free_joint(const std::vector<std::string>& locked,
+                          std::span<const char* const> joints, const char* part,
+                          const char* experiment);
 
 // What the constrained exploration gave and how the SMP learned it, for the summaries.
 struct SmpRecord {

@@ -33,13 +33,7 @@ core::ConfigSchema PasArmExperiment::schema() const { return core::declare_keys<
 void PasArmExperiment::validate(const core::Config& c) const {
   const PasArmSettings settings = core::read_keys<PasArmSettings>(c);
   core::require_valid(settings.robot, "robot.");
-  const auto& locked = settings.robot.locked_joints;
-  const bool every_arm_joint_locked = std::all_of(
-      std::begin(names::kArmJoints), std::end(names::kArmJoints),
-      [&](const char* j) { return std::find(locked.begin(), locked.end(), j) != locked.end(); });
-  if (every_arm_joint_locked) {
-    throw core::ConfigError("robot.locked_joints: every arm joint is locked; pas-arm needs one");
-  }
+  nao_world::require_a_free_joint(settings.robot.locked_joints, names::kArmJoints, "arm", "pas-arm");
   require_model_builds([&] { sim::make_nao_platform(settings.robot); });
 }
 

@@ -36,13 +36,7 @@ core::ConfigSchema PasHeadExperiment::schema() const {
 void PasHeadExperiment::validate(const core::Config& c) const {
   const PasHeadSettings settings = core::read_keys<PasHeadSettings>(c);
   core::require_valid(settings.robot, "robot.");
-  const auto& locked = settings.robot.locked_joints;
-  const bool every_head_joint_locked = std::all_of(
-      std::begin(names::kHeadJoints), std::end(names::kHeadJoints),
-      [&](const char* j) { return std::find(locked.begin(), locked.end(), j) != locked.end(); });
-  if (every_head_joint_locked) {
-    throw core::ConfigError("robot.locked_joints: every head joint is locked; pas-head needs one");
-  }
+  nao_world::require_a_free_joint(settings.robot.locked_joints, names::kHeadJoints, "head", "pas-head");
   require_model_builds([&] { sim::make_nao_platform(settings.robot); });
 }
 
