@@ -15,6 +15,7 @@ ontogeny_library(ontogeny_experiments
     pas/pas_head_experiment.cc
     pas/pas_head_results.cc
     pas/pas_settings.cc
+    pas/smp_open_loop.cc
     saccades/saccades_experiment.cc
     saccades/saccades_report.cc
     saccades/saccades_results.cc

@@ -99,16 +99,40 @@ struct Sensor {
   int adr = -1;
 };
 
+// A spring from an anchor (a point of another body, or of the world) to a point of a body: it
+// pulls (never pushes) with stiffness * (length - rest_length) once stretched past its rest
+// length, and pulls the anchor's body back as much.
+struct Spring {
+  int anchor_body = -1;  // -1: the anchor is fixed in the world
+  Eigen::Vector3d anchor = Eigen::Vector3d::Zero();  // in the anchor body's frame (or world)
+  double stiffness = 0.0;  // N/m; 0: no spring
+  double rest_length = 0.0;
+};
+
 struct Wrench {
   std::string label;
   int body = -1;
   Eigen::Vector3d f_W, m_W, p_B;
+  Spring spring = {};
 };
+
+// The spring's pull on a body point at p_W, from its anchor at anchor_W.
+Eigen::Vector3d spring_force(const Spring& s, const Eigen::Vector3d& anchor_W,
+                             const Eigen::Vector3d& p_W) {
+  const Eigen::Vector3d d = anchor_W - p_W;
+  const double length = d.norm();
+  if (s.stiffness == 0.0 || length <= s.rest_length || length == 0.0) {
+    return Eigen::Vector3d::Zero();
+  }
+  return s.stiffness * (length - s.rest_length) * d / length;
+}
 
 struct ForceTorque {
   std::string name;
   int force_adr = -1, torque_adr = -1;
   int site = -1;
+  Eigen::Vector3d force_drift_per_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque_drift_per_s = Eigen::Vector3d::Zero();
 };
 
 struct Frame {
@@ -192,21 +216,50 @@ struct MujocoBody::Impl {
 
   // Writes the persistent wrenches into xfrc_applied (which they own entirely), from the current
   // body poses (xpos, xmat, xipos).
+  // The point p_B of body b, in the world.
+  Eigen::Vector3d world_point(int b, const Eigen::Vector3d& p_B) const {
+    const Eigen::Map<const Eigen::Vector3d> p_WB(d->xpos + 3 * b);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WB(d->xmat + 9 * b);
+    return p_WB + R_WB * p_B;
+  }
+
+  // Adds force f_W at p_W and moment m_W to body b's xfrc_applied (whose torque is about the
+  // body's centre of mass).
+  void add_wrench(int b, const Eigen::Vector3d& f_W, const Eigen::Vector3d& m_W,
+                  const Eigen::Vector3d& p_W) {
+    const Eigen::Map<const Eigen::Vector3d> p_WCom(d->xipos + 3 * b);
+    const Eigen::Vector3d torque = m_W + (p_W - p_WCom).cross(f_W);
+    for (int k = 0; k < 3; ++k) {
+      d->xfrc_applied[6 * b + k] += f_W[k];
+      d->xfrc_applied[6 * b + 3 + k] += torque[k];
+    }
+  }
+
+  // Writes the persistent wrenches into xfrc_applied (which they own entirely), from the current
+  // body poses (xpos, xmat, xipos).
   void apply_wrenches() {
     mju_zero(d->xfrc_applied, 6 * m->nbody);
     for (const Wrench& w : wrenches) {
-      const Eigen::Map<const Eigen::Vector3d> p_WB(d->xpos + 3 * w.body);
-      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WB(d->xmat +
-                                                                                9 * w.body);
-      const Eigen::Map<const Eigen::Vector3d> p_WCom(d->xipos + 3 * w.body);
-      const Eigen::Vector3d p_W = p_WB + R_WB * w.p_B;
-      // xfrc_applied's torque is about the body's centre of mass.
-      const Eigen::Vector3d torque = w.m_W + (p_W - p_WCom).cross(w.f_W);
-      for (int k = 0; k < 3; ++k) {
-        d->xfrc_applied[6 * w.body + k] += w.f_W[k];
-        d->xfrc_applied[6 * w.body + 3 + k] += torque[k];
-      }
+      const Eigen::Vector3d p_W = world_point(w.body, w.p_B);
+      const Spring& s = w.spring;
+      const Eigen::Vector3d anchor_W =
+          s.anchor_body < 0 ? s.anchor : world_point(s.anchor_body, s.anchor);
+      const Eigen::Vector3d pull = spring_force(s, anchor_W, p_W);
+      add_wrench(w.body, w.f_W + pull, w.m_W, p_W);
+      if (s.anchor_body >= 0) add_wrench(s.anchor_body, -pull, Eigen::Vector3d::Zero(), anchor_W);
     }
+  }
+
+  // Adds `w`, or replaces the wrench of its label; then the wrenches act at once.
+  void set_wrench(Wrench w) {
+    auto it = std::find_if(wrenches.begin(), wrenches.end(),
+                           [&](const Wrench& x) { return x.label == w.label; });
+    if (it == wrenches.end()) {
+      wrenches.push_back(std::move(w));
+    } else {
+      *it = std::move(w);
+    }
+    forward();
   }
 
   // Kinematics, then the wrenches at the new poses, then everything else.
@@ -396,8 +449,9 @@ std::unique_ptr<MujocoBody> MujocoBody::from_xml(const std::string& mjcf, const 
       throw ModelError("force/torque sensor '" + fs.name + "': sensors '" + fs.force_sensor +
                        "' and '" + fs.torque_sensor + "' are on different sites");
     }
-    impl->force_torques.push_back(
-        {fs.name, m->sensor_adr[f], m->sensor_adr[t], m->sensor_objid[f]});
+    impl->force_torques.push_back({fs.name, m->sensor_adr[f], m->sensor_adr[t],
+                                   m->sensor_objid[f], fs.force_drift_per_s,
+                                   fs.torque_drift_per_s});
   }
 
   for (const auto& fs : spec.frames) {
@@ -544,8 +598,10 @@ body::ForceTorqueReading MujocoBody::force_torque(std::string_view sensor) const
   const ForceTorque& s = impl_->find(impl_->force_torques, sensor, "force/torque sensor");
   const mjData* d = impl_->d;
   body::ForceTorqueReading r;
-  r.force = Eigen::Map<const Eigen::Vector3d>(d->sensordata + s.force_adr);
-  r.moment = Eigen::Map<const Eigen::Vector3d>(d->sensordata + s.torque_adr);
+  r.force = Eigen::Map<const Eigen::Vector3d>(d->sensordata + s.force_adr) +
+            d->time * s.force_drift_per_s;
+  r.moment = Eigen::Map<const Eigen::Vector3d>(d->sensordata + s.torque_adr) +
+             d->time * s.torque_drift_per_s;
   r.R_BS =
       Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * s.site);
   return r;
@@ -766,15 +822,24 @@ void WorldProbe::set_body_wrench(std::string_view label, std::string_view body_n
   const int b = body_.impl_->id(mjOBJ_BODY, body_name, "body");
   ONTOGENY_CHECK(f_W.allFinite() && m_W.allFinite() && p_B.allFinite(),
                  "set_body_wrench '{}': non-finite force, moment or point", label);
-  Wrench w{std::string(label), b, f_W, m_W, p_B};
-  auto it = std::find_if(body_.impl_->wrenches.begin(), body_.impl_->wrenches.end(),
-                         [&](const Wrench& x) { return x.label == label; });
-  if (it == body_.impl_->wrenches.end()) {
-    body_.impl_->wrenches.push_back(std::move(w));
-  } else {
-    *it = std::move(w);
-  }
-  body_.impl_->forward();
+  body_.impl_->set_wrench(Wrench{std::string(label), b, f_W, m_W, p_B});
+}
+
+void WorldProbe::set_body_spring(std::string_view label, std::string_view body_name,
+                                 std::string_view anchor_body, const Eigen::Vector3d& anchor,
+                                 double stiffness, double rest_length,
+                                 const Eigen::Vector3d& p_B) {
+  const int b = body_.impl_->id(mjOBJ_BODY, body_name, "body");
+  const int a = anchor_body.empty() ? -1 : body_.impl_->id(mjOBJ_BODY, anchor_body, "body");
+  ONTOGENY_CHECK(anchor.allFinite() && p_B.allFinite() && std::isfinite(stiffness) &&
+                     std::isfinite(rest_length) && stiffness >= 0.0 && rest_length >= 0.0,
+                 "set_body_spring '{}': non-finite or negative anchor, stiffness, rest length or "
+                 "point",
+                 label);
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  body_.impl_->set_wrench(Wrench{std::string(label), b, zero, zero, p_B,
+                                 {.anchor_body = a, .anchor = anchor, .stiffness = stiffness,
+                                  .rest_length = rest_length}});
 }
 
 void WorldProbe::clear_body_wrench(std::string_view label) {

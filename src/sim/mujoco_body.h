@@ -44,10 +44,14 @@ struct CameraSpec {
 };
 
 // A Body force/torque sensor: an MJCF <force> and a <torque> sensor on the same site.
+// A slow zero drift may be added to its reading: drift per second times the body's time, in the
+// sensor's frame (a strain-gauge sensor's zero wanders as it warms).
 struct ForceTorqueSpec {
   std::string name;
   std::string force_sensor;
   std::string torque_sensor;
+  Eigen::Vector3d force_drift_per_s = Eigen::Vector3d::Zero();   // N/s
+  Eigen::Vector3d torque_drift_per_s = Eigen::Vector3d::Zero();  // N m/s
 };
 
 // What of the MJCF model the Body exposes.

@@ -52,6 +52,11 @@ std::string ScaffoldingPlatformParams::validate() const {
            check_finite("cable_force", cable_force_W, 100.0),
            check_finite("cable_point", cable_point_S, 0.5),
            check_finite("cable_moment", cable_moment_W, 10.0),
+           check_range("cable_stiffness", cable_stiffness, 0.0, 1000.0),
+           check_range("cable_rest_length", cable_rest_length, 0.0, 5.0),
+           check_finite("cable_anchor", cable_anchor_F, 1.0),
+           check_range("ft_drift_force_per_hour", ft_drift_force_per_hour, 0.0, 100.0),
+           check_range("ft_drift_moment_per_hour", ft_drift_moment_per_hour, 0.0, 10.0),
            check_range("timestep", timestep, 1e-4, 0.002),
            check_range("control_period", control_period, timestep, 1.0),
        }) {
@@ -113,13 +118,21 @@ std::unique_ptr<MujocoBody> make_scaffolding_platform(const ScaffoldingPlatformP
   spec.groups = {{n::kArm, {std::begin(n::kArmJoints), std::end(n::kArmJoints)}},
                  {n::kHand, {std::begin(n::kHandJoints), std::end(n::kHandJoints)}}};
   spec.cameras = {{n::kRangeCamera, p.image_width, p.image_height}};
-  spec.force_torque_sensors = {{n::kWristForceTorque, "wrist_ft_force", "wrist_ft_torque"}};
+  const Eigen::Vector3d drift_direction = Eigen::Vector3d(1.0, -1.0, 1.0).normalized();
+  spec.force_torque_sensors = {{n::kWristForceTorque, "wrist_ft_force", "wrist_ft_torque",
+                                drift_direction * p.ft_drift_force_per_hour / 3600.0,
+                                drift_direction * p.ft_drift_moment_per_hour / 3600.0}};
   spec.frames = {n::kWristFtSite, n::kPalmSite};
   spec.frames.insert(spec.frames.end(), std::begin(n::kFingerSites), std::end(n::kFingerSites));
   spec.control_period = p.control_period;
   auto body = MujocoBody::from_xml(xml, spec);
+  const Eigen::Vector3d exit_B = R_hand_sensor() * p.cable_point_S;
   body->world().set_body_wrench(n::kCableWrench, n::kHandBody, p.cable_force_W, p.cable_moment_W,
-                                R_hand_sensor() * p.cable_point_S);
+                                exit_B);
+  if (p.cable_stiffness > 0.0) {
+    body->world().set_body_spring(n::kCableTension, n::kHandBody, "forearm", p.cable_anchor_F,
+                                  p.cable_stiffness, p.cable_rest_length, exit_B);
+  }
   return body;
 }
 

@@ -65,6 +65,7 @@ inline constexpr const char* kHandGeoms[kHandGeomCount] = {
     "middle_prox", "middle_dist", "ring_prox",  "ring_dist",  "little_prox", "little_dist"};
 // Labels of the persistent wrenches on kHandBody (WorldProbe::set_body_wrench).
 inline constexpr const char* kCableWrench = "cable";
+inline constexpr const char* kCableTension = "cable_tension";
 inline constexpr const char* kCaregiverWrench = "caregiver";
 }  // namespace scaffolding_names
 
@@ -109,6 +110,21 @@ struct ScaffoldingPlatformParams {
   Eigen::Vector3d cable_force_W{-1.5, 0.0, -2.5};   // N
   Eigen::Vector3d cable_point_S{0.0, -0.03, 0.02};  // m, sensor frame
   Eigen::Vector3d cable_moment_W{0.0, -0.1, 0.05};  // N m
+  // The cables' tension (issue 15): an elastic cable from a point on the forearm, behind the
+  // wrist, to the same cable exit on the hand, bypassing the sensor. Its pull depends on the
+  // wrist's angles (q6, q7), not only on the hand's orientation, so eq. 1 cannot learn it
+  // exactly, as it could not the paper's "movement of the heavy cables". 0 stiffness: the
+  // constant cable alone, which eq. 1 fits exactly (the noise floor).
+  double cable_stiffness = 5.0;                         // N/m
+  double cable_rest_length = 0.0;                       // m: always taut
+  Eigen::Vector3d cable_anchor_F{-0.04, 0.0, -0.25};    // m, forearm frame: 8 cm before the wrist
+  // The force/torque sensor's zero drift, per hour of body time, along a fixed sensor-frame
+  // direction (1, -1, 1)/sqrt 3. Ours: a strain-gauge sensor's zero moves of the order of
+  // 0.05% of its rated load per 10 K (HBM's temperature coefficient of the zero point); on a
+  // ~200 N / ~8 N m sensor warming ~5 K over a real scan of hours, about 0.05 N and 0.002 N m,
+  // which our scan (0.1 s per posture, ~10 min of body time) compresses into these rates.
+  double ft_drift_force_per_hour = 0.3;    // N/h
+  double ft_drift_moment_per_hour = 0.012;  // N m/h
   RangeCameraOptions range;
   double timestep = 0.002;       // s; the grasp physics is tested at this and 0.001
   double control_period = 0.01;  // s, a multiple of timestep

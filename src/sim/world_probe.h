@@ -94,6 +94,15 @@ class WorldProbe {
   void set_body_wrench(std::string_view label, std::string_view body_name,
                        const Eigen::Vector3d& f_W, const Eigen::Vector3d& m_W,
                        const Eigen::Vector3d& p_B = Eigen::Vector3d::Zero());
+  // A spring, under `label` as a wrench: from `anchor` (a point in the frame of body
+  // `anchor_body`, or in the world when that is "") to the point p_B of body `body_name`,
+  // pulling both ends together with stiffness (N/m) times its stretch beyond rest_length (m),
+  // recomputed from the poses before every step (a cable or hose whose pull depends on
+  // posture). A non-finite or negative value is a failed check (core::InternalError).
+  void set_body_spring(std::string_view label, std::string_view body_name,
+                       std::string_view anchor_body, const Eigen::Vector3d& anchor,
+                       double stiffness, double rest_length,
+                       const Eigen::Vector3d& p_B = Eigen::Vector3d::Zero());
   void clear_body_wrench(std::string_view label);
 
  private:

@@ -309,28 +309,48 @@ TEST(Cli, PasHeadRejectsAJointThatDoesNotExist) {
 TEST(Cli, PasArmLearnsToReach) {
   const fs::path out = scratch("pas_arm");
   const Result r = run("run pas-arm --quiet --seed 3 --out " + out.string() +
-                       " --set reaching.trials=4 --set reaching.trial_seconds=5");
+                       " --set reaching.trials=4 --set reaching.wide_trials=2"
+                       " --set reaching.trial_seconds=5");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json s = read_json(out / "summary.json");
   EXPECT_EQ(s["complete"], true);
   EXPECT_EQ(s["sequences"], 11);  // 2N + 1 for the 5-DOF arm
   EXPECT_EQ(s["exploration_samples"], 121);
-  EXPECT_EQ(s["reach_trials"], 4);
-  // Learning happened: every reach starts far from the marker and ends much nearer.
+  EXPECT_EQ(s["reach_trials"], 6);
+  // Learning happened: every near reach starts at least 0.2 from the marker (so a still arm
+  // fails the strict 0.1) and ends much nearer; the wide reaches start at least 0.4 away (so
+  // a still arm fails the paper's 0.2).
   ASSERT_FALSE(s["reach_final_visual_error"].is_null());
   EXPECT_LT(s["reach_final_visual_error"].get<double>(),
             0.5 * s["reach_initial_visual_error"].get<double>());
-  EXPECT_GE(s["reach_success_rate"].get<double>(), 0.75);
+  // (The person picks places by the tip at home on its own copy of the robot; the robot's
+  // resting tip sags a little, so a place may start just short of twice a threshold and go
+  // unscored.)
+  EXPECT_GE(s["reach_success_strict_scored"].get<int>(), 3);
+  EXPECT_GE(s["reach_success_rate_strict"].get<double>(), 0.75);
+  EXPECT_GE(s["reach_success_wide_scored"].get<int>(), 1);
+  EXPECT_EQ(s["reach_success_rate_wide"], 1.0);
+  // The SMP predicts where a move of m steps takes the tip: once the arm has got there, its
+  // prediction is well within what "the tip stays" misses by, for the longer moves.
+  const auto& predicted = s["smp_open_loop_error_by_m"];
+  const auto& unchanged = s["smp_open_loop_no_change_error_by_m"];
+  ASSERT_EQ(predicted.size(), 8u);
+  for (std::size_t m = 3; m < 8; ++m) {
+    EXPECT_LT(predicted[m].get<double>(), 0.5 * unchanged[m].get<double>()) << m + 1;
+  }
+  // In the closed loop, over the approach, the prediction beats no change by 150 ms.
+  EXPECT_GE(s["tip_prediction_beats_no_change_to_ms"].get<int>(), 150);
   const auto trials = read_csv(out / "reach_trials.csv");
-  ASSERT_EQ(trials.size(), 5u);
-  EXPECT_EQ(trials[0][5], "initial_error");
+  ASSERT_EQ(trials.size(), 7u);
+  EXPECT_EQ(trials[0][6], "initial_error");
   EXPECT_TRUE(fs::exists(out / "report.html"));
 }
 
 TEST(Cli, PasArmReexploresWhatALockedJointLeaves) {
   const fs::path out = scratch("pas_arm_locked");
   const Result r = run("run pas-arm --quiet --seed 1 --out " + out.string() +
-                       " --set robot.locked_joints=RElbowYaw --set reaching.trials=1");
+                       " --set robot.locked_joints=RElbowYaw --set reaching.trials=1"
+                       " --set reaching.wide_trials=0 --set test.open_loop=false");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json s = read_json(out / "summary.json");
   EXPECT_EQ(s["arm_dofs"], 4);
@@ -440,7 +460,8 @@ TEST(Cli, PasArmWithAMarkerThatIsNeverSeenDegradesAndSaysSo) {
   // move, and the PAS keeps the arm still rather than moving on recall noise.
   const fs::path out = scratch("pas_arm_blind");
   const Result r = run("run pas-arm --quiet --seed 2 --out " + out.string() +
-                       " --set world.arm_tip_marker=false --set reaching.trials=2");
+                       " --set world.arm_tip_marker=false --set reaching.trials=2"
+                       " --set reaching.wide_trials=1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json s = read_json(out / "summary.json");
   EXPECT_EQ(s["complete"], true);
@@ -453,7 +474,8 @@ TEST(Cli, PasArmWithAMarkerThatIsNeverSeenDegradesAndSaysSo) {
   // No goal shown: nothing to reach for, reported as such.
   const fs::path out2 = scratch("pas_arm_no_goal");
   ASSERT_EQ(run("run pas-arm --quiet --seed 2 --out " + out2.string() +
-                " --set world.person_marker=false --set reaching.trials=1")
+                " --set world.person_marker=false --set reaching.trials=1"
+                " --set reaching.wide_trials=0 --set test.open_loop=false")
                 .exit_code,
             0);
   EXPECT_EQ(read_json(out2 / "summary.json")["person_marker_ever_seen"], false);

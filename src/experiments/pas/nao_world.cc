@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/config.h"
+#include "core/stats.h"
 
 namespace ontogeny::experiments::nao_world {
 
@@ -64,31 +65,52 @@ SmpRecord smp_record(const learning::pas::ExplorationData& exploration,
   return r;
 }
 
+namespace {
+
+std::optional<double> statistic(const std::vector<double>& values, bool median) {
+  return median ? core::median(values) : core::mean(values);
+}
+
+// The first lag of smallest error (from lag 0 or 1); -1 if no lag has one.
+int best_of(const std::vector<std::optional<double>>& error, bool lag_zero_counts) {
+  int best = -1;
+  for (std::size_t lag = lag_zero_counts ? 0 : 1; lag < error.size(); ++lag) {
+    if (!error[lag]) continue;
+    if (best < 0 || *error[lag] < *error[static_cast<std::size_t>(best)]) {
+      best = static_cast<int>(lag);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
 PredictionLags prediction_lags(const std::vector<Eigen::VectorXd>& predicted,
                                const std::vector<bool>& counted,
                                const std::vector<std::optional<Eigen::VectorXd>>& seen,
-                               int max_lag) {
-  std::vector<double> sum(static_cast<std::size_t>(max_lag) + 1, 0.0);
-  std::vector<int> count(sum.size(), 0);
-  for (std::size_t i = 0; i < predicted.size() && i < counted.size(); ++i) {
+                               const std::vector<int>& segment, const LagOptions& options) {
+  const auto lags = static_cast<std::size_t>(options.max_lag) + 1;
+  std::vector<std::vector<double>> error(lags), no_change(lags);
+  const std::size_t n = std::min({predicted.size(), counted.size(), seen.size(), segment.size()});
+  for (std::size_t i = 0; i < n; ++i) {
     if (!counted[i]) continue;
-    for (std::size_t lag = 0; lag < sum.size() && i + lag < seen.size(); ++lag) {
-      if (!seen[i + lag]) continue;
-      sum[lag] += (predicted[i] - *seen[i + lag]).norm();
-      ++count[lag];
+    for (std::size_t lag = 0; lag < lags && i + lag < n; ++lag) {
+      const auto& later = seen[i + lag];
+      if (!later || segment[i + lag] != segment[i]) continue;
+      error[lag].push_back((predicted[i] - *later).norm());
+      if (seen[i]) no_change[lag].push_back((*seen[i] - *later).norm());
     }
   }
   PredictionLags out;
-  for (std::size_t lag = 0; lag < sum.size(); ++lag) {
-    if (count[lag] == 0) {
-      out.error.emplace_back();
-      continue;
-    }
-    out.error.emplace_back(sum[lag] / count[lag]);
-    const auto best = static_cast<std::size_t>(out.best_lag);
-    if (lag >= 1 && (out.best_lag < 0 || *out.error[lag] < *out.error[best])) {
-      out.best_lag = static_cast<int>(lag);
-    }
+  for (std::size_t lag = 0; lag < lags; ++lag) {
+    out.error.push_back(statistic(error[lag], options.median));
+    out.no_change_error.push_back(statistic(no_change[lag], options.median));
+  }
+  out.best_lag = best_of(out.error, options.lag_zero_counts);
+  for (std::size_t lag = 1; lag < lags; ++lag) {
+    const auto& e = out.error[lag];
+    const auto& b = out.no_change_error[lag];
+    if (e && b && *e < *b) out.beats_no_change_to = static_cast<int>(lag);
   }
   return out;
 }

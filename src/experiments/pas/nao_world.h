@@ -64,16 +64,26 @@ SmpRecord smp_record(const learning::pas::ExplorationData& exploration,
                      std::chrono::steady_clock::time_point training_started);
 
 // How far ahead a prediction holds: predicted[i] (made at step i) against seen[i + lag] for lag
-// 0..max_lag, over the steps where counted[i] and the later frame saw the feature. error[lag]
-// is the mean distance (nullopt where nothing was compared); best_lag the lag >= 1 of smallest
-// error (-1 if none).
+// 0..max_lag, over the steps where counted[i], the later frame saw the feature and lies in the
+// same segment (a reach's trial: a lag never crosses into the next). error[lag] is the median
+// distance (the mean if !median: the old metric); no_change_error[lag] the same of a predictor
+// that says the feature stays where it was seen at i (counted steps that saw it). best_lag is the
+// lag of smallest error, lag 0 included unless !lag_zero_counts (-1 if none); beats_no_change_to
+// the largest lag >= 1 at which the prediction's error is below no change's (0 if none).
+struct LagOptions {
+  int max_lag = 8;
+  bool median = true;
+  bool lag_zero_counts = true;
+};
 struct PredictionLags {
   std::vector<std::optional<double>> error;
+  std::vector<std::optional<double>> no_change_error;
   int best_lag = -1;
+  int beats_no_change_to = 0;
 };
 PredictionLags prediction_lags(const std::vector<Eigen::VectorXd>& predicted,
                                const std::vector<bool>& counted,
                                const std::vector<std::optional<Eigen::VectorXd>>& seen,
-                               int max_lag);
+                               const std::vector<int>& segment, const LagOptions& options);
 
 }  // namespace ontogeny::experiments::nao_world

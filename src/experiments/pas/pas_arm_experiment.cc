@@ -12,6 +12,7 @@
 #include "experiments/pas/nao_world.h"
 #include "experiments/pas/pas_arm_results.h"
 #include "experiments/pas/pas_settings.h"
+#include "experiments/pas/smp_open_loop.h"
 #include "learning/pas/exploration.h"
 #include "learning/pas/pas.h"
 #include "perception/color_blobs.h"
@@ -110,13 +111,15 @@ std::vector<Eigen::Vector3d> reach_targets(const sim::NaoPlatformParams& params,
           .norm();
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<Eigen::Vector3d> targets;
-  for (int attempt = 0; static_cast<int>(targets.size()) < count && attempt < 100 * count;
+  // Postures are set, not moved to: only the tip's place matters, and a far set's places are
+  // rare (about 1 in 100 postures for the wide set's defaults).
+  for (int attempt = 0; static_cast<int>(targets.size()) < count && attempt < 1000 * count;
        ++attempt) {
     Eigen::VectorXd q = home;
     for (int j = 0; j < q.size(); ++j) {
       q[j] = std::clamp(home[j] + spread * u(rng), info.lower[j] + 0.05, info.upper[j] - 0.05);
     }
-    body::move_joints(*planner, arm, q);
+    planner->world().set_joint_positions(arm, q);
     const Eigen::Vector3d p = planner->world().site_position(names::kArmTipSite);
     const auto f = true_feature(*planner, p, sim::kNaoPersonMarkerRadius);
     const double d = (p - planner->world().site_position(names::kTopCameraSite)).norm();
@@ -125,7 +128,7 @@ std::vector<Eigen::Vector3d> reach_targets(const sim::NaoPlatformParams& params,
       continue;
     }
     // Seen whole, with the arm at rest?
-    body::move_joints(*planner, arm, home);
+    planner->world().set_joint_positions(arm, home);
     planner->world().set_mocap_position(names::kPersonMarkerBody, p);
     planner->advance(planner->control_period());
     const auto img = planner->capture_rgb(names::kTopCamera);
@@ -135,6 +138,23 @@ std::vector<Eigen::Vector3d> reach_targets(const sim::NaoPlatformParams& params,
     targets.push_back(p);
   }
   return targets;
+}
+
+// The near or wide set's places. Too few is reported, not fatal: the summary says how many
+// there were (reach_targets_found, reach_wide_targets_found).
+std::vector<Eigen::Vector3d> places(const PasArmSettings& s, bool wide, std::mt19937_64& rng) {
+  const int count = wide ? s.wide_trials : s.trials;
+  const double spread = wide ? s.wide_spread : s.target_spread;
+  const double min_error = wide ? s.wide_min_initial_error : s.min_initial_error;
+  if (count == 0) return {};
+  std::vector<Eigen::Vector3d> found = reach_targets(s.robot, count, spread, min_error, rng);
+  if (static_cast<int>(found.size()) < count) {
+    fmt::print(stderr,
+               "pas-arm: warning: the person found only {} of {} {} places within the arm's "
+               "reach and in view (spread {} rad, least initial error {})\n",
+               found.size(), count, wide ? "wide" : "near", spread, min_error);
+  }
+  return found;
 }
 
 // The person's script: the marker is at the first place from the start; then a move and a rest
@@ -158,18 +178,23 @@ class ReachingPhase {
  public:
   ReachingPhase(sim::MujocoBody& body, const PredictiveActionSelector& pas,
                 const ExplorationData& exploration, const Eigen::VectorXd& home,
+                const std::vector<Eigen::Vector3d>& targets, bool wide,
                 const sim::ScriptedPerson& person, PasArmResults& out)
       : body_(body),
         pas_(pas),
         exploration_(exploration),
         home_(home),
+        targets_(targets),
+        wide_(wide),
         person_(person),
         out_(out),
         // Before the tip was ever seen, the PAS starts from the feature recorded at home.
-        v_f_(exploration.sequences.back().front().head(3)) {}
+        v_f_(exploration.sequences.back().front().head(3)),
+        first_step_(static_cast<int>(out.steps.size())) {}
 
-  // The reach to out.targets[trial]; false if stopped before the trial's time was up.
+  // The reach to targets[trial]; false if stopped before the trial's time was up.
   bool reach(int trial, const StopRequest& stop, core::Progress& progress);
+  int trials() const { return static_cast<int>(targets_.size()); }
 
  private:
   // One PAS cycle of `trial`, recorded in out.steps; returns its true error.
@@ -182,11 +207,14 @@ class ReachingPhase {
   const PredictiveActionSelector& pas_;
   const ExplorationData& exploration_;
   Eigen::VectorXd home_;
+  const std::vector<Eigen::Vector3d>& targets_;
+  bool wide_ = false;
   const sim::ScriptedPerson& person_;
   PasArmResults& out_;
   Eigen::VectorXd v_f_;                 // the tip the PAS acts on: seen, else its prediction
   std::optional<Eigen::VectorXd> v_g_;  // the goal: the last whole sighting of the marker
-  int step_ = 0;                        // cycles since reaching began
+  int step_ = 0;                        // cycles since the set's reaching began
+  int first_step_ = 0;                  // cycles of reaching before this set's
 };
 
 bool ReachingPhase::reach(int trial, const StopRequest& stop, core::Progress& progress) {
@@ -197,10 +225,11 @@ bool ReachingPhase::reach(int trial, const StopRequest& stop, core::Progress& pr
     // (and the person's) stand still meanwhile, so every reach gets its full time.
     body::move_joints(body_, arm, home_);
   }
-  const Eigen::Vector3d& p = out_.targets[static_cast<std::size_t>(trial)];
+  const Eigen::Vector3d& p = targets_[static_cast<std::size_t>(trial)];
   // The error the reach starts from: the resting tip against the marker's next place.
   ReachTrial record;
   record.trial = trial;
+  record.wide = wide_;
   record.target = p;
   record.initial_error = error_to(p);
   std::vector<double> errors;
@@ -209,7 +238,8 @@ bool ReachingPhase::reach(int trial, const StopRequest& stop, core::Progress& pr
     const double e_true = cycle(trial);
     errors.push_back(e_true);
     progress.update(
-        step_, fmt::format("trial {}/{} error {:.3f}", trial + 1, out_.targets.size(), e_true));
+        static_cast<int>(out_.steps.size()), fmt::format("{}trial {}/{} error {:.3f}", wide_ ? "wide " : "",
+                                         trial + 1, targets_.size(), e_true));
   }
   if (static_cast<int>(errors.size()) < steps_per_trial) return false;  // stopped mid-trial
   // Final error: the mean over the trial's last 0.25 s (five PAS cycles).
@@ -224,6 +254,8 @@ bool ReachingPhase::reach(int trial, const StopRequest& stop, core::Progress& pr
   record.final_error = n ? final_error / n : std::nan("");
   record.success =
       std::isfinite(record.final_error) && record.final_error <= out_.settings.success_error;
+  record.success_strict =
+      std::isfinite(record.final_error) && record.final_error <= out_.settings.strict_error;
   for (std::size_t i = first_step; i < out_.steps.size(); ++i) {
     record.hidden_steps += out_.steps[i].tip ? 0 : 1;
   }
@@ -242,10 +274,11 @@ double ReachingPhase::error_to(const Eigen::Vector3d& place) const {
 double ReachingPhase::cycle(int trial) {
   const std::string arm = names::kRightArm;
   ReachStep step;
-  step.t = step_ * kDt;
+  step.t = (first_step_ + step_) * kDt;
   step.trial = trial;
+  step.wide = wide_;
   // Where the person holds the marker (scored against even when it is not shown).
-  const Eigen::Vector3d marker_W = person_.position_at(step.t);
+  const Eigen::Vector3d marker_W = person_.position_at(step_ * kDt);
   if (out_.settings.show_person_marker)
     body_.world().set_mocap_position(names::kPersonMarkerBody, marker_W);
   const MarkerView view = observe(body_);
@@ -311,26 +344,30 @@ bool PasArmExperiment::run(const RunContext& ctx, Results& results) const {
   out.smp = nao_world::smp_record(exploration, pas, train_start);
   body::move_joints(*body, arm, home);
 
-  // 2. Reaching. The person's places, then one trial per place.
-  out.targets = reach_targets(settings.robot, settings.trials, settings.target_spread,
-                              settings.min_initial_error, rng);
-  if (static_cast<int>(out.targets.size()) < settings.trials) {
-    // Reported, not fatal: the summary says how many places there were (reach_targets_found).
-    fmt::print(stderr,
-               "pas-arm: warning: the person found only {} of {} places within the arm's reach "
-               "and in view (reaching.target_spread {}, reaching.min_initial_error {})\n",
-               out.targets.size(), settings.trials, settings.target_spread,
-               settings.min_initial_error);
-  }
-  const sim::ScriptedPerson person = person_script(out.targets, settings, away_marker);
-  const int trials = static_cast<int>(out.targets.size());
+  // 2. Reaching. The person's places, near then wide, then one trial per place.
+  out.targets = places(settings, false, rng);
+  out.wide_targets = places(settings, true, rng);
+  const int trials = static_cast<int>(out.targets.size() + out.wide_targets.size());
   core::Progress progress("pas-arm", out.steps_per_trial() * trials, ctx.show_progress);
-  ReachingPhase reaching(*body, pas, exploration, home, person, out);
-  for (int trial = 0; trial < trials && !ctx.stop_requested; ++trial) {
-    if (!reaching.reach(trial, ctx.stop_requested, progress)) break;
+  bool stopped = false;
+  for (const bool wide : {false, true}) {
+    const auto& targets = wide ? out.wide_targets : out.targets;
+    const sim::ScriptedPerson person = person_script(targets, settings, away_marker);
+    ReachingPhase reaching(*body, pas, exploration, home, targets, wide, person, out);
+    for (int trial = 0; trial < reaching.trials() && !stopped; ++trial) {
+      stopped = !reaching.reach(trial, ctx.stop_requested, progress) || ctx.stop_requested;
+    }
   }
-  // Without a single place there was nothing to reach: the protocol could not run its part 2.
-  const bool complete = !ctx.stop_requested && !out.targets.empty();
+  // 3. The SMP's m-step predictions, open loop, with the person's marker away.
+  if (settings.open_loop_test && !stopped && !ctx.stop_requested) {
+    body->world().set_mocap_position(names::kPersonMarkerBody, away_marker);
+    out.open_loop = pas::smp_open_loop(*body, arm, home, pas, exploration,
+                                       [&] { return observe(*body).tip; },
+                                       {.cycle_seconds = kDt});
+  }
+  // Without a single near place there was nothing to reach: the protocol could not run its
+  // part 2.
+  const bool complete = !stopped && !ctx.stop_requested && !out.targets.empty();
   progress.finish(complete ? "done" : "stopped");
   return complete;
 }

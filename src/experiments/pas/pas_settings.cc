@@ -64,6 +64,13 @@ void PasArmSettings::bind(core::Keys& k) {
       .number("reaching.min_initial_error", min_initial_error, 0.0, 1.0,
               "a place is used only if the marker there is at least this far (normalised "
               "visual error) from the resting arm tip")
+      .integer("reaching.wide_trials", wide_trials, 0, 1000,
+               "places of the wide set, reached after the near ones (0: none)")
+      .number("reaching.wide_spread", wide_spread, 0.0, 1.5,
+              "the wide set's places: postures within this many radians of home per joint")
+      .number("reaching.wide_min_initial_error", wide_min_initial_error, 0.0, 1.0,
+              "a wide place is used only if the marker there is at least this far from the "
+              "resting arm tip")
       .flag("reaching.rest_between", rest_between,
             "the arm goes back to its resting (home) posture before each reach")
       .flag("world.arm_tip_marker", robot.arm_tip_marker_visible,
@@ -73,7 +80,14 @@ void PasArmSettings::bind(core::Keys& k) {
             "false: the person never shows the blue marker (no goal is ever seen)")
       .number("reaching.success_error", success_error, 0.01, 1.0,
               "a trial succeeds when its final normalised visual error is at most this "
-              "(paper: about 0.2 when the markers are next to each other)");
+              "(paper: about 0.2 when the markers are next to each other); scored only "
+              "for reaches that start at least twice as far")
+      .number("reaching.strict_error", strict_error, 0.01, 1.0,
+              "the strict threshold (reach_success_rate_strict), scored only for reaches "
+              "that start at least twice as far")
+      .flag("test.open_loop", open_loop_test,
+            "after reaching, each exploration move of m = 1..8 steps is commanded from home and "
+            "the SMP's predicted feature compared with the one seen (smp_open_loop_*)");
 }
 
 }  // namespace ontogeny::experiments::pas

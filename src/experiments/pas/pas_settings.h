@@ -47,10 +47,18 @@ struct PasArmSettings {
   double trial_seconds = 6.0;   // per place, the marker's move included
   double move_seconds = 1.0;    // the person's move to the next place
   double target_spread = 0.35;  // rad about home on each free joint
-  double min_initial_error = 0.1;
+  // Twice strict_error: every near reach has to move to succeed by the strict threshold.
+  double min_initial_error = 0.2;
+  // The wide set, reached after the near one: postures further from home (where the SMP,
+  // explored about home only, was never trained), starting twice success_error away.
+  int wide_trials = 12;
+  double wide_spread = 0.7;
+  double wide_min_initial_error = 0.4;
   bool rest_between = true;        // the arm goes back home before each reach
   bool show_person_marker = true;  // world.person_marker
   double success_error = 0.2;
+  double strict_error = 0.1;
+  bool open_loop_test = true;  // after reaching: the SMP's m-step predictions, open loop
 
   void bind(core::Keys& keys);
 };

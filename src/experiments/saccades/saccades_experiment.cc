@@ -314,11 +314,14 @@ struct Protocol {
       std::mt19937_64 babble(static_cast<std::uint64_t>(k));
       const Fixation f = learner.fixate(locate, babble);
       const auto end = world.true_retina();
-      const bool fixated = f.fixated && end && end->norm() <= 2.0 * fovea;
+      const bool fixated = f.fixated && end && end->norm() <= settings.scoring_radius_foveas * fovea;
       if (fixated) {
         ++t.fixated;
         t.saccades_to_fixate.push_back(f.saccades);
         if (f.saccades <= 2) ++t.fixated_within_two;
+      }
+      if (f.fixated && f.saccades <= 2 && end && end->norm() <= 2.0 * fovea) {
+        ++t.fixated_within_two_at_two_foveas;
       }
       add_row(phase, stage, k, kind, true, f.saccades, fixated, fixated && f.saccades <= 2,
               f.first_error_px, error);

@@ -64,6 +64,9 @@ nlohmann::json summarise(const SaccadesResults& r) {
   j["final_test_seen"] = f.seen;
   j["learning_frozen_in_tests"] = true;
   j["fixation_success_rate_final"] = number_or_null(f.success_rate_within_two());
+  j["fixation_scoring_radius_foveas"] = r.settings.scoring_radius_foveas;
+  j["fixation_success_rate_final_at_two_foveas"] =
+      number_or_null(f.success_rate_within_two_at_two_foveas());
   j["fixation_success_rate_final_of_presented"] = number_or_null(f.success_rate_of_presented());
   j["detection_rate_final"] = number_or_null(f.detection_rate());
   j["saccade_error_px_final"] = number_or_null(f.median_error_px());
@@ -107,6 +110,11 @@ nlohmann::json summarise(const SaccadesResults& r) {
 std::optional<double> SaccadeTest::success_rate_within_two() const {
   if (seen == 0) return std::nullopt;
   return static_cast<double>(fixated_within_two) / seen;
+}
+
+std::optional<double> SaccadeTest::success_rate_within_two_at_two_foveas() const {
+  if (seen == 0) return std::nullopt;
+  return static_cast<double>(fixated_within_two_at_two_foveas) / seen;
 }
 
 std::optional<double> SaccadeTest::success_rate_of_presented() const {

@@ -26,12 +26,15 @@ struct SaccadeTest {
   int seen = 0;       // ... that the detectors found before the first saccade
   int fixated = 0;    // fixated within max_saccades (learner's fovea, and ground truth)
   int fixated_within_two = 0;
+  int fixated_within_two_at_two_foveas = 0;  // the same, ground truth within 2 fovea radii
   std::vector<double> one_saccade_error_px;  // ground truth, 320x240 px, one per seen target
   std::vector<int> saccades_to_fixate;       // one per fixated target
 
   // Fixated within two saccades, of the targets the detectors saw (a saccade needs a target);
   // nullopt if none was seen.
   std::optional<double> success_rate_within_two() const;
+  // The same, scored by ground truth within twice the fovea radius (the old check).
+  std::optional<double> success_rate_within_two_at_two_foveas() const;
   // The same of every target placed in the field (a target the detectors miss is a failure).
   std::optional<double> success_rate_of_presented() const;
   std::optional<double> detection_rate() const;  // seen / presented

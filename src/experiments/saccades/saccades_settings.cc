@@ -112,6 +112,9 @@ void SaccadesSettings::bind(core::Keys& k) {
                "held-out targets in the test at the end of each stage (learning frozen)")
       .integer("test.final_targets", final_targets, 1, 100000,
                "held-out targets in the final test after the last stage (learning frozen)")
+      .number("test.scoring_radius_foveas", scoring_radius_foveas, 0.25, 10.0,
+              "a fixation counts when the toy's true projection ends within this many fovea "
+              "radii of the centre (1: the learner's fovea; summary also gives 2)")
       .number("camera.dropout_rate", world.dropout_rate, 0.0, 1.0,
               "chance per frame that the camera stops delivering frames for a while")
       .integer("camera.dropout_frames", world.dropout_frames, 1, 100000,

@@ -43,6 +43,9 @@ struct SaccadesSettings {
   int look_around_every = 5;
   int stage_targets = 20;  // held-out targets per stage test
   int final_targets = 100;
+  // Ground truth's check of a fixation: the toy must end within this many fovea radii of the
+  // image centre. 1: the learner's own fovea; 2 was the old, undeclared check.
+  double scoring_radius_foveas = 1.0;
 
   SaccadesSettings();
   void bind(core::Keys& keys);

@@ -69,7 +69,7 @@ void ScaffoldingExperiment::validate(const core::Config& c) const {
   // the platform lacks, say, compiles alone but not there.
   for (const NamedObject& o : objects) {
     require_model_builds([&] {
-      sim::ScaffoldingPlatformParams params;
+      sim::ScaffoldingPlatformParams params = s.trial.platform;
       params.objects = {{o.model, s.object_position(), s.yaw_min}};
       sim::make_scaffolding_platform(params);
     });
@@ -126,7 +126,7 @@ class Protocol {
     std::normal_distribution<double> force_noise(0.0, s_.force_noise);
     std::normal_distribution<double> moment_noise(0.0, s_.moment_noise);
     out_.samples.reserve(poses.size());
-    auto body = sim::make_scaffolding_platform({});
+    auto body = sim::make_scaffolding_platform(s_.trial.platform);
     const SimTimeKeeper time(out_.sim_seconds, *body);
     core::Progress progress("scaffolding: gravity scan", static_cast<int>(poses.size()),
                             ctx_.show_progress);

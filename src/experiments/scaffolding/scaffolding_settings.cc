@@ -21,6 +21,17 @@ void bind_gravity(core::Keys& k, ScaffoldingSettings& s) {
                "random halvings of the two-fold cross-validation (paper: 500)")
       .flag("gravity.offset", s.cv.fit.offset,
             "fit a constant sensor offset too (a tenth input fixed at 1); eq. 1 has none");
+  sim::ScaffoldingPlatformParams& p = s.trial.platform;
+  k.number("robot.cable_stiffness", p.cable_stiffness, 0.0, 1000.0,
+           "the hand cables' tension: a spring from the mount to the cable exit, N/m; its pull "
+           "depends on the hand's place, which eq. 1 cannot learn (0: the constant cable "
+           "alone, which eq. 1 fits exactly)")
+      .number("robot.cable_rest_length", p.cable_rest_length, 0.0, 5.0,
+              "the cable spring's slack length, m")
+      .number("robot.ft_drift_force", p.ft_drift_force_per_hour, 0.0, 100.0,
+              "the force sensor's zero drift, N per hour of simulated time (0: none)")
+      .number("robot.ft_drift_moment", p.ft_drift_moment_per_hour, 0.0, 10.0,
+              "the moment sensor's zero drift, N m per hour of simulated time (0: none)");
 }
 
 // objects.*, perception.*: what is perceived, where, and the range segmentation's filters.

@@ -269,7 +269,7 @@ class Trial {
  public:
   Trial(const TrialSetup& setup, const TrialOptions& o, const gc::GravityModel& gravity,
         std::mt19937_64& rng)
-      : setup_(setup), o_(o), gravity_(gravity), rng_(rng), body_(make_body(setup)) {
+      : setup_(setup), o_(o), gravity_(gravity), rng_(rng), body_(make_body(setup, o)) {
     // Draws of the caregiver, made whether or not it guides, so that a trial's perception noise
     // does not depend on the condition.
     std::normal_distribution<double> aim(0.0, o.caregiver.aim_noise);
@@ -306,8 +306,9 @@ class Trial {
     }
   }
 
-  static std::unique_ptr<sim::MujocoBody> make_body(const TrialSetup& setup) {
-    sim::ScaffoldingPlatformParams params;
+  static std::unique_ptr<sim::MujocoBody> make_body(const TrialSetup& setup,
+                                                    const TrialOptions& o) {
+    sim::ScaffoldingPlatformParams params = o.platform;
     params.objects = {{*setup.object, setup.at, setup.yaw_deg}};
     return sim::make_scaffolding_platform(params);
   }

@@ -26,6 +26,7 @@
 #include "perception/range_image.h"
 #include "sim/object_file.h"
 #include "sim/range_camera.h"
+#include "sim/scaffolding_platform.h"
 
 namespace ontogeny::experiments::scaffolding {
 
@@ -77,6 +78,9 @@ struct TrialOptions {
   learning::scaffolding::FirstTouchOptions touch;
   perception::RangeSegmentationOptions segmentation = table_segmentation();
   CaregiverOptions caregiver;
+  // The platform's cable and sensor (robot.cable_*, robot.ft_drift_*); its objects are the
+  // trial's.
+  sim::ScaffoldingPlatformParams platform;
 };
 
 // What one trial needs from outside: the object and its placement, the learned gravity model.

@@ -13,7 +13,7 @@ ONTOGENY_EXPERIMENT_CONFORMANCE(PasHeadConformance, "pas-head",
                                  "trfp.epochs=10", "tracking.seconds=2", "evading.seconds=1"});
 ONTOGENY_EXPERIMENT_CONFORMANCE(PasArmConformance, "pas-arm",
                                 {"exploration.steps=2", "smp.epochs=10", "reaching.trials=1",
-                                 "reaching.trial_seconds=1"});
+                                 "reaching.wide_trials=1", "reaching.trial_seconds=1"});
 
 // Two stages (9 and 10) of a few fixations each: one stage transition, two stage tests and the
 // final test.

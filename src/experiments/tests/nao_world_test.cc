@@ -57,34 +57,90 @@ TEST(NaoWorld, MedianAndMeanOfNothingAreNull) {
 namespace ontogeny::experiments::nao_world {
 namespace {
 
-TEST(NaoWorld, PredictionLagsFindTheShiftBetweenPredictionAndSighting) {
-  // The feature follows a sine; each prediction is where it will be 3 steps later. Lag 3 must
-  // match exactly and be the best; steps not counted, and frames that saw nothing, are skipped.
-  const int n = 200, shift = 3;
-  auto f = [](int t) {
-    Eigen::VectorXd v(2);
-    v << std::sin(0.1 * t), std::cos(0.07 * t);
-    return v;
-  };
+// The feature follows a sine; each prediction is where it will be `shift` steps later.
+struct SineTrack {
   std::vector<Eigen::VectorXd> predicted;
   std::vector<bool> counted;
   std::vector<std::optional<Eigen::VectorXd>> seen;
+  std::vector<int> segment;
+};
+
+Eigen::VectorXd sine_at(int t) {
+  Eigen::VectorXd v(2);
+  v << std::sin(0.1 * t), std::cos(0.07 * t);
+  return v;
+}
+
+SineTrack sine_track(int n, int shift) {
+  SineTrack s;
   for (int t = 0; t < n; ++t) {
-    predicted.push_back(f(t + shift));
-    counted.push_back(t % 5 != 0);
-    seen.push_back(t % 7 == 0 ? std::nullopt : std::optional<Eigen::VectorXd>(f(t)));
+    s.predicted.push_back(sine_at(t + shift));
+    s.counted.push_back(t % 5 != 0);
+    s.seen.push_back(t % 7 == 0 ? std::nullopt : std::optional<Eigen::VectorXd>(sine_at(t)));
+    s.segment.push_back(0);
   }
-  const PredictionLags lags = prediction_lags(predicted, counted, seen, 6);
-  ASSERT_EQ(lags.error.size(), 7u);
-  EXPECT_EQ(lags.best_lag, shift);
-  EXPECT_NEAR(*lags.error[shift], 0.0, 1e-12);
-  EXPECT_GT(*lags.error[0], *lags.error[1]);
-  EXPECT_GT(*lags.error[6], *lags.error[5]);
+  return s;
+}
+
+TEST(NaoWorld, PredictionLagsFindTheShiftBetweenPredictionAndSighting) {
+  // Lag 3 must match exactly and be the best, by median and by mean; steps not counted, and
+  // frames that saw nothing, are skipped.
+  const int shift = 3;
+  const SineTrack s = sine_track(200, shift);
+  for (const bool median : {true, false}) {
+    const PredictionLags lags =
+        prediction_lags(s.predicted, s.counted, s.seen, s.segment, {.max_lag = 6, .median = median});
+    ASSERT_EQ(lags.error.size(), 7u);
+    EXPECT_EQ(lags.best_lag, shift);
+    EXPECT_NEAR(*lags.error[shift], 0.0, 1e-12);
+    EXPECT_GT(*lags.error[0], *lags.error[1]);
+    EXPECT_GT(*lags.error[6], *lags.error[5]);
+    // Out to the longest lag the 3-ahead predictor beats no change (exact only at lag 0); at
+    // lag 1 no change is nearer.
+    EXPECT_GT(*lags.error[1], *lags.no_change_error[1]);
+    EXPECT_EQ(*lags.no_change_error[0], 0.0);
+    EXPECT_EQ(lags.beats_no_change_to, 6);
+  }
   // Nothing seen: no lag is best.
-  const PredictionLags blind =
-      prediction_lags(predicted, counted, std::vector<std::optional<Eigen::VectorXd>>(n), 6);
+  const PredictionLags blind = prediction_lags(
+      s.predicted, s.counted, std::vector<std::optional<Eigen::VectorXd>>(200), s.segment, {});
   EXPECT_EQ(blind.best_lag, -1);
   EXPECT_FALSE(blind.error[1].has_value());
+}
+
+TEST(NaoWorld, PredictionLagsCountLagZeroOnlyWhenAsked) {
+  // A prediction that is the feature itself (no look ahead) is best at lag 0, unless lag 0 is
+  // left out (the old metric), when lag 1 is the nearest.
+  const SineTrack s = sine_track(200, 0);
+  EXPECT_EQ(prediction_lags(s.predicted, s.counted, s.seen, s.segment, {}).best_lag, 0);
+  EXPECT_EQ(prediction_lags(s.predicted, s.counted, s.seen, s.segment, {.lag_zero_counts = false})
+                .best_lag,
+            1);
+}
+
+TEST(NaoWorld, PredictionLagsNeverCrossASegmentAndGiveTheNoChangeErrorOfARamp) {
+  // A ramp rising 0.01 per step in segments of 10 steps, each restarting at 0: no change is off
+  // by exactly 0.01 * lag within a segment, and a lag past a segment's end compares nothing.
+  SineTrack s;
+  for (int t = 0; t < 40; ++t) {
+    Eigen::VectorXd v(1);
+    v << 0.01 * (t % 10);
+    s.predicted.push_back(v);
+    s.counted.push_back(true);
+    s.seen.emplace_back(v);
+    s.segment.push_back(t / 10);
+  }
+  const PredictionLags lags = prediction_lags(s.predicted, s.counted, s.seen, s.segment, {});
+  for (int lag = 0; lag <= 8; ++lag) {
+    EXPECT_NEAR(*lags.no_change_error[static_cast<std::size_t>(lag)], 0.01 * lag, 1e-12) << lag;
+  }
+  // The median is not pulled by outliers as the mean is: one wild sighting.
+  s.seen[5]->operator[](0) = 100.0;
+  const PredictionLags median = prediction_lags(s.predicted, s.counted, s.seen, s.segment, {});
+  const PredictionLags mean =
+      prediction_lags(s.predicted, s.counted, s.seen, s.segment, {.median = false});
+  EXPECT_NEAR(*median.error[1], 0.01, 1e-12);
+  EXPECT_GT(*mean.error[1], 1.0);
 }
 
 }  // namespace

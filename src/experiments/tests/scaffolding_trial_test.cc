@@ -151,12 +151,24 @@ TEST(ScaffoldingMeasuredReplay, SetPointsBringTheArmToTheMeasuredPostures) {
   EXPECT_THROW(measured_replay(recorded, measured, close, blend, 0), core::InternalError);
 }
 
+// The platform with its constant cable alone and no sensor drift (as before issue 15): the
+// caregiver's test isolates the caregiver from the cable's posture-dependent tension, which
+// halves these lifts with a first touch (6 -> 3 of 12 at 5 N/m; the contacts are chaotic
+// enough that even the drift's ~1 mN moves the counts, 6/2 -> 5/4).
+sim::ScaffoldingPlatformParams constant_cable() {
+  sim::ScaffoldingPlatformParams p;
+  p.cable_stiffness = 0.0;
+  p.ft_drift_force_per_hour = 0.0;
+  p.ft_drift_moment_per_hour = 0.0;
+  return p;
+}
+
 // The learned gravity model of a coarse scan (30 deg steps), enough for the trials' guidance.
 const learning::scaffolding::GravityModel& coarse_gravity() {
   static const learning::scaffolding::GravityModel model = [] {
     learning::scaffolding::GravityScanOptions scan;
     scan.step_deg = 30.0;
-    auto body = sim::make_scaffolding_platform({});
+    auto body = sim::make_scaffolding_platform(constant_cable());
     std::vector<learning::scaffolding::GravitySample> samples;
     for (const auto& q : learning::scaffolding::gravity_scan_poses(scan)) {
       body->world().set_joint_positions(n::kArm, q);
@@ -178,7 +190,8 @@ TEST(ScaffoldingCaregiver, HoldingTheWristMakesLiftsThatBeginWithAFirstTouchOnTh
   const sim::ObjectModel mug = sim::load_object_file(sim::objects_dir() / "mug_medium.xml");
   int touched_lifts[2] = {0, 0}, touch_points = 0, on_handle = 0;
   for (int hold = 0; hold < 2; ++hold) {
-    TrialOptions o;  // the experiment's defaults
+    TrialOptions o;  // the experiment's defaults, on the constant cable
+    o.platform = constant_cable();
     if (!hold) o.caregiver.hold_radius = 0.0;
     for (int trial = 0; trial < 12; ++trial) {
       const double yaw = -115.0 + 10.0 * (trial % 4);

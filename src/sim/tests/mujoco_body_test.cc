@@ -301,6 +301,60 @@ TEST(MujocoBodyForceTorque, ReadsTheHandsWeightInTheSensorFrame) {
               ::testing::ThrowsMessage<ModelError>(HasSubstr("is not a <force> sensor")));
 }
 
+// The same hand with a spring from a point of the wrist body to a point of the hand, and a
+// sensor drift: the spring's pull bypasses the sensor, which reads its tension as a load on the
+// hand, k (length - rest) along the spring (closed form from the two points); the drift adds
+// rate * time to the reading.
+TEST(MujocoBodyForceTorque, ASpringAcrossTheSensorAndItsDriftReadAsTheirClosedForms) {
+  const char* model = R"(
+<mujoco>
+  <option timestep="0.002" gravity="0 0 0"/>
+  <worldbody>
+    <body name="wrist" pos="0 0 1">
+      <joint name="yaw" type="hinge" axis="0 0 1" range="-1.5 1.5" limited="true" damping="5"/>
+      <geom type="sphere" size="0.01" mass="0.1" contype="0" conaffinity="0"/>
+      <body name="hand" pos="0 0 -0.05">
+        <site name="ft" pos="0 0 0"/>
+        <geom type="sphere" pos="0.05 0 0" size="0.02" mass="1" contype="0" conaffinity="0"/>
+      </body>
+    </body>
+  </worldbody>
+  <actuator><position joint="yaw" kp="50"/></actuator>
+  <sensor>
+    <force name="ft_force" site="ft"/>
+    <torque name="ft_torque" site="ft"/>
+  </sensor>
+</mujoco>)";
+  BodySpec spec;
+  spec.groups = {{"arm", {"yaw"}}};
+  const Eigen::Vector3d drift(0.01, -0.02, 0.03);
+  spec.force_torque_sensors = {{"wrist_ft", "ft_force", "ft_torque", drift, 0.5 * drift}};
+  auto body = MujocoBody::from_xml(model, spec);
+  const double k = 40.0, rest = 0.02;
+  const Eigen::Vector3d anchor_wrist(-0.05, 0.0, 0.0), exit_hand(0.0, 0.0, -0.03);
+  body->world().set_body_spring("cable", "hand", "wrist", anchor_wrist, k, rest, exit_hand);
+  body->advance(0.5);
+  const double t = body->time();
+  const body::ForceTorqueReading r = body->force_torque("wrist_ft");
+  // Wrist at (0, 0, 1), hand 0.05 below; neither rotates here (the spring's pull is in the
+  // hinge's plane), so the points are where the model puts them.
+  const Eigen::Vector3d anchor_W = Eigen::Vector3d(0, 0, 1) + anchor_wrist;
+  const Eigen::Vector3d exit_W = Eigen::Vector3d(0, 0, 0.95) + exit_hand;
+  const Eigen::Vector3d d = anchor_W - exit_W;
+  const Eigen::Vector3d pull = k * (d.norm() - rest) * d.normalized();
+  // The sensor reads the wrist's force on the hand, which balances the pull: -pull.
+  EXPECT_NEAR((r.R_BS * (r.force - t * drift) - (-pull)).norm(), 0.0, 1e-3)
+      << r.force.transpose();
+  const Eigen::Vector3d site_W(0, 0, 0.95);
+  const Eigen::Vector3d moment = (exit_W - site_W).cross(pull);
+  EXPECT_NEAR((r.R_BS * (r.moment - t * 0.5 * drift) - (-moment)).norm(), 0.0, 1e-4)
+      << r.moment.transpose();
+  // Slack (rest length beyond the points' distance): no pull, the drift alone.
+  body->world().set_body_spring("cable", "hand", "wrist", anchor_wrist, k, 1.0, exit_hand);
+  body->advance(0.5);
+  EXPECT_NEAR((body->force_torque("wrist_ft").force - body->time() * drift).norm(), 0.0, 1e-4);
+}
+
 // Bodies that have no force/torque sensor still compile and say so.
 TEST(MujocoBodyForceTorque, DefaultBodyHasNone) {
   auto body = MujocoBody::from_xml(kModel, good_spec());

@@ -114,7 +114,12 @@ TEST(ScaffoldingPlatform, JointsGroupsAndScanPosture) {
 // the moment of both about the sensor plus the cable's bending moment (closed form from the
 // hand's mass and centre of mass), at two wrist orientations.
 TEST(ScaffoldingPlatform, ForceTorqueReadsHandWeightPlusCable) {
-  const ScaffoldingPlatformParams p;
+  // The constant cable alone: no tension spring, no drift (those have their closed forms in
+  // MujocoBodyForceTorque).
+  ScaffoldingPlatformParams p;
+  p.cable_stiffness = 0.0;
+  p.ft_drift_force_per_hour = 0.0;
+  p.ft_drift_moment_per_hour = 0.0;
   auto body = make_scaffolding_platform(p);
   for (const Eigen::VectorXd& q :
        {deg({90, 0, 0, -90, 0, 0, -80}), deg({90, 0, 0, -90, 40, -50, 30})}) {
