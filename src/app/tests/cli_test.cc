@@ -279,10 +279,12 @@ TEST(Cli, PasHeadLearnsToTrackAndEvade) {
   EXPECT_EQ(s["sequences"], 5);  // 2N + 1 for the 2-DOF head
   EXPECT_EQ(s["exploration_samples"], 50);
   // Tracking holds the cup near the centre whenever it rests, though the person moves it up to
-  // ~0.3 of the view away; evading pushes it away from the centre.
+  // ~0.3 of the view away, within the paper's 1-2 % (0.0145 here; an SMP trained 20 epochs
+  // instead of 4000 leaves 0.36); evading pushes it away from the centre (0.17 here).
   ASSERT_FALSE(s["tracking_residual_error"].is_null());
-  EXPECT_LT(s["tracking_residual_error"].get<double>(), 0.05);
-  EXPECT_GT(s["evading_min_distance"].get<double>(), 0.05);
+  EXPECT_LT(s["tracking_residual_error"].get<double>(), 0.02);
+  ASSERT_FALSE(s["evading_min_distance"].is_null());
+  EXPECT_GT(s["evading_min_distance"].get<double>(), 0.1);
   EXPECT_TRUE(fs::exists(out / "report.html"));
 }
 
@@ -407,8 +409,11 @@ TEST(Cli, SaccadesLearnAcrossVisionStagesAndWriteTheRunFolder) {
   // saccades by the last stage.
   const auto& learning = s["learning_error_px_per_stage"];
   EXPECT_LT(learning[2].get<double>(), learning[0].get<double>());
+  // Scored at the learner's fovea: 23 of 24 here; with 15 learning fixations per stage instead
+  // of up to 120, 21 of 24 (0.875).
   ASSERT_FALSE(s["fixation_success_rate_final"].is_null());
-  EXPECT_GT(s["fixation_success_rate_final"].get<double>(), 0.5);
+  EXPECT_GE(s["fixation_success_rate_final"].get<double>(), 0.9);
+  EXPECT_EQ(s["fixation_scoring_radius_foveas"], 1.0);
   EXPECT_TRUE(fs::exists(out / "series.csv"));
   std::ifstream report(out / "report.html");
   const std::string html((std::istreambuf_iterator<char>(report)), {});

@@ -65,6 +65,9 @@ void bind_trials(core::Keys& k, ScaffoldingSettings& s) {
       .number("guided.yaw_max", s.yaw_max, -180.0, 180.0, "see guided.yaw_min")
       .number("guided.reach_seconds", s.trial.reach_seconds, 0.5, 60.0,
               "a reach closes the hand after this, s")
+      .flag("robot.tare_before_reach", reach.tare_at_start,
+            "zero the gravity-compensated wrist reading at each reach's start, the hand still "
+            "and untouched (the paper does not say; false: as compensated)")
       .flag("robot.yield_to_guidance", reach.yield_to_guidance,
             "the robot's own path to the object waits while the wrist feels a push")
       .number("robot.carry_back", s.trial.carry_back, 0.0, 0.4,

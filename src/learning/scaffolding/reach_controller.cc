@@ -74,7 +74,13 @@ GuidedReach::GuidedReach(const body::Body& body, ArmParts parts, const GravityMo
       period_(body.control_period()),
       path_(body.frame_pose(parts_.palm).translation(), target, options.path_seconds, period_,
             options.yield_to_guidance),
-      R_goal_(R_goal) {}
+      R_goal_(R_goal) {
+  if (options.tare_at_start) {
+    const body::ForceTorqueReading r = body.force_torque(parts_.wrist_sensor);
+    f_tare_ = -gravity_.external_force(r.R_BS, r.force);
+    m_tare_ = -gravity_.external_moment(r.R_BS, r.moment);
+  }
+}
 
 GuidedReach::Step GuidedReach::step(const body::Body& body, const Eigen::VectorXd& q_cmd) {
   const core::ProfileScope scope(core::ProfileSection::kLearner);
@@ -82,8 +88,8 @@ GuidedReach::Step GuidedReach::step(const body::Body& body, const Eigen::VectorX
   const body::ForceTorqueReading r = body.force_torque(parts_.wrist_sensor);
   // The sensor reads the wrist's force on the hand: a push on the hand reads as its opposite,
   // so the applied force and moment are minus the compensated reading.
-  const Eigen::Vector3d f_raw = -gravity_.external_force(r.R_BS, r.force);
-  const Eigen::Vector3d m_raw = -gravity_.external_moment(r.R_BS, r.moment);
+  const Eigen::Vector3d f_raw = -gravity_.external_force(r.R_BS, r.force) - f_tare_;
+  const Eigen::Vector3d m_raw = -gravity_.external_moment(r.R_BS, r.moment) - m_tare_;
   // A low-pass filter: the arm's own accelerations load the sensor too, and following them would
   // feed back into more acceleration.
   const double alpha = std::min(1.0, period_ / o.filter_seconds);

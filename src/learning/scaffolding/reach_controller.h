@@ -96,6 +96,11 @@ struct GuidedReachOptions {
   // The robot's own path waits while the wrist feels a push (the caregiver leads, it follows).
   bool yield_to_guidance = true;
   double safety_force = 40.0;  // N: a filtered push beyond this stops the arm
+  // Zero the compensated reading at the reach's start (the hand still and untouched), as a
+  // robot re-biases its sensor before contact: what the learned model mispredicts there (an
+  // unmodelled cable's pull, a drifted zero) is not taken for a push. The paper does not say;
+  // false: the compensated reading as it is.
+  bool tare_at_start = false;
 };
 
 // The default reach with force-guided motion, one control period at a time. Each step reads the
@@ -128,6 +133,9 @@ class GuidedReach {
   // The filtered push and twist the wrist feels, N and N m, hand frame.
   const Eigen::Vector3d& push() const { return f_ext_; }
   const Eigen::Vector3d& twist() const { return m_ext_; }
+  // The compensated push and twist zeroed at the start (tare_at_start), N and N m, hand frame.
+  const Eigen::Vector3d& tare_push() const { return f_tare_; }
+  const Eigen::Vector3d& tare_twist() const { return m_tare_; }
 
  private:
   ArmParts parts_;
@@ -137,6 +145,7 @@ class GuidedReach {
   ReachPath path_;
   Eigen::Matrix3d R_goal_;
   Eigen::Vector3d f_ext_ = Eigen::Vector3d::Zero(), m_ext_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d f_tare_ = Eigen::Vector3d::Zero(), m_tare_ = Eigen::Vector3d::Zero();
   bool first_ = true;
 };
 
