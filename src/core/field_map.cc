@@ -193,6 +193,21 @@ Eigen::VectorXd merge_motor(const std::vector<WeightedMotor>& values) {
   return sum / total;
 }
 
+std::optional<Eigen::VectorXd> merge_linked_motor(const std::vector<Activation>& sources,
+                                                  const LinkSet& links, const FieldMap& targets) {
+  std::vector<WeightedMotor> invoked;
+  for (const Activation& source : sources) {
+    for (int li : links.links_from(source.field)) {
+      const Field& target = targets.field(links.links()[static_cast<std::size_t>(li)].to);
+      if (target.learned && source.strength > 0.0) {
+        invoked.push_back({source.strength, target.motor});
+      }
+    }
+  }
+  if (invoked.empty()) return std::nullopt;
+  return merge_motor(invoked);
+}
+
 Eigen::VectorXd merge_motor_local_linear(const std::vector<PlacedMotor>& values,
                                          const Eigen::VectorXd& at) {
   std::vector<WeightedMotor> plain;

@@ -127,6 +127,13 @@ struct WeightedMotor {
 };
 Eigen::VectorXd merge_motor(const std::vector<WeightedMotor>& values);
 
+// Eq. (13) across links (paper 001 Sec. 3.1.6): each activated source field invokes the target
+// fields it links to, and the motor value is the mean of those targets' motor values, each weighted
+// by the strength of the source field that invoked it (a target invoked twice counts twice).
+// Unlearned targets take no part; nullopt if no learned target is invoked.
+std::optional<Eigen::VectorXd> merge_linked_motor(const std::vector<Activation>& sources,
+                                                  const LinkSet& links, const FieldMap& targets);
+
 // The same merge, corrected to first order: each motor value also carries the sensory position it
 // was learned at, and a weighted least-squares affine fit motor ~ a + B (position - at) returns a.
 // Exact for motor values that depend affinely on position; the plain weighted mean is biased

@@ -182,6 +182,31 @@ TEST(MergeMotor, IsTheWeightedMean) {
   EXPECT_THROW(merge_motor({{0.0, Eigen::Vector2d(1, 2)}}), InternalError);
 }
 
+TEST(MergeLinkedMotor, IsTheSourceStrengthWeightedMeanOfTheLinkedTargets) {
+  // Closed form: source 0 (strength 0.75) links targets 1 and 2, source 1 (strength 0.25) links
+  // target 2 again; target 3 is linked but unlearned. Weights: t1 0.75, t2 0.75 + 0.25.
+  FieldMap targets = FieldMap::grid("HSM", Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), {2, 2}, 1);
+  targets.set_motor(1, Eigen::Vector2d(0.0, 4.0));
+  targets.set_motor(2, Eigen::Vector2d(4.0, 0.0));
+  LinkSet links(2);
+  links.add(0, 1, Eigen::Vector2d::Zero());
+  links.add(0, 2, Eigen::Vector2d::Zero());
+  links.add(1, 2, Eigen::Vector2d::Zero());
+  links.add(1, 3, Eigen::Vector2d::Zero());
+  const std::vector<Activation> sources{{0, 0.75, 0.25}, {1, 0.25, 0.75}};
+  const auto m = merge_linked_motor(sources, links, targets);
+  ASSERT_TRUE(m.has_value());
+  const Eigen::Vector2d expected = (0.75 * Eigen::Vector2d(0, 4) + 1.0 * Eigen::Vector2d(4, 0)) /
+                                   1.75;
+  EXPECT_NEAR((*m - expected).norm(), 0.0, kTight);
+  // Only the unlearned target invoked, or no source active: nothing to reach with.
+  EXPECT_FALSE(merge_linked_motor({{1, 1.0, 0.0}}, LinkSet(2), targets).has_value());
+  LinkSet only_unlearned(2);
+  only_unlearned.add(0, 3, Eigen::Vector2d::Zero());
+  EXPECT_FALSE(merge_linked_motor({{0, 1.0, 0.0}}, only_unlearned, targets).has_value());
+  EXPECT_FALSE(merge_linked_motor({}, links, targets).has_value());
+}
+
 TEST(MergeMotor, LocalLinearIsExactForAffineMaps) {
   // Oracle: motor = A p + b exactly; the fit must return A at + b whatever the weights.
   Eigen::Matrix2d A;
