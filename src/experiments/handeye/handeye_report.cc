@@ -47,9 +47,11 @@ void development_figures(report::Report& r, const ArmResult& a) {
       {.label = "movements", .min = 0.0},
       {{.label = "repeated", .x = m, .y = rep}, {.label = "ignored", .x = m, .y = ign}},
       fmt::format("Paper: repeated movements virtually stop at about movement 110. "
-                  "Ours: the last repeated movement is movement {}{}.",
-                  a.last_repeated_movement,
-                  a.maturity_movement() ? "" : " (not mature within the run)"));
+                  "Ours: the last repeated movement is movement {}; mature (at most {} "
+                  "link-making repeat in every {} movements) {}.",
+                  a.last_repeated_movement, kMaturityAllowed, kMaturityWindow,
+                  a.maturity_movement() ? fmt::format("after movement {}", *a.maturity_movement())
+                                        : std::string("not within the run")));
   r.add_line_chart("Fig. 10: repeated movements, % of all (" + who + ")", {.label = "movement"},
                    {.label = "%", .min = 0.0, .max = 100.0},
                    {{.label = "repeated %", .x = m, .y = pct}},
@@ -193,13 +195,15 @@ void HandEyeResults::draw_report(report::Report& r, const RunStatus& status) con
   for (const ArmResult& a : res.arms) {
     const auto maturity = a.maturity_movement();
     rows.push_back(
-        {a.arm, maturity ? std::to_string(*maturity) : "not mature", std::to_string(a.links_new),
+        {a.arm, maturity ? std::to_string(*maturity) : "not mature",
+         std::to_string(a.last_repeated_movement), std::to_string(a.links_new),
          std::to_string(a.links_multiple), fmt_opt(a.success_at(80)),
          fmt_opt(a.tests.empty() ? std::nullopt : std::optional(a.tests.back().success_rate())),
          fmt_opt(a.tests.empty() ? std::nullopt : a.tests.back().median_error_mm(), "{:.0f}")});
   }
-  rows.push_back({"paper", "110-125", "77", "14", "~0.70", "n/a", "n/a"});
-  r.add_table({"arm", "maturity (last repeated movement)", "new links", "multiple links",
+  rows.push_back({"paper", "110-125", "110-125", "77", "14", "~0.70", "n/a", "n/a"});
+  r.add_table({"arm", "maturity (windowed)", "last repeated movement", "new links",
+               "multiple links",
                "reach success @80", "reach success final", "reach error final (mm)"},
               rows, "Ours beside the paper's reported values.");
 

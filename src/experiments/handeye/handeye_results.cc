@@ -42,11 +42,41 @@ std::optional<double> ArmResult::success_at(int movement) const {
   return out;
 }
 
+std::optional<int> windowed_maturity(const std::vector<int>& events, int last_movement,
+                                     int window, int allowed) {
+  if (events.empty()) return std::nullopt;
+  // A window breaks the rule iff it holds events i..i+allowed, which fit in one window when
+  // they lie less than `window` apart; the last such window may start at events[i] at latest,
+  // so maturity is the largest such events[i] (0 if none).
+  int maturity = 0;
+  for (std::size_t i = 0; i + static_cast<std::size_t>(allowed) < events.size(); ++i) {
+    if (events[i + static_cast<std::size_t>(allowed)] - events[i] < window) {
+      maturity = std::max(maturity, events[i]);
+    }
+  }
+  // At least one complete window must follow: one that starts at maturity + 1.
+  if (maturity + window > last_movement) return std::nullopt;
+  return maturity;
+}
+
 std::optional<int> ArmResult::maturity_movement() const {
+  std::vector<int> link_making_repeats;
+  for (const MovementRow& row : rows) {
+    if (row.kind == 0 && row.links_made > 0) link_making_repeats.push_back(row.movement);
+  }
   const int last_movement = rows.empty() ? 0 : rows.back().movement;
-  // Never repeated means the hand was never seen: nothing developed, so nothing matured.
-  if (last_repeated_movement == 0 || last_repeated_movement >= last_movement) return std::nullopt;
-  return last_repeated_movement;
+  return windowed_maturity(link_making_repeats, last_movement, kMaturityWindow, kMaturityAllowed);
+}
+
+std::optional<double> ArmResult::repeated_fraction_first(int count) const {
+  int made = 0, repeats = 0;
+  for (const MovementRow& row : rows) {
+    if (row.movement < 1 || row.movement > count) continue;
+    ++made;
+    repeats += row.kind == 0;
+  }
+  if (made < count) return std::nullopt;
+  return static_cast<double>(repeats) / count;
 }
 
 
@@ -93,6 +123,7 @@ nlohmann::json summarise(const HandEyeResults& r) {
     m["maturity_movement"] = maturity ? nlohmann::json(*maturity) : nlohmann::json(nullptr);
     m["matured"] = maturity.has_value();
     m["last_repeated_movement"] = a.last_repeated_movement;
+    m["repeated_fraction_first_60"] = number_or_null(a.repeated_fraction_first(60));
     m["links_new"] = a.links_new;
     m["links_multiple"] = a.links_multiple;
     m["links_from_p2"] =
@@ -118,7 +149,8 @@ nlohmann::json summarise(const HandEyeResults& r) {
        {"movements_total", "repeated_movements_total", "ignored_movements_total",
         "unseen_movements_total", "links_new", "links_multiple", "reach_success_at_80",
         "reach_success_final", "reach_error_mm_final", "reach_linked_final",
-        "reach_hits_en_route_final", "links_from_p2", "repeated_fraction_last_50"}) {
+        "reach_hits_en_route_final", "links_from_p2", "repeated_fraction_last_50",
+        "repeated_fraction_first_60"}) {
     j[key] = mean_over_arms(arms, key);
   }
   // Maturity of the run: the later arm's; not observed (null) if any arm did not mature.
@@ -129,6 +161,11 @@ nlohmann::json summarise(const HandEyeResults& r) {
   }
   j["maturity_movement"] = maturity ? nlohmann::json(*maturity) : nlohmann::json(nullptr);
   j["matured"] = maturity.has_value();
+  int last_repeated = 0;  // the later arm's, as maturity
+  for (const ArmResult& a : r.arms) last_repeated = std::max(last_repeated, a.last_repeated_movement);
+  j["last_repeated_movement"] = last_repeated;
+  j["maturity_window"] = kMaturityWindow;
+  j["maturity_allowed_per_window"] = kMaturityAllowed;
   j["reach_contact_distance_mm"] = contact_mm;
   std::vector<std::string> arm_names;
   for (const ArmResult& a : r.arms) arm_names.push_back(a.arm);
@@ -147,7 +184,7 @@ core::SeriesTable series(const HandEyeResults& r) {
   core::SeriesTable t({"arm", "movement", "kind", "repeated_total", "ignored_total", "unseen_total",
                        "repeated_percent", "links_new", "links_multiple", "sim_time",
                        "reach_success_rate", "reach_error_mm_median", "link_kind", "fixated",
-                       "confirmed", "shoulder", "elbow"});
+                       "confirmed", "shoulder", "elbow", "links_made"});
   for (std::size_t a = 0; a < r.arms.size(); ++a) {
     const ArmResult& arm = r.arms[a];
     for (const MovementRow& m : arm.rows) {
@@ -163,7 +200,8 @@ core::SeriesTable series(const HandEyeResults& r) {
                  static_cast<double>(m.links_new), static_cast<double>(m.links_multiple),
                  m.sim_time, test && test->complete() ? test->success_rate() : NAN,
                  err ? *err : NAN, static_cast<double>(m.link_kind), m.fixated ? 1.0 : 0.0,
-                 m.confirmed ? 1.0 : 0.0, m.shoulder, m.elbow});
+                 m.confirmed ? 1.0 : 0.0, m.shoulder, m.elbow,
+                 static_cast<double>(m.links_made)});
     }
   }
   return t;

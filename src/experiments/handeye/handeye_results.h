@@ -24,7 +24,17 @@ struct MovementRow {
   int link_kind = 0;  // 0 none, 1 new, 2 multiple
   bool fixated = false, confirmed = false;
   double shoulder = 0.0, elbow = 0.0;  // joint reading after the movement, rad
+  int links_made = 0;                  // links this movement added (P1, and P2 if enabled)
 };
+
+// Maturity, windowed (issue 15): the smallest movement M such that every window of `window`
+// consecutive movements in (M, last_movement] holds at most `allowed` of the movements in
+// `events` (1-based, ascending; here the repeated movements that made a link). nullopt if no
+// complete window follows M (not mature within the run) or `events` is empty (nothing developed).
+std::optional<int> windowed_maturity(const std::vector<int>& events, int last_movement,
+                                     int window, int allowed);
+inline constexpr int kMaturityWindow = 25;   // movements
+inline constexpr int kMaturityAllowed = 1;   // link-making repeats per window once mature
 
 struct ReachTrial {
   double object_x = 0, object_y = 0;  // m, world
@@ -50,9 +60,13 @@ struct ArmResult {
   std::vector<MovementRow> rows;
   std::vector<ReachTest> tests;
   int last_repeated_movement = 0;  // 0 if none
-  // Paper 001: the movement after which no repeated movement occurs. Only observed if the last
-  // repeated movement came before the last movement; nullopt otherwise (not mature in the run).
+  // The movement after which every 25-movement window holds at most one link-making repeat
+  // (windowed_maturity). Paper 001's "repeated movements virtually stop" read so that one stray
+  // late repeat does not decide it; last_repeated_movement is the strict reading.
   std::optional<int> maturity_movement() const;
+  // Repeated movements among the first `count` movements, as a fraction of `count` (Fig. 10:
+  // above 90% until about movement 80); nullopt if the arm made fewer movements.
+  std::optional<double> repeated_fraction_first(int count) const;
   std::optional<core::FieldMap> vmm, hsm;
   std::vector<learning::handeye::LinkRecord> links;
   int links_new = 0, links_multiple = 0;
