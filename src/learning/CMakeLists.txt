@@ -2,6 +2,7 @@
 ontogeny_library(ontogeny_learning
   SOURCES
     handeye/hand_eye_learner.cc
+    handeye/movement_targets.cc
     handeye/visual_system.cc
     mtrnn/mtrnn.cc
     pas/exploration.cc

@@ -204,7 +204,7 @@ void develop_arm(sim::MujocoBody& body, World& world, VisualSystem& vision,
                  const HandEyeSettings& settings, const ArmNames& arm, std::mt19937_64& rng,
                  const RunContext& ctx, core::Progress& progress, int progress_offset,
                  ArmResult& out) {
-  HandEyeOptions options = settings.learner;
+  HandEyeOptions options = settings.learner_options();
   options.arm_group = arm.group;
   options.touch_sensor = arm.touch;
   HandEyeLearner learner(body, vision, options);
@@ -243,6 +243,7 @@ void develop_arm(sim::MujocoBody& body, World& world, VisualSystem& vision,
                     learner.links().multiple_count(),
                     body.time()};
     row.link_kind = !outcome.link_made ? 0 : outcome.link_kind == core::LinkKind::kNew ? 1 : 2;
+    row.links_made = outcome.links_made;
     row.fixated = outcome.fixated;
     row.confirmed = outcome.confirmed;
     row.shoulder = outcome.joints.size() > 0 ? outcome.joints[0] : NAN;

@@ -36,10 +36,39 @@ void HandEyeSettings::bind(core::Keys& k) {
               "fovea radius, pixels")
       .number("learning.repeat_amplitude", learner.repeat_amplitude, 0.02, 1.5,
               "largest joint change of repeat-movement step 2, radians")
+      .choice("learning.targets", target_draw, {"hsm_tour", "uniform"},
+              "random movement targets: each HSM field once per pass, reshuffled (hsm_tour), "
+              "or uniform over the joint ranges")
+      .number("learning.target_jitter", learner.target_jitter, 0.0, 1.0,
+              "hsm_tour: a target lies within this many HSM cells of its field's centre, in total "
+              "width")
       .number("learning.target_margin", learner.target_margin, 0.0, 0.4,
-              "fraction of each joint range kept clear by random movements, at both ends")
+              "uniform: fraction of each joint range kept clear by random movements, at both ends")
+      .flag("learning.rest_eye", learner.rest_eye_before_movement,
+            "the eye turns back to rest (the whole workspace in view) before each random movement")
+      .choice("learning.ignore_test", ignore_test, {"field_pair", "covering_pair", "radii"},
+              "a movement is ignored if the stimulus's VMM field links to the hand's HSM field "
+              "(field_pair, paper 001), or any VMM field of its PVS area to any HSM field whose "
+              "radius covers the hand (radii)")
+      .choice("learning.reach_merge", reach_merge, {"linked_readings", "hsm_fields"},
+              "eq. 13: merge the links' confirmed joint readings to first order "
+              "(linked_readings), or the linked HSM fields' motor values (hsm_fields, paper 001)")
       .flag("learning.link_second_position", learner.link_second_position,
             "also link repeat-movement position P2 once step 3 confirms the hand");
+}
+
+learning::handeye::HandEyeOptions HandEyeSettings::learner_options() const {
+  using learning::handeye::IgnoreTest;
+  using learning::handeye::ReachMerge;
+  using learning::handeye::TargetDraw;
+  learning::handeye::HandEyeOptions o = learner;
+  o.target_draw = target_draw == "uniform" ? TargetDraw::kUniform : TargetDraw::kFieldTour;
+  o.ignore_test = ignore_test == "radii"           ? IgnoreTest::kRadii
+                  : ignore_test == "covering_pair" ? IgnoreTest::kCoveringPair
+                                                   : IgnoreTest::kFieldPair;
+  o.reach_merge =
+      reach_merge == "hsm_fields" ? ReachMerge::kHsmFields : ReachMerge::kLinkedReadings;
+  return o;
 }
 
 std::vector<std::string> HandEyeSettings::sides() const {

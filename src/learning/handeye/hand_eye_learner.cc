@@ -21,7 +21,15 @@ HandEyeLearner::HandEyeLearner(body::Body& body, VisualSystem& vision, HandEyeOp
           std::vector<int>(static_cast<std::size_t>(body.joint_group(options_.arm_group).size()),
                            options_.hsm_size),
           options_.hsm_radius_cells)),
-      links_(vmm_.capacity()) {}
+      links_(vmm_.capacity()),
+      tour_(hsm_, body.joint_group(options_.arm_group).lower,
+            body.joint_group(options_.arm_group).upper, options_.target_jitter) {
+  // The HSM is learned before hand-eye coordination (Sec. 3.2); for a position-controlled arm,
+  // the motor value that brings the hand to a field is the joint posture at its centre.
+  for (int h = 0; h < hsm_.capacity(); ++h) {
+    hsm_.set_motor(h, hsm_.to_raw_units(hsm_.field(h).centre));
+  }
+}
 
 void HandEyeLearner::move_arm(const Eigen::VectorXd& joints) {
   body::MoveOptions move;
@@ -48,6 +56,18 @@ std::vector<int> HandEyeLearner::pvs_area(const Eigen::Vector2d& eye,
     if (std::find(area.begin(), area.end(), a.field) == area.end()) area.push_back(a.field);
   }
   return area;
+}
+
+bool HandEyeLearner::explained(const Eigen::Vector2d& eye, const Eigen::Vector2d& retina,
+                               const Eigen::VectorXd& joints) const {
+  if (options_.ignore_test == IgnoreTest::kRadii) return predicted(pvs_area(eye, retina), joints);
+  const auto p = vision_.pvs(eye, retina);
+  if (!p) return false;
+  const int hand = hsm_.nearest(joints);
+  if (options_.ignore_test == IgnoreTest::kFieldPair) return links_.linked(vmm_.nearest(*p), hand);
+  const std::vector<core::Activation> eye_fields = vmm_.covering(*p);
+  return std::any_of(eye_fields.begin(), eye_fields.end(),
+                     [&](const core::Activation& a) { return links_.linked(a.field, hand); });
 }
 
 bool HandEyeLearner::predicted(const std::vector<int>& vmm_fields,
@@ -81,14 +101,9 @@ MovementOutcome HandEyeLearner::learn_movement(std::mt19937_64& rng, int movemen
   const body::JointGroupInfo& arm = body_.joint_group(options_.arm_group);
 
   // The hand moves at random over the workspace (Sec. 4.2).
+  if (options_.rest_eye_before_movement) vision_.rest();
   const std::vector<Stimulus> before = vision_.look();
-  Eigen::VectorXd target(arm.size());
-  for (int j = 0; j < arm.size(); ++j) {
-    const double margin = options_.target_margin * (arm.upper[j] - arm.lower[j]);
-    target[j] =
-        std::uniform_real_distribution<double>(arm.lower[j] + margin, arm.upper[j] - margin)(rng);
-  }
-  move_arm(target);
+  move_arm(next_target(rng));
   const std::vector<Stimulus> after = vision_.look();
   const std::vector<Stimulus> fresh = vision_.changes(before, after);
   out.joints = body_.joint_positions(options_.arm_group);
@@ -102,7 +117,7 @@ MovementOutcome HandEyeLearner::learn_movement(std::mt19937_64& rng, int movemen
   // Fig. 5: does a link between the eye field (via the PVS) and the hand field explain what moved?
   const Eigen::VectorXd q1 = body_.joint_positions(options_.arm_group);
   const Eigen::Vector2d x = fresh.front().retina;
-  if (predicted(pvs_area(vision_.eye_posture(), x), q1)) {
+  if (explained(vision_.eye_posture(), x, q1)) {
     ++ignored_;
     out.kind = MovementKind::kIgnored;
     return out;
@@ -142,8 +157,17 @@ MovementOutcome HandEyeLearner::learn_movement(std::mt19937_64& rng, int movemen
 
   out.link_kind = add_link(m1, movement, 1);
   out.link_made = out.link_kind != core::LinkKind::kExisting;
-  if (options_.link_second_position) add_link(*p2, movement, 2);
+  out.links_made = out.link_made ? 1 : 0;
+  if (options_.link_second_position && add_link(*p2, movement, 2) != core::LinkKind::kExisting) {
+    ++out.links_made;
+  }
   return out;
+}
+
+Eigen::VectorXd HandEyeLearner::next_target(std::mt19937_64& rng) {
+  if (options_.target_draw == TargetDraw::kFieldTour) return tour_.next(rng);
+  const body::JointGroupInfo& arm = body_.joint_group(options_.arm_group);
+  return uniform_joint_target(arm.lower, arm.upper, options_.target_margin, rng);
 }
 
 core::LinkKind HandEyeLearner::add_link(const MemoryEntry& m, int movement, int step) {
@@ -155,6 +179,14 @@ core::LinkKind HandEyeLearner::add_link(const MemoryEntry& m, int movement, int 
 }
 
 std::optional<Eigen::VectorXd> HandEyeLearner::linked_motor(
+    const Eigen::Vector2d& vmm_position) const {
+  if (options_.reach_merge == ReachMerge::kHsmFields) {
+    return core::merge_linked_motor(vmm_.covering(vmm_position), links_, hsm_);
+  }
+  return merge_linked_readings(vmm_position);
+}
+
+std::optional<Eigen::VectorXd> HandEyeLearner::merge_linked_readings(
     const Eigen::Vector2d& vmm_position) const {
   const Eigen::VectorXd target = vmm_.to_map_units(vmm_position);
   std::vector<core::PlacedMotor> values;

@@ -110,6 +110,8 @@ TEST(HandEyeLearner, RepeatMovementLinksThenIgnoresTheSamePlace) {
   learn_saccades(body, vision, rng);
   HandEyeOptions options = arm_options();
   options.link_second_position = false;  // the paper's rule first: one link, at P1
+  // Independent uniform targets, so that replaying the generator replays the movement.
+  options.target_draw = TargetDraw::kUniform;
   HandEyeLearner learner(body, vision, options);
 
   // The first seen movement cannot be predicted: the eye follows, the repeat movement runs
@@ -188,9 +190,79 @@ TEST(HandEyeLearner, ReachSuccessRisesWithLearning) {
   EXPECT_EQ(rate0, 0.0);  // no links yet: the eye fixates but the hand cannot reach
   EXPECT_GE(rate150, 0.6);
   EXPECT_GT(learner.links().new_count(), 10);
-  // Development: later movements are mostly ignored, early ones mostly repeated.
-  EXPECT_GT(learner.ignored(), 0);
-  EXPECT_GT(learner.repeated(), 0);
+}
+
+// Paper 001's two stages (Fig. 9-10): early movements are mostly repeated (the eye follows the
+// hand and links are made), later ones mostly ignored (a link explains the hand).
+struct DevelopmentalOrder {
+  double early_repeated = 0;  // fraction of movements 1..kEarly that were repeated
+  double late_ignored = 0;    // fraction of the last kLate of kMovements that were ignored
+};
+constexpr int kEarly = 40, kLate = 40, kMovements = 160;
+// Bars a learner must clear. Measured at the defaults (seeds 21, 22): early repeated 0.85 and
+// 0.93, late ignored 0.93 and 0.95; the two clearly worse learners below: 1.00 / 0.07 (never
+// ignores) and 0.12 / 1.00 (ignores from the start).
+constexpr double kEarlyRepeatedBar = 0.7, kLateIgnoredBar = 0.8;
+
+DevelopmentalOrder develop(const HandEyeOptions& options, std::uint64_t seed) {
+  FakeBody body;
+  VisualSystem vision(body, {});
+  std::mt19937_64 rng(seed);
+  learn_saccades(body, vision, rng);
+  HandEyeLearner learner(body, vision, options);
+  int early_repeated = 0, late_ignored = 0;
+  for (int m = 1; m <= kMovements; ++m) {
+    const MovementKind kind = learner.learn_movement(rng, m).kind;
+    if (m <= kEarly && kind == MovementKind::kRepeated) ++early_repeated;
+    if (m > kMovements - kLate && kind == MovementKind::kIgnored) ++late_ignored;
+  }
+  const DevelopmentalOrder order{.early_repeated = static_cast<double>(early_repeated) / kEarly,
+                                 .late_ignored = static_cast<double>(late_ignored) / kLate};
+  std::printf("development: early repeated %.2f, late ignored %.2f\n", order.early_repeated,
+              order.late_ignored);
+  return order;
+}
+
+TEST(HandEyeLearner, EarlyMovementsAreRepeatedAndLateOnesIgnored) {
+  for (const std::uint64_t seed : {21u, 22u}) {
+    const DevelopmentalOrder order = develop(arm_options(), seed);
+    EXPECT_GE(order.early_repeated, kEarlyRepeatedBar) << "seed " << seed;
+    EXPECT_GE(order.late_ignored, kLateIgnoredBar) << "seed " << seed;
+  }
+}
+
+TEST(HandEyeLearner, ClearlyWorseLearnersFailTheDevelopmentalOrder) {
+  // One that never matures: HSM fields so fine that the hand hardly ever returns to a linked pair.
+  HandEyeOptions never_ignores = arm_options();
+  never_ignores.hsm_size = 40;
+  EXPECT_LT(develop(never_ignores, 21).late_ignored, kLateIgnoredBar);
+  // One that ignores from the start: fields so wide that the first links explain everything.
+  HandEyeOptions ignores_early = arm_options();
+  ignores_early.ignore_test = IgnoreTest::kRadii;
+  ignores_early.vmm_radius_cells = 5.0;
+  ignores_early.hsm_radius_cells = 5.0;
+  EXPECT_LT(develop(ignores_early, 21).early_repeated, kEarlyRepeatedBar);
+}
+
+TEST(HandEyeLearner, HsmFieldMergeOfOneLinkIsThatFieldsCentre) {
+  // Closed form of eq. 13 with a single link: the reach goes to the linked HSM field's centre,
+  // whatever the confirmed joint reading was; the linked-readings merge returns the reading.
+  FakeBody body;
+  VisualSystem vision(body, {});
+  std::mt19937_64 rng(5);
+  learn_saccades(body, vision, rng);
+  HandEyeOptions options = arm_options();
+  options.link_second_position = false;
+  options.reach_merge = ReachMerge::kHsmFields;
+  HandEyeLearner learner(body, vision, options);
+  for (int m = 1; learner.link_records().empty() && m < 10; ++m) learner.learn_movement(rng, m);
+  ASSERT_EQ(learner.link_records().size(), 1u);
+  const LinkRecord& link = learner.link_records()[0];
+  const auto motor = learner.linked_motor(link.vmm_position);
+  ASSERT_TRUE(motor.has_value());
+  const core::FieldMap& hsm = learner.hsm();
+  EXPECT_NEAR((*motor - hsm.to_raw_units(hsm.field(link.hsm_field).centre)).norm(), 0.0, 1e-12);
+  EXPECT_GT((*motor - link.joints).norm(), 1e-6);
 }
 
 }  // namespace
