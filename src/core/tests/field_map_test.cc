@@ -196,8 +196,8 @@ TEST(MergeLinkedMotor, IsTheSourceStrengthWeightedMeanOfTheLinkedTargets) {
   const std::vector<Activation> sources{{0, 0.75, 0.25}, {1, 0.25, 0.75}};
   const auto m = merge_linked_motor(sources, links, targets);
   ASSERT_TRUE(m.has_value());
-  const Eigen::Vector2d expected = (0.75 * Eigen::Vector2d(0, 4) + 1.0 * Eigen::Vector2d(4, 0)) /
-                                   1.75;
+  const Eigen::Vector2d expected =
+      (0.75 * Eigen::Vector2d(0, 4) + 1.0 * Eigen::Vector2d(4, 0)) / 1.75;
   EXPECT_NEAR((*m - expected).norm(), 0.0, kTight);
   // Only the unlearned target invoked, or no source active: nothing to reach with.
   EXPECT_FALSE(merge_linked_motor({{1, 1.0, 0.0}}, LinkSet(2), targets).has_value());

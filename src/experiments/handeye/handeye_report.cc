@@ -202,10 +202,10 @@ void HandEyeResults::draw_report(report::Report& r, const RunStatus& status) con
          fmt_opt(a.tests.empty() ? std::nullopt : a.tests.back().median_error_mm(), "{:.0f}")});
   }
   rows.push_back({"paper", "110-125", "110-125", "77", "14", "~0.70", "n/a", "n/a"});
-  r.add_table({"arm", "maturity (windowed)", "last repeated movement", "new links",
-               "multiple links",
-               "reach success @80", "reach success final", "reach error final (mm)"},
-              rows, "Ours beside the paper's reported values.");
+  r.add_table(
+      {"arm", "maturity (windowed)", "last repeated movement", "new links", "multiple links",
+       "reach success @80", "reach success final", "reach error final (mm)"},
+      rows, "Ours beside the paper's reported values.");
 
   r.add_heading("The eye and its saccades");
   r.begin_row();

@@ -42,8 +42,8 @@ std::optional<double> ArmResult::success_at(int movement) const {
   return out;
 }
 
-std::optional<int> windowed_maturity(const std::vector<int>& events, int last_movement,
-                                     int window, int allowed) {
+std::optional<int> windowed_maturity(const std::vector<int>& events, int last_movement, int window,
+                                     int allowed) {
   if (events.empty()) return std::nullopt;
   // A window breaks the rule iff it holds events i..i+allowed, which fit in one window when
   // they lie less than `window` apart; the last such window may start at events[i] at latest,
@@ -79,7 +79,6 @@ std::optional<double> ArmResult::repeated_fraction_first(int count) const {
   return static_cast<double>(repeats) / count;
 }
 
-
 namespace {
 
 nlohmann::json summarise(const HandEyeResults& r) {
@@ -107,8 +106,7 @@ nlohmann::json summarise(const HandEyeResults& r) {
   };
   const int movements = settings.movements;
   // Contact is possible while the fingertip is within object + probe radius of the centre.
-  const double contact_mm =
-      1000.0 * (settings.robot.object_radius + sim::kHandEyeProbeRadius);
+  const double contact_mm = 1000.0 * (settings.robot.object_radius + sim::kHandEyeProbeRadius);
   auto per_arm = [&](const ArmResult& a) {
     const ReachTest* last = nullptr;
     for (const ReachTest& t : a.tests) {
@@ -145,12 +143,11 @@ nlohmann::json summarise(const HandEyeResults& r) {
   };
   std::vector<nlohmann::json> arms;
   for (const ArmResult& a : r.arms) arms.push_back(per_arm(a));
-  for (const char* key :
-       {"movements_total", "repeated_movements_total", "ignored_movements_total",
-        "unseen_movements_total", "links_new", "links_multiple", "reach_success_at_80",
-        "reach_success_final", "reach_error_mm_final", "reach_linked_final",
-        "reach_hits_en_route_final", "links_from_p2", "repeated_fraction_last_50",
-        "repeated_fraction_first_60"}) {
+  for (const char* key : {"movements_total", "repeated_movements_total", "ignored_movements_total",
+                          "unseen_movements_total", "links_new", "links_multiple",
+                          "reach_success_at_80", "reach_success_final", "reach_error_mm_final",
+                          "reach_linked_final", "reach_hits_en_route_final", "links_from_p2",
+                          "repeated_fraction_last_50", "repeated_fraction_first_60"}) {
     j[key] = mean_over_arms(arms, key);
   }
   // Maturity of the run: the later arm's; not observed (null) if any arm did not mature.
@@ -162,7 +159,8 @@ nlohmann::json summarise(const HandEyeResults& r) {
   j["maturity_movement"] = maturity ? nlohmann::json(*maturity) : nlohmann::json(nullptr);
   j["matured"] = maturity.has_value();
   int last_repeated = 0;  // the later arm's, as maturity
-  for (const ArmResult& a : r.arms) last_repeated = std::max(last_repeated, a.last_repeated_movement);
+  for (const ArmResult& a : r.arms)
+    last_repeated = std::max(last_repeated, a.last_repeated_movement);
   j["last_repeated_movement"] = last_repeated;
   j["maturity_window"] = kMaturityWindow;
   j["maturity_allowed_per_window"] = kMaturityAllowed;
@@ -200,8 +198,7 @@ core::SeriesTable series(const HandEyeResults& r) {
                  static_cast<double>(m.links_new), static_cast<double>(m.links_multiple),
                  m.sim_time, test && test->complete() ? test->success_rate() : NAN,
                  err ? *err : NAN, static_cast<double>(m.link_kind), m.fixated ? 1.0 : 0.0,
-                 m.confirmed ? 1.0 : 0.0, m.shoulder, m.elbow,
-                 static_cast<double>(m.links_made)});
+                 m.confirmed ? 1.0 : 0.0, m.shoulder, m.elbow, static_cast<double>(m.links_made)});
     }
   }
   return t;

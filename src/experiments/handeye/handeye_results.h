@@ -31,10 +31,10 @@ struct MovementRow {
 // consecutive movements in (M, last_movement] holds at most `allowed` of the movements in
 // `events` (1-based, ascending; here the repeated movements that made a link). nullopt if no
 // complete window follows M (not mature within the run) or `events` is empty (nothing developed).
-std::optional<int> windowed_maturity(const std::vector<int>& events, int last_movement,
-                                     int window, int allowed);
-inline constexpr int kMaturityWindow = 25;   // movements
-inline constexpr int kMaturityAllowed = 1;   // link-making repeats per window once mature
+std::optional<int> windowed_maturity(const std::vector<int>& events, int last_movement, int window,
+                                     int allowed);
+inline constexpr int kMaturityWindow = 25;  // movements
+inline constexpr int kMaturityAllowed = 1;  // link-making repeats per window once mature
 
 struct ReachTrial {
   double object_x = 0, object_y = 0;  // m, world

@@ -32,8 +32,7 @@ void HandEyeSettings::bind(core::Keys& k) {
       .integer("maps.hsm_size", learner.hsm_size, 2, 100, "HSM fields per side (paper: 10)")
       .number("maps.vmm_radius", learner.vmm_radius_cells, 0.3, 5.0, "VMM field radius, in cells")
       .number("maps.hsm_radius", learner.hsm_radius_cells, 0.3, 5.0, "HSM field radius, in cells")
-      .number("vision.fovea_radius_px", vision.fovea_radius_px, 0.5, 50.0,
-              "fovea radius, pixels")
+      .number("vision.fovea_radius_px", vision.fovea_radius_px, 0.5, 50.0, "fovea radius, pixels")
       .number("learning.repeat_amplitude", learner.repeat_amplitude, 0.02, 1.5,
               "largest joint change of repeat-movement step 2, radians")
       .choice("learning.targets", target_draw, {"hsm_tour", "uniform"},

@@ -26,9 +26,11 @@ struct HandEyeSettings {
   // Maps and learning; the arm and its touch sensor are set per arm. Its enum choices are read
   // from the three strings below (learner_options()).
   learning::handeye::HandEyeOptions learner;
-  std::string target_draw = "hsm_tour";        // learning.targets: hsm_tour | uniform
-  std::string ignore_test = "covering_pair";  // learning.ignore_test: covering_pair | field_pair | radii
-  std::string reach_merge = "linked_readings";  // learning.reach_merge: linked_readings | hsm_fields
+  std::string target_draw = "hsm_tour";  // learning.targets: hsm_tour | uniform
+  std::string ignore_test =
+      "covering_pair";  // learning.ignore_test: covering_pair | field_pair | radii
+  std::string reach_merge =
+      "linked_readings";  // learning.reach_merge: linked_readings | hsm_fields
 
   void bind(core::Keys& keys);
   // `learner` with the choices above applied.

@@ -51,10 +51,10 @@ enum class ReachMerge {
 
 // Which links explain a seen movement, so that the eye ignores it (Fig. 5).
 enum class IgnoreTest {
-  kFieldPair,  // paper 001: the VMM field of the stimulus is linked to the hand's HSM field
+  kFieldPair,     // paper 001: the VMM field of the stimulus is linked to the hand's HSM field
   kCoveringPair,  // as kFieldPair, with every VMM field whose radius covers the stimulus
-  kRadii,      // before issue 15: any VMM field of the PVS area is linked to any HSM field
-               // whose radius covers the hand (wider: ignores more, and earlier)
+  kRadii,         // before issue 15: any VMM field of the PVS area is linked to any HSM field
+                  // whose radius covers the hand (wider: ignores more, and earlier)
 };
 
 // Where the random movements go (movement_targets.h).

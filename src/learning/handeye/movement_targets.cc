@@ -41,7 +41,8 @@ Eigen::VectorXd FieldTour::next(std::mt19937_64& rng) {
   const Eigen::VectorXd half = 0.5 * jitter_ * map_.unit();
   Eigen::VectorXd target(centre.size());
   for (Eigen::Index j = 0; j < centre.size(); ++j) {
-    // Within the jitter box and the joint range; a field on the range's edge is jittered inward only.
+    // Within the jitter box and the joint range; a field on the range's edge is jittered inward
+    // only.
     const double lo = std::max(lower_[j], centre[j] - half[j]);
     const double hi = std::min(upper_[j], centre[j] + half[j]);
     target[j] = lo < hi ? std::uniform_real_distribution<double>(lo, hi)(rng) : lo;

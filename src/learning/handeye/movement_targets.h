@@ -25,8 +25,7 @@ class FieldTour {
   // Tours the fields of `map` (a grid over joint space). `jitter` in cells: a target lies within
   // jitter / 2 cells of its field's centre in each dimension, and within [lower, upper]; with
   // jitter <= 1 it stays in its field's own cell (the field is the nearest to it).
-  FieldTour(core::FieldMap map, Eigen::VectorXd lower, Eigen::VectorXd upper,
-            double jitter);
+  FieldTour(core::FieldMap map, Eigen::VectorXd lower, Eigen::VectorXd upper, double jitter);
 
   // The next target (raw units). A pass ends when every field has been visited once; the next
   // pass is reshuffled.
