@@ -512,11 +512,19 @@ TEST(Cli, ScaffoldingLearnsFromGuidanceAndWritesTheRunFolder) {
   // The learned compensation predicts the hand's load within a few percent.
   EXPECT_LT(s["gravity_force_rel_error"].get<double>(), 0.1);
   EXPECT_LT(s["gravity_moment_rel_error"].get<double>(), 0.1);
-  // Guided lifts beat the default centre grasp.
+  // Guided lifts beat the default centre grasp, which never lifts a mug by its handle (0 of 10
+  // here; 3 of 10 guided).
   EXPECT_EQ(s["guided_trials"], 10);
-  EXPECT_GT(s["guided_lift_success_rate"].get<double>(),
-            s["unguided_lift_success_rate"].get<double>());
+  EXPECT_EQ(s["unguided_lift_success_rate"], 0.0);
+  EXPECT_GE(s["guided_lift_success_rate"].get<double>(), 0.2);
   EXPECT_GE(s["classifier_interactions"].get<int>(), 1);
+  // The first touches are on the handle, and the classifier learned from them finds handles on
+  // the novel mugs and calls almost nothing a handle on the box and the ball (0.94 and 0.007
+  // here); a classifier calling points at random would score the handles' small share of the
+  // points, and call as large a share of the box and ball handle.
+  EXPECT_GE(s["first_touch_on_handle_fraction"].get<double>(), 0.8);
+  EXPECT_GE(s["handle_precision_novel"].get<double>(), 0.8);
+  EXPECT_LE(s["false_handle_fraction_no_handle"].get<double>(), 0.05);
   EXPECT_EQ(s["classifier_labels"], "first_touch");  // the robot's own labels, not the truth
   EXPECT_EQ(s["objects"].size(), 6u);                // the novel objects, mug_small first
   for (const char* file : {"config.json", "series.csv", "trials.csv", "report.html"}) {
