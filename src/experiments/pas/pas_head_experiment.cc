@@ -181,6 +181,7 @@ class TrackingPhase {
   double rest_since_ = -1.0;    // when the cup came to rest; -1 while it moves
   double hidden_until_ = -1.0;  // when the cup was last seen again after hiding
   bool waiting_reacquire_ = false;
+  bool coasting_ = false;  // this cycle's hidden cup is the coasting estimate
 };
 
 void TrackingPhase::cycle(double t) {
@@ -213,6 +214,8 @@ void TrackingPhase::cycle(double t) {
   const auto decision = pas_.select(kGoal, v_f, norm_.normalise(q));
   if (seen) {
     lead_.predicted(*seen, v_f, decision.v_f_predicted);
+  } else if (coasting_) {
+    lead_.predicted(v_f, v_f, decision.v_f_predicted);
   } else {
     lead_.lost();
   }
@@ -233,6 +236,9 @@ Eigen::Vector2d TrackingPhase::feature_to_act_on(const std::optional<Eigen::Vect
     return lead_.lead(*seen);
   }
   ++hidden_steps_;
+  Eigen::VectorXd estimate;
+  coasting_ = out_.settings.hidden_estimate == "coast" && lead_.coast(estimate);
+  if (coasting_) return estimate;
   if (history_.size() >= 2) return trfp_.predict(history_, hidden_steps_).back();
   return kGoal;  // nothing to go on: hold still
 }

@@ -34,6 +34,10 @@ void PasHeadSettings::bind(core::Keys& k) {
               "act on the cup where its own motion puts it this many 20 Hz cycles ahead "
               "(0: the paper's PAS, which acts on where the cup is; 4 from held-out seeds "
               "11-15: 5 and more trade the residual error for speed, 8 oscillates)")
+      .choice("tracking.hidden_estimate", hidden_estimate, {"trfp", "coast"},
+              "the cup while hidden: the TRFP's prediction from the last sightings (paper), or "
+              "coasting on the SMP's predicted effect of each head move plus the cup's own "
+              "kept motion (eq. 9-10)")
       .number("tracking.settle_seconds", settle_seconds, 0.0, 5.0,
               "a rest counts toward the residual error after this long, s");
 }

@@ -28,6 +28,10 @@ struct PasHeadSettings {
   double tracking_seconds = 30.0;
   double evading_seconds = 8.0;
   learning::pas::MotionLeadOptions lead{.lead_steps = 4.0};
+  // While the cup is hidden: "trfp", the TRFP's prediction from the last sightings (the
+  // paper's), or "coast", the cup where the SMP's predicted effect of the head's moves and its
+  // own kept motion put it (eq. 9-10, issue 15; chosen on held-out seeds 11-15).
+  std::string hidden_estimate = "coast";
   double settle_seconds = 0.5;  // a rest counts toward the residual error after this long
 
   void bind(core::Keys& keys);

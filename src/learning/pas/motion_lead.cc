@@ -20,4 +20,11 @@ void MotionLead::predicted(const Eigen::VectorXd& seen, const Eigen::VectorXd& a
   have_prediction_ = true;
 }
 
+bool MotionLead::coast(Eigen::VectorXd& estimate) const {
+  if (!have_prediction_) return false;
+  estimate = last_prediction_;
+  if (own_motion_.size() == estimate.size()) estimate += own_motion_;
+  return true;
+}
+
 }  // namespace ontogeny::learning::pas

@@ -28,6 +28,11 @@ class MotionLead {
                  const Eigen::VectorXd& v_f_predicted);
   // The feature was not seen this cycle: the next sighting starts afresh.
   void lost() { have_prediction_ = false; }
+  // The feature was not seen this cycle, and the estimate coasts instead (issue 15's reading of
+  // eq. 9-10): where the SMP's prediction for the last move put it, moved on by its own motion,
+  // which is kept. Call predicted(estimate, acted_on, ...) after the PAS step, as for a sighting.
+  // False before any prediction (nothing to coast from).
+  bool coast(Eigen::VectorXd& estimate) const;
   const Eigen::VectorXd& own_motion() const { return own_motion_; }
 
  private:

@@ -45,5 +45,30 @@ TEST(MotionLead, ARestingFeatureOrAFreshSightingIsNotLed) {
   EXPECT_NEAR(lead.own_motion().norm(), 0.0, 1e-15);
 }
 
+TEST(MotionLead, WhileHiddenTheEstimateCoastsByItsOwnMotionAndTheHeadsPredictedEffect) {
+  // The feature moves by u a cycle on its own, and each head move shifts it by d, which the SMP
+  // predicts exactly. Once the own motion is learned, the feature hides for 10 cycles: the
+  // coasting estimate (the SMP's prediction plus the kept own motion) is the true feature at
+  // every one of them, and the next sighting carries on the same motion.
+  MotionLeadOptions o;
+  o.lead_steps = 0.0;
+  MotionLead lead(o);
+  const Eigen::VectorXd u = v2(0.01, -0.02), d = v2(-0.005, 0.004);
+  Eigen::VectorXd truth = v2(0.3, 0.6), acted;
+  EXPECT_FALSE(lead.coast(acted));  // nothing to coast from yet
+  for (int t = 0; t < 60; ++t) {
+    const bool hidden = t >= 40 && t < 50;
+    if (hidden) {
+      ASSERT_TRUE(lead.coast(acted));
+      EXPECT_TRUE(acted.isApprox(truth, 1e-9)) << "cycle " << t;
+    } else {
+      acted = lead.lead(truth);
+    }
+    lead.predicted(acted, acted, acted + d);
+    truth += u + d;
+  }
+  EXPECT_TRUE(lead.own_motion().isApprox(u, 1e-9));
+}
+
 }  // namespace
 }  // namespace ontogeny::learning::pas
