@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "core/check.h"
 
@@ -250,19 +251,20 @@ TEST(MujocoBody, DepthOfFloorMatchesClosedForm) {
   EXPECT_NEAR(centre, 0.8 - 0.02, 5e-3);  // top of the 0.02-radius capsule
 }
 
-// A 1 kg hand on a vertical hinge below a tilted wrist site: at rest the force/torque sensor
-// carries its weight, m g, and the moment of the weight about the site, c x f (closed form).
-TEST(MujocoBodyForceTorque, ReadsTheHandsWeightInTheSensorFrame) {
-  const char* model = R"(
+// A 1 kg hand (its centre of mass 5 cm off the sensor site) on a vertical hinge below a wrist,
+// the hand's frame turned `hand_euler` (degrees) and gravity `gravity`, with a force/torque
+// sensor (and a touch sensor, for the wrong-kind check) on its site.
+std::string hand_on_a_wrist(const std::string& hand_euler, const std::string& gravity) {
+  return R"(
 <mujoco>
   <compiler angle="degree"/>
-  <option timestep="0.002"/>
+  <option timestep="0.002" gravity=")" + gravity + R"("/>
   <worldbody>
     <body name="wrist" pos="0 0 1">
       <joint name="yaw" type="hinge" axis="0 0 1" range="-90 90" limited="true"
              damping="5"/>
       <geom type="sphere" size="0.01" mass="0.1" contype="0" conaffinity="0"/>
-      <body name="hand" pos="0 0 -0.05" euler="30 0 0">
+      <body name="hand" pos="0 0 -0.05" euler=")" + hand_euler + R"(">
         <site name="ft" pos="0 0 0"/>
         <geom type="sphere" pos="0.05 0 0" size="0.02" mass="1" contype="0" conaffinity="0"/>
       </body>
@@ -275,6 +277,12 @@ TEST(MujocoBodyForceTorque, ReadsTheHandsWeightInTheSensorFrame) {
     <touch name="ft_touch" site="ft"/>
   </sensor>
 </mujoco>)";
+}
+
+// A 1 kg hand on a vertical hinge below a tilted wrist site: at rest the force/torque sensor
+// carries its weight, m g, and the moment of the weight about the site, c x f (closed form).
+TEST(MujocoBodyForceTorque, ReadsTheHandsWeightInTheSensorFrame) {
+  const std::string model = hand_on_a_wrist("30 0 0", "0 0 -9.81");
   BodySpec spec;
   spec.groups = {{"arm", {"yaw"}}};
   spec.force_torque_sensors = {{"wrist_ft", "ft_force", "ft_torque"}};
@@ -306,25 +314,7 @@ TEST(MujocoBodyForceTorque, ReadsTheHandsWeightInTheSensorFrame) {
 // hand, k (length - rest) along the spring (closed form from the two points); the drift adds
 // rate * time to the reading.
 TEST(MujocoBodyForceTorque, ASpringAcrossTheSensorAndItsDriftReadAsTheirClosedForms) {
-  const char* model = R"(
-<mujoco>
-  <option timestep="0.002" gravity="0 0 0"/>
-  <worldbody>
-    <body name="wrist" pos="0 0 1">
-      <joint name="yaw" type="hinge" axis="0 0 1" range="-1.5 1.5" limited="true" damping="5"/>
-      <geom type="sphere" size="0.01" mass="0.1" contype="0" conaffinity="0"/>
-      <body name="hand" pos="0 0 -0.05">
-        <site name="ft" pos="0 0 0"/>
-        <geom type="sphere" pos="0.05 0 0" size="0.02" mass="1" contype="0" conaffinity="0"/>
-      </body>
-    </body>
-  </worldbody>
-  <actuator><position joint="yaw" kp="50"/></actuator>
-  <sensor>
-    <force name="ft_force" site="ft"/>
-    <torque name="ft_torque" site="ft"/>
-  </sensor>
-</mujoco>)";
+  const std::string model = hand_on_a_wrist("0 0 0", "0 0 0");
   BodySpec spec;
   spec.groups = {{"arm", {"yaw"}}};
   const Eigen::Vector3d drift(0.01, -0.02, 0.03);
