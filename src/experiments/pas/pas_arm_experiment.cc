@@ -361,9 +361,9 @@ bool PasArmExperiment::run(const RunContext& ctx, Results& results) const {
   // 3. The SMP's m-step predictions, open loop, with the person's marker away.
   if (settings.open_loop_test && !stopped && !ctx.stop_requested) {
     body->world().set_mocap_position(names::kPersonMarkerBody, away_marker);
+    out.open_loop_options.cycle_seconds = kDt;
     out.open_loop = pas::smp_open_loop(*body, arm, home, pas, exploration,
-                                       [&] { return observe(*body).tip; },
-                                       {.cycle_seconds = kDt});
+                                       [&] { return observe(*body).tip; }, out.open_loop_options);
   }
   // Without a single near place there was nothing to reach: the protocol could not run its
   // part 2.

@@ -160,7 +160,7 @@ void summarise_predictions(const PasArmResults& r, nlohmann::json& j) {
 // The SMP's m-step predictions, open loop: per m, the error once the arm has had max_lag
 // cycles to get there, against no change, and the lag at which the prediction fits best.
 void summarise_open_loop(const PasArmResults& r, nlohmann::json& j) {
-  const OpenLoopOptions o;
+  const OpenLoopOptions& o = r.open_loop_options;
   j["smp_open_loop_moves"] = r.open_loop.size();
   j["smp_open_loop_error_by_m"] = lag_array(median_by_m(r.open_loop, o.max_lag, false, o.max_m));
   j["smp_open_loop_no_change_error_by_m"] =

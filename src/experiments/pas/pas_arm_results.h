@@ -59,6 +59,7 @@ class PasArmResults final : public Results {
   std::vector<ReachTrial> trials;
   // 3. The open-loop test of the SMP's m-step predictions.
   std::vector<OpenLoopMove> open_loop;
+  OpenLoopOptions open_loop_options;  // the test's m and lag range, as run
 
   // PAS cycles in one trial.
   int steps_per_trial() const;

@@ -30,6 +30,16 @@ void learn_saccades(FakeBody& body, VisualSystem& vision, std::mt19937_64& rng) 
   body.advance(0.5);
 }
 
+// A body and a visual system whose saccades were learned, from a seeded stream that goes on.
+struct SaccadesLearned {
+  explicit SaccadesLearned(std::uint64_t seed) : vision(body, {}), rng(seed) {
+    learn_saccades(body, vision, rng);
+  }
+  FakeBody body;
+  VisualSystem vision;
+  std::mt19937_64 rng;
+};
+
 // Fraction of toys at random positions fixated within two saccades, and the median error of one.
 struct SaccadeScore {
   double fixated_within_two = 0;
@@ -104,10 +114,8 @@ TEST(VisualSystem, DroppedFramesAreSurvived) {
 }
 
 TEST(HandEyeLearner, RepeatMovementLinksThenIgnoresTheSamePlace) {
-  FakeBody body;
-  VisualSystem vision(body, {});
-  std::mt19937_64 rng(5);
-  learn_saccades(body, vision, rng);
+  SaccadesLearned robot(5);
+  auto& [body, vision, rng] = robot;
   HandEyeOptions options = arm_options();
   options.link_second_position = false;  // the paper's rule first: one link, at P1
   // Independent uniform targets, so that replaying the generator replays the movement.
@@ -142,10 +150,8 @@ TEST(HandEyeLearner, RepeatMovementLinksThenIgnoresTheSamePlace) {
 }
 
 TEST(HandEyeLearner, SecondPositionLinkIsMadeAtP2) {
-  FakeBody body;
-  VisualSystem vision(body, {});
-  std::mt19937_64 rng(5);
-  learn_saccades(body, vision, rng);
+  SaccadesLearned robot(5);
+  auto& [body, vision, rng] = robot;
   HandEyeLearner learner(body, vision, arm_options());  // link_second_position on by default
   MovementOutcome first;
   for (int m = 1; first.kind == MovementKind::kUnseen && m < 10; ++m) {
@@ -175,10 +181,8 @@ double reach_rate(FakeBody& body, VisualSystem& vision, HandEyeLearner& learner,
 }
 
 TEST(HandEyeLearner, ReachSuccessRisesWithLearning) {
-  FakeBody body;
-  VisualSystem vision(body, {});
-  std::mt19937_64 rng(21);
-  learn_saccades(body, vision, rng);
+  SaccadesLearned robot(21);
+  auto& [body, vision, rng] = robot;
   HandEyeLearner learner(body, vision, arm_options());
   std::vector<Eigen::Vector2d> targets;
   std::uniform_real_distribution<double> u0(-1.0, 1.0), u1(0.3, 2.0);
@@ -205,10 +209,8 @@ constexpr int kEarly = 40, kLate = 40, kMovements = 160;
 constexpr double kEarlyRepeatedBar = 0.7, kLateIgnoredBar = 0.8;
 
 DevelopmentalOrder develop(const HandEyeOptions& options, std::uint64_t seed) {
-  FakeBody body;
-  VisualSystem vision(body, {});
-  std::mt19937_64 rng(seed);
-  learn_saccades(body, vision, rng);
+  SaccadesLearned robot(seed);
+  auto& [body, vision, rng] = robot;
   HandEyeLearner learner(body, vision, options);
   int early_repeated = 0, late_ignored = 0;
   for (int m = 1; m <= kMovements; ++m) {
@@ -247,10 +249,8 @@ TEST(HandEyeLearner, ClearlyWorseLearnersFailTheDevelopmentalOrder) {
 TEST(HandEyeLearner, HsmFieldMergeOfOneLinkIsThatFieldsCentre) {
   // Closed form of eq. 13 with a single link: the reach goes to the linked HSM field's centre,
   // whatever the confirmed joint reading was; the linked-readings merge returns the reading.
-  FakeBody body;
-  VisualSystem vision(body, {});
-  std::mt19937_64 rng(5);
-  learn_saccades(body, vision, rng);
+  SaccadesLearned robot(5);
+  auto& [body, vision, rng] = robot;
   HandEyeOptions options = arm_options();
   options.link_second_position = false;
   options.reach_merge = ReachMerge::kHsmFields;
