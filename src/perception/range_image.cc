@@ -207,6 +207,7 @@ RangeSegmentation segment_range_image(const RangeFrame& frame, const body::Camer
     label[kept[k]] = root[k];
   }
 
+  const std::vector<int> component = label;  // before boundary removal, for `extent`
   // Step 5: boundary removal, one 4-connected ring at a time.
   for (int ring = 0; ring < options.boundary_width; ++ring) {
     std::vector<int> next = label;
@@ -284,6 +285,15 @@ RangeSegmentation segment_range_image(const RangeFrame& frame, const body::Camer
     for (const auto& px : objects[k].pixels) {
       out.labels[static_cast<std::size_t>(px.y()) * W + px.x()] = static_cast<int>(k);
     }
+  }
+  std::unordered_map<int, int> object_of_component;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (out.labels[i] >= 0) object_of_component[component[i]] = out.labels[i];
+  }
+  out.extent.assign(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto it = object_of_component.find(component[i]);
+    if (component[i] >= 0 && it != object_of_component.end()) out.extent[i] = it->second;
   }
   out.objects = std::move(objects);
   return out;

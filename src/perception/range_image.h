@@ -73,6 +73,9 @@ struct RangeSegmentation {
   std::vector<ObjectCloud> objects;
   // Per pixel: the index of its object in `objects`, or -1.
   std::vector<int> labels;
+  // Per pixel: the object whose component held it before boundary removal (its removed rim
+  // included), or -1.
+  std::vector<int> extent;
   // Pixels removed at each step (each pixel is counted at the first step that removes it).
   int no_reading = 0;
   int low_confidence = 0;
