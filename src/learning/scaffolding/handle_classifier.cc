@@ -172,11 +172,15 @@ void HandleClassifier::add_interaction(const LabelledObject& object) {
   ONTOGENY_CHECK(object.handle.size() == object.voxels.size(),
                  "HandleClassifier::add_interaction: {} labels for {} voxels", object.handle.size(),
                  object.voxels.size());
+  ONTOGENY_CHECK(object.truncated.empty() || object.truncated.size() == object.voxels.size(),
+                 "HandleClassifier::add_interaction: {} truncation flags for {} voxels",
+                 object.truncated.size(), object.voxels.size());
   check_points(object.voxels, "HandleClassifier::add_interaction");
   // Omega_H and Omega_B of this interaction: every voxel's distances to the object (eq. 2).
   const auto counts = neighbour_distance_counts(object.voxels, options_.delta, options_.bins);
   std::vector<double> h(static_cast<std::size_t>(options_.bins), 0.0), b = h;
   for (std::size_t i = 0; i < counts.size(); ++i) {
+    if (!object.truncated.empty() && object.truncated[i]) continue;
     std::vector<double>& into = object.handle[i] ? h : b;
     for (int k = 0; k < options_.bins; ++k) into[k] += counts[i][k];
   }
@@ -220,10 +224,15 @@ std::vector<double> HandleClassifier::voxel_histogram(const Points& voxels, int 
   return normalised(c);
 }
 
-std::vector<VoxelDecision> HandleClassifier::classify(const Points& voxels) const {
+std::vector<VoxelDecision> HandleClassifier::classify(const Points& voxels,
+                                                     const std::vector<bool>& truncated) const {
   const core::ProfileScope scope(core::ProfileSection::kLearner);
   ONTOGENY_CHECK(trained(), "HandleClassifier::classify: no handle and body distances learned yet");
+  ONTOGENY_CHECK(truncated.empty() || truncated.size() == voxels.size(),
+                 "HandleClassifier::classify: {} truncation flags for {} voxels", truncated.size(),
+                 voxels.size());
   check_points(voxels, "HandleClassifier::classify");
+  const auto barred = [&](std::size_t i) { return !truncated.empty() && truncated[i]; };
   const std::vector<double> F_H = cumulative(p_handle());
   const std::vector<double> F_B = cumulative(p_body());
   auto counts = neighbour_distance_counts(voxels, options_.delta, options_.bins);
@@ -233,7 +242,7 @@ std::vector<VoxelDecision> HandleClassifier::classify(const Points& voxels) cons
     std::vector<std::vector<int>> pooled(voxels.size(), std::vector<int>(options_.bins, 0));
     for (int i = 0; i < static_cast<int>(voxels.size()); ++i) {
       hash.for_each_near(voxels[i], [&](int j) {
-        if ((voxels[i] - voxels[j]).norm() > options_.pool_radius) return;
+        if (barred(j) || (voxels[i] - voxels[j]).norm() > options_.pool_radius) return;
         for (int k = 0; k < options_.bins; ++k) pooled[i][k] += counts[j][k];
       });
     }
@@ -243,6 +252,8 @@ std::vector<VoxelDecision> HandleClassifier::classify(const Points& voxels) cons
   std::vector<double> c(static_cast<std::size_t>(options_.bins));
   for (std::size_t i = 0; i < voxels.size(); ++i) {
     VoxelDecision& d = out[i];
+    d.barred = barred(i);
+    if (d.barred) continue;
     d.neighbours = std::accumulate(counts[i].begin(), counts[i].end(), 0);
     if (d.neighbours < options_.min_neighbours) continue;  // too sparse to judge: body
     std::copy(counts[i].begin(), counts[i].end(), c.begin());
@@ -254,8 +265,9 @@ std::vector<VoxelDecision> HandleClassifier::classify(const Points& voxels) cons
   return out;
 }
 
-std::vector<bool> HandleClassifier::handle_labels(const Points& voxels) const {
-  const std::vector<VoxelDecision> d = classify(voxels);
+std::vector<bool> HandleClassifier::handle_labels(const Points& voxels,
+                                                  const std::vector<bool>& truncated) const {
+  const std::vector<VoxelDecision> d = classify(voxels, truncated);
   std::vector<bool> labels(d.size());
   for (std::size_t i = 0; i < d.size(); ++i) labels[i] = d[i].handle;
   return labels;

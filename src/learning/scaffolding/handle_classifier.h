@@ -95,11 +95,16 @@ struct HandleClassifierOptions {
 struct LabelledObject {
   Points voxels;
   std::vector<bool> handle;  // one per voxel
+  // Empty, or one per voxel: voxels whose neighbourhood the view cut off
+  // (perception/neighbourhood_truncation.h). Their distances are no evidence of the part's shape
+  // and join neither p_H nor p_B; they still count as the other voxels' neighbours.
+  std::vector<bool> truncated = {};
 };
 
 // Per-voxel outcome on a new object.
 struct VoxelDecision {
   bool handle = false;
+  bool barred = false;     // its neighbourhood was cut off: body, untested
   int neighbours = 0;      // within delta, itself excluded
   double to_handle = 0.0;  // the test's distance to p_H
   double to_body = 0.0;    // the test's distance to p_B
@@ -132,10 +137,14 @@ class HandleClassifier {
   // voxel's own histogram, without pooling.
   std::vector<double> voxel_histogram(const Points& voxels, int index) const;
 
-  // Labels every voxel of an object. Not trained() is a failed check (core::InternalError).
-  std::vector<VoxelDecision> classify(const Points& voxels) const;
+  // Labels every voxel of an object. `truncated` (empty, or one per voxel) bars voxels whose
+  // neighbourhood the view cut off: they are called body, and their counts join no pooled p_v.
+  // Not trained(), or a `truncated` of another size, is a failed check (core::InternalError).
+  std::vector<VoxelDecision> classify(const Points& voxels,
+                                      const std::vector<bool>& truncated = {}) const;
   // The same, labels only.
-  std::vector<bool> handle_labels(const Points& voxels) const;
+  std::vector<bool> handle_labels(const Points& voxels,
+                                  const std::vector<bool>& truncated = {}) const;
 
   const HandleClassifierOptions& options() const { return options_; }
 

@@ -361,6 +361,61 @@ TEST(HandleClassifier, ChecksInputAndState) {
   EXPECT_THROW(HandleClassifier{o}, core::InternalError);
 }
 
+// Voxels whose neighbourhood the view cut off join neither histogram: p_H and p_B are the
+// normalised sums of the other voxels' distance counts, by brute force.
+TEST(HandleClassifier, TruncatedVoxelsJoinNeitherHistogram) {
+  const Voxelized m = voxelized(mug(0.7));
+  std::vector<bool> truncated(m.voxels.size());
+  for (std::size_t i = 0; i < truncated.size(); ++i) truncated[i] = i % 3 == 0;
+  HandleClassifier c;
+  c.add_interaction({m.voxels, m.touched, truncated});
+  const int bins = c.options().bins;
+  const auto counts = neighbour_distance_counts(m.voxels, c.options().delta, bins);
+  std::vector<double> h(bins, 0.0), b(bins, 0.0);
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    if (truncated[i]) continue;
+    for (int k = 0; k < bins; ++k) (m.touched[i] ? h : b)[k] += counts[i][k];
+  }
+  const double sh = std::accumulate(h.begin(), h.end(), 0.0);
+  const double sb = std::accumulate(b.begin(), b.end(), 0.0);
+  for (int k = 0; k < bins; ++k) {
+    EXPECT_DOUBLE_EQ(c.p_handle()[k], h[k] / sh) << "bin " << k;
+    EXPECT_DOUBLE_EQ(c.p_body()[k], b[k] / sb) << "bin " << k;
+  }
+  EXPECT_THROW(c.add_interaction({m.voxels, m.touched, {true}}), core::InternalError);
+}
+
+// Barred voxels are called body, untested. Without pooling the others keep their decisions; with
+// it, a voxel's pooled histogram leaves the barred ones out, so barring every voxel but one gives
+// that voxel its own, unpooled decision.
+TEST(HandleClassifier, BarredVoxelsAreBodyAndLeaveTheOthersPooledWithoutThem) {
+  const Voxelized m = voxelized(mug(33 * kDeg, {0.1, 0.2, 0.0}));
+  std::vector<bool> truncated(m.voxels.size());
+  for (std::size_t i = 0; i < truncated.size(); ++i) truncated[i] = m.handle[i] && i % 2 == 0;
+  HandleClassifierOptions own;
+  own.pool_radius = 0.0;
+  HandleClassifier unpooled(own);
+  for (int k = 0; k < 5; ++k) {
+    const Voxelized t = voxelized(mug(k * 72 * kDeg, {0.4, -0.1 * k, 0.0}));
+    unpooled.add_interaction({t.voxels, t.touched});
+  }
+  const auto plain = unpooled.classify(m.voxels);
+  const auto barred = unpooled.classify(m.voxels, truncated);
+  for (std::size_t i = 0; i < m.voxels.size(); ++i) {
+    EXPECT_EQ(barred[i].barred, truncated[i]);
+    EXPECT_EQ(barred[i].handle, truncated[i] ? false : plain[i].handle) << "voxel " << i;
+  }
+  const HandleClassifier pooled = trained_on_mugs();
+  const std::size_t keep = std::find(m.handle.begin(), m.handle.end(), true) - m.handle.begin();
+  std::vector<bool> all_but_one(m.voxels.size(), true);
+  all_but_one[keep] = false;
+  ASSERT_GT(pooled.options().pool_radius, 0.0);
+  const VoxelDecision alone = pooled.classify(m.voxels, all_but_one)[keep];
+  EXPECT_DOUBLE_EQ(alone.to_handle, plain[keep].to_handle);  // the same five lifts, unpooled
+  EXPECT_DOUBLE_EQ(alone.to_body, plain[keep].to_body);
+  EXPECT_THROW(pooled.classify(m.voxels, {true}), core::InternalError);
+}
+
 TEST(LabelScoreTest, CountsAndRatios) {
   const LabelScore s =
       score_labels({true, true, false, false, true}, {true, false, true, false, true});
