@@ -556,6 +556,30 @@ TEST(Cli, ScaffoldingTrueLabelDiagnosticIsLabelledAndLeavesTheTrialsAlone) {
   }
 }
 
+// Barring the points whose neighbourhood a nearer surface hides (the default) lifts the precision
+// on the training mug over the paper's classifier (`none`, 0.67 here: below the 0.8 target; 1.00
+// barred) at no cost in recall (0.62 -> 0.64), and changes nothing but the classifier.
+TEST(Cli, ScaffoldingBarringOccludedPointsLiftsPrecisionAndLeavesTheTrialsAlone) {
+  const fs::path a = scratch("scaffolding_occluders"), b = scratch("scaffolding_paper_classifier");
+  const std::string args = kShortScaffolding + " --seed 2 --set autonomous.trials=0";
+  ASSERT_EQ(run("run scaffolding --out " + a.string() + args).exit_code, 0);
+  ASSERT_EQ(run("run scaffolding --out " + b.string() + args + " --set classifier.occlusion=none")
+                .exit_code,
+            0);
+  const nlohmann::json sa = read_json(a / "summary.json"), sb = read_json(b / "summary.json");
+  EXPECT_EQ(sa["classifier_occlusion"], "occluders");
+  EXPECT_EQ(sb["classifier_occlusion"], "none");
+  EXPECT_GE(sa["handle_precision_train"].get<double>(), 0.8);
+  EXPECT_LT(sb["handle_precision_train"].get<double>(), 0.8);
+  EXPECT_GE(sa["handle_recall_train"].get<double>(), 0.55);
+  EXPECT_GE(sa["handle_precision_novel"].get<double>(), sb["handle_precision_novel"].get<double>());
+  EXPECT_GT(sa["occluded_voxel_fraction_train"].get<double>(), 0.0);
+  for (const char* key : {"guided_lifts", "classifier_interactions",
+                          "first_touch_on_handle_fraction", "occluded_voxel_fraction_train"}) {
+    EXPECT_EQ(sa[key], sb[key]) << key;
+  }
+}
+
 // Guided lifts of the training mug (object 0 of trials.csv, condition 1) in a run folder: all of
 // them, and those that began with a first touch.
 struct TrainingMugLifts {

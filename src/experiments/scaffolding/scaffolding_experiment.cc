@@ -181,11 +181,13 @@ class Protocol {
       // The diagnostic reads the ground truth that is otherwise kept for scoring only.
       const std::vector<bool>& labels =
           s_.diagnostic_true_labels ? g.result.true_handle : g.result.first_touch;
+      const std::vector<bool> truncated = barred(g.result);
       if (s_.on_points) {
-        classifier_.add_interaction({g.result.points, labels});
+        classifier_.add_interaction({g.result.points, labels, truncated});
       } else {
         const gc::VoxelCloud v = gc::voxelize(g.result.points, s_.voxel);
-        classifier_.add_interaction({v.centres, gc::voxel_labels(v, labels)});
+        classifier_.add_interaction(
+            {v.centres, gc::voxel_labels(v, labels), cube_labels(v, truncated)});
       }
     }
     out_.classifier_interactions = classifier_.interactions();
@@ -226,7 +228,7 @@ class Protocol {
       if (g.object != training_.front()->name) continue;
       if (by_classifier ? !classifier_.trained() : !g.touched) continue;
       const gc::VoxelCloud v = gc::voxelize(g.result.points, s_.voxel);
-      const std::vector<bool> grasped = by_classifier ? handle_cubes(g.result.points, v)
+      const std::vector<bool> grasped = by_classifier ? handle_cubes(g.result, v)
                                                       : gc::voxel_labels(v, g.result.first_touch);
       const auto offset = gc::largest_region_offset(v.centres, grasped, region_link());
       if (!offset) continue;
@@ -318,7 +320,7 @@ class Protocol {
     if (seen.stopped || !seen.seen) return;
     const gc::VoxelCloud v = gc::voxelize(seen.points, s_.voxel);
     const auto offset =
-        gc::largest_region_offset(v.centres, handle_cubes(seen.points, v), region_link());
+        gc::largest_region_offset(v.centres, handle_cubes(seen, v), region_link());
     if (!offset) {
       ++out_.autonomous_done;  // no handle found: no trajectory to choose, a failed lift
       record(index, st::kAutonomous, mug, yaw, seen);
@@ -389,10 +391,25 @@ class Protocol {
     out_.skipped.push_back(model.name);
   }
 
-  // The cubes of `v` (a voxelization of `points`) that the classifier calls handle.
-  std::vector<bool> handle_cubes(const gc::Points& points, const gc::VoxelCloud& v) const {
-    return s_.on_points ? gc::voxel_labels(v, classifier_.handle_labels(points))
-                        : classifier_.handle_labels(v.centres);
+  // The points of a perceived view that the classifier bars (classifier.occlusion), or none.
+  std::vector<bool> barred(const st::TrialResult& r) const {
+    if (s_.occlusion == "none") return {};
+    if (s_.occlusion == "occluders") return r.occluded;
+    std::vector<bool> out(r.points.size());
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = r.occluded[i] || r.cut[i];
+    return out;
+  }
+
+  // The cubes of `v` (a voxelization of view `r`'s points) that the classifier calls handle.
+  std::vector<bool> handle_cubes(const st::TrialResult& r, const gc::VoxelCloud& v) const {
+    const std::vector<bool> truncated = barred(r);
+    if (s_.on_points) return gc::voxel_labels(v, classifier_.handle_labels(r.points, truncated));
+    return classifier_.handle_labels(v.centres, cube_labels(v, truncated));
+  }
+
+  // Point flags as cube flags (a cube is flagged when one of its points is); none stays none.
+  static std::vector<bool> cube_labels(const gc::VoxelCloud& v, const std::vector<bool>& flags) {
+    return flags.empty() ? flags : gc::voxel_labels(v, flags);
   }
 
   // Classifies one perceived object and scores it against the handle geoms.
@@ -400,9 +417,14 @@ class Protocol {
                          const st::TrialResult& r) const {
     const gc::VoxelCloud v = gc::voxelize(r.points, s_.voxel);
     const std::vector<bool> truth = gc::voxel_labels(v, r.true_handle);
-    const std::vector<bool> predicted = handle_cubes(r.points, v);
+    const std::vector<bool> predicted = handle_cubes(r, v);
     st::ScoredObject out{name,     training, has_handle, gc::score_labels(predicted, truth),
                          r.before, {},       {}};
+    const std::vector<bool> occluded = gc::voxel_labels(v, r.occluded);
+    for (std::size_t k = 0; k < occluded.size(); ++k) {
+      out.occluded_voxels += occluded[k] ? 1 : 0;
+      out.occluded_handle_voxels += occluded[k] && truth[k] ? 1 : 0;
+    }
     for (std::size_t i = 0; i < r.points.size() && i < r.pixels.size(); ++i) {
       const auto k = static_cast<std::size_t>(v.voxel_of[i]);
       out.pixels.push_back(r.pixels[i]);

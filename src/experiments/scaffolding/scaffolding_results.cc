@@ -35,9 +35,12 @@ double called_handle_fraction(const LabelScore& s) {
 nlohmann::json ScaffoldingResults::summary() const {
   // The scores pooled over the voxels of the training objects and of the novel ones.
   LabelScore train_score, novel_score, no_handle_score;
+  int train_occluded = 0, train_occluded_handle = 0;
   nlohmann::json per_object = nlohmann::json::array();
   for (const ScoredObject& s : scored) {
     add(s.training ? train_score : s.has_handle ? novel_score : no_handle_score, s.score);
+    if (s.training) train_occluded += s.occluded_voxels;
+    if (s.training) train_occluded_handle += s.occluded_handle_voxels;
     if (s.training) continue;
     per_object.push_back({{"name", s.name},
                           {"has_handle", s.has_handle},
@@ -68,6 +71,14 @@ nlohmann::json ScaffoldingResults::summary() const {
   out["handle_recall_novel"] = number_or_null(if_scored(any, novel_score.recall()));
   out["false_handle_fraction_no_handle"] =
       number_or_null(if_scored(any, no_handle_score.false_fraction()));
+  const int train_voxels = train_score.true_positive + train_score.false_positive +
+                           train_score.false_negative + train_score.true_negative;
+  const int train_handle = train_score.true_positive + train_score.false_negative;
+  out["classifier_occlusion"] = settings.occlusion;
+  out["occluded_voxel_fraction_train"] =
+      number_or_null(if_scored(any, *rate(train_occluded, std::max(1, train_voxels))));
+  out["occluded_handle_voxel_fraction_train"] =
+      number_or_null(if_scored(any, *rate(train_occluded_handle, std::max(1, train_handle))));
   out["lookup_entries"] = lookup_entries;
   out["autonomous_trials"] = autonomous_done;
   out["autonomous_lift_success"] = autonomous_lifts;

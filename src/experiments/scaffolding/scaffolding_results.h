@@ -37,6 +37,9 @@ struct ScoredObject {
   body::ImageRGB view;
   std::vector<Eigen::Vector2i> pixels;
   std::vector<int> labels;
+  // Voxels with a point whose neighbourhood a nearer surface hides (TrialResult::occluded), of
+  // all and of the true handle's, whatever classifier.occlusion.
+  int occluded_voxels = 0, occluded_handle_voxels = 0;
 };
 
 class ScaffoldingResults final : public Results {

@@ -120,6 +120,14 @@ void bind_classifier(core::Keys& k, ScaffoldingSettings& s) {
       .number("classifier.pool_radius", s.classifier.pool_radius, 0.0, 0.2,
               "each voxel's distance counts are pooled with those of the voxels within this "
               "radius before the test, m (ours; 0: the paper's per-voxel histogram)")
+      .choice("classifier.occlusion", s.occlusion, {"occluders", "occluders_and_cuts", "none"},
+              "ours: a point whose delta-neighbourhood the view cuts off joins neither p_H nor "
+              "p_B and is called body. occluders: cut off by a nearer surface's occluding edge; "
+              "occluders_and_cuts: also by readings the segmentation removed within delta (the "
+              "table cut, grazing pixels, a touching object); none: the paper's classifier")
+      .number("classifier.occluder_jump", s.trial.truncation.occluder_jump, 0.002, 0.2,
+              "the least depth step of an occluding edge, and how much nearer than a point it "
+              "must be to cut its neighbourhood off, m")
       .flag("classifier.diagnostic_true_labels", s.diagnostic_true_labels,
             "DIAGNOSTIC, not the robot: train on the true handle labels of the perceived "
             "views instead of the first-touch labels, to measure the feature's ceiling; "
@@ -158,6 +166,7 @@ void ScaffoldingSettings::bind(core::Keys& k) {
 TrialOptions ScaffoldingSettings::trial_options() const {
   TrialOptions o = trial;
   o.segmentation.min_confidence = static_cast<float>(min_confidence);
+  o.truncation.radius = classifier.delta;
   return o;
 }
 

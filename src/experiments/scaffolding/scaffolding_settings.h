@@ -47,6 +47,10 @@ struct ScaffoldingSettings {
   double voxel = 0.005;  // m
   bool on_points = true;
   bool diagnostic_true_labels = false;
+  // Which points are no evidence of thinness and called body (ours, issue 15; trial.truncation):
+  // "occluders", those whose neighbourhood a nearer surface hides; "occluders_and_cuts", those
+  // and those whose neighbourhood the segmentation cut; "none", the paper's classifier.
+  std::string occlusion = "occluders";
 
   // 4. The lookup table and the autonomous lifts (autonomous.*).
   int autonomous_trials = 5;

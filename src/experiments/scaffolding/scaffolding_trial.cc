@@ -338,6 +338,11 @@ class Trial {
     out_.points = cloud().points_R;
     out_.pixels = cloud().pixels;
     out_.centroid = cloud().centroid_R;
+    const perception::NeighbourhoodTruncation cut = perception::truncated_neighbourhoods(
+        before_.frame, body_->camera_intrinsics(n::kRangeCamera), X_RC_, before_.seg,
+        before_.object, o_.truncation);
+    out_.occluded = cut.occluded;
+    out_.cut = cut.cut;
     const std::set<std::string> handles(setup_.object->handle_geoms.begin(),
                                         setup_.object->handle_geoms.end());
     const auto cam = body_->camera_intrinsics(n::kRangeCamera);

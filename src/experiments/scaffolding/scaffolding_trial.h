@@ -23,6 +23,7 @@
 #include "learning/scaffolding/force_guidance.h"
 #include "learning/scaffolding/gravity_compensation.h"
 #include "learning/scaffolding/reach_controller.h"
+#include "perception/neighbourhood_truncation.h"
 #include "perception/range_image.h"
 #include "sim/object_file.h"
 #include "sim/range_camera.h"
@@ -77,6 +78,9 @@ struct TrialOptions {
   double min_table_seen = 0.5;  // share of the object's former pixels that now show the table
   learning::scaffolding::FirstTouchOptions touch;
   perception::RangeSegmentationOptions segmentation = table_segmentation();
+  // Which perceived points have a neighbourhood the view cut off (TrialResult::occluded, cut);
+  // its radius is the handle classifier's delta (ScaffoldingSettings::trial_options()).
+  perception::TruncationOptions truncation;
   CaregiverOptions caregiver;
   // The platform's cable and sensor (robot.cable_*, robot.ft_drift_*); its objects are the
   // trial's.
@@ -115,6 +119,9 @@ struct TrialResult {
   std::vector<Eigen::Vector2i> pixels;  // each point's range pixel (u, v)
   std::vector<bool> first_touch;
   std::vector<bool> true_handle;
+  // Per point: its neighbourhood is cut off by a nearer surface or by the segmentation
+  // (perception/neighbourhood_truncation.h).
+  std::vector<bool> occluded, cut;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   // The arm's set-points, every control period, and when the fingers closed.
   std::vector<Eigen::VectorXd> trajectory;
