@@ -430,7 +430,12 @@ INSTANTIATE_TEST_SUITE_P(
         // Long trainings, so the signal lands in them: once ignored until training ended.
         SignalCase{"PasHeadTraining", {"pas-head", "--set", "smp.epochs=100000"}, 1500},
         SignalCase{"PasArmTraining", {"pas-arm", "--set", "smp.epochs=100000"}, 2500},
-        SignalCase{"PasHeadTracking", {"pas-head", "--set", "smp.epochs=50"}, 2500},
+        // A long evading phase, so that the stop lands in the tracking loop on a fast machine
+        // too (at the default 8 s an idle machine had finished the run 2.4 s after it began).
+        SignalCase{"PasHeadTracking",
+                   {"pas-head", "--set", "smp.epochs=50", "--set", "trfp.epochs=50", "--set",
+                    "evading.seconds=600"},
+                   2500},
         SignalCase{"SaccadesBabbling", {"saccades"}, 1500},
         SignalCase{"ScaffoldingScan", {"scaffolding"}, 1500},
         SignalCase{"ScaffoldingTrial",
