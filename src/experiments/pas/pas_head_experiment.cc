@@ -181,6 +181,7 @@ class TrackingPhase {
   double rest_since_ = -1.0;    // when the cup came to rest; -1 while it moves
   double hidden_until_ = -1.0;  // when the cup was last seen again after hiding
   bool waiting_reacquire_ = false;
+  bool reappeared_now_ = false;  // this cycle sees the cup again after it was hidden
   bool coasting_ = false;  // this cycle's hidden cup is the coasting estimate
 };
 
@@ -228,6 +229,7 @@ Eigen::Vector2d TrackingPhase::feature_to_act_on(const std::optional<Eigen::Vect
   if (seen) {
     history_.push_back(*seen);
     if (history_.size() > 10) history_.erase(history_.begin());
+    reappeared_now_ = hidden_steps_ > 0;
     if (hidden_steps_ > 0) {
       waiting_reacquire_ = true;
       hidden_until_ = t;
@@ -236,6 +238,7 @@ Eigen::Vector2d TrackingPhase::feature_to_act_on(const std::optional<Eigen::Vect
     return lead_.lead(*seen);
   }
   ++hidden_steps_;
+  reappeared_now_ = false;
   Eigen::VectorXd estimate;
   coasting_ = out_.settings.hidden_estimate == "coast" && lead_.coast(estimate);
   if (coasting_) return estimate;
@@ -253,6 +256,10 @@ void TrackingPhase::score(TrackingStep& step, double t) {
       out_.residual_errors.push_back(step.true_error);
     }
     if (step.hidden_behind_occluder) out_.occluded_errors.push_back(step.true_error);
+    if (reappeared_now_ && truth) out_.reappearance_errors.push_back(step.true_error);
+    if (step.hidden_behind_occluder && hidden_steps_ == 1 && !out_.steps.empty()) {
+      out_.onset_errors.push_back(out_.steps.back().true_error);  // the cycle before
+    }
     if (waiting_reacquire_ && step.seen && step.observed_error < 0.05) {
       out_.reacquire_seconds.push_back(t - hidden_until_);
       waiting_reacquire_ = false;

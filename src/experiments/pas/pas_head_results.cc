@@ -40,6 +40,16 @@ nlohmann::json PasHeadResults::summary() const {
   j["occluded_steps"] = occluded_errors.size();
   j["reacquire_seconds"] = number_or_null(core::mean(reacquire_seconds));
   j["reacquisitions"] = reacquire_seconds.size();
+  j["occlusion_onset_error"] = number_or_null(core::mean(onset_errors));
+  j["reappearance_error"] = number_or_null(core::mean(reappearance_errors));
+  // (error at reappearance - 0.05) / reacquisition time, per reacquisition: feature units per s.
+  std::vector<double> closing;
+  for (std::size_t i = 0; i < reacquire_seconds.size() && i < reappearance_errors.size(); ++i) {
+    if (reacquire_seconds[i] > 0) {
+      closing.push_back((reappearance_errors[i] - 0.05) / reacquire_seconds[i]);
+    }
+  }
+  j["reacquire_closing_rate"] = number_or_null(core::mean(closing));
   j["evading_min_distance"] = number_or_null(evading_min_distance);
   return j;
 }

@@ -41,6 +41,10 @@ class PasHeadResults final : public Results {
   std::vector<double> residual_errors;     // true error, seen, once the cup rested settle_seconds
   std::vector<double> occluded_errors;     // true error while the cup was behind the occluder
   std::vector<double> reacquire_seconds;   // from the cup's reappearance to error < 0.05
+  // The true error on the first cycle the cup is seen again (why reacquisition takes as long as
+  // it does: the gap left by the occlusion, closed at the pursuit's rate).
+  std::vector<double> reappearance_errors;
+  std::vector<double> onset_errors;  // the true error on the last cycle seen before hiding
   double evading_min_distance = INFINITY;  // after the first second of evading; infinite: none
 
   nlohmann::json summary() const override;

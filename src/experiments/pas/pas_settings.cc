@@ -28,7 +28,8 @@ void PasHeadSettings::bind(core::Keys& k) {
       .integer("trfp.epochs", trfp_epochs, 10, 100000, "TRFP training epochs")
       .number("pas.kappa", pas.kappa, 0.5, 100.0,
               "prediction length factor (paper: 15 for the head)")
-      .number("tracking.seconds", tracking_seconds, 2.0, 600.0, "length of the tracking phase, s")
+      .number("tracking.seconds", tracking_seconds, 2.0, 600.0,
+              "length of the tracking phase, s (at most the person's script)")
       .number("evading.seconds", evading_seconds, 1.0, 600.0, "length of the evading phase, s")
       .number("tracking.lead_steps", lead.lead_steps, 0.0, 20.0,
               "act on the cup where its own motion puts it this many 20 Hz cycles ahead "
