@@ -683,6 +683,18 @@ void WorldProbe::set_mocap_position(std::string_view body_name, const Eigen::Vec
   body_.impl_->forward();
 }
 
+void WorldProbe::set_mocap_pose(std::string_view body_name, const Eigen::Isometry3d& X_WB) {
+  const int b = body_.impl_->id(mjOBJ_BODY, body_name, "body");
+  const int mocap = body_.impl_->m->body_mocapid[b];
+  ONTOGENY_CHECK(mocap >= 0, "body '{}' is not a mocap body", body_name);
+  ONTOGENY_CHECK(X_WB.matrix().allFinite(), "set_mocap_pose: non-finite pose");
+  const Eigen::Quaterniond q(X_WB.rotation());
+  const double wxyz[4] = {q.w(), q.x(), q.y(), q.z()};
+  for (int k = 0; k < 3; ++k) body_.impl_->d->mocap_pos[3 * mocap + k] = X_WB.translation()[k];
+  for (int k = 0; k < 4; ++k) body_.impl_->d->mocap_quat[4 * mocap + k] = wxyz[k];
+  body_.impl_->forward();
+}
+
 Eigen::Vector3d WorldProbe::site_position(std::string_view site_name) const {
   const int i = body_.impl_->id(mjOBJ_SITE, site_name, "site");
   return Eigen::Map<const Eigen::Vector3d>(body_.impl_->d->site_xpos + 3 * i);

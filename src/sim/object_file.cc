@@ -133,7 +133,8 @@ std::optional<Eigen::Vector3d> geom_half_extent(const mjModel* m, const mjData* 
 // Finite numbers, a plausible size and mass, nothing below the base plane (the body frame is the
 // base's centre), and a geom the range camera can see: checked here, so that a bad file is named
 // now and not misdescribed later ("outside the camera's view").
-void check_geometry(const mjModel* m, const std::filesystem::path& file, int top) {
+void check_geometry(const mjModel* m, const std::filesystem::path& file, int top,
+                    ObjectModel& out) {
   if (!all_finite(m->geom_size, 3 * m->ngeom) || !all_finite(m->geom_pos, 3 * m->ngeom) ||
       !all_finite(m->geom_quat, 4 * m->ngeom) || !all_finite(m->body_pos, 3 * m->nbody) ||
       !all_finite(m->body_quat, 4 * m->nbody) || !all_finite(m->body_mass, m->nbody)) {
@@ -145,6 +146,7 @@ void check_geometry(const mjModel* m, const std::filesystem::path& file, int top
   const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R_WB(d->xmat + 9 * top);
   const Eigen::Map<const Eigen::Vector3d> p_WB(d->xpos + 3 * top);
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+  Eigen::Vector3d handle_lo = lo, handle_hi = hi;
   bool visible = false;
   for (int g = 0; g < m->ngeom; ++g) {
     const auto half = geom_half_extent(m, d, g, R_WB.transpose());
@@ -157,6 +159,11 @@ void check_geometry(const mjModel* m, const std::filesystem::path& file, int top
         R_WB.transpose() * (Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g) - p_WB);
     lo = lo.cwiseMin(centre - *half);
     hi = hi.cwiseMax(centre + *half);
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    if (name && std::strncmp(name, "handle", 6) == 0) {
+      handle_lo = handle_lo.cwiseMin(centre - *half);
+      handle_hi = handle_hi.cwiseMax(centre + *half);
+    }
     // The renderer draws geom groups 0-2 (mjv_defaultOption); alpha 0 draws nothing.
     visible |= m->geom_group[g] >= 0 && m->geom_group[g] <= 2 && m->geom_rgba[4 * g + 3] > 0;
   }
@@ -179,6 +186,11 @@ void check_geometry(const mjModel* m, const std::filesystem::path& file, int top
     throw object_error(file, "no geom can be seen by the camera (all transparent, or all in geom "
                              "groups 3-5)");
   }
+  out.bounds_lo = lo;
+  out.bounds_hi = hi;
+  const bool handle = handle_lo.allFinite();
+  out.handle_lo = handle ? handle_lo : lo;
+  out.handle_hi = handle ? handle_hi : hi;
 }
 
 // The geoms' model names (prefixed "NAME/"), and those that mark the handle.
@@ -276,7 +288,7 @@ ObjectModel parse_object_file(const std::string& text, const std::filesystem::pa
   out.name = file.stem().string();
   out.file = file;
   const int top = check_structure(m, file, out.name);
-  check_geometry(m, file, top);
+  check_geometry(m, file, top, out);
   collect_geoms(m, file, out);
   const std::optional<std::string> body = platform_body_xml(text, out.name);
   if (!body) {

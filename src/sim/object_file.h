@@ -42,6 +42,10 @@ struct ObjectModel {
   std::vector<std::string> geoms;         // every geom's model name, in file order
   std::vector<std::string> handle_geoms;  // those whose own name starts with "handle"
   bool has_handle() const { return !handle_geoms.empty(); }
+  // Axis-aligned bounding boxes in the body frame, metres: of every geom, and of the handle
+  // geoms (equal to the whole when there are none). Where an experimenter holds the object out.
+  Eigen::Vector3d bounds_lo = Eigen::Vector3d::Zero(), bounds_hi = Eigen::Vector3d::Zero();
+  Eigen::Vector3d handle_lo = Eigen::Vector3d::Zero(), handle_hi = Eigen::Vector3d::Zero();
 };
 
 // Reads and checks one object file. Throws ModelError whose message starts with

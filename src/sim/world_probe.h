@@ -78,6 +78,9 @@ class WorldProbe {
   // A body that is not a mocap body or a non-finite position is a failed check
   // (core::InternalError).
   void set_mocap_position(std::string_view body_name, const Eigen::Vector3d& p_W);
+  // The same with an orientation: the mocap body's frame to X_WB (an experimenter turning a toy
+  // in its hand). A non-finite pose is a failed check (core::InternalError).
+  void set_mocap_pose(std::string_view body_name, const Eigen::Isometry3d& X_WB);
   // Teleports the joints of `group` to q (clamped to the limits) with zero velocity, sets their
   // servo set-points there, and updates kinematics at once (mj_forward). For scripted setup (a
   // scan posture, a test), not for control. A wrong size or a non-finite value is a failed
