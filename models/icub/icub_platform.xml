@@ -148,6 +148,10 @@
     <default class="toy">
       <geom contype="0" conaffinity="1"/>
     </default>
+    <!-- Object files (sim/object_file.h) held by the experimenter: touched by the hand only. -->
+    <default class="object">
+      <geom contype="0" conaffinity="1" density="500"/>
+    </default>
     <default class="servo">
       <position/>
     </default>
@@ -282,10 +286,13 @@
                          angles. -->
                     <geom name="l_palm" class="hand" type="box" pos="0 0 -0.03"
                           size="0.025 0.009 0.03"/>
-                    <site name="left_palm" type="box" pos="0 -0.009 -0.03" size="0.024 0.004 0.029"
+                    <site name="left_palm" type="box" pos="0 -0.009 -0.03"
+                          size="0.0255 0.004 0.0305"
                           group="3"/>
                     <site name="l_palm_centre" pos="0 -0.009 -0.03" size="0.004" group="3"/>
                     <site name="l_hand_centre" pos="0 0 -0.03" size="0.004" group="3"/>
+                    <!-- Where a held object's centre sits: 25 mm out from the palm face. -->
+                    <site name="l_grasp_point" pos="0 -0.034 -0.03" size="0.004" group="3"/>
                     <body name="l_thumb_oppose_link" pos="0.026 -0.005 -0.015"
                           axisangle="0 0 -1 ${l_thumb_oppose_home}">
                       <joint name="l_thumb_oppose" class="finger_joint" axis="0 0 -1" range="10 90"
@@ -420,10 +427,13 @@
                          zero angles. -->
                     <geom name="r_palm" class="hand" type="box" pos="0 0 -0.03"
                           size="0.025 0.009 0.03"/>
-                    <site name="right_palm" type="box" pos="0 0.009 -0.03" size="0.024 0.004 0.029"
+                    <site name="right_palm" type="box" pos="0 0.009 -0.03"
+                          size="0.0255 0.004 0.0305"
                           group="3"/>
                     <site name="r_palm_centre" pos="0 0.009 -0.03" size="0.004" group="3"/>
                     <site name="r_hand_centre" pos="0 0 -0.03" size="0.004" group="3"/>
+                    <!-- Where a held object's centre sits: 25 mm out from the palm face. -->
+                    <site name="r_grasp_point" pos="0 0.034 -0.03" size="0.004" group="3"/>
                     <body name="r_thumb_oppose_link" pos="0.026 0.005 -0.015"
                           axisangle="0 0 1 ${r_thumb_oppose_home}">
                       <joint name="r_thumb_oppose" class="finger_joint" axis="0 0 1" range="10 90"
@@ -510,6 +520,8 @@
       </body>
     </body>
 
+    <!-- Object files, as mocap bodies parked behind the robot (IcubPlatformParams::objects). -->
+${objects}
     <!-- Toys: mocap bodies the experimenter places and moves (MujocoBody::set_mocap_position).
          Their home positions are on the table in the home view of both eyes. -->
     <body name="toy_0" mocap="true" pos="0.5 0.1 0.575">

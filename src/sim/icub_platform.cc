@@ -38,6 +38,20 @@ bool is_locked(const IcubPlatformParams& p, const std::string& joint) {
   return std::find(p.locked_joints.begin(), p.locked_joints.end(), joint) != p.locked_joints.end();
 }
 
+// The object files as mocap bodies, parked behind the robot a metre apart.
+std::string parked_objects(const std::vector<ObjectModel>& objects) {
+  std::string out;
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    std::string body = objects[i].body_xml;
+    const std::string pose = " mocap=\"true\" pos=\"" +
+                             template_number(icub_names::kParkedObjectX) + " " +
+                             template_number(static_cast<double>(i)) + " 0.5\"";
+    body.insert(body.find('>'), pose);
+    out += "    " + body + "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string IcubPlatformParams::validate() const {
@@ -59,6 +73,10 @@ std::string IcubPlatformParams::validate() const {
              joint_list();
     }
     if (!seen.insert(name).second) return "locked_joints: '" + name + "' is listed twice";
+  }
+  std::set<std::string> names;
+  for (const ObjectModel& o : objects) {
+    if (!names.insert(o.name).second) return "objects: '" + o.name + "' is listed twice";
   }
   return "";
 }
@@ -83,6 +101,7 @@ std::unique_ptr<MujocoBody> make_icub_platform(const IcubPlatformParams& p) {
     values[name + "_kp"] = template_number(locked ? 0.0 : kp);
     values[name + "_stiffness"] = template_number(locked ? kp : 0.0);
   }
+  values["objects"] = parked_objects(p.objects);
   const std::string xml =
       render_model_template(models_dir() / "icub" / "icub_platform.xml", values);
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/mujoco_body.h"
+#include "sim/object_file.h"
 
 namespace ontogeny::sim {
 
@@ -48,6 +49,12 @@ inline constexpr const char* kLeftPalmSite = "l_palm_centre";  // centre of the 
 inline constexpr const char* kRightPalmSite = "r_palm_centre";
 inline constexpr const char* kLeftHandSite = "l_hand_centre";  // palm centre inside the hand
 inline constexpr const char* kRightHandSite = "r_hand_centre";
+// Where a held object's centre sits: 25 mm out from the palm face along its normal.
+inline constexpr const char* kLeftGraspSite = "l_grasp_point";
+inline constexpr const char* kRightGraspSite = "r_grasp_point";
+// Object files join the platform parked here, out of every view, until an experimenter holds
+// them out (WorldProbe::set_mocap_pose).
+inline constexpr double kParkedObjectX = -2.0;
 // A fingertip's touch site has the sensor's name (e.g. "left_index_tip").
 // Mocap toys (WorldProbe::set_mocap_position) and what they are.
 inline constexpr int kToyCount = 4;
@@ -144,6 +151,9 @@ struct IcubPlatformParams {
   int image_height = 240;
   double camera_fovy = kIcubCameraFovyDeg;  // vertical field of view, degrees
   double control_period = 0.01;             // s, a multiple of the 0.002 s timestep
+  // Object files (sim/object_file.h) spliced in as mocap bodies named like their files, parked
+  // at x = kParkedObjectX a metre apart in y: things an experimenter holds (paper 000's toys).
+  std::vector<ObjectModel> objects;
 
   // "" if every field is in range, else a message naming the first bad field and its range; an
   // unknown or repeated name in locked_joints is a problem too (its message lists the joints).

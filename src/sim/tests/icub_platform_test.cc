@@ -371,6 +371,31 @@ TEST(IcubPlatform, TouchSensorsRegisterContacts) {
   }
 }
 
+// Object files join as mocap bodies parked out of view; set_mocap_pose puts one where it is told,
+// its geoms following rigidly (their offsets in the body frame turned by the pose).
+TEST(IcubPlatform, ObjectFilesAreParkedMocapBodiesAnExperimenterCanPose) {
+  IcubPlatformParams p;
+  for (const char* toy : {"ball", "hammer"}) {
+    p.objects.push_back(
+        load_object_file(models_dir() / "icub" / "toys" / (std::string(toy) + ".xml")));
+  }
+  auto body = make_icub_platform(p);
+  EXPECT_NEAR(body->world().body_position("ball").x(), n::kParkedObjectX, 1e-9);
+  EXPECT_NEAR(body->world().body_position("hammer").y(), 1.0, 1e-9);
+  const sim::ObjectModel& hammer = p.objects[1];
+  EXPECT_NEAR(hammer.handle_hi.x() - hammer.handle_lo.x(), 0.12, 1e-9);  // the handle alone
+  EXPECT_GT(hammer.bounds_hi.x(), hammer.handle_hi.x());                  // and the head beyond
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(0.3, -0.1, 0.7);
+  body->world().set_mocap_pose("hammer", X);
+  EXPECT_TRUE(body->world().body_position("hammer").isApprox(X.translation(), 1e-12));
+  const Eigen::Vector3d head_B(0.0725, 0.0, 0.0125);  // the head's centre in hammer.xml
+  EXPECT_TRUE(body->world().geom_position("hammer/head").isApprox(X * head_B, 1e-9));
+  p.objects.push_back(p.objects[0]);
+  EXPECT_EQ(p.validate(), "objects: 'ball' is listed twice");
+}
+
 // Centroid (pixel-centre convention) of pixels passing `keep`, and their count.
 template <class Keep>
 std::optional<std::pair<Eigen::Vector2d, int>> centroid(const body::ImageRGB& img, Keep keep) {
