@@ -1,6 +1,7 @@
 # learning: the papers' algorithms. They see body/, perception/ and core/, never sim/.
 ontogeny_library(ontogeny_learning
   SOURCES
+    grasping/power_grasp.cc
     handeye/hand_eye_learner.cc
     handeye/movement_targets.cc
     handeye/visual_system.cc
@@ -17,6 +18,7 @@ ontogeny_library(ontogeny_learning
     scaffolding/reach_controller.cc
   PUBLIC_LIBS ontogeny_body ontogeny_perception ontogeny_core)
 
+add_subdirectory(grasping/tests)
 add_subdirectory(handeye/tests)
 add_subdirectory(mtrnn/tests)
 add_subdirectory(pas/tests)

@@ -1,0 +1,3 @@
+ontogeny_test(grasping_tests
+  SOURCES power_grasp_test.cc
+  LIBS ontogeny_learning)
