@@ -5,6 +5,9 @@ ontogeny_library(ontogeny_experiments
     experiment.cc
     registry.cc
     runner.cc
+    grasping/grasping_experiment.cc
+    grasping/grasping_results.cc
+    grasping/grasping_settings.cc
     handeye/handeye_experiment.cc
     handeye/handeye_report.cc
     handeye/handeye_results.cc

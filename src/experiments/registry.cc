@@ -1,5 +1,6 @@
 #include "experiments/registry.h"
 
+#include "experiments/grasping/grasping_experiment.h"
 #include "experiments/handeye/handeye_experiment.h"
 #include "experiments/pas/pas_arm_experiment.h"
 #include "experiments/pas/pas_head_experiment.h"
@@ -15,6 +16,7 @@ std::vector<std::unique_ptr<Experiment>> all_experiments() {
   out.push_back(std::make_unique<PasArmExperiment>());
   out.push_back(std::make_unique<SaccadesExperiment>());
   out.push_back(std::make_unique<ScaffoldingExperiment>());
+  out.push_back(std::make_unique<GraspingExperiment>());
   return out;
 }
 

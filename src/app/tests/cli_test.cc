@@ -490,6 +490,39 @@ TEST(Cli, PasArmWithAMarkerThatIsNeverSeenDegradesAndSaysSo) {
 
 namespace {
 
+// Table IV's order comes out of the grasp physics on the default toys (20 grasps each; medians
+// 77 > 71 > 54 on seeds 1-5, the same order on 11-18: with fewer grasps the ball's thumb, which
+// catches the ball or misses it, can put it above the hammer), and the run folder holds one row
+// per grasp.
+TEST(Cli, GraspingClosesTheHandFurthestOnTheHammerAndLeastOnTheCube) {
+  const fs::path out = scratch("grasping");
+  const Result r = run("run grasping --quiet --seed 3 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["complete"], true);
+  EXPECT_EQ(s["toys"], nlohmann::json({"ball", "cube", "hammer"}));
+  EXPECT_EQ(s["closure_order"], "hammer > ball > cube");
+  EXPECT_GT(s["closure_percent_cube"].get<double>(), 30.0);  // the cube stopped the fingers
+  EXPECT_LT(s["closure_percent_hammer"].get<double>(), 95.0);  // and so did the handle
+  EXPECT_EQ(s["grasps"], 60);
+  std::ifstream csv(out / "grasps.csv");
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 61);  // header and 60 grasps
+  // A folder without object files is refused before anything is written.
+  const fs::path empty = scratch("grasping_no_toys");
+  fs::create_directories(empty / "toys");
+  const Result bad = run("run grasping --quiet --set objects.dir=" + (empty / "toys").string() +
+                         " --out " + (empty / "out").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("objects.dir: no object files"));
+  EXPECT_FALSE(fs::exists(empty / "out" / "summary.json"));
+}
+
+}  // namespace
+
+namespace {
+
 // A short `scaffolding` run: a coarse gravity scan, few trials.
 const std::string kShortScaffolding =
     " --quiet --set gravity.step_deg=30 --set gravity.repeats=20 --set guided.trials=10"

@@ -31,5 +31,9 @@ ONTOGENY_EXPERIMENT_CONFORMANCE(ScaffoldingConformance, "scaffolding",
                                  "autonomous.trials=1", "objects.training=mug_medium",
                                  "objects.novel=mug_small,ball"});
 
+// One grasp of each toy, cut short.
+ONTOGENY_EXPERIMENT_CONFORMANCE(GraspingConformance, "grasping",
+                                {"grasping.grasps_per_toy=1", "grasp.max_seconds=1"});
+
 }  // namespace
 }  // namespace ontogeny::experiments

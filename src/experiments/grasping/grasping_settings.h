@@ -1,0 +1,35 @@
+#pragma once
+// The keys of `grasping`, each bound once to the field it sets (core/keys.h).
+
+#include <cstdint>
+#include <string>
+
+#include "core/keys.h"
+#include "learning/grasping/power_grasp.h"
+#include "sim/icub_platform.h"
+
+namespace ontogeny::experiments::grasping {
+
+struct GraspingSettings {
+  std::int64_t seed = 1;
+  // The toys: every object file (sim/object_file.h) in this folder; "" is models/icub/toys
+  // (paper 000's ball, cube and hammer).
+  std::string objects_dir;
+  std::string hand = "right";  // or "left"
+  int grasps_per_toy = 20;     // Table IV's protocol (the paper does not say how many; ours)
+  // The experimenter's hand is not a robot's: each placement is off by a uniform draw of up to
+  // this much along each palm axis, m, and turned by up to rotation_jitter_deg about the palm
+  // normal. Ours: the paper only says the object was centred in the palm.
+  double position_jitter = 0.001;
+  double rotation_jitter_deg = 5.0;
+  // m from the palm's centre towards the fingers where the toy's centre is held (0: the palm's
+  // centre; 0.03: the fingers' base line). Ours: "centred in the palm" does not say.
+  double along_fingers = 0.02;
+  double press = 0.002;  // m the toy's surface is pressed into the palm as it is held out
+  learning::grasping::PowerGraspOptions grasp;
+  sim::IcubPlatformParams robot;
+
+  void bind(core::Keys& keys);
+};
+
+}  // namespace ontogeny::experiments::grasping
