@@ -149,6 +149,22 @@ std::vector<int> FieldMap::centres_in_box(const Eigen::VectorXd& lower,
 
 LinkSet::LinkSet(int source_capacity) : by_source_(static_cast<std::size_t>(source_capacity)) {}
 
+void LinkSet::ensure_sources(int count) {
+  if (count > static_cast<int>(by_source_.size()))
+    by_source_.resize(static_cast<std::size_t>(count));
+}
+
+nlohmann::json LinkSet::to_json() const {
+  nlohmann::json links = nlohmann::json::array();
+  for (const Link& l : links_) {
+    links.push_back(
+        {{"from", l.from},
+         {"to", l.to},
+         {"motor", std::vector<double>(l.motor.data(), l.motor.data() + l.motor.size())}});
+  }
+  return {{"links", links}, {"new", new_count_}, {"multiple", multiple_count_}};
+}
+
 LinkKind LinkSet::add(int from, int to, const Eigen::VectorXd& motor) {
   auto& mine = by_source_.at(static_cast<std::size_t>(from));
   if (linked(from, to)) return LinkKind::kExisting;

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -100,6 +101,10 @@ enum class LinkKind {
 class LinkSet {
  public:
   explicit LinkSet(int source_capacity);
+  // Room for links from sources 0..count-1 (a growing source map, core/sparse_field_map.h).
+  void ensure_sources(int count);
+  // {"links": [{"from", "to", "motor": [...]}], "new", "multiple"}.
+  nlohmann::json to_json() const;
 
   LinkKind add(int from, int to, const Eigen::VectorXd& motor);
   bool linked(int from, int to) const;
