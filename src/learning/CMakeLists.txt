@@ -10,6 +10,7 @@ ontogeny_library(ontogeny_learning
     pas/feature_predictor.cc
     pas/motion_lead.cc
     pas/pas.cc
+    reaching/arm_kinematics.cc
     saccades/saccade_learner.cc
     scaffolding/first_touch.cc
     scaffolding/force_guidance.cc

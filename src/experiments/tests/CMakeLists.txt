@@ -1,5 +1,5 @@
 ontogeny_test(experiments_tests
-  SOURCES grasping_test.cc handeye_results_test.cc nao_world_test.cc scaffolding_trial_test.cc
+  SOURCES arm_kinematics_test.cc grasping_test.cc handeye_results_test.cc nao_world_test.cc scaffolding_trial_test.cc
   LIBS ontogeny_experiments ontogeny_learning ontogeny_sim)
 
 # The experiment conformance kit (experiments/testing/conformance.h), one line per experiment.
