@@ -11,6 +11,7 @@ ontogeny_library(ontogeny_learning
     pas/motion_lead.cc
     pas/pas.cc
     reaching/arm_kinematics.cc
+    reaching/reach_learner.cc
     saccades/saccade_learner.cc
     scaffolding/first_touch.cc
     scaffolding/force_guidance.cc
@@ -23,5 +24,6 @@ add_subdirectory(grasping/tests)
 add_subdirectory(handeye/tests)
 add_subdirectory(mtrnn/tests)
 add_subdirectory(pas/tests)
+add_subdirectory(reaching/tests)
 add_subdirectory(saccades/tests)
 add_subdirectory(scaffolding/tests)

@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <random>
 
+#include "learning/reaching/reach_learner.h"
 #include "sim/icub_platform.h"
 
 namespace ontogeny::learning::reaching {
@@ -46,6 +48,30 @@ TEST(ArmKinematics, MatchesTheSimulatorsHandCentre) {
       }
       EXPECT_LT(worst, 1e-3) << (left ? "left" : "right") << " arm at scale " << scale;
     }
+  }
+}
+
+// On the platform, with physics: 30 movements of each arm to random targets of its box (some
+// below the table top, where the table stops the hand) run without a PhysicsError, and the
+// learner's hand point stays the site's.
+TEST(ReachLearnerOnTheIcub, MovementsAgainstTheTableRunAndTheHandPointHolds) {
+  auto body = sim::make_icub_platform();
+  std::mt19937_64 rng(8);
+  for (const bool left : {true, false}) {
+    ReachLearner learner(ArmKinematics(icub_arm(left, 1.0)), left ? n::kLeftArm : n::kRightArm);
+    int reached = 0;
+    for (int i = 0; i < 30; ++i) {
+      const ReachMove m =
+          learner.move(*body, learner.random_target(rng), MovementType::kVisual, rng);
+      reached += m.reached ? 1 : 0;
+      const Eigen::Vector3d site =
+          body->world().site_position(left ? n::kLeftHandSite : n::kRightHandSite) -
+          Eigen::Vector3d(0.0, 0.0, sim::kIcubWaistHeight);
+      EXPECT_LT((learner.hand(*body) - site).norm(), 1e-3);
+    }
+    EXPECT_GT(learner.k_pop(), 5);
+    std::cout << (left ? "left" : "right") << ": " << reached << " of 30 reached, K_pop "
+              << learner.k_pop() << "\n";
   }
 }
 

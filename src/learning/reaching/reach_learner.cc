@@ -1,0 +1,199 @@
+#include "learning/reaching/reach_learner.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/check.h"
+
+namespace ontogeny::learning::reaching {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr int kElbow = 3;  // the elbow among the 4 reach joints
+
+Eigen::Vector4d reach_joints(const Eigen::VectorXd& q) { return q.head<4>(); }
+
+}  // namespace
+
+std::string ReachOptions::validate() const {
+  auto positive = [](const char* field, double v) {
+    return v > 0.0 && std::isfinite(v)
+               ? std::string()
+               : fmt::format("ReachOptions: {} must be > 0, got {}", field, v);
+  };
+  for (const std::string& p :
+       {positive("k_radius", k_radius), positive("m_radius_deg", m_radius_deg),
+        positive("activation_radius", activation_radius), positive("speed", speed),
+        positive("slow_down_seconds", slow_down_seconds),
+        positive("max_joint_speed_deg", max_joint_speed_deg),
+        positive("babble_speed_deg", babble_speed_deg), positive("step", step),
+        positive("tolerance", tolerance)}) {
+    if (!p.empty()) return p;
+  }
+  if (!(babble_share >= 0.0 && babble_share <= 1.0)) {
+    return fmt::format("ReachOptions: babble_share must be in [0, 1], got {}", babble_share);
+  }
+  if (samples_per_field < 1 || stuck_steps < 1 || max_steps < 1 || k_stop < 1) {
+    return "ReachOptions: samples_per_field, stuck_steps, max_steps and k_stop must be >= 1";
+  }
+  if (!target_lo.allFinite() || !target_hi.allFinite() ||
+      !(target_lo.array() <= target_hi.array()).all()) {
+    return "ReachOptions: the target box needs finite corners with target_lo <= target_hi";
+  }
+  if (!(stuck_distance >= 0.0) || !(min_sample_motion >= 0.0)) {
+    return "ReachOptions: stuck_distance and min_sample_motion must be >= 0";
+  }
+  return "";
+}
+
+ReachLearner::ReachLearner(ArmKinematics kinematics, std::string arm_group, ReachOptions options)
+    : fk_(kinematics),
+      group_(std::move(arm_group)),
+      options_(options),
+      k_("K", 3, options.k_radius),
+      m_("M", 4, options.m_radius_deg),
+      sample_fields_("samples", 3, options.k_radius) {
+  const std::string problem = options_.validate();
+  ONTOGENY_CHECK(problem.empty(), "{}", problem);
+}
+
+Eigen::Vector3d ReachLearner::random_target(std::mt19937_64& rng) const {
+  Eigen::Vector3d k;
+  for (int i = 0; i < 3; ++i) {
+    k[i] =
+        std::uniform_real_distribution<double>(options_.target_lo[i], options_.target_hi[i])(rng);
+  }
+  if (!fk_.geometry().left) k.y() = -k.y();
+  return k;
+}
+
+Eigen::Vector3d ReachLearner::hand(const body::Body& body) const {
+  return fk_.hand_point(body.joint_positions(group_));
+}
+
+int ReachLearner::samples() const {
+  int n = 0;
+  for (const auto& s : samples_) n += static_cast<int>(s.size());
+  return n;
+}
+
+Eigen::Vector4d ReachLearner::babble_velocity(MovementType type, std::mt19937_64& rng) const {
+  std::normal_distribution<double> normal;
+  Eigen::Vector4d d;
+  for (int j = 0; j < 4; ++j) d[j] = normal(rng);
+  if (type == MovementType::kElbowLocked) d[kElbow] = 0.0;
+  return d.normalized() * options_.babble_speed_deg * kDeg;
+}
+
+Eigen::Vector4d ReachLearner::derive_velocity(const Eigen::Vector4d& q, const Eigen::Vector3d& h,
+                                              const Eigen::Vector3d& target, MovementType type,
+                                              const body::JointGroupInfo& info,
+                                              std::mt19937_64& rng, bool* babble) const {
+  const Eigen::Vector3d T = target - h;
+  // The weighted average of the samples filed near h whose hand motion points along T.
+  Eigen::Vector4d sum_dq = Eigen::Vector4d::Zero();
+  Eigen::Vector3d sum_dh = Eigen::Vector3d::Zero();
+  double sum_w = 0.0;
+  for (int f = 0; f < sample_fields_.size(); ++f) {
+    const double d = sample_fields_.distance(h, sample_fields_.field(f).centre);
+    if (d > options_.activation_radius) continue;
+    const double a = 1.0 - d / options_.activation_radius;
+    for (const Sample& s : samples_[static_cast<std::size_t>(f)]) {
+      const double norm = s.dh.norm();
+      if (norm <= options_.min_sample_motion) continue;
+      const double c = std::max(0.0, s.dh.dot(T) / (norm * T.norm()));
+      const double w = a * c * c * c * c;
+      sum_w += w;
+      sum_dq += w * s.dq;
+      sum_dh += w * s.dh;
+    }
+  }
+  const bool chance = std::uniform_real_distribution<double>(0.0, 1.0)(rng) < options_.babble_share;
+  Eigen::Vector4d v;
+  *babble = !(sum_w > 0.0) || chance;
+  if (*babble) {
+    v = babble_velocity(type, rng);
+  } else {
+    // Per step, the mean joint step moves the hand by the mean hand step: scale it to the speed.
+    const double predicted = (sum_dh / sum_w).norm() / options_.step;
+    const double wanted = std::min(options_.speed, T.norm() / options_.slow_down_seconds);
+    v = (sum_dq / sum_w) / options_.step * (predicted > 0.0 ? wanted / predicted : 0.0);
+  }
+  const double fastest = v.cwiseAbs().maxCoeff();
+  const double limit = options_.max_joint_speed_deg * kDeg;
+  if (fastest > limit) v *= limit / fastest;
+  for (int j = 0; j < 4; ++j) {  // a joint at a limit does not push on outwards
+    if ((q[j] >= info.upper[j] - 1e-6 && v[j] > 0.0) ||
+        (q[j] <= info.lower[j] + 1e-6 && v[j] < 0.0)) {
+      v[j] = 0.0;
+    }
+  }
+  if (type == MovementType::kElbowLocked) v[kElbow] = 0.0;
+  return v;
+}
+
+void ReachLearner::record(const Eigen::Vector3d& h, const Sample& s) {
+  const auto field = sample_fields_.activate(h);
+  if (field.created) samples_.emplace_back();
+  auto& kept = samples_[static_cast<std::size_t>(field.field)];
+  kept.push_back(s);
+  if (static_cast<int>(kept.size()) > options_.samples_per_field) kept.pop_front();
+}
+
+void ReachLearner::learn_end(const Eigen::Vector3d& h, const Eigen::Vector4d& q, ReachMove& out) {
+  const auto k = k_.activate(h);
+  const auto m = m_.activate(q / kDeg);
+  out.new_k_field = k.created;
+  out.new_m_field = m.created;
+  k_to_m_.ensure_sources(k_.size());
+  k_to_m_.add(k.field, m.field, q / kDeg);
+}
+
+ReachMove ReachLearner::move(body::Body& body, const Eigen::Vector3d& target, MovementType type,
+                             std::mt19937_64& rng) {
+  const body::JointGroupInfo& info = body.joint_group(group_);
+  ONTOGENY_CHECK(info.size() == 7, "ReachLearner: arm group '{}' has {} joints, expected 7", group_,
+                 info.size());
+  const bool learning = !saturated();
+  ReachMove out;
+  out.target = target;
+  std::vector<Eigen::Vector3d> path{hand(body)};
+  while (true) {
+    const Eigen::VectorXd q = body.joint_positions(group_);
+    const Eigen::Vector3d h = fk_.hand_point(q);
+    out.error = (target - h).norm();
+    if (out.error <= options_.tolerance) {
+      out.reached = true;
+      break;
+    }
+    const int n = static_cast<int>(path.size());
+    if (n > options_.stuck_steps &&
+        (h - path[static_cast<std::size_t>(n - 1 - options_.stuck_steps)]).norm() <
+            options_.stuck_distance) {
+      out.stuck = true;
+      break;
+    }
+    if (out.steps >= options_.max_steps) break;
+    bool babble = false;
+    const Eigen::Vector4d v = derive_velocity(reach_joints(q), h, target, type, info, rng, &babble);
+    Eigen::VectorXd command = Eigen::VectorXd::Zero(7);
+    command.head<4>() = v;
+    body.command_velocities(group_, command);
+    body.advance(options_.step);
+    const Eigen::VectorXd q_after = body.joint_positions(group_);
+    const Eigen::Vector3d h_after = fk_.hand_point(q_after);
+    if (learning) record(h, {reach_joints(q_after) - reach_joints(q), h_after - h});
+    path.push_back(h_after);
+    ++out.steps;
+    out.babbles += babble ? 1 : 0;
+  }
+  body.command_velocities(group_, Eigen::VectorXd::Zero(7));
+  out.hand = hand(body);
+  if (learning) learn_end(out.hand, reach_joints(body.joint_positions(group_)), out);
+  return out;
+}
+
+}  // namespace ontogeny::learning::reaching

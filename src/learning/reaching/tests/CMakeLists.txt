@@ -1,0 +1,3 @@
+ontogeny_test(reaching_tests
+  SOURCES reach_learner_test.cc
+  LIBS ontogeny_learning)

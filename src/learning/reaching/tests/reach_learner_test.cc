@@ -1,0 +1,176 @@
+#include "learning/reaching/reach_learner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iostream>
+#include <numbers>
+#include <random>
+
+#include "core/check.h"
+
+namespace ontogeny::learning::reaching {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// A physics-free iCub left arm: each joint moves at exactly its commanded velocity (held until
+// the next command), stopping at its limits (the iCub's, sim/icub_platform.h).
+class FakeArm : public body::Body {
+ public:
+  static constexpr double kTick = 0.01;
+  FakeArm() {
+    info_.name = "left_arm";
+    info_.joints = {"sp", "sr", "sy", "el", "wp", "wpi", "wy"};
+    info_.lower = (Eigen::VectorXd(7) << -95.5, 0, -37, 5.5, -50, -65, -25).finished() * kDeg;
+    info_.upper = (Eigen::VectorXd(7) << 5, 160.8, 100, 106, 50, 10, 25).finished() * kDeg;
+    q_ = (Eigen::VectorXd(7) << -30, 15, 0, 60, 0, 0, 0).finished() * kDeg;  // home
+    v_ = Eigen::VectorXd::Zero(7);
+  }
+  std::vector<std::string> joint_group_names() const override { return {"left_arm"}; }
+  const body::JointGroupInfo& joint_group(std::string_view) const override { return info_; }
+  Eigen::VectorXd joint_positions(std::string_view) const override { return q_; }
+  Eigen::VectorXd joint_velocities(std::string_view) const override { return v_; }
+  void command_positions(std::string_view, const Eigen::VectorXd& q) override { q_ = q; }
+  void command_velocities(std::string_view, const Eigen::VectorXd& qdot) override { v_ = qdot; }
+  std::vector<std::string> camera_names() const override { return {}; }
+  body::CameraIntrinsics camera_intrinsics(std::string_view) const override { return {}; }
+  body::ImageRGB capture_rgb(std::string_view) override { return {}; }
+  body::DepthImage capture_depth(std::string_view) override { return {}; }
+  std::vector<std::string> touch_sensor_names() const override { return {}; }
+  double touch(std::string_view) const override { return 0.0; }
+  double time() const override { return time_; }
+  double control_period() const override { return kTick; }
+  void advance(double seconds) override {
+    for (long s = 0; s < std::lround(seconds / kTick); ++s) {
+      q_ = (q_ + v_ * kTick).cwiseMax(info_.lower).cwiseMin(info_.upper);
+      time_ += kTick;
+    }
+  }
+
+ private:
+  body::JointGroupInfo info_;
+  Eigen::VectorXd q_, v_;
+  double time_ = 0.0;
+};
+
+ArmKinematics left_arm() { return ArmKinematics(ArmGeometry{}); }
+
+// A target the arm can reach: the hand point of a random posture of the 4 reach joints within
+// the part of their ranges that keeps the hand in front of the body (wrist straight).
+Eigen::Vector3d reachable_target(std::mt19937_64& rng) {
+  auto u = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng) * kDeg;
+  };
+  const Eigen::Vector4d q(u(-80, -20), u(5, 50), u(-20, 40), u(20, 90));
+  return left_arm().hand_point(q, Eigen::Vector3d::Zero());
+}
+
+// With nothing learned every step is a babble (the paper's motor babbling): a fresh learner's
+// first step is one, and so is every step of the first movement until its own samples lie near
+// the hand and point somewhere; each movement leaves one K and one M field.
+TEST(ReachLearner, WithEmptyMapsEveryVelocityIsABabble) {
+  std::mt19937_64 rng(1);
+  ReachOptions one_step;
+  one_step.max_steps = 1;
+  one_step.babble_share = 0.0;  // babbles only for want of samples
+  for (int trial = 0; trial < 20; ++trial) {
+    FakeArm arm;
+    ReachLearner fresh(left_arm(), "left_arm", one_step);
+    const ReachMove first = fresh.move(arm, reachable_target(rng), MovementType::kVisual, rng);
+    ASSERT_EQ(first.steps, 1);
+    EXPECT_EQ(first.babbles, 1);
+    EXPECT_TRUE(first.new_k_field);
+    EXPECT_TRUE(first.new_m_field);
+    EXPECT_EQ(fresh.k_pop(), 1);
+    EXPECT_EQ(fresh.samples(), 1);
+  }
+}
+
+// In an elbow-locked movement the elbow keeps its angle exactly, whatever the samples say.
+TEST(ReachLearner, TheElbowNeverMovesInElbowLockedMovements) {
+  FakeArm arm;
+  ReachLearner learner(left_arm(), "left_arm");
+  std::mt19937_64 rng(2);
+  for (int i = 0; i < 60; ++i) learner.move(arm, reachable_target(rng), MovementType::kVisual, rng);
+  for (int i = 0; i < 30; ++i) {
+    const double elbow = arm.joint_positions("left_arm")[3];
+    const ReachMove m = learner.move(arm, reachable_target(rng), MovementType::kElbowLocked, rng);
+    EXPECT_EQ(arm.joint_positions("left_arm")[3], elbow) << "movement " << i;
+    EXPECT_GT(m.steps, 0);
+  }
+}
+
+// From empty maps the K map fills to K_stop = 200 fields, and then learning stops.
+TEST(ReachLearner, KPopReachesKStopFromEmptyMapsAndLearningStops) {
+  FakeArm arm;
+  ReachLearner learner(left_arm(), "left_arm");
+  std::mt19937_64 rng(3);
+  int movements = 0;
+  while (!learner.saturated() && movements < 3000) {
+    learner.move(arm, reachable_target(rng), MovementType::kVisual, rng);
+    ++movements;
+  }
+  EXPECT_EQ(learner.k_pop(), 200) << "after " << movements << " movements";
+  const int samples = learner.samples();
+  const ReachMove m = learner.move(arm, reachable_target(rng), MovementType::kVisual, rng);
+  EXPECT_FALSE(m.new_k_field);
+  EXPECT_EQ(learner.k_pop(), 200);
+  EXPECT_EQ(learner.samples(), samples);
+  EXPECT_EQ(learner.k_to_m().size() >= 200, true);
+}
+
+// Learning: over 400 movements to reachable targets the final error falls, to within 3 cm (median
+// of the last 50), and the reaches take fewer steps; a learner that only babbles (babble_share
+// 1), a clearly worse one, ends 20 times further away.
+struct Progress {
+  double first_error, last_error;  // medians over the first and the last 50 movements
+  int first_steps, last_steps;     // totals over them
+};
+Progress learn(double babble_share) {
+  FakeArm arm;
+  ReachOptions o;
+  o.babble_share = babble_share;
+  ReachLearner learner(left_arm(), "left_arm", o);
+  std::mt19937_64 rng(4);
+  std::vector<double> errors;
+  Progress p{0.0, 0.0, 0, 0};
+  for (int i = 0; i < 400; ++i) {
+    const ReachMove m = learner.move(arm, reachable_target(rng), MovementType::kVisual, rng);
+    errors.push_back(m.error);
+    if (i < 50) p.first_steps += m.steps;
+    if (i >= 350) p.last_steps += m.steps;
+  }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  p.first_error = median({errors.begin(), errors.begin() + 50});
+  p.last_error = median({errors.end() - 50, errors.end()});
+  return p;
+}
+
+TEST(ReachLearner, ReachErrorFallsWithExperienceAndBeatsBabbling) {
+  const Progress p = learn(0.1);
+  EXPECT_LT(p.last_error, p.first_error);
+  EXPECT_LE(p.last_error, 0.03);
+  EXPECT_LT(p.last_steps, p.first_steps);
+  const Progress babbling = learn(1.0);
+  EXPECT_GT(babbling.last_error, 20.0 * p.last_error);
+  std::cout << "median final error: first 50 " << p.first_error << " m, last 50 " << p.last_error
+            << " m (steps " << p.first_steps << " -> " << p.last_steps << "); babbling only "
+            << babbling.last_error << " m\n";
+}
+
+TEST(ReachLearner, OptionsAreChecked) {
+  ReachOptions o;
+  o.k_radius = 0.0;
+  EXPECT_EQ(o.validate(), "ReachOptions: k_radius must be > 0, got 0");
+  EXPECT_THROW(ReachLearner(left_arm(), "left_arm", o), core::InternalError);
+  o = {};
+  o.babble_share = 2.0;
+  EXPECT_EQ(o.validate(), "ReachOptions: babble_share must be in [0, 1], got 2");
+}
+
+}  // namespace
+}  // namespace ontogeny::learning::reaching
