@@ -12,6 +12,7 @@ ontogeny_library(ontogeny_learning
     pas/pas.cc
     reaching/arm_kinematics.cc
     reaching/reach_learner.cc
+    reaching/reflexes.cc
     saccades/saccade_learner.cc
     scaffolding/first_touch.cc
     scaffolding/force_guidance.cc

@@ -1,3 +1,3 @@
 ontogeny_test(reaching_tests
-  SOURCES reach_learner_test.cc
+  SOURCES reach_learner_test.cc reflexes_test.cc
   LIBS ontogeny_learning)

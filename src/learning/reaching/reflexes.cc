@@ -1,0 +1,78 @@
+#include "learning/reaching/reflexes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/check.h"
+
+namespace ontogeny::learning::reaching {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr int kShoulderPitch = 0, kElbow = 3;
+
+double uniform(double lo, double hi, std::mt19937_64& rng) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+
+}  // namespace
+
+MovementKind draw_movement(const core::ArmMovementMix& row, std::mt19937_64& rng) {
+  const double total = row.reflex + row.elbow_locked + row.visual;
+  ONTOGENY_CHECK(row.reflex >= 0 && row.elbow_locked >= 0 && row.visual >= 0 && total > 0,
+                 "draw_movement: shares {} / {} / {}", row.reflex, row.elbow_locked, row.visual);
+  const double u = uniform(0.0, total, rng);
+  if (u < row.reflex) return MovementKind::kReflex;
+  if (u < row.reflex + row.elbow_locked) return MovementKind::kElbowLocked;
+  return MovementKind::kVisual;
+}
+
+Eigen::VectorXd extension_reflex_target(const body::JointGroupInfo& arm, const Eigen::VectorXd& q,
+                                        const ReflexOptions& o, std::mt19937_64& rng) {
+  ONTOGENY_CHECK(arm.size() == 7 && q.size() == 7,
+                 "extension_reflex_target: a 7-joint arm, got {} joints and {} angles", arm.size(),
+                 q.size());
+  Eigen::VectorXd target = q;
+  for (int j = 0; j < 4; ++j) {
+    double lo = arm.lower[j], hi = arm.upper[j];
+    if (j == kShoulderPitch) hi = 0.5 * (lo + hi);  // forward half: negative raises the arm
+    const double outer = o.outer_share * (hi - lo);
+    const bool upper_end = uniform(0.0, 1.0, rng) < 0.5;
+    target[j] = upper_end ? uniform(hi - outer, hi, rng) : uniform(lo, lo + outer, rng);
+  }
+  return target;
+}
+
+Eigen::VectorXd atnr_target(const body::JointGroupInfo& arm, const Eigen::VectorXd& q,
+                            bool face_side, const ReflexOptions& o, std::mt19937_64& rng) {
+  ONTOGENY_CHECK(arm.size() == 7 && q.size() == 7, "atnr_target: a 7-joint arm, got {} and {}",
+                 arm.size(), q.size());
+  Eigen::VectorXd target = q;
+  if (face_side) {
+    target[kElbow] = uniform(o.extended_elbow_lo, o.extended_elbow_hi, rng) * kDeg;
+    target[kShoulderPitch] = uniform(o.extended_pitch_lo, o.extended_pitch_hi, rng) * kDeg;
+  } else {
+    target[kElbow] = uniform(o.flexed_elbow_lo, o.flexed_elbow_hi, rng) * kDeg;
+  }
+  return target.cwiseMax(arm.lower).cwiseMin(arm.upper);
+}
+
+Eigen::VectorXd minimum_jerk(const Eigen::VectorXd& from, const Eigen::VectorXd& to, double tau) {
+  const double t = std::clamp(tau, 0.0, 1.0);
+  const double s = t * t * t * (10.0 - 15.0 * t + 6.0 * t * t);
+  return from + s * (to - from);
+}
+
+void minimum_jerk_move(body::Body& body, const std::string& group, const Eigen::VectorXd& target,
+                       double seconds) {
+  const Eigen::VectorXd from = body.joint_positions(group);
+  const double dt = body.control_period();
+  const int steps = std::max(1, static_cast<int>(std::lround(seconds / dt)));
+  for (int k = 1; k <= steps; ++k) {
+    body.command_positions(group, minimum_jerk(from, target, static_cast<double>(k) / steps));
+    body.advance(dt);
+  }
+}
+
+}  // namespace ontogeny::learning::reaching

@@ -1,0 +1,58 @@
+#pragma once
+// Paper 000's Table II in action (../shared/specs/paper000-rest.md §4.5): which kind of arm
+// movement a stage makes, and the reflex movements of the earliest stages. Innate body
+// behaviour, on body::Body alone.
+//
+// Each arm movement draws its kind with the stage's shares (core::ArmMovementMix, Table II): R,
+// a reflex only; E, a reach with the elbow locked; V, a visually elicited reach. A reflex takes
+// no learning signal: pre-reaching infants "stretch their arms to the extremes of the ranges of
+// their joints towards objects but without being able to reach them" [P]. The extension reflex
+// (ours, from that sentence) sends each of the 4 reach joints to a random end of its range,
+// uniform in the outer `outer_share` of its span, the shoulder pitch within the forward half of
+// its range so that the hand stays in front of the body; the asymmetrical tonic neck reflex
+// (ATNR, cited by the paper as where the arm first becomes an object) extends the arm on the
+// face's side and flexes the other. Both move by minimum-jerk set-points.
+
+#include <Eigen/Core>
+#include <random>
+#include <string>
+
+#include "body/body.h"
+#include "core/stage_controller.h"
+
+namespace ontogeny::learning::reaching {
+
+enum class MovementKind { kReflex, kElbowLocked, kVisual };
+
+// A draw with the row's shares (percent; they sum to 100). A row whose shares are negative or
+// sum to nothing is a failed check (core::InternalError).
+MovementKind draw_movement(const core::ArmMovementMix& row, std::mt19937_64& rng);
+
+struct ReflexOptions {
+  double outer_share = 0.15;  // of each joint's span, at the chosen end
+  double min_seconds = 1.0;   // a reflex movement lasts U(min, max) s
+  double max_seconds = 2.0;
+  // ATNR, degrees: the face-side arm's elbow and shoulder pitch, the other arm's elbow.
+  double extended_elbow_lo = 5.5, extended_elbow_hi = 20.0;
+  double extended_pitch_lo = -80.0, extended_pitch_hi = -50.0;
+  double flexed_elbow_lo = 80.0, flexed_elbow_hi = 106.0;
+};
+
+// The extension reflex's posture for a 7-joint arm now at `q` (the wrist, joints 4-6, stays).
+Eigen::VectorXd extension_reflex_target(const body::JointGroupInfo& arm, const Eigen::VectorXd& q,
+                                        const ReflexOptions& options, std::mt19937_64& rng);
+
+// The ATNR's posture of one arm: extended when it is on the face's side, else flexed (the other
+// joints stay as in `q`; clamped to the arm's limits).
+Eigen::VectorXd atnr_target(const body::JointGroupInfo& arm, const Eigen::VectorXd& q,
+                            bool face_side, const ReflexOptions& options, std::mt19937_64& rng);
+
+// The minimum-jerk blend from `from` to `to` at phase tau in [0, 1]: s = 10 t^3 - 15 t^4 + 6 t^5.
+Eigen::VectorXd minimum_jerk(const Eigen::VectorXd& from, const Eigen::VectorXd& to, double tau);
+
+// Moves `group` to `target` along minimum-jerk set-points over `seconds`, one per control
+// period. Throws body::PhysicsError as Body::advance does.
+void minimum_jerk_move(body::Body& body, const std::string& group, const Eigen::VectorXd& target,
+                       double seconds);
+
+}  // namespace ontogeny::learning::reaching

@@ -1,0 +1,100 @@
+#include "learning/reaching/reflexes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "core/check.h"
+#include "learning/reaching/tests/fake_arm.h"
+
+namespace ontogeny::learning::reaching {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+using testing::FakeArm;
+
+// 10 000 draws per row of Table II fall, for each kind, within the binomial 99.9 % interval
+// (3.29 standard deviations) of the row's share.
+TEST(MovementMix, DrawsFollowTableII) {
+  std::mt19937_64 rng(11);
+  for (const core::ArmMovementMix& row : core::paper000_arm_timeline()) {
+    const int n = 10000;
+    int counts[3] = {0, 0, 0};
+    for (int i = 0; i < n; ++i) ++counts[static_cast<int>(draw_movement(row, rng))];
+    const double shares[3] = {row.reflex / 100.0, row.elbow_locked / 100.0, row.visual / 100.0};
+    for (int k = 0; k < 3; ++k) {
+      const double sd = std::sqrt(n * shares[k] * (1.0 - shares[k]));
+      EXPECT_LE(std::abs(counts[k] - n * shares[k]), 3.29 * sd + 1e-9)
+          << "weeks " << row.weeks << " kind " << k;
+    }
+  }
+  EXPECT_THROW(draw_movement({"x", 0.0, 0.0, 0.0, "open"}, rng), core::InternalError);
+}
+
+// Each reach joint goes to the outer 15 % of its span at one end, the shoulder pitch within the
+// forward half of its range; the wrist stays; both ends are drawn.
+TEST(Reflexes, ExtensionGoesToTheEndsOfTheRanges) {
+  FakeArm arm;
+  const auto& info = arm.joint_group("left_arm");
+  const Eigen::VectorXd q = arm.joint_positions("left_arm");
+  std::mt19937_64 rng(12);
+  ReflexOptions o;
+  int upper[4] = {0, 0, 0, 0};
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::VectorXd t = extension_reflex_target(info, q, o, rng);
+    for (int j = 0; j < 4; ++j) {
+      const double lo = info.lower[j],
+                   hi = j == 0 ? 0.5 * (info.lower[j] + info.upper[j]) : info.upper[j];
+      const double outer = 0.15 * (hi - lo);
+      const bool at_upper = t[j] >= hi - outer && t[j] <= hi;
+      const bool at_lower = t[j] >= lo && t[j] <= lo + outer;
+      EXPECT_TRUE(at_upper || at_lower) << "joint " << j << " at " << t[j] / kDeg << " deg";
+      upper[j] += at_upper ? 1 : 0;
+    }
+    EXPECT_EQ(t.tail<3>(), q.tail<3>());
+  }
+  for (int j = 0; j < 4; ++j) {
+    EXPECT_GT(upper[j], 60) << j;
+    EXPECT_LT(upper[j], 140) << j;
+  }
+}
+
+TEST(Reflexes, AtnrExtendsTheFaceSideArmAndFlexesTheOther) {
+  FakeArm arm;
+  const auto& info = arm.joint_group("left_arm");
+  const Eigen::VectorXd q = arm.joint_positions("left_arm");
+  std::mt19937_64 rng(13);
+  for (int i = 0; i < 50; ++i) {
+    const Eigen::VectorXd extended = atnr_target(info, q, true, {}, rng);
+    EXPECT_GE(extended[3] / kDeg, 5.5 - 1e-9);
+    EXPECT_LE(extended[3] / kDeg, 20.0 + 1e-9);
+    EXPECT_GE(extended[0] / kDeg, -80.0 - 1e-9);
+    EXPECT_LE(extended[0] / kDeg, -50.0 + 1e-9);
+    const Eigen::VectorXd flexed = atnr_target(info, q, false, {}, rng);
+    EXPECT_GE(flexed[3] / kDeg, 80.0 - 1e-9);
+    EXPECT_EQ(flexed[0], q[0]);
+  }
+}
+
+// The minimum-jerk blend: its closed form's ends and midpoint, and a move that ends on target
+// with set-points one per control period.
+TEST(Reflexes, MinimumJerkMoveFollowsTheClosedForm) {
+  const Eigen::Vector2d a(0.0, 1.0), b(1.0, -1.0);
+  EXPECT_EQ(minimum_jerk(a, b, 0.0), a);
+  EXPECT_EQ(minimum_jerk(a, b, 1.0), b);
+  EXPECT_TRUE(minimum_jerk(a, b, 0.5).isApprox(0.5 * (a + b)));
+  EXPECT_NEAR(minimum_jerk(a, b, 0.25)[0], 0.103515625, 1e-12);  // 10/64 - 15/256 + 6/1024
+  FakeArm arm;
+  const Eigen::VectorXd from = arm.joint_positions("left_arm");
+  Eigen::VectorXd to = from;
+  to[3] += 30.0 * kDeg;
+  const double t0 = arm.time();
+  minimum_jerk_move(arm, "left_arm", to, 1.5);
+  EXPECT_NEAR(arm.time() - t0, 1.5, 1e-9);
+  EXPECT_TRUE(arm.joint_positions("left_arm").isApprox(to, 1e-12));
+}
+
+}  // namespace
+}  // namespace ontogeny::learning::reaching
