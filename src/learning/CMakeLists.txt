@@ -14,6 +14,7 @@ ontogeny_library(ontogeny_learning
     reaching/reach_learner.cc
     reaching/reflexes.cc
     saccades/saccade_learner.cc
+    saccades/vergence.cc
     scaffolding/first_touch.cc
     scaffolding/force_guidance.cc
     scaffolding/gravity_compensation.cc
