@@ -1,4 +1,5 @@
-// The `ontogeny` program: run an experiment, list experiments and their keys.
+// The `ontogeny` program: run an experiment, sweep one over seeds and conditions, list experiments
+// and their keys.
 //
 // Exit codes: 0 done; 1 the results could not be written, or the environment failed (out of
 // memory, no GL, a crash): the folder has no summary.json; 2 bad input (nothing written); 3 the
@@ -15,6 +16,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <vector>
 
@@ -23,6 +25,8 @@
 #include "experiments/registry.h"
 #include "experiments/runner.h"
 #include "sim/errors.h"
+#include "sweep/sweep.h"
+#include "sweep/sweep_summary.h"
 
 namespace {
 
@@ -115,11 +119,41 @@ int run_experiment(ex::RunRequest request, bool quiet) {
                    request.experiment.c_str(), out.folder.c_str());
       break;
     default:
-      std::printf("%s: %s\nreport: %s\n", request.experiment.c_str(),
-                  out.complete ? "complete" : "stopped early; partial results marked complete: false",
-                  (out.folder / "report.html").c_str());
+      std::printf(
+          "%s: %s\nreport: %s\n", request.experiment.c_str(),
+          out.complete ? "complete" : "stopped early; partial results marked complete: false",
+          (out.folder / "report.html").c_str());
   }
   return out.exit_code;
+}
+
+// `ontogeny sweep`: validates every condition, runs the incomplete runs, writes the aggregate.
+// Exit 0 when every run is complete, 2 for bad input, 130 when stopped, 4 when runs failed.
+int run_sweep(ontogeny::sweep::SweepPlan plan, const std::string& seeds,
+              const std::vector<std::string>& grid, const std::string& backend) {
+  namespace sw = ontogeny::sweep;
+  try {
+    if (backend != "local") {
+      throw std::invalid_argument("--backend '" + backend +
+                                  "': only the local backend is built (slurm is not yet)");
+    }
+    plan.seeds = sw::parse_seeds(seeds);
+    for (const std::string& g : grid) plan.grid.push_back(sw::parse_grid(g));
+    sw::validate_plan(plan);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "ontogeny: %s\n", e.what());
+    return ex::kExitBadInput;
+  }
+  const std::vector<sw::SweepRun> runs = sw::expand(plan);
+  const sw::SweepOutcome out =
+      sw::run_local(plan, runs, std::filesystem::read_symlink("/proc/self/exe"), g_stop);
+  sw::write_sweep_outputs(plan, runs);
+  std::printf("sweep %s: %zu runs; %d run now, %d already complete, %d failed%s\nreport: %s\n",
+              plan.experiment.c_str(), runs.size(), out.ran, out.kept, out.failed,
+              out.stopped ? "; stopped (run the same command again to resume)" : "",
+              (plan.out / "report.html").c_str());
+  if (out.stopped) return ex::kExitStopped;
+  return out.failed > 0 ? ex::kExitIncomplete : 0;
 }
 
 }  // namespace
@@ -146,10 +180,23 @@ int main(int argc, char** argv) {
   run->add_option("--set", args.sets, "override a config key: --set key=value (repeatable)");
   run->add_flag("--quiet", quiet, "no progress bar");
   CLI::App* list = app.add_subcommand("list", "name the experiments and their settable keys");
+  ontogeny::sweep::SweepPlan plan;
+  std::string sweep_seeds, backend = "local", sweep_out;
+  std::vector<std::string> grid;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "run an experiment over seeds and conditions, one run folder each, and aggregate");
+  sweep->add_option("experiment", plan.experiment, "experiment name")->required();
+  sweep->add_option("--seeds", sweep_seeds, "seeds: 1-20, or 1,3,5-9")->required();
+  sweep->add_option("--grid", grid, "a key and its values: --grid key=v1,v2 (repeatable)");
+  sweep->add_option("--set", plan.sets, "a key for every run: --set key=value (repeatable)");
+  sweep->add_option("--workers", plan.workers, "runs at once (local backend)");
+  sweep->add_option("--backend", backend, "local");
+  sweep->add_option("--out", sweep_out, "the sweep's folder")->required();
   // CLI11 would only say "A subcommand is required": name the word typed.
   if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "run" &&
-      std::string(argv[1]) != "list") {
-    std::fprintf(stderr, "ontogeny: unknown command '%s'; commands: run, list (see --help)\n",
+      std::string(argv[1]) != "list" && std::string(argv[1]) != "sweep") {
+    std::fprintf(stderr,
+                 "ontogeny: unknown command '%s'; commands: run, sweep, list (see --help)\n",
                  argv[1]);
     return ex::kExitBadInput;
   }
@@ -163,6 +210,10 @@ int main(int argc, char** argv) {
   }
   try {
     if (*list) return list_experiments();
+    if (*sweep) {
+      plan.out = sweep_out;
+      return run_sweep(plan, sweep_seeds, grid, backend);
+    }
     if (*run) {
       if (!seed.empty()) args.sets.push_back("seed=" + seed);
       args.out = out;

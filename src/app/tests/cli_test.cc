@@ -523,6 +523,51 @@ TEST(Cli, GraspingClosesTheHandFurthestOnTheHammerAndLeastOnTheCube) {
 
 namespace {
 
+// A sweep runs every condition and seed in its own folder and aggregates them; run again after
+// one run lost its summary, it runs that one alone, to the same summary, and keeps the rest.
+TEST(Cli, SweepRunsEveryConditionAndSeedAndResumes) {
+  const fs::path out = scratch("sweep");
+  const std::string args = "sweep grasping --seeds 1-2 --grid grasping.grasps_per_toy=1,2 "
+                           "--set grasping.hand=left --workers 2 --out " + out.string();
+  const Result first = run(args);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  EXPECT_THAT(first.output, HasSubstr("4 runs; 4 run now, 0 already complete, 0 failed"));
+  const nlohmann::json before = read_json(out / "runs" / "c1-seed2" / "summary.json");
+  EXPECT_EQ(before["hand"], "left");
+  EXPECT_EQ(before["grasps_per_toy"], 2);
+  fs::remove(out / "runs" / "c1-seed2" / "summary.json");
+  const Result again = run(args);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_THAT(again.output, HasSubstr("4 runs; 1 run now, 3 already complete, 0 failed"));
+  nlohmann::json after = read_json(out / "runs" / "c1-seed2" / "summary.json");
+  for (const char* wall : {"wall_seconds", "real_time_factor"}) {
+    after.erase(wall);
+  }
+  nlohmann::json expected = before;
+  expected.erase("wall_seconds");
+  expected.erase("real_time_factor");
+  EXPECT_EQ(after, expected);
+  std::ifstream csv(out / "sweep.csv");
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 5);  // header and 4 runs
+  EXPECT_TRUE(fs::exists(out / "summary.csv"));
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+  // Bad input is refused before any run: a key no experiment has, a backend not built.
+  const Result bad = run("sweep grasping --seeds 1 --grid nosuch.key=1 --out " +
+                         (out / "bad").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("unknown config key 'nosuch.key'"));
+  EXPECT_FALSE(fs::exists(out / "bad"));
+  EXPECT_EQ(run("sweep grasping --seeds 1 --backend slurm --out " + (out / "bad").string())
+                .exit_code,
+            2);
+}
+
+}  // namespace
+
+namespace {
+
 // A short `scaffolding` run: a coarse gravity scan, few trials.
 const std::string kShortScaffolding =
     " --quiet --set gravity.step_deg=30 --set gravity.repeats=20 --set guided.trials=10"

@@ -1,0 +1,101 @@
+#include "sweep/sweep.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/check.h"
+#include "core/stats.h"
+#include "sweep/sweep_summary.h"
+
+namespace ontogeny::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Sweep, SeedsAndGridsParse) {
+  EXPECT_EQ(parse_seeds("1-3,7,9-10"), (std::vector<std::int64_t>{1, 2, 3, 7, 9, 10}));
+  EXPECT_EQ(parse_seeds("5"), (std::vector<std::int64_t>{5}));
+  EXPECT_THROW(parse_seeds("3-1"), std::invalid_argument);
+  EXPECT_THROW(parse_seeds("1,1"), std::invalid_argument);
+  EXPECT_THROW(parse_seeds("a"), std::invalid_argument);
+  EXPECT_THROW(parse_seeds(""), std::invalid_argument);
+  const GridAxis g = parse_grid("learning.targets=uniform,hsm_tour");
+  EXPECT_EQ(g.key, "learning.targets");
+  EXPECT_EQ(g.values, (std::vector<std::string>{"uniform", "hsm_tour"}));
+  EXPECT_THROW(parse_grid("x"), std::invalid_argument);
+  EXPECT_THROW(parse_grid("x="), std::invalid_argument);
+  EXPECT_THROW(parse_grid("x=1,,2"), std::invalid_argument);
+}
+
+// Conditions are the grid's product (the last axis fastest), each over every seed.
+TEST(Sweep, ExpandIsTheGridsProductTimesTheSeeds) {
+  SweepPlan plan{"e", {1, 2}, {{"a", {"1", "2"}}, {"b", {"x", "y", "z"}}}, {}, "out", 2};
+  const auto runs = expand(plan);
+  ASSERT_EQ(runs.size(), 12u);
+  EXPECT_EQ(runs[0].name, "c0-seed1");
+  EXPECT_EQ(runs[1].name, "c0-seed2");
+  EXPECT_EQ(condition_label(runs[2]), "a=1 b=y");
+  EXPECT_EQ(condition_label(runs[11]), "a=2 b=z");
+  EXPECT_EQ(runs[11].folder, fs::path("out") / "runs" / "c5-seed2");
+  plan.sets = {"a=3"};
+  EXPECT_THROW(expand(plan), std::invalid_argument);  // a key both fixed and swept
+  EXPECT_EQ(condition_label(expand({"e", {1}, {}, {}, "o", 1})[0]), "defaults");
+}
+
+// The bootstrap interval is reproducible, brackets the median, and collapses on constant data.
+TEST(Sweep, BootstrapIntervalOfTheMedian) {
+  const std::vector<double> v{3.0, 1.0, 4.0, 1.0, 5.0, 9.0, 2.0, 6.0};
+  const auto a = bootstrap_median_interval(v), b = bootstrap_median_interval(v);
+  EXPECT_EQ(a, b);
+  const double m = *core::median(v);
+  EXPECT_LE(a.first, m);
+  EXPECT_GE(a.second, m);
+  EXPECT_GE(a.first, 1.0);
+  EXPECT_LE(a.second, 9.0);
+  EXPECT_EQ(bootstrap_median_interval({2.5, 2.5, 2.5}), std::make_pair(2.5, 2.5));
+  EXPECT_THROW(bootstrap_median_interval({}), core::InternalError);
+}
+
+// Summaries from run folders: complete runs only, numbers only, medians and quartiles by
+// core::stats (the oracle), and the CSV and report written.
+TEST(Sweep, SummariesComeFromTheCompleteRunsNumbers) {
+  const fs::path dir = fs::temp_directory_path() / "ontogeny-sweep-summary-test";
+  fs::remove_all(dir);
+  SweepPlan plan{"e", {1, 2, 3, 4}, {{"k", {"a"}}}, {}, dir, 1};
+  const auto runs = expand(plan);
+  const double x[] = {0.5, 0.25, 1.0, 7.0};
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    fs::create_directories(runs[i].folder);
+    std::ofstream(runs[i].folder / "summary.json") << nlohmann::json{
+        {"complete", i != 3},
+        {"x", x[i]},
+        {"flag", true},
+        {"list", {1, 2}}}.dump();
+  }
+  EXPECT_TRUE(run_complete(runs[0]));
+  EXPECT_FALSE(run_complete(runs[3]));
+  const auto s = summarise(runs);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].runs, 4);
+  EXPECT_EQ(s[0].complete, 3);
+  ASSERT_EQ(s[0].metrics.size(), 1u);  // x only: no booleans, lists or incomplete runs
+  EXPECT_EQ(s[0].metrics[0].key, "x");
+  EXPECT_EQ(s[0].metrics[0].n, 3);
+  EXPECT_DOUBLE_EQ(s[0].metrics[0].median, 0.5);
+  EXPECT_DOUBLE_EQ(s[0].metrics[0].q1, *core::quantile({0.5, 0.25, 1.0}, 0.25));
+  write_sweep_outputs(plan, runs);
+  std::ifstream csv(dir / "sweep.csv");
+  std::string header, first;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  EXPECT_EQ(header, "run,condition,seed,complete,k,x");
+  EXPECT_EQ(first, "c0-seed1,0,1,1,a,0.5");
+  EXPECT_TRUE(fs::exists(dir / "summary.csv"));
+  EXPECT_TRUE(fs::exists(dir / "report.html"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ontogeny::sweep
