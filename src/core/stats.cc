@@ -21,6 +21,14 @@ std::optional<double> mean(const std::vector<double>& values) {
   return sum / static_cast<double>(values.size());
 }
 
+std::optional<double> sample_standard_deviation(const std::vector<double>& values) {
+  if (values.size() < 2) return std::nullopt;
+  const double m = *mean(values);
+  double ss = 0.0;
+  for (double x : values) ss += (x - m) * (x - m);
+  return std::sqrt(ss / static_cast<double>(values.size() - 1));
+}
+
 std::optional<double> quantile(std::vector<double> values, double q) {
   ONTOGENY_CHECK(q >= 0.0 && q <= 1.0, "quantile {} is outside [0, 1]", q);
   if (values.empty()) return std::nullopt;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/check.h"
 
 namespace ontogeny::core {
@@ -20,6 +22,13 @@ TEST(Stats, MedianOfOddAndEvenCounts) {
 }
 
 TEST(Stats, MeanIsTheSumOverTheCount) { EXPECT_DOUBLE_EQ(*mean({1.0, 2.0, 6.0}), 3.0); }
+
+// Closed form: {2, 4, 4, 4, 5, 5, 7, 9} has squared deviations summing to 32, so 32 / 7.
+TEST(Stats, SampleStandardDeviationUsesNMinusOne) {
+  EXPECT_DOUBLE_EQ(*sample_standard_deviation({2, 4, 4, 4, 5, 5, 7, 9}), std::sqrt(32.0 / 7.0));
+  EXPECT_FALSE(sample_standard_deviation({1.0}).has_value());
+  EXPECT_DOUBLE_EQ(*sample_standard_deviation({3.0, 3.0}), 0.0);
+}
 
 TEST(Stats, QuantileInterpolatesBetweenOrderStatistics) {
   const std::vector<double> v{10.0, 0.0, 30.0, 20.0};

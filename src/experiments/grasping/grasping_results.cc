@@ -20,14 +20,6 @@ std::optional<PaperClosure> paper(const std::string& toy) {
   return std::nullopt;
 }
 
-std::optional<double> sample_sd(const std::vector<double>& v) {
-  if (v.size() < 2) return std::nullopt;
-  const double m = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-  double ss = 0.0;
-  for (double x : v) ss += (x - m) * (x - m);
-  return std::sqrt(ss / static_cast<double>(v.size() - 1));
-}
-
 // The toys' names by mean closure, largest first: "hammer > ball > cube".
 std::string closure_order(const GraspingResults& r) {
   std::vector<std::pair<double, std::string>> by;
@@ -61,7 +53,7 @@ nlohmann::json GraspingResults::summary() const {
     int held = 0;
     for (const GraspRecord& g : grasps) held += g.toy == t && g.held ? 1 : 0;
     j["closure_percent_" + toys[t]] = number_or_null(core::mean(c));
-    j["closure_sd_" + toys[t]] = number_or_null(sample_sd(c));
+    j["closure_sd_" + toys[t]] = number_or_null(core::sample_standard_deviation(c));
     j["held_fraction_" + toys[t]] =
         number_or_null(c.empty() ? std::nullopt : std::optional(double(held) / c.size()));
   }
@@ -110,7 +102,7 @@ void GraspingResults::draw_report(report::Report& r, const RunStatus& /*status*/
   std::vector<std::vector<std::string>> rows;
   for (int t = 0; t < static_cast<int>(toys.size()); ++t) {
     const std::vector<double> c = closures(t);
-    const auto m = core::mean(c), sd = sample_sd(c);
+    const auto m = core::mean(c), sd = core::sample_standard_deviation(c);
     const auto p = paper(toys[t]);
     ours.push_back(m.value_or(0.0));
     theirs.push_back(p ? p->mean : 0.0);
