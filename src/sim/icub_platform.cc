@@ -56,6 +56,8 @@ std::string parked_objects(const std::vector<ObjectModel>& objects) {
 
 std::string IcubPlatformParams::validate() const {
   for (const std::string& problem : {
+           check_range("upper_arm_length", upper_arm_length, 0.05, 0.5),
+           check_range("forearm_length", forearm_length, 0.05, 0.5),
            check_range("arm_link_scale", arm_link_scale, 0.5, 2.0),
            check_range("image_width", image_width, 8, 4096),
            check_range("image_height", image_height, 8, 4096),
@@ -87,8 +89,8 @@ std::unique_ptr<MujocoBody> make_icub_platform(const IcubPlatformParams& p) {
   const std::string problem = p.validate();
   ONTOGENY_CHECK(problem.empty(), "iCub platform: {}", problem);
   std::map<std::string, std::string> values = {
-      {"upper_arm_length", template_number(p.arm_link_scale * kIcubUpperArmLength)},
-      {"forearm_length", template_number(p.arm_link_scale * kIcubForearmLength)},
+      {"upper_arm_length", template_number(p.arm_link_scale * p.upper_arm_length)},
+      {"forearm_length", template_number(p.arm_link_scale * p.forearm_length)},
       {"camera_fovy", template_number(p.camera_fovy)},
   };
   // Per joint: home angle (not for the eyes, which start at zero), and the servo either in the

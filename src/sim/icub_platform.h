@@ -138,11 +138,13 @@ inline constexpr double kIcubForearmLength = 0.1373;
 inline constexpr double kIcubCameraFovyDeg = 50.0;  // [C]: fy ~ 257 px at 240 rows
 
 // Morphology and cameras of the platform. Config keys, as experiments expose them:
-// robot.arm_link_scale, robot.locked_joints, robot.image_width, robot.image_height,
-// robot.camera_fovy.
+// robot.upper_arm_length, robot.forearm_length, robot.arm_link_scale, robot.locked_joints,
+// robot.image_width, robot.image_height, robot.camera_fovy.
 struct IcubPlatformParams {
-  // Scales the upper arm and the forearm (not the hand), so the shoulder -> wrist distance
-  // scales by exactly this at the same joint angles.
+  // The arms' link lengths, metres (both arms; the iCub's by default), and a scale on both (not
+  // the hand), so the shoulder -> wrist distance scales by exactly this at the same joint angles.
+  double upper_arm_length = kIcubUpperArmLength;
+  double forearm_length = kIcubForearmLength;
   double arm_link_scale = 1.0;
   // Joints held at their home angle by their servo and left out of their group: the learner
   // cannot see or move them (LCAS constraints). Names as in kIcubJoints (e.g. "l_elbow").

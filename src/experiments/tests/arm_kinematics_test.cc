@@ -14,25 +14,36 @@ namespace {
 
 namespace n = sim::icub_names;
 
-ArmGeometry icub_arm(bool left, double scale) {
+ArmGeometry icub_arm(bool left, double scale, double upper_arm = sim::kIcubUpperArmLength,
+                     double forearm = sim::kIcubForearmLength) {
   ArmGeometry g;
   g.left = left;
-  g.upper_arm = sim::kIcubUpperArmLength * scale;
-  g.forearm = sim::kIcubForearmLength * scale;
+  g.upper_arm = upper_arm * scale;
+  g.forearm = forearm * scale;
   return g;
 }
 
-// Over 200 random postures of each arm (all 7 joints within their ranges), at three arm
-// lengths, the hand point is the model's hand-centre site in the torso frame within 1 mm.
+// Over 200 random postures of each arm (all 7 joints within their ranges), at three arm scales
+// and with a longer upper arm and a shorter forearm (robot.upper_arm_length, forearm_length),
+// the hand point is the model's hand-centre site in the torso frame within 1 mm.
 TEST(ArmKinematics, MatchesTheSimulatorsHandCentre) {
   std::mt19937_64 rng(5);
-  for (const double scale : {0.8, 1.0, 1.2}) {
+  struct Morphology {
+    double scale, upper_arm, forearm;
+  };
+  for (const Morphology m : {Morphology{0.8, sim::kIcubUpperArmLength, sim::kIcubForearmLength},
+                             Morphology{1.0, sim::kIcubUpperArmLength, sim::kIcubForearmLength},
+                             Morphology{1.2, sim::kIcubUpperArmLength, sim::kIcubForearmLength},
+                             Morphology{1.0, 0.2, 0.11}}) {
+    const double scale = m.scale;
     sim::IcubPlatformParams p;
     p.arm_link_scale = scale;
+    p.upper_arm_length = m.upper_arm;
+    p.forearm_length = m.forearm;
     auto body = sim::make_icub_platform(p);
     for (const bool left : {true, false}) {
       const char* group = left ? n::kLeftArm : n::kRightArm;
-      const ArmKinematics fk(icub_arm(left, scale));
+      const ArmKinematics fk(icub_arm(left, scale, m.upper_arm, m.forearm));
       const auto& info = body->joint_group(group);
       double worst = 0.0;
       for (int i = 0; i < 200; ++i) {

@@ -16,16 +16,16 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 using testing::FakeArm;
 
-ArmKinematics left_arm() { return ArmKinematics(ArmGeometry{}); }
+ArmKinematics left_arm(ArmGeometry g = {}) { return ArmKinematics(g); }
 
 // A target the arm can reach: the hand point of a random posture of the 4 reach joints within
 // the part of their ranges that keeps the hand in front of the body (wrist straight).
-Eigen::Vector3d reachable_target(std::mt19937_64& rng) {
+Eigen::Vector3d reachable_target(std::mt19937_64& rng, const ArmKinematics& arm = left_arm()) {
   auto u = [&](double lo, double hi) {
     return std::uniform_real_distribution<double>(lo, hi)(rng) * kDeg;
   };
   const Eigen::Vector4d q(u(-80, -20), u(5, 50), u(-20, 40), u(20, 90));
-  return left_arm().hand_point(q, Eigen::Vector3d::Zero());
+  return arm.hand_point(q, Eigen::Vector3d::Zero());
 }
 
 // With nothing learned every step is a babble (the paper's motor babbling): a fresh learner's
@@ -89,16 +89,18 @@ struct Progress {
   double first_error, last_error;  // medians over the first and the last 50 movements
   int first_steps, last_steps;     // totals over them
 };
-Progress learn(double babble_share) {
+Progress learn(double babble_share, ArmGeometry geometry = {}) {
   FakeArm arm;
   ReachOptions o;
   o.babble_share = babble_share;
-  ReachLearner learner(left_arm(), "left_arm", o);
+  const ArmKinematics kinematics = left_arm(geometry);
+  ReachLearner learner(kinematics, "left_arm", o);
   std::mt19937_64 rng(4);
   std::vector<double> errors;
   Progress p{0.0, 0.0, 0, 0};
   for (int i = 0; i < 400; ++i) {
-    const ReachMove m = learner.move(arm, reachable_target(rng), MovementType::kVisual, rng);
+    const ReachMove m =
+        learner.move(arm, reachable_target(rng, kinematics), MovementType::kVisual, rng);
     errors.push_back(m.error);
     if (i < 50) p.first_steps += m.steps;
     if (i >= 350) p.last_steps += m.steps;
@@ -117,6 +119,13 @@ TEST(ReachLearner, ReachErrorFallsWithExperienceAndBeatsBabbling) {
   EXPECT_LT(p.last_error, p.first_error);
   EXPECT_LE(p.last_error, 0.03);
   EXPECT_LT(p.last_steps, p.first_steps);
+  // Another morphology (a longer upper arm, a shorter forearm): learning works the same.
+  ArmGeometry other;
+  other.upper_arm = 0.2;
+  other.forearm = 0.11;
+  const Progress morphed = learn(0.1, other);
+  EXPECT_LE(morphed.last_error, 0.03);
+  EXPECT_LT(morphed.last_steps, morphed.first_steps);
   const Progress babbling = learn(1.0);
   EXPECT_GT(babbling.last_error, 20.0 * p.last_error);
   std::cout << "median final error: first 50 " << p.first_error << " m, last 50 " << p.last_error
