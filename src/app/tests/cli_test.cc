@@ -505,6 +505,9 @@ TEST(Cli, GraspingClosesTheHandFurthestOnTheHammerAndLeastOnTheCube) {
   EXPECT_GT(s["closure_percent_cube"].get<double>(), 30.0);  // the cube stopped the fingers
   EXPECT_LT(s["closure_percent_hammer"].get<double>(), 95.0);  // and so did the handle
   EXPECT_EQ(s["grasps"], 60);
+  for (const char* toy : {"ball", "cube", "hammer"}) {
+    EXPECT_EQ(s[std::string("reflex_missed_") + toy], 0) << toy;  // the palm felt every toy
+  }
   std::ifstream csv(out / "grasps.csv");
   int lines = 0;
   for (std::string line; std::getline(csv, line);) ++lines;

@@ -90,6 +90,7 @@ class Protocol {
     }
     grasping::GraspRecord r{.toy = t, .grasp = g};
     r.offset_x = hold.offset_x, r.offset_z = hold.offset_z, r.turn_deg = hold.turn_deg;
+    r.reflex = felt;
     if (felt) {
       const auto result = learning::grasping::power_grasp(*body_, hand_, s_.grasp,
                                                           ctx_.stop_requested.as_callback());

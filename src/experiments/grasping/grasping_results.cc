@@ -38,7 +38,7 @@ std::string closure_order(const GraspingResults& r) {
 std::vector<double> GraspingResults::closures(int t) const {
   std::vector<double> out;
   for (const GraspRecord& g : grasps) {
-    if (g.toy == t) out.push_back(g.closure_percent);
+    if (g.toy == t && g.reflex) out.push_back(g.closure_percent);
   }
   return out;
 }
@@ -50,8 +50,12 @@ nlohmann::json GraspingResults::summary() const {
   j["toys"] = toys;
   for (int t = 0; t < static_cast<int>(toys.size()); ++t) {
     const std::vector<double> c = closures(t);
-    int held = 0;
-    for (const GraspRecord& g : grasps) held += g.toy == t && g.held ? 1 : 0;
+    int held = 0, missed = 0;
+    for (const GraspRecord& g : grasps) {
+      held += g.toy == t && g.reflex && g.held ? 1 : 0;
+      missed += g.toy == t && !g.reflex ? 1 : 0;
+    }
+    j["reflex_missed_" + toys[t]] = missed;
     j["closure_percent_" + toys[t]] = number_or_null(core::mean(c));
     j["closure_sd_" + toys[t]] = number_or_null(core::sample_standard_deviation(c));
     j["held_fraction_" + toys[t]] =
@@ -63,14 +67,15 @@ nlohmann::json GraspingResults::summary() const {
 }
 
 std::vector<TableFile> GraspingResults::tables() const {
-  std::vector<std::string> columns{
-      "toy",       "grasp",   "closure_percent", "held",     "digits_touched", "stalled",
-      "timed_out", "seconds", "offset_x",        "offset_z", "turn_deg"};
+  std::vector<std::string> columns{"toy",     "grasp",          "reflex",   "closure_percent",
+                                   "held",    "digits_touched", "stalled",  "timed_out",
+                                   "seconds", "offset_x",       "offset_z", "turn_deg"};
   for (int k = 1; k <= kGraspJoints; ++k) columns.push_back(fmt::format("joint_{}_deg", k));
   core::SeriesTable t(columns);
   for (const GraspRecord& g : grasps) {
     std::vector<double> row{double(g.toy),
                             double(g.grasp),
+                            g.reflex ? 1.0 : 0.0,
                             g.closure_percent,
                             g.held ? 1.0 : 0.0,
                             double(g.digits_touched),

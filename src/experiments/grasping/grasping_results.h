@@ -15,8 +15,9 @@ namespace ontogeny::experiments::grasping {
 inline constexpr int kGraspJoints = 8;
 
 struct GraspRecord {
-  int toy = 0;    // index into GraspingResults::toys
-  int grasp = 0;  // from 0, per toy
+  int toy = 0;          // index into GraspingResults::toys
+  int grasp = 0;        // from 0, per toy
+  bool reflex = false;  // the palm felt the toy within a second and the grasp ran; else unmeasured
   double closure_percent = 0.0;
   bool held = false;       // a digit or the palm still touched the toy at the end
   int digits_touched = 0;  // grasp joints stopped by their digit's touch
@@ -47,7 +48,7 @@ class GraspingResults final : public Results {
   std::string report_title() const override;
   void draw_report(report::Report& report, const RunStatus& status) const override;
 
-  // The closures of toy `t`'s grasps.
+  // The closures of toy `t`'s grasps that ran (the palm felt the toy).
   std::vector<double> closures(int t) const;
 };
 
