@@ -140,6 +140,7 @@ int run_sweep(ontogeny::sweep::SweepPlan plan, const std::string& seeds,
     plan.seeds = sw::parse_seeds(seeds);
     for (const std::string& g : grid) plan.grid.push_back(sw::parse_grid(g));
     sw::validate_plan(plan);
+    sw::record_plan(plan);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "ontogeny: %s\n", e.what());
     return ex::kExitBadInput;

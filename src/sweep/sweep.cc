@@ -133,7 +133,11 @@ GridAxis parse_grid(const std::string& text) {
 
 std::vector<SweepRun> expand(const SweepPlan& plan) {
   std::set<std::string> keys;
-  for (const std::string& s : plan.sets) keys.insert(s.substr(0, s.find('=')));
+  for (const std::string& s : plan.sets) {
+    if (s.substr(0, s.find('=')) == "seed")
+      throw std::invalid_argument("--set: the seeds are --seeds");
+    keys.insert(s.substr(0, s.find('=')));
+  }
   for (const GridAxis& a : plan.grid) {
     if (a.key == "seed") throw std::invalid_argument("--grid: the seeds are --seeds");
     if (!keys.insert(a.key).second) {
@@ -185,6 +189,30 @@ void validate_plan(const SweepPlan& plan) {
           fmt::format("condition '{}': {}", condition_label(run), e.what()));
     }
   }
+}
+
+void record_plan(const SweepPlan& plan) {
+  nlohmann::json grid = nlohmann::json::array();
+  for (const GridAxis& a : plan.grid) grid.push_back({{"key", a.key}, {"values", a.values}});
+  const nlohmann::json record{{"experiment", plan.experiment}, {"grid", grid}, {"sets", plan.sets}};
+  const std::filesystem::path file = plan.out / "sweep.json";
+  if (std::ifstream in(file); in) {
+    nlohmann::json before;
+    try {
+      before = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception&) {
+      before = nullptr;
+    }
+    if (before != record) {
+      throw std::invalid_argument(fmt::format(
+          "--out '{}' holds a sweep of another experiment, grid or --set (its sweep.json): its "
+          "run folders are other conditions; choose another --out",
+          plan.out.string()));
+    }
+    return;
+  }
+  std::filesystem::create_directories(plan.out);
+  std::ofstream(file) << record.dump(2) << "\n";
 }
 
 bool run_complete(const SweepRun& run) {

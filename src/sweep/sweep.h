@@ -61,6 +61,12 @@ std::string condition_label(const SweepRun& run);
 // runner's message and the condition.
 void validate_plan(const SweepPlan& plan);
 
+// The plan's record, DIR/sweep.json: its experiment, grid and fixed sets, which name what each
+// run folder holds. A folder whose record differs (another experiment, grid or sets: its run
+// folders c<i>-seed<s> would be other conditions) throws std::invalid_argument; otherwise the
+// record is written (seeds may change between calls: each run's name holds its seed).
+void record_plan(const SweepPlan& plan);
+
 // Whether a run's folder holds a complete summary.
 bool run_complete(const SweepRun& run);
 

@@ -227,8 +227,8 @@ TEST(Cli, ASecondRunIntoAFolderInUseIsRefusedNamingTheHolder) {
   int status = 0;
   waitpid(first, &status, 0);
   EXPECT_EQ(second.exit_code, 2) << second.output;
-  EXPECT_THAT(second.output, HasSubstr("is in use by another run (process " +
-                                       std::to_string(first) + ")"));
+  EXPECT_THAT(second.output,
+              HasSubstr("is in use by another run (process " + std::to_string(first) + ")"));
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
   EXPECT_EQ(read_json(out / "config.json")["seed"], 1);  // the first run's, untouched
@@ -502,7 +502,7 @@ TEST(Cli, GraspingClosesTheHandFurthestOnTheHammerAndLeastOnTheCube) {
   EXPECT_EQ(s["complete"], true);
   EXPECT_EQ(s["toys"], nlohmann::json({"ball", "cube", "hammer"}));
   EXPECT_EQ(s["closure_order"], "hammer > ball > cube");
-  EXPECT_GT(s["closure_percent_cube"].get<double>(), 30.0);  // the cube stopped the fingers
+  EXPECT_GT(s["closure_percent_cube"].get<double>(), 30.0);    // the cube stopped the fingers
   EXPECT_LT(s["closure_percent_hammer"].get<double>(), 95.0);  // and so did the handle
   EXPECT_EQ(s["grasps"], 60);
   for (const char* toy : {"ball", "cube", "hammer"}) {
@@ -530,8 +530,10 @@ namespace {
 // one run lost its summary, it runs that one alone, to the same summary, and keeps the rest.
 TEST(Cli, SweepRunsEveryConditionAndSeedAndResumes) {
   const fs::path out = scratch("sweep");
-  const std::string args = "sweep grasping --seeds 1-2 --grid grasping.grasps_per_toy=1,2 "
-                           "--set grasping.hand=left --workers 2 --out " + out.string();
+  const std::string args =
+      "sweep grasping --seeds 1-2 --grid grasping.grasps_per_toy=1,2 "
+      "--set grasping.hand=left --workers 2 --out " +
+      out.string();
   const Result first = run(args);
   ASSERT_EQ(first.exit_code, 0) << first.output;
   EXPECT_THAT(first.output, HasSubstr("4 runs; 4 run now, 0 already complete, 0 failed"));
@@ -557,14 +559,18 @@ TEST(Cli, SweepRunsEveryConditionAndSeedAndResumes) {
   EXPECT_TRUE(fs::exists(out / "summary.csv"));
   EXPECT_TRUE(fs::exists(out / "report.html"));
   // Bad input is refused before any run: a key no experiment has, a backend not built.
-  const Result bad = run("sweep grasping --seeds 1 --grid nosuch.key=1 --out " +
-                         (out / "bad").string());
+  const Result bad =
+      run("sweep grasping --seeds 1 --grid nosuch.key=1 --out " + (out / "bad").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.output, HasSubstr("unknown config key 'nosuch.key'"));
   EXPECT_FALSE(fs::exists(out / "bad"));
-  EXPECT_EQ(run("sweep grasping --seeds 1 --backend slurm --out " + (out / "bad").string())
-                .exit_code,
-            2);
+  EXPECT_EQ(
+      run("sweep grasping --seeds 1 --backend slurm --out " + (out / "bad").string()).exit_code, 2);
+  // The same folder with another grid would mistake its runs for other conditions: refused.
+  const Result other =
+      run("sweep grasping --seeds 1-2 --grid grasping.grasps_per_toy=3 --out " + out.string());
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_THAT(other.output, HasSubstr("holds a sweep of another experiment, grid or --set"));
 }
 
 }  // namespace
