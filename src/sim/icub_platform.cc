@@ -38,15 +38,14 @@ bool is_locked(const IcubPlatformParams& p, const std::string& joint) {
   return std::find(p.locked_joints.begin(), p.locked_joints.end(), joint) != p.locked_joints.end();
 }
 
-// The object files as mocap bodies, parked behind the robot a metre apart.
+// The object files as mocap bodies, parked (parked_object_position).
 std::string parked_objects(const std::vector<ObjectModel>& objects) {
   std::string out;
   for (std::size_t i = 0; i < objects.size(); ++i) {
+    const Eigen::Vector3d p = parked_object_position(static_cast<int>(i));
     std::string body = objects[i].body_xml;
-    const std::string pose = " mocap=\"true\" pos=\"" +
-                             template_number(icub_names::kParkedObjectX) + " " +
-                             template_number(static_cast<double>(i)) + " 0.5\"";
-    body.insert(body.find('>'), pose);
+    body.insert(body.find('>'), " mocap=\"true\" pos=\"" + template_number(p.x()) + " " +
+                                    template_number(p.y()) + " " + template_number(p.z()) + "\"");
     out += "    " + body + "\n";
   }
   return out;

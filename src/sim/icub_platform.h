@@ -5,6 +5,7 @@
 // two-coloured, bright, edged) the experimenter places in view. models/icub/icub_platform.xml
 // documents frames, joint signs, the public iCub facts it uses and the eye coupling.
 
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,7 +54,8 @@ inline constexpr const char* kRightHandSite = "r_hand_centre";
 inline constexpr const char* kLeftGraspSite = "l_grasp_point";
 inline constexpr const char* kRightGraspSite = "r_grasp_point";
 // Object files join the platform parked here, out of every view, until an experimenter holds
-// them out (WorldProbe::set_mocap_pose).
+// them out (WorldProbe::set_mocap_pose): object i of IcubPlatformParams::objects at
+// parked_object_position(i).
 inline constexpr double kParkedObjectX = -2.0;
 // A fingertip's touch site has the sensor's name (e.g. "left_index_tip").
 // Mocap toys (WorldProbe::set_mocap_position) and what they are.
@@ -161,6 +163,11 @@ struct IcubPlatformParams {
   // unknown or repeated name in locked_joints is a problem too (its message lists the joints).
   std::string validate() const;
 };
+
+// Where object i of IcubPlatformParams::objects is parked: behind the robot, a metre apart.
+inline Eigen::Vector3d parked_object_position(int i) {
+  return {icub_names::kParkedObjectX, static_cast<double>(i), 0.5};
+}
 
 // Renders models/icub/icub_platform.xml (under models_dir()) with `params` and builds the body:
 // the six joint groups of icub_names::kGroups with the joints of kIcubJoints in that order, each

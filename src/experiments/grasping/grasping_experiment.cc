@@ -152,7 +152,7 @@ class Protocol {
 
   void park(int t) {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() = Eigen::Vector3d(n::kParkedObjectX, t, 0.5);
+    X.translation() = sim::parked_object_position(t);
     body_->world().set_mocap_pose(toys_[static_cast<std::size_t>(t)].name, X);
   }
 
