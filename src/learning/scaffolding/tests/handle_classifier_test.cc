@@ -142,8 +142,8 @@ Voxelized voxelized(const std::vector<SurfacePoint>& pts) {
   return {v.centres, voxel_labels(v, seen.handle), voxel_labels(v, seen.touched)};
 }
 
-HandleClassifier trained_on_mugs() {
-  HandleClassifier c;
+HandleClassifier trained_on_mugs(HandleClassifierOptions options = {}) {
+  HandleClassifier c(options);
   for (int k = 0; k < 5; ++k) {  // five guided lifts at five orientations (paper Fig. 4)
     const Voxelized m = voxelized(mug(k * 72 * kDeg, {0.4, -0.1 * k, 0.0}));
     c.add_interaction({m.voxels, m.touched});
@@ -394,11 +394,7 @@ TEST(HandleClassifier, BarredVoxelsAreBodyAndLeaveTheOthersPooledWithoutThem) {
   for (std::size_t i = 0; i < truncated.size(); ++i) truncated[i] = m.handle[i] && i % 2 == 0;
   HandleClassifierOptions own;
   own.pool_radius = 0.0;
-  HandleClassifier unpooled(own);
-  for (int k = 0; k < 5; ++k) {
-    const Voxelized t = voxelized(mug(k * 72 * kDeg, {0.4, -0.1 * k, 0.0}));
-    unpooled.add_interaction({t.voxels, t.touched});
-  }
+  const HandleClassifier unpooled = trained_on_mugs(own);
   const auto plain = unpooled.classify(m.voxels);
   const auto barred = unpooled.classify(m.voxels, truncated);
   for (std::size_t i = 0; i < m.voxels.size(); ++i) {
