@@ -62,15 +62,28 @@ std::pair<double, double> bootstrap_median_interval(const std::vector<double>& v
   return {*core::quantile(medians, 0.025), *core::quantile(medians, 0.975)};
 }
 
-std::vector<ConditionSummary> summarise(const std::vector<SweepRun>& runs) {
+namespace {
+
+using RunNumbers = std::vector<std::optional<std::map<std::string, double>>>;
+
+RunNumbers read_numbers(const std::vector<SweepRun>& runs) {
+  RunNumbers out;
+  for (const SweepRun& run : runs) out.push_back(numbers(run));
+  return out;
+}
+
+// The summaries of `runs`, whose numbers (read_numbers) are `per_run`.
+std::vector<ConditionSummary> summarise(const std::vector<SweepRun>& runs,
+                                        const RunNumbers& per_run) {
   std::map<int, ConditionSummary> by;
   std::map<int, std::map<std::string, std::vector<double>>> values;
-  for (const SweepRun& run : runs) {
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const SweepRun& run = runs[i];
     ConditionSummary& c = by[run.condition];
     c.condition = run.condition;
     c.label = condition_label(run);
     ++c.runs;
-    const auto n = numbers(run);
+    const auto& n = per_run[i];
     if (!n) continue;
     ++c.complete;
     for (const auto& [k, v] : *n) values[run.condition][k].push_back(v);
@@ -92,15 +105,20 @@ std::vector<ConditionSummary> summarise(const std::vector<SweepRun>& runs) {
   return out;
 }
 
+}  // namespace
+
+std::vector<ConditionSummary> summarise(const std::vector<SweepRun>& runs) {
+  return summarise(runs, read_numbers(runs));
+}
+
 void write_sweep_outputs(const SweepPlan& plan, const std::vector<SweepRun>& runs) {
   const core::RunFolder folder = core::RunFolder::open(plan.out);
   // sweep.csv: the union of the runs' numeric keys, sorted.
+  const RunNumbers per_run = read_numbers(runs);  // each summary.json read once
   std::set<std::string> keys;
-  std::vector<std::optional<std::map<std::string, double>>> per_run;
-  for (const SweepRun& run : runs) {
-    per_run.push_back(numbers(run));
-    if (per_run.back()) {
-      for (const auto& [k, v] : *per_run.back()) keys.insert(k);
+  for (const auto& n : per_run) {
+    if (n) {
+      for (const auto& [k, v] : *n) keys.insert(k);
     }
   }
   std::string csv = "run,condition,seed,complete";
@@ -120,7 +138,7 @@ void write_sweep_outputs(const SweepPlan& plan, const std::vector<SweepRun>& run
   }
   folder.write_text("sweep.csv", csv);
 
-  const std::vector<ConditionSummary> summary = summarise(runs);
+  const std::vector<ConditionSummary> summary = summarise(runs, per_run);
   std::string table = "condition,label,runs,complete,key,n,median,q1,q3,ci_low,ci_high\n";
   report::Report html(fmt::format("Ontogeny sweep: {}", plan.experiment));
   html.add_paragraph(fmt::format(
