@@ -1,6 +1,7 @@
 #pragma once
 // Test support: a Body whose joints have no physics. Each joint slews toward its set-point at its
-// group's speed, in 0.01 s ticks. Fakes for learner tests derive from it and add what they see
+// group's speed, in 0.01 s ticks; a velocity command moves the set-point at that rate (clamped
+// to the limits) until the next command, as Body promises. Fakes for learner tests derive from it and add what they see
 // (cameras, touch, features); it has no cameras or touch sensors of its own.
 
 #include <algorithm>
@@ -22,7 +23,7 @@ class SlewingJointsBody : public Body {
     const std::string name = info.name;
     if (start.size() == 0) start = Eigen::VectorXd::Zero(info.size());
     q_[name] = target_[name] = start;
-    rate_[name] = Eigen::VectorXd::Zero(info.size());
+    rate_[name] = held_rate_[name] = Eigen::VectorXd::Zero(info.size());
     speed_[name] = speed;
     groups_[name] = std::move(info);
   }
@@ -46,9 +47,12 @@ class SlewingJointsBody : public Body {
   void command_positions(std::string_view g, const Eigen::VectorXd& q) override {
     const auto& info = joint_group(g);
     target_[std::string(g)] = q.cwiseMax(info.lower).cwiseMin(info.upper);
+    held_rate_[std::string(g)].setZero();
   }
   void command_velocities(std::string_view g, const Eigen::VectorXd& qdot) override {
-    command_positions(g, q_.at(std::string(g)) + qdot * kTick);
+    joint_group(g);  // throws for an unknown group
+    target_[std::string(g)] = q_.at(std::string(g));
+    held_rate_[std::string(g)] = qdot;
   }
 
   std::vector<std::string> camera_names() const override { return {}; }
@@ -64,6 +68,9 @@ class SlewingJointsBody : public Body {
     const long ticks = std::max(1L, std::lround(seconds / kTick));
     for (long s = 0; s < ticks; ++s) {
       for (auto& [name, q] : q_) {
+        const JointGroupInfo& info = groups_[name];
+        target_[name] =
+            (target_[name] + held_rate_[name] * kTick).cwiseMax(info.lower).cwiseMin(info.upper);
         const double max_step = speed_[name] * kTick;
         const Eigen::VectorXd step = (target_[name] - q).cwiseMax(-max_step).cwiseMin(max_step);
         rate_[name] = step / kTick;
@@ -75,7 +82,7 @@ class SlewingJointsBody : public Body {
 
  private:
   std::map<std::string, JointGroupInfo> groups_;
-  std::map<std::string, Eigen::VectorXd> q_, target_, rate_;
+  std::map<std::string, Eigen::VectorXd> q_, target_, rate_, held_rate_;
   std::map<std::string, double> speed_;
   double time_ = 0.0;
 };
