@@ -32,7 +32,8 @@
     J_kp         servo gain of J's position actuator; 0 when J is locked
     J_stiffness  joint spring toward J_home, 0; the servo gain when J is locked (holding it at
                  J_home whatever the actuator's ctrl says)
-  and upper_arm_length, forearm_length (metres, [K] times arm_link_scale), camera_fovy (deg).
+  and upper_arm_length, forearm_length (metres, [K] times arm_link_scale), camera_fovy (deg),
+  timestep (s) and contact (enable / disable: collision detection; off only where nothing touches).
 
   Frames: world z up, floor z = 0; the robot faces +x, its left is +y. The waist (body torso) is
   at (0, 0, 0.6); the table top at z = 0.55, from x = 0.15 to 0.75. Every link frame at zero
@@ -92,7 +93,9 @@
 -->
 <mujoco model="icub_platform">
   <compiler angle="degree" inertiafromgeom="auto"/>
-  <option timestep="0.002" gravity="0 0 0"/>
+  <option timestep="${timestep}" gravity="0 0 0">
+    <flag contact="${contact}"/>
+  </option>
   <!-- Fixed extent: znear = 0.015 m. -->
   <statistic extent="1.5" center="0.3 0 0.7"/>
 

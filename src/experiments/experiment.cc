@@ -6,6 +6,7 @@
 
 #include "body/body.h"
 #include "sim/errors.h"
+#include "sim/icub_platform.h"
 
 namespace ontogeny::experiments {
 
@@ -32,6 +33,17 @@ void require_model_builds(const std::function<void()>& build) {
 
 void bind_seed(core::Keys& keys, std::int64_t& seed) {
   keys.integer("seed", seed, 0, 2147483647, "random seed; same seed and config, same summary.json");
+}
+
+void bind_icub_body(core::Keys& keys, sim::IcubPlatformParams& robot) {
+  keys.number("robot.upper_arm_length", robot.upper_arm_length, 0.05, 0.5,
+              "both arms' shoulder-to-elbow length, m (the iCub's 0.152)")
+      .number("robot.forearm_length", robot.forearm_length, 0.05, 0.5,
+              "both arms' elbow-to-wrist length, m (the iCub's 0.137)")
+      .number("robot.timestep", robot.timestep, 0.0001, 0.01,
+              "physics step, s; the control period must be a multiple of it")
+      .flag("robot.contacts", robot.contacts,
+            "collision detection (false only where nothing touches: it changes nothing there)");
 }
 
 SimTimeKeeper::SimTimeKeeper(double& total, const body::Body& body)

@@ -25,6 +25,10 @@
 namespace ontogeny::report {
 class Report;
 }
+namespace ontogeny::sim {
+struct IcubPlatformParams;
+}  // namespace ontogeny::sim
+
 namespace ontogeny::body {
 class Body;
 }
@@ -134,6 +138,10 @@ class Experiment {
 
 // Binds the key every experiment has, "seed"; call it first in a settings struct's bind().
 void bind_seed(core::Keys& keys, std::int64_t& seed);
+
+// The iCub platform's morphology and physics keys, for the experiments on it:
+// robot.upper_arm_length and robot.forearm_length (both arms), robot.timestep, robot.contacts.
+void bind_icub_body(core::Keys& keys, sim::IcubPlatformParams& robot);
 
 // For validate(): calls `build` (which makes the platform a run will use, from the config) and
 // turns a model MuJoCo rejects into a core::ConfigError, so that a bad model file or a morphology

@@ -61,7 +61,8 @@ std::string IcubPlatformParams::validate() const {
            check_range("image_width", image_width, 8, 4096),
            check_range("image_height", image_height, 8, 4096),
            check_range("camera_fovy", camera_fovy, 10.0, 120.0),
-           check_range("control_period", control_period, 0.002, 1.0),
+           check_range("timestep", timestep, 0.0001, 0.01),
+           check_range("control_period", control_period, timestep, 1.0),
        }) {
     if (!problem.empty()) return problem;
   }
@@ -91,6 +92,8 @@ std::unique_ptr<MujocoBody> make_icub_platform(const IcubPlatformParams& p) {
       {"upper_arm_length", template_number(p.arm_link_scale * p.upper_arm_length)},
       {"forearm_length", template_number(p.arm_link_scale * p.forearm_length)},
       {"camera_fovy", template_number(p.camera_fovy)},
+      {"timestep", template_number(p.timestep)},
+      {"contact", p.contacts ? "enable" : "disable"},
   };
   // Per joint: home angle (not for the eyes, which start at zero), and the servo either in the
   // actuator (free) or in a joint spring toward home (locked: the actuator's ctrl has no effect).

@@ -141,7 +141,7 @@ inline constexpr double kIcubCameraFovyDeg = 50.0;  // [C]: fy ~ 257 px at 240 r
 
 // Morphology and cameras of the platform. Config keys, as experiments expose them:
 // robot.upper_arm_length, robot.forearm_length, robot.arm_link_scale, robot.locked_joints,
-// robot.image_width, robot.image_height, robot.camera_fovy.
+// robot.image_width, robot.image_height, robot.camera_fovy, robot.timestep, robot.contacts.
 struct IcubPlatformParams {
   // The arms' link lengths, metres (both arms; the iCub's by default), and a scale on both (not
   // the hand), so the shoulder -> wrist distance scales by exactly this at the same joint angles.
@@ -154,7 +154,15 @@ struct IcubPlatformParams {
   int image_width = 320;  // both eye cameras, pixels (the iCub grabbers' 320x240)
   int image_height = 240;
   double camera_fovy = kIcubCameraFovyDeg;  // vertical field of view, degrees
-  double control_period = 0.01;             // s, a multiple of the 0.002 s timestep
+  double control_period = 0.01;             // s, a multiple of the timestep
+  // Physics step, s. 2 ms holds contact-rich grasps; the servos alone (head, eyes, free arms)
+  // follow a 0.5 ms reference within 0.05-0.15 deg at 2 ms and 0.15-0.42 deg at 5 ms mid-move,
+  // and settle to the same angle (sim/tests/icub_platform_test.cc, docs/performance.md).
+  double timestep = 0.002;
+  // Collision detection. Off only in a world where nothing touches (saccades: hanging arms, mocap
+  // toys), where it changes nothing and costs a third of each step: the table's box is tested
+  // against every finger under it at every step.
+  bool contacts = true;
   // Object files (sim/object_file.h) spliced in as mocap bodies named like their files, parked
   // at x = kParkedObjectX a metre apart in y: things an experimenter holds (paper 000's toys).
   std::vector<ObjectModel> objects;

@@ -6,6 +6,7 @@ namespace ontogeny::experiments::grasping {
 
 void GraspingSettings::bind(core::Keys& k) {
   bind_seed(k, seed);
+  bind_icub_body(k, robot);
   k.choice("objects.dir", objects_dir, {},
            "folder of toy object files (sim/object_file.h format), each grasped in turn; "
            "empty: models/icub/toys (ball, cube, hammer)")

@@ -54,10 +54,15 @@ perception::FeatureOptions experiment_detector_options() {
 
 SaccadesSettings::SaccadesSettings()
     : field_deg(infant_column(&perception::VisionStage::field_deg)),
-      acuity_cpd(infant_column(&perception::VisionStage::acuity_cpd)) {}
+      acuity_cpd(infant_column(&perception::VisionStage::acuity_cpd)) {
+  // Nothing touches in this world (the arms hang, the toys are mocap): collision detection
+  // changes nothing (seed 1's summary is identical) and costs a third of each physics step.
+  robot.contacts = false;
+}
 
 void SaccadesSettings::bind(core::Keys& k) {
   bind_seed(k, seed);
+  bind_icub_body(k, robot);
   k.number("robot.camera_fovy", robot.camera_fovy, 20.0, 100.0,
            "eye cameras' vertical field of view, degrees")
       .integer("robot.image_width", robot.image_width, 64, 1280, "eye camera width, pixels")
@@ -142,9 +147,10 @@ std::vector<StimulusKind> SaccadesSettings::stimulus_kinds() const {
   for (const std::string& name : stimuli) {
     const std::optional<StimulusKind> kind = stimulus_from_name(name);
     if (!kind) {
-      throw core::ConfigError(fmt::format(
-          "config key 'stimuli.kinds': unknown stimulus '{}'; stimuli: colour, bright, edge, motion",
-          name));
+      throw core::ConfigError(
+          fmt::format("config key 'stimuli.kinds': unknown stimulus '{}'; stimuli: colour, bright, "
+                      "edge, motion",
+                      name));
     }
     kinds.push_back(*kind);
   }

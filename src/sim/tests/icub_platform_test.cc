@@ -384,7 +384,7 @@ TEST(IcubPlatform, ObjectFilesAreParkedMocapBodiesAnExperimenterCanPose) {
   EXPECT_NEAR(body->world().body_position("hammer").y(), 1.0, 1e-9);
   const sim::ObjectModel& hammer = p.objects[1];
   EXPECT_NEAR(hammer.handle_hi.x() - hammer.handle_lo.x(), 0.12, 1e-9);  // the handle alone
-  EXPECT_GT(hammer.bounds_hi.x(), hammer.handle_hi.x());                  // and the head beyond
+  EXPECT_GT(hammer.bounds_hi.x(), hammer.handle_hi.x());                 // and the head beyond
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   X.translation() = Eigen::Vector3d(0.3, -0.1, 0.7);
@@ -475,6 +475,63 @@ TEST(IcubPlatform, HungArmsHangBelowTheTableBesideTheBody) {
     EXPECT_LT(p.z(), kIcubTableTop - 0.05) << site;
     EXPECT_LT(p.x(), 0.15 - 0.05) << site;
   }
+}
+
+// The physics step (IcubPlatformParams::timestep) against a 0.5 ms reference: a head and eye
+// move (neck pitch and yaw, eye tilt and version; arms hung) sampled every control period. Servo
+// motion alone converges: 2 ms and 5 ms follow the reference mid-move within a fraction of a
+// degree, and both settle where it does. This is the check behind the 5 ms some experiments may
+// choose where nothing touches (docs/performance.md); contacts are not part of it.
+std::vector<Eigen::VectorXd> head_move(double timestep, bool contacts) {
+  IcubPlatformParams p;
+  p.timestep = timestep;
+  p.contacts = contacts;
+  auto body = make_icub_platform(p);
+  hang_icub_arms(*body);
+  body->command_positions(n::kNeck, Eigen::Vector3d(-15 * kDeg, 0.0, 20 * kDeg));
+  body->command_positions(n::kEyes, Eigen::Vector3d(12 * kDeg, -15 * kDeg, 0.0));
+  std::vector<Eigen::VectorXd> path;
+  for (int i = 0; i < 60; ++i) {
+    body->advance(body->control_period());
+    Eigen::VectorXd q(6);
+    q << body->joint_positions(n::kNeck), body->joint_positions(n::kEyes);
+    path.push_back(q);
+  }
+  return path;
+}
+
+double largest_gap_deg(const std::vector<Eigen::VectorXd>& a,
+                       const std::vector<Eigen::VectorXd>& b) {
+  double gap = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    gap = std::max(gap, (a[i] - b[i]).cwiseAbs().maxCoeff());
+  return gap / kDeg;
+}
+
+TEST(IcubPlatform, HeadMovesConvergeInTheTimestep) {
+  const auto reference = head_move(0.0005, true);
+  const auto at_2ms = head_move(0.002, true);
+  const auto at_5ms = head_move(0.005, true);
+  const double gap2 = largest_gap_deg(at_2ms, reference), gap5 = largest_gap_deg(at_5ms, reference);
+  std::cout << "largest gap to the 0.5 ms path: 2 ms " << gap2 << " deg, 5 ms " << gap5 << " deg\n";
+  EXPECT_LT(gap2, 0.25);
+  EXPECT_LT(gap5, 0.6);
+  EXPECT_LT(gap2, gap5);  // first order: the error grows with the step
+  EXPECT_LT((at_5ms.back() - reference.back()).cwiseAbs().maxCoeff(), 0.01 * kDeg);
+}
+
+// With the arms hung and no toy near, nothing touches: turning collision detection off leaves
+// every joint where it would have been, to the bit.
+TEST(IcubPlatform, ContactsOffChangesNothingWhereNothingTouches) {
+  const auto with = head_move(0.002, true);
+  const auto without = head_move(0.002, false);
+  EXPECT_EQ(largest_gap_deg(with, without), 0.0);
+}
+
+TEST(IcubPlatform, TimestepMustDivideTheControlPeriod) {
+  IcubPlatformParams p;
+  p.timestep = 0.004;  // 0.01 s is not a multiple
+  EXPECT_THROW(make_icub_platform(p), ModelError);
 }
 
 }  // namespace
