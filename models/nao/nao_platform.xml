@@ -53,7 +53,9 @@
     <!-- Speed (issue 18): no multisampling. MuJoCo's default 4x offscreen multisampling
          costs about half of each frame under llvmpipe; the detectors threshold colour and
          take blob centroids, which anti-aliased edges barely move (docs/performance.md). -->
-    <quality shadowsize="0" offsamples="0"/>
+    <!-- Spheres and capsules of 16 slices and 8 stacks, as in the iCub model: under llvmpipe a
+         frame took 1.75 ms at MuJoCo's 28 x 16, 1.2 ms at these (issue 18). -->
+    <quality shadowsize="0" offsamples="0" numslices="16" numstacks="8"/>
   </visual>
 
   <asset>

@@ -474,8 +474,10 @@ TEST(Cli, PasArmWithAMarkerThatIsNeverSeenDegradesAndSaysSo) {
   EXPECT_EQ(s["exploration_feature_missing"], s["exploration_samples"]);
   EXPECT_EQ(s["tip_hidden_fraction"], 1.0);
   EXPECT_EQ(s["reach_success_rate"], 0.0);
+  // Still: a reach changes this error by tenths (0.26 at the start here); the blind arm's moves
+  // by about a pixel at most (0.0012 with the 16 x 8 spheres of the NAO model, 0 before them).
   EXPECT_NEAR(s["reach_final_visual_error"].get<double>(),
-              s["reach_initial_visual_error"].get<double>(), 1e-3);
+              s["reach_initial_visual_error"].get<double>(), 0.01);
   // No goal shown: nothing to reach for, reported as such.
   const fs::path out2 = scratch("pas_arm_no_goal");
   ASSERT_EQ(run("run pas-arm --quiet --seed 2 --out " + out2.string() +
