@@ -6,6 +6,7 @@
 
 #include "core/check.h"
 #include "core/profile.h"
+#include "perception/hsv_classes.h"
 
 namespace ontogeny::perception {
 
@@ -64,41 +65,36 @@ bool in_range(const HsvRange& r, double h, double s, double v) {
   return hue_ok && s >= r.s_min && s <= r.s_max && v >= r.v_min && v <= r.v_max;
 }
 
-// Pixels of `hsv` (OpenCV 8-bit: H [0, 180), S and V [0, 255]) in `r`, into `mask`.
-void threshold_hsv(const cv::Mat& hsv, const HsvRange& r, cv::Mat& mask, cv::Mat& scratch) {
-  auto h8 = [](double deg) { return deg / 2.0; };
-  auto u8 = [](double unit) { return unit * 255.0; };
-  if (r.h_min <= r.h_max) {
-    cv::inRange(hsv, cv::Scalar(h8(r.h_min), u8(r.s_min), u8(r.v_min)),
-                cv::Scalar(h8(r.h_max), u8(r.s_max), u8(r.v_max)), mask);
-  } else {  // wraps through 0
-    cv::inRange(hsv, cv::Scalar(h8(r.h_min), u8(r.s_min), u8(r.v_min)),
-                cv::Scalar(180, u8(r.s_max), u8(r.v_max)), mask);
-    cv::inRange(hsv, cv::Scalar(0, u8(r.s_min), u8(r.v_min)),
-                cv::Scalar(h8(r.h_max), u8(r.s_max), u8(r.v_max)), scratch);
-    cv::bitwise_or(mask, scratch, mask);
-  }
-}
-
-// Per-label pixel sums over a labelled image: count, x, y and up to three channel values.
 struct RegionSums {
   double count = 0, x = 0, y = 0, c[3] = {0, 0, 0};
 };
-std::vector<RegionSums> region_sums(const cv::Mat& labels, int n, const cv::Mat* values,
-                                    const cv::Mat* only) {
+// Per-label pixel sums over a labelled image: count, x, y and up to three channel values. Only
+// labels whose stats area is at least min_area are summed (the rest stay zero: a region that
+// small is rejected anyway, and `only` can only shrink it), each over its own bounding box from
+// `stats`, so the cost follows the regions kept, not the image; the pixels are visited in the
+// same row-major order as a pass over the whole image, so the sums are the same to the bit.
+std::vector<RegionSums> region_sums(const cv::Mat& labels, const cv::Mat& stats, int n,
+                                    int min_area, const cv::Mat* values, const cv::Mat* only) {
   std::vector<RegionSums> sums(n);
   const int channels = values ? values->channels() : 0;
-  for (int y = 0; y < labels.rows; ++y) {
-    const int* l = labels.ptr<int>(y);
-    const std::uint8_t* v = values ? values->ptr<std::uint8_t>(y) : nullptr;
-    const std::uint8_t* o = only ? only->ptr<std::uint8_t>(y) : nullptr;
-    for (int x = 0; x < labels.cols; ++x) {
-      if (l[x] == 0 || (o && !o[x])) continue;
-      RegionSums& s = sums[l[x]];
-      s.count += 1;
-      s.x += x;
-      s.y += y;
-      for (int ch = 0; ch < channels; ++ch) s.c[ch] += v[x * channels + ch];
+  for (int label = 1; label < n; ++label) {
+    if (stats.at<int>(label, cv::CC_STAT_AREA) < min_area) continue;
+    const int x0 = stats.at<int>(label, cv::CC_STAT_LEFT);
+    const int y0 = stats.at<int>(label, cv::CC_STAT_TOP);
+    const int x1 = x0 + stats.at<int>(label, cv::CC_STAT_WIDTH);
+    const int y1 = y0 + stats.at<int>(label, cv::CC_STAT_HEIGHT);
+    RegionSums& s = sums[label];
+    for (int y = y0; y < y1; ++y) {
+      const int* l = labels.ptr<int>(y);
+      const std::uint8_t* v = values ? values->ptr<std::uint8_t>(y) : nullptr;
+      const std::uint8_t* o = only ? only->ptr<std::uint8_t>(y) : nullptr;
+      for (int x = x0; x < x1; ++x) {
+        if (l[x] != label || (o && !o[x])) continue;
+        s.count += 1;
+        s.x += x;
+        s.y += y;
+        for (int ch = 0; ch < channels; ++ch) s.c[ch] += v[x * channels + ch];
+      }
     }
   }
   return sums;
@@ -116,6 +112,7 @@ std::string FeatureOptions::validate() const {
   auto bad = [](const std::string& field, const std::string& expected) {
     return "feature detectors: " + field + " is out of range; expected " + expected;
   };
+  if (colours.size() > 32) return bad("colours", "at most 32 classes");
   for (std::size_t i = 0; i < colours.size(); ++i) {
     const HsvRange& r = colours[i];
     const std::string name = "colours[" + std::to_string(i) + "]";
@@ -146,6 +143,8 @@ std::string FeatureOptions::validate() const {
 struct FeatureDetectors::Impl {
   cv::Mat hsv, grey, previous_rgb;
   cv::Mat mask, scratch, labels, stats, centroids, edges, rim_free, diff3, diff, merged;
+  HsvClassTables colour_tables;
+  std::vector<std::uint32_t> colour_bits;  // per pixel, one bit per colour class
   bool has_previous = false;
 };
 
@@ -154,6 +153,7 @@ FeatureDetectors::FeatureDetectors(FeatureOptions options)
   // Options handed over by code; an experiment turns its config's problems into ConfigErrors.
   const std::string problem = options_.validate();
   ONTOGENY_CHECK(problem.empty(), "{}", problem);
+  impl_->colour_tables = hsv_class_tables(options_.colours);
 }
 
 FeatureDetectors::~FeatureDetectors() = default;
@@ -163,17 +163,30 @@ void FeatureDetectors::reset() { impl_->has_previous = false; }
 namespace {
 
 // The detectors on prepared images (rgb, its HSV and grey), so detect() converts once.
-std::vector<ColourTarget> colour_from(const FeatureOptions& o, const cv::Mat& rgb,
-                                      const cv::Mat& hsv, const cv::Mat& field, cv::Mat& mask,
-                                      cv::Mat& scratch, cv::Mat& labels, cv::Mat& stats,
-                                      cv::Mat& centroids) {
+// The pixels of class `bit` in `bits` (255 in, 0 out), into `mask`.
+void class_mask(const std::vector<std::uint32_t>& bits, std::uint32_t bit, cv::Mat& mask) {
+  std::uint8_t* m = mask.ptr<std::uint8_t>(0);  // continuous: made by create()
+  for (std::size_t i = 0; i < bits.size(); ++i) m[i] = (bits[i] & bit) ? 255 : 0;
+}
+
+std::vector<ColourTarget> colour_from(const FeatureOptions& o, const HsvClassTables& tables,
+                                      const cv::Mat& rgb, const cv::Mat& hsv, const cv::Mat& field,
+                                      std::vector<std::uint32_t>& bits, cv::Mat& mask,
+                                      cv::Mat& labels, cv::Mat& stats, cv::Mat& centroids) {
   std::vector<ColourTarget> out;
+  bits.resize(hsv.total());
+  hsv_classes(hsv.ptr<std::uint8_t>(0), static_cast<int>(hsv.total()), tables, bits.data());
+  std::uint32_t present = 0;  // classes with a pixel anywhere: the others cannot have a region
+  for (const std::uint32_t b : bits) present |= b;
+  mask.create(hsv.rows, hsv.cols, CV_8UC1);
   for (std::size_t c = 0; c < o.colours.size(); ++c) {
-    threshold_hsv(hsv, o.colours[c], mask, scratch);
+    const std::uint32_t bit = 1u << c;
+    if (!(present & bit)) continue;
+    class_mask(bits, bit, mask);
     if (!field.empty()) cv::bitwise_and(mask, field, mask);
     const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
     if (n <= 1) continue;
-    const auto sums = region_sums(labels, n, &rgb, nullptr);
+    const auto sums = region_sums(labels, stats, n, o.min_colour_area_px, &rgb, nullptr);
     for (int i = 1; i < n; ++i) {
       const RegionSums& s = sums[i];
       if (s.count < o.min_colour_area_px) continue;  // specks and anti-aliasing noise
@@ -204,7 +217,7 @@ std::vector<BrightTarget> bright_from(const FeatureOptions& o, const cv::Mat& hs
   if (!field.empty()) cv::bitwise_and(mask, field, mask);
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   if (n <= 1) return out;
-  const auto sums = region_sums(labels, n, &value, nullptr);
+  const auto sums = region_sums(labels, stats, n, o.min_bright_area_px, &value, nullptr);
   for (int i = 1; i < n; ++i) {
     const RegionSums& s = sums[i];
     if (s.count < o.min_bright_area_px) continue;
@@ -319,7 +332,7 @@ std::vector<MotionTarget> motion_from(const FeatureOptions& o, const cv::Mat& pr
   cv::dilate(diff, merged, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
   const int n = cv::connectedComponentsWithStats(merged, labels, stats, centroids, 8, CV_32S);
   if (n <= 1) return out;
-  const auto sums = region_sums(labels, n, nullptr, &diff);
+  const auto sums = region_sums(labels, stats, n, o.min_motion_area_px, nullptr, &diff);
   for (int i = 1; i < n; ++i) {
     const RegionSums& s = sums[i];
     if (s.count < o.min_motion_area_px) continue;
@@ -360,8 +373,8 @@ Features FeatureDetectors::detect(const body::ImageRGB& image,
   const cv::Mat field = wrap_mask(field_mask, image.width, image.height);
   cv::cvtColor(rgb, w.hsv, cv::COLOR_RGB2HSV);  // 8-bit: H in [0,180), S and V in [0,255]
   cv::cvtColor(rgb, w.grey, cv::COLOR_RGB2GRAY);
-  f.colour =
-      colour_from(options_, rgb, w.hsv, field, w.mask, w.scratch, w.labels, w.stats, w.centroids);
+  f.colour = colour_from(options_, w.colour_tables, rgb, w.hsv, field, w.colour_bits, w.mask,
+                         w.labels, w.stats, w.centroids);
   f.bright = bright_from(options_, w.hsv, field, w.scratch, w.mask, w.labels, w.stats, w.centroids);
   f.edges = edges_from(options_, w.grey, field, w.edges, w.rim_free, w.scratch);
   if (w.has_previous && w.previous_rgb.size() == rgb.size()) {
@@ -380,8 +393,9 @@ std::vector<ColourTarget> FeatureDetectors::colour_targets(
   Impl& w = *impl_;
   const cv::Mat rgb = wrap(image);
   cv::cvtColor(rgb, w.hsv, cv::COLOR_RGB2HSV);
-  return colour_from(options_, rgb, w.hsv, wrap_mask(field_mask, image.width, image.height), w.mask,
-                     w.scratch, w.labels, w.stats, w.centroids);
+  return colour_from(options_, w.colour_tables, rgb, w.hsv,
+                     wrap_mask(field_mask, image.width, image.height), w.colour_bits, w.mask,
+                     w.labels, w.stats, w.centroids);
 }
 
 std::vector<BrightTarget> FeatureDetectors::bright_targets(
