@@ -68,13 +68,32 @@ bool in_range(const HsvRange& r, double h, double s, double v) {
 struct RegionSums {
   double count = 0, x = 0, y = 0, c[3] = {0, 0, 0};
 };
+// The connected regions (8-connected) of `mask`, labelled within the bounding box of its set
+// pixels: the cost follows the regions, not the image, and an empty mask costs one scan. `labels`
+// covers `box` only (a pixel p of the image is labels(p - box.tl())); `stats` is in image
+// coordinates. Returns the label count, background included, as cv::connectedComponents; the
+// regions are the same and numbered in the same raster order as on the whole image.
+int label_regions(const cv::Mat& mask, cv::Mat& labels, cv::Mat& stats, cv::Mat& centroids,
+                  cv::Rect& box) {
+  box = cv::boundingRect(mask);
+  if (box.empty()) return 1;
+  const int n = cv::connectedComponentsWithStats(mask(box), labels, stats, centroids, 8, CV_32S);
+  for (int i = 0; i < n; ++i) {
+    stats.at<int>(i, cv::CC_STAT_LEFT) += box.x;
+    stats.at<int>(i, cv::CC_STAT_TOP) += box.y;
+  }
+  return n;
+}
+
 // Per-label pixel sums over a labelled image: count, x, y and up to three channel values. Only
 // labels whose stats area is at least min_area are summed (the rest stay zero: a region that
 // small is rejected anyway, and `only` can only shrink it), each over its own bounding box from
 // `stats`, so the cost follows the regions kept, not the image; the pixels are visited in the
 // same row-major order as a pass over the whole image, so the sums are the same to the bit.
-std::vector<RegionSums> region_sums(const cv::Mat& labels, const cv::Mat& stats, int n,
-                                    int min_area, const cv::Mat* values, const cv::Mat* only) {
+// `labels` covers `box` of the image, as label_regions leaves it.
+std::vector<RegionSums> region_sums(const cv::Mat& labels, const cv::Rect& box,
+                                    const cv::Mat& stats, int n, int min_area,
+                                    const cv::Mat* values, const cv::Mat* only) {
   std::vector<RegionSums> sums(n);
   const int channels = values ? values->channels() : 0;
   for (int label = 1; label < n; ++label) {
@@ -85,7 +104,7 @@ std::vector<RegionSums> region_sums(const cv::Mat& labels, const cv::Mat& stats,
     const int y1 = y0 + stats.at<int>(label, cv::CC_STAT_HEIGHT);
     RegionSums& s = sums[label];
     for (int y = y0; y < y1; ++y) {
-      const int* l = labels.ptr<int>(y);
+      const int* l = labels.ptr<int>(y - box.y) - box.x;  // indexed by image x
       const std::uint8_t* v = values ? values->ptr<std::uint8_t>(y) : nullptr;
       const std::uint8_t* o = only ? only->ptr<std::uint8_t>(y) : nullptr;
       for (int x = x0; x < x1; ++x) {
@@ -100,10 +119,15 @@ std::vector<RegionSums> region_sums(const cv::Mat& labels, const cv::Mat& stats,
   return sums;
 }
 
+// Largest first; equal sizes top to bottom, then left to right. The order never depends on how
+// OpenCV numbered the regions, which varies with its thread count and the labelled box.
 template <class T>
 void largest_first(std::vector<T>& targets) {
-  std::stable_sort(targets.begin(), targets.end(),
-                   [](const T& a, const T& b) { return a.area_px > b.area_px; });
+  std::stable_sort(targets.begin(), targets.end(), [](const T& a, const T& b) {
+    if (a.area_px != b.area_px) return a.area_px > b.area_px;
+    if (a.retina_px.y() != b.retina_px.y()) return a.retina_px.y() < b.retina_px.y();
+    return a.retina_px.x() < b.retina_px.x();
+  });
 }
 
 }  // namespace
@@ -184,9 +208,10 @@ std::vector<ColourTarget> colour_from(const FeatureOptions& o, const HsvClassTab
     if (!(present & bit)) continue;
     class_mask(bits, bit, mask);
     if (!field.empty()) cv::bitwise_and(mask, field, mask);
-    const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+    cv::Rect box;
+    const int n = label_regions(mask, labels, stats, centroids, box);
     if (n <= 1) continue;
-    const auto sums = region_sums(labels, stats, n, o.min_colour_area_px, &rgb, nullptr);
+    const auto sums = region_sums(labels, box, stats, n, o.min_colour_area_px, &rgb, nullptr);
     for (int i = 1; i < n; ++i) {
       const RegionSums& s = sums[i];
       if (s.count < o.min_colour_area_px) continue;  // specks and anti-aliasing noise
@@ -215,9 +240,10 @@ std::vector<BrightTarget> bright_from(const FeatureOptions& o, const cv::Mat& hs
   cv::threshold(value, mask, std::ceil(o.bright_value * 255.0 - 1e-9) - 1.0, 255,
                 cv::THRESH_BINARY);
   if (!field.empty()) cv::bitwise_and(mask, field, mask);
-  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  cv::Rect box;
+  const int n = label_regions(mask, labels, stats, centroids, box);
   if (n <= 1) return out;
-  const auto sums = region_sums(labels, stats, n, o.min_bright_area_px, &value, nullptr);
+  const auto sums = region_sums(labels, box, stats, n, o.min_bright_area_px, &value, nullptr);
   for (int i = 1; i < n; ++i) {
     const RegionSums& s = sums[i];
     if (s.count < o.min_bright_area_px) continue;
@@ -330,9 +356,10 @@ std::vector<MotionTarget> motion_from(const FeatureOptions& o, const cv::Mat& pr
   // A thing that moves less than its width leaves two crescents (where it was, where it is):
   // join them before labelling, then count only the pixels that changed.
   cv::dilate(diff, merged, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
-  const int n = cv::connectedComponentsWithStats(merged, labels, stats, centroids, 8, CV_32S);
+  cv::Rect labelled;
+  const int n = label_regions(merged, labels, stats, centroids, labelled);
   if (n <= 1) return out;
-  const auto sums = region_sums(labels, stats, n, o.min_motion_area_px, nullptr, &diff);
+  const auto sums = region_sums(labels, labelled, stats, n, o.min_motion_area_px, nullptr, &diff);
   for (int i = 1; i < n; ++i) {
     const RegionSums& s = sums[i];
     if (s.count < o.min_motion_area_px) continue;
@@ -345,7 +372,8 @@ std::vector<MotionTarget> motion_from(const FeatureOptions& o, const cv::Mat& pr
     // often won.
     const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
                        stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-    t.shift_px = masked_shift(previous, current, box, (labels(box) == i) & diff(box));
+    const cv::Rect in_labels(box.x - labelled.x, box.y - labelled.y, box.width, box.height);
+    t.shift_px = masked_shift(previous, current, box, (labels(in_labels) == i) & diff(box));
     const double norm = t.shift_px.norm();
     t.direction = norm > 1e-6 ? Eigen::Vector2d(t.shift_px / norm) : Eigen::Vector2d::Zero();
     // The changed pixels straddle the old and the new place; the thing is half a shift ahead.

@@ -272,6 +272,47 @@ TEST(FeatureDetectors, DetectKeepsThePreviousFrameForMotion) {
   EXPECT_TRUE(d.detect(b).motion.empty());
 }
 
+// Equal sizes come top to bottom, then left to right, whatever order the labelling found them
+// in; and a scene moved across the image gives the same targets moved (the regions are
+// labelled inside the box of the pixels they could be in, never the whole image).
+TEST(FeatureDetectors, EqualSizesInReadingOrderAndTargetsMoveWithTheScene) {
+  auto scene = [](int dx, int dy) {
+    body::ImageRGB img = flat(320, 240, 110);
+    for (const auto& [x, y] : {std::pair{200, 150}, std::pair{60, 40}, std::pair{250, 40}}) {
+      for (int j = 0; j < 9; ++j) {
+        for (int i = 0; i < 9; ++i) put(img, x + dx + i, y + dy + j, 220, 25, 30);
+      }
+    }
+    rect(img, 100 + dx, 181 + dy, 8, 8, 255);
+    rect(img, 30 + dx, 181 + dy, 8, 8, 255);
+    return img;
+  };
+  FeatureDetectors d;
+  const auto colour = d.colour_targets(scene(0, 0));
+  const auto bright = d.bright_targets(scene(0, 0));
+  ASSERT_EQ(colour.size(), 3u);
+  ASSERT_EQ(bright.size(), 2u);
+  EXPECT_LT((colour[0].retina_px - Eigen::Vector2d(64.5, 44.5)).norm(), kExact);
+  EXPECT_LT((colour[1].retina_px - Eigen::Vector2d(254.5, 44.5)).norm(), kExact);
+  EXPECT_LT((colour[2].retina_px - Eigen::Vector2d(204.5, 154.5)).norm(), kExact);
+  EXPECT_LT((bright[0].retina_px - Eigen::Vector2d(34, 185)).norm(), kExact);
+  for (const auto& [dx, dy] : {std::pair{7, 5}, std::pair{-13, 1}, std::pair{1, -31}}) {
+    const auto moved = d.colour_targets(scene(dx, dy));
+    const auto moved_bright = d.bright_targets(scene(dx, dy));
+    ASSERT_EQ(moved.size(), colour.size());
+    ASSERT_EQ(moved_bright.size(), bright.size());
+    for (std::size_t i = 0; i < colour.size(); ++i) {
+      EXPECT_LT((moved[i].retina_px - colour[i].retina_px - Eigen::Vector2d(dx, dy)).norm(),
+                kExact);
+      EXPECT_EQ(moved[i].area_px, colour[i].area_px);
+    }
+    for (std::size_t i = 0; i < bright.size(); ++i) {
+      EXPECT_LT((moved_bright[i].retina_px - bright[i].retina_px - Eigen::Vector2d(dx, dy)).norm(),
+                kExact);
+    }
+  }
+}
+
 TEST(FeatureDetectors, BadInputIsAClearError) {
   FeatureOptions o;
   o.bright_value = 2;
