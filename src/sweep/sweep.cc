@@ -1,10 +1,8 @@
 #include "sweep/sweep.h"
 
-#include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +15,7 @@
 
 #include "core/config.h"
 #include "experiments/registry.h"
+#include "sweep/process.h"
 
 namespace ontogeny::sweep {
 namespace {
@@ -65,6 +64,8 @@ std::vector<std::vector<std::pair<std::string, std::string>>> conditions(
   return out;
 }
 
+}  // namespace
+
 std::vector<std::string> run_arguments(const SweepPlan& plan, const SweepRun& run) {
   std::vector<std::string> args{
       "run",   plan.experiment,    "--quiet", "--seed", std::to_string(run.seed),
@@ -73,30 +74,6 @@ std::vector<std::string> run_arguments(const SweepPlan& plan, const SweepRun& ru
   for (const auto& [k, v] : run.values) args.insert(args.end(), {"--set", k + "=" + v});
   return args;
 }
-
-// Starts `program args`, its output into `log`; returns the child's pid.
-pid_t start(const std::filesystem::path& program, const std::vector<std::string>& args,
-            const std::filesystem::path& log) {
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("sweep: fork failed");
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      ::dup2(fd, STDOUT_FILENO);
-      ::dup2(fd, STDERR_FILENO);
-      ::close(fd);
-    }
-    ::setpgid(0, 0);  // the sweep's own Ctrl-C is relayed once, not delivered twice
-    std::vector<char*> argv{const_cast<char*>(program.c_str())};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(program.c_str(), argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-}  // namespace
 
 std::vector<std::int64_t> parse_seeds(const std::string& text) {
   std::vector<std::int64_t> out;
@@ -245,8 +222,8 @@ SweepOutcome run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs,
         ++out.kept;
         continue;
       }
-      running[start(program, run_arguments(plan, run), plan.out / "logs" / (run.name + ".log"))] =
-          &run;
+      running[start_process(program, run_arguments(plan, run),
+                            plan.out / "logs" / (run.name + ".log"))] = &run;
       ++out.ran;
     }
     if (running.empty()) break;

@@ -67,6 +67,10 @@ void validate_plan(const SweepPlan& plan);
 // record is written (seeds may change between calls: each run's name holds its seed).
 void record_plan(const SweepPlan& plan);
 
+// The arguments of the run's `ontogeny run` (after the program): the experiment, --quiet, its
+// seed, its folder, the plan's sets and the condition's grid values.
+std::vector<std::string> run_arguments(const SweepPlan& plan, const SweepRun& run);
+
 // Whether a run's folder holds a complete summary.
 bool run_complete(const SweepRun& run);
 

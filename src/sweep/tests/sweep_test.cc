@@ -7,6 +7,7 @@
 
 #include "core/check.h"
 #include "core/stats.h"
+#include "sweep/process.h"
 #include "sweep/sweep_summary.h"
 
 namespace ontogeny::sweep {
@@ -95,6 +96,28 @@ TEST(Sweep, SummariesComeFromTheCompleteRunsNumbers) {
   EXPECT_TRUE(fs::exists(dir / "summary.csv"));
   EXPECT_TRUE(fs::exists(dir / "report.html"));
   fs::remove_all(dir);
+}
+
+// The backends' commands: both outputs read back apart, the exit status, and PATH searched as
+// the shell would (the Slurm backend names a missing sbatch by this).
+TEST(Sweep, CommandsReportTheirOutputAndStatus) {
+  const fs::path sh = find_on_path("sh");
+  ASSERT_FALSE(sh.empty());
+  EXPECT_TRUE(find_on_path("ontogeny-no-such-program").empty());
+  const CommandResult r = run_command(sh, {"-c", "echo out; echo err >&2; exit 3"});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(r.out, "out\n");
+  EXPECT_EQ(r.err, "err\n");
+  // More than a pipe holds, stderr first: read together, neither pipe blocks the child (stdout
+  // read to its end first would wait for ever on a child stuck writing stderr).
+  const CommandResult big = run_command(sh, {"-c",
+                                             "head -c 200000 /dev/zero | tr '\\0' b >&2; "
+                                             "head -c 200000 /dev/zero | tr '\\0' a"});
+  EXPECT_EQ(big.exit_code, 0);
+  EXPECT_EQ(big.out, std::string(200000, 'a'));
+  EXPECT_EQ(big.err, std::string(200000, 'b'));
+  EXPECT_EQ(run_command(sh, {"-c", "kill -TERM $$"}).exit_code, 128 + 15);
+  EXPECT_EQ(run_command("/nonexistent/program", {}).exit_code, 127);
 }
 
 }  // namespace
