@@ -25,6 +25,7 @@
 #include "experiments/registry.h"
 #include "experiments/runner.h"
 #include "sim/errors.h"
+#include "sweep/slurm_backend.h"
 #include "sweep/sweep.h"
 #include "sweep/sweep_summary.h"
 
@@ -127,16 +128,41 @@ int run_experiment(ex::RunRequest request, bool quiet) {
   return out.exit_code;
 }
 
+// The sweep's backend and its options, as given on the command line.
+struct SweepBackend {
+  std::string name = "local";
+  bool workers_given = false;
+  ontogeny::sweep::SlurmOptions slurm;
+};
+
+// Bad combinations of backend options, refused before anything is written.
+void check_backend(const SweepBackend& backend) {
+  namespace sw = ontogeny::sweep;
+  if (backend.name == "slurm") {
+    if (backend.workers_given) {
+      throw std::invalid_argument(
+          "--workers is for --backend local; on Slurm the cluster decides how many runs go at "
+          "once");
+    }
+    sw::check_slurm_commands();
+    return;
+  }
+  if (backend.name != "local") {
+    throw std::invalid_argument("--backend '" + backend.name + "': expected local or slurm");
+  }
+  if (!backend.slurm.partition.empty() || !backend.slurm.time_limit.empty()) {
+    throw std::invalid_argument("--partition and --time-limit are for --backend slurm");
+  }
+}
+
 // `ontogeny sweep`: validates every condition, runs the incomplete runs, writes the aggregate.
-// Exit 0 when every run is complete, 2 for bad input, 130 when stopped, 4 when runs failed.
+// Exit 0 when every run is complete, 2 for bad input (a Slurm backend without Slurm's commands
+// included), 130 when stopped, 4 when runs failed, 1 when the cluster refused or lost the sweep.
 int run_sweep(ontogeny::sweep::SweepPlan plan, const std::string& seeds,
-              const std::vector<std::string>& grid, const std::string& backend) {
+              const std::vector<std::string>& grid, const SweepBackend& backend) {
   namespace sw = ontogeny::sweep;
   try {
-    if (backend != "local") {
-      throw std::invalid_argument("--backend '" + backend +
-                                  "': only the local backend is built (slurm is not yet)");
-    }
+    check_backend(backend);
     plan.seeds = sw::parse_seeds(seeds);
     for (const std::string& g : grid) plan.grid.push_back(sw::parse_grid(g));
     sw::validate_plan(plan);
@@ -144,10 +170,20 @@ int run_sweep(ontogeny::sweep::SweepPlan plan, const std::string& seeds,
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "ontogeny: %s\n", e.what());
     return ex::kExitBadInput;
+  } catch (const sw::SlurmError& e) {
+    std::fprintf(stderr, "ontogeny: %s\n", e.what());
+    return ex::kExitBadInput;
   }
   const std::vector<sw::SweepRun> runs = sw::expand(plan);
-  const sw::SweepOutcome out =
-      sw::run_local(plan, runs, std::filesystem::read_symlink("/proc/self/exe"), g_stop);
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
+  sw::SweepOutcome out;
+  try {
+    out = backend.name == "slurm" ? sw::run_slurm(plan, runs, self, backend.slurm, g_stop)
+                                  : sw::run_local(plan, runs, self, g_stop);
+  } catch (const sw::SlurmError& e) {
+    std::fprintf(stderr, "ontogeny: %s\n", e.what());
+    return 1;
+  }
   sw::write_sweep_outputs(plan, runs);
   std::printf("sweep %s: %zu runs; %d run now, %d already complete, %d failed%s\nreport: %s\n",
               plan.experiment.c_str(), runs.size(), out.ran, out.kept, out.failed,
@@ -182,7 +218,8 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet", quiet, "no progress bar");
   CLI::App* list = app.add_subcommand("list", "name the experiments and their settable keys");
   ontogeny::sweep::SweepPlan plan;
-  std::string sweep_seeds, backend = "local", sweep_out;
+  std::string sweep_seeds, sweep_out;
+  SweepBackend backend;
   std::vector<std::string> grid;
   CLI::App* sweep = app.add_subcommand(
       "sweep", "run an experiment over seeds and conditions, one run folder each, and aggregate");
@@ -190,8 +227,14 @@ int main(int argc, char** argv) {
   sweep->add_option("--seeds", sweep_seeds, "seeds: 1-20, or 1,3,5-9")->required();
   sweep->add_option("--grid", grid, "a key and its values: --grid key=v1,v2 (repeatable)");
   sweep->add_option("--set", plan.sets, "a key for every run: --set key=value (repeatable)");
-  sweep->add_option("--workers", plan.workers, "runs at once (local backend)");
-  sweep->add_option("--backend", backend, "local");
+  CLI::Option* workers =
+      sweep->add_option("--workers", plan.workers, "runs at once (local backend; default 2)");
+  sweep->add_option("--backend", backend.name,
+                    "local (processes on this machine) or slurm (a job array via sbatch)");
+  sweep->add_option("--partition", backend.slurm.partition,
+                    "Slurm partition (default: the cluster's default)");
+  sweep->add_option("--time-limit", backend.slurm.time_limit,
+                    "Slurm time limit per run, as sbatch --time takes it (e.g. 30, 2:00:00)");
   sweep->add_option("--out", sweep_out, "the sweep's folder")->required();
   // CLI11 would only say "A subcommand is required": name the word typed.
   if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "run" &&
@@ -213,6 +256,7 @@ int main(int argc, char** argv) {
     if (*list) return list_experiments();
     if (*sweep) {
       plan.out = sweep_out;
+      backend.workers_given = workers->count() > 0;
       return run_sweep(plan, sweep_seeds, grid, backend);
     }
     if (*run) {

@@ -558,14 +558,25 @@ TEST(Cli, SweepRunsEveryConditionAndSeedAndResumes) {
   EXPECT_EQ(lines, 5);  // header and 4 runs
   EXPECT_TRUE(fs::exists(out / "summary.csv"));
   EXPECT_TRUE(fs::exists(out / "report.html"));
-  // Bad input is refused before any run: a key no experiment has, a backend not built.
+  // Bad input is refused before any run: a key no experiment has, an unknown backend, a Slurm
+  // option on the local backend, the Slurm backend where Slurm's commands are not on PATH.
   const Result bad =
       run("sweep grasping --seeds 1 --grid nosuch.key=1 --out " + (out / "bad").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.output, HasSubstr("unknown config key 'nosuch.key'"));
+  const std::string bad_out = " --out " + (out / "bad").string();
+  const Result backend = run("sweep grasping --seeds 1 --backend pbs" + bad_out);
+  EXPECT_EQ(backend.exit_code, 2);
+  EXPECT_THAT(backend.output, HasSubstr("--backend 'pbs': expected local or slurm"));
+  const Result partition = run("sweep grasping --seeds 1 --partition debug" + bad_out);
+  EXPECT_EQ(partition.exit_code, 2);
+  EXPECT_THAT(partition.output, HasSubstr("--partition and --time-limit are for --backend slurm"));
+  const Result no_slurm = ontogeny::app_testing::run_shell(
+      "PATH=/nonexistent " + std::string(ONTOGENY_BINARY) +
+      " sweep grasping --seeds 1 --backend slurm" + bad_out + " 2>&1");
+  EXPECT_EQ(no_slurm.exit_code, 2);
+  EXPECT_THAT(no_slurm.output, HasSubstr("--backend slurm: 'sbatch' is not on PATH"));
   EXPECT_FALSE(fs::exists(out / "bad"));
-  EXPECT_EQ(
-      run("sweep grasping --seeds 1 --backend slurm --out " + (out / "bad").string()).exit_code, 2);
   // The same folder with another grid would mistake its runs for other conditions: refused.
   const Result other =
       run("sweep grasping --seeds 1-2 --grid grasping.grasps_per_toy=3 --out " + out.string());
