@@ -144,7 +144,7 @@ void check_backend(const SweepBackend& backend) {
           "--workers is for --backend local; on Slurm the cluster decides how many runs go at "
           "once");
     }
-    sw::check_slurm_commands();
+    sw::check_slurm_client();
     return;
   }
   if (backend.name != "local") {

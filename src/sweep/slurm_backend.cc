@@ -6,6 +6,7 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -206,8 +207,16 @@ void cancel_array(const std::string& job) {
 
 }  // namespace
 
-void check_slurm_commands() {
+void check_slurm_client() {
   for (const char* name : {"sbatch", "squeue", "scancel"}) slurm_command(name);
+  const char* conf = std::getenv("SLURM_CONF");
+  std::error_code ec;
+  if (conf && !fs::is_regular_file(conf, ec)) {
+    throw SlurmError(fmt::format(
+        "--backend slurm: SLURM_CONF is '{}', which is not a file (it names the cluster's "
+        "slurm.conf; unset it to use the system's)",
+        conf));
+  }
 }
 
 SweepOutcome run_slurm(const SweepPlan& plan, const std::vector<SweepRun>& runs,

@@ -34,8 +34,9 @@ class SlurmError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Throws SlurmError naming the first of sbatch, squeue and scancel that is not on $PATH.
-void check_slurm_commands();
+// Throws SlurmError naming the first of sbatch, squeue and scancel that is not on $PATH, or a
+// $SLURM_CONF that is set but names no file (sbatch would retry reading it for a minute).
+void check_slurm_client();
 
 // Submits the incomplete runs as one array and polls squeue (every second) until none of its
 // tasks is left. `stop` (Ctrl-C) cancels the array with scancel, waits until its tasks have left

@@ -576,6 +576,16 @@ TEST(Cli, SweepRunsEveryConditionAndSeedAndResumes) {
       " sweep grasping --seeds 1 --backend slurm" + bad_out + " 2>&1");
   EXPECT_EQ(no_slurm.exit_code, 2);
   EXPECT_THAT(no_slurm.output, HasSubstr("--backend slurm: 'sbatch' is not on PATH"));
+  // Where Slurm is installed, a SLURM_CONF naming no file (sbatch would retry it for a minute).
+  const Result which = ontogeny::app_testing::run_shell("command -v sbatch squeue scancel");
+  if (which.exit_code == 0) {
+    const Result no_conf = ontogeny::app_testing::run_shell(
+        "SLURM_CONF=/nonexistent/slurm.conf " + std::string(ONTOGENY_BINARY) +
+        " sweep grasping --seeds 1 --backend slurm" + bad_out + " 2>&1");
+    EXPECT_EQ(no_conf.exit_code, 2);
+    EXPECT_THAT(no_conf.output,
+                HasSubstr("SLURM_CONF is '/nonexistent/slurm.conf', which is not a file"));
+  }
   EXPECT_FALSE(fs::exists(out / "bad"));
   // The same folder with another grid would mistake its runs for other conditions: refused.
   const Result other =
