@@ -11,6 +11,7 @@ ontogeny_library(ontogeny_learning
     pas/motion_lead.cc
     pas/pas.cc
     reaching/arm_kinematics.cc
+    reaching/gaze_reach.cc
     reaching/reach_learner.cc
     reaching/reflexes.cc
     saccades/saccade_learner.cc

@@ -152,6 +152,15 @@ void ReachLearner::learn_end(const Eigen::Vector3d& h, const Eigen::Vector4d& q,
   k_to_m_.add(k.field, m.field, q / kDeg);
 }
 
+ReachMove ReachLearner::learn_here(const body::Body& body) {
+  ReachMove out;
+  out.hand = hand(body);
+  out.target = out.hand;
+  out.reached = true;
+  if (!saturated()) learn_end(out.hand, reach_joints(body.joint_positions(group_)), out);
+  return out;
+}
+
 ReachMove ReachLearner::move(body::Body& body, const Eigen::Vector3d& target, MovementType type,
                              std::mt19937_64& rng) {
   const body::JointGroupInfo& info = body.joint_group(group_);

@@ -88,6 +88,11 @@ class ReachLearner {
   ReachMove move(body::Body& body, const Eigen::Vector3d& target, MovementType type,
                  std::mt19937_64& rng);
 
+  // Learns where the hand is now, as at the end of a movement (a K and an M field, linked; nothing
+  // once saturated): a reflex's end point feeds Alg. 1's learning too. The move's target is the
+  // hand itself.
+  ReachMove learn_here(const body::Body& body);
+
   // A random target in the arm's target box (getRandomCoordsInK).
   Eigen::Vector3d random_target(std::mt19937_64& rng) const;
 

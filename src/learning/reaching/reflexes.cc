@@ -28,6 +28,30 @@ MovementKind draw_movement(const core::ArmMovementMix& row, std::mt19937_64& rng
   return MovementKind::kVisual;
 }
 
+MovementDeck::MovementDeck(int cards) : cards_(cards) {
+  ONTOGENY_CHECK(cards >= 1, "MovementDeck: {} cards", cards);
+}
+
+MovementKind MovementDeck::deal(const core::ArmMovementMix& row, std::mt19937_64& rng) {
+  const double total = row.reflex + row.elbow_locked + row.visual;
+  ONTOGENY_CHECK(row.reflex >= 0 && row.elbow_locked >= 0 && row.visual >= 0 && total > 0,
+                 "MovementDeck: shares {} / {} / {}", row.reflex, row.elbow_locked, row.visual);
+  const bool new_row = row.reflex != reflex_ || row.elbow_locked != elbow_ || row.visual != visual_;
+  if (new_row || deck_.empty()) {
+    reflex_ = row.reflex, elbow_ = row.elbow_locked, visual_ = row.visual;
+    const int r = static_cast<int>(std::lround(cards_ * row.reflex / total));
+    const int e = static_cast<int>(std::lround(cards_ * row.elbow_locked / total));
+    deck_.assign(static_cast<std::size_t>(r), MovementKind::kReflex);
+    deck_.insert(deck_.end(), static_cast<std::size_t>(e), MovementKind::kElbowLocked);
+    deck_.insert(deck_.end(), static_cast<std::size_t>(std::max(0, cards_ - r - e)),
+                 MovementKind::kVisual);
+    std::shuffle(deck_.begin(), deck_.end(), rng);
+  }
+  const MovementKind k = deck_.back();
+  deck_.pop_back();
+  return k;
+}
+
 Eigen::VectorXd extension_reflex_target(const body::JointGroupInfo& arm, const Eigen::VectorXd& q,
                                         const ReflexOptions& o, std::mt19937_64& rng) {
   ONTOGENY_CHECK(arm.size() == 7 && q.size() == 7,

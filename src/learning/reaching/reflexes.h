@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "body/body.h"
 #include "core/stage_controller.h"
@@ -27,6 +28,22 @@ enum class MovementKind { kReflex, kElbowLocked, kVisual };
 // A draw with the row's shares (percent; they sum to 100). A row whose shares are negative or
 // sum to nothing is a failed check (core::InternalError).
 MovementKind draw_movement(const core::ArmMovementMix& row, std::mt19937_64& rng);
+
+// Table II's shares held exactly over every `cards` movements (ours): a shuffled deck with the
+// row's share of each kind (rounded to whole cards; Table II's are multiples of 10 %), dealt one
+// card a movement and reshuffled when empty; a new row starts a new deck. An independent draw per
+// movement (draw_movement, the literal reading) leaves a stage's 20-40 movements up to 10-15
+// points off the table by chance.
+class MovementDeck {
+ public:
+  explicit MovementDeck(int cards = 10);
+  MovementKind deal(const core::ArmMovementMix& row, std::mt19937_64& rng);
+
+ private:
+  int cards_;
+  std::vector<MovementKind> deck_;
+  double reflex_ = -1, elbow_ = -1, visual_ = -1;  // the row the deck was made for
+};
 
 struct ReflexOptions {
   double outer_share = 0.15;  // of each joint's span, at the chosen end

@@ -33,6 +33,34 @@ TEST(MovementMix, DrawsFollowTableII) {
   EXPECT_THROW(draw_movement({"x", 0.0, 0.0, 0.0, "open"}, rng), core::InternalError);
 }
 
+// The deck holds every row's shares exactly over each 20 movements, in a shuffled order that
+// differs between decks, and starts afresh when the row changes.
+TEST(MovementMix, TheDeckHoldsTableIIExactlyOverEveryTwentyCards) {
+  std::mt19937_64 rng(12);
+  MovementDeck deck(20);
+  for (const core::ArmMovementMix& row : core::paper000_arm_timeline()) {
+    deck.deal(core::paper000_arm_timeline().front(), rng);  // a partly dealt deck of another row
+    std::vector<MovementKind> first;
+    for (int d = 0; d < 3; ++d) {
+      int counts[3] = {0, 0, 0};
+      for (int i = 0; i < 20; ++i) {
+        const MovementKind k = deck.deal(row, rng);
+        ++counts[static_cast<int>(k)];
+        if (d == 0) first.push_back(k);
+      }
+      EXPECT_EQ(counts[0], std::lround(row.reflex / 5.0)) << row.weeks;
+      EXPECT_EQ(counts[1], std::lround(row.elbow_locked / 5.0)) << row.weeks;
+      EXPECT_EQ(counts[2], std::lround(row.visual / 5.0)) << row.weeks;
+    }
+  }
+  const core::ArmMovementMix mixed = core::paper000_arm_timeline()[1];  // 60 / 30 / 10
+  std::vector<MovementKind> a, b;
+  for (int i = 0; i < 20; ++i) a.push_back(deck.deal(mixed, rng));
+  for (int i = 0; i < 20; ++i) b.push_back(deck.deal(mixed, rng));
+  EXPECT_NE(a, b);  // shuffled anew
+  EXPECT_THROW(deck.deal({"x", 0.0, 0.0, 0.0, "open"}, rng), core::InternalError);
+}
+
 // Each reach joint goes to the outer 15 % of its span at one end, the shoulder pitch within the
 // forward half of its range; the wrist stays; both ends are drawn.
 TEST(Reflexes, ExtensionGoesToTheEndsOfTheRanges) {
