@@ -9,6 +9,7 @@
 #include "experiments/grasping/grasping_results.h"
 #include "experiments/grasping/grasping_settings.h"
 #include "experiments/grasping/icub_hand.h"
+#include "experiments/icub_toys.h"
 #include "learning/grasping/power_grasp.h"
 #include "sim/icub_platform.h"
 #include "sim/model_template.h"
@@ -25,14 +26,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kReflexWait = 1.0;  // s the palm has to feel the toy before the grasp starts
-
-std::vector<sim::ObjectModel> load_toys(const GraspingSettings& s) {
-  const std::filesystem::path dir = s.objects_dir.empty() ? sim::models_dir() / "icub" / "toys"
-                                                          : std::filesystem::path(s.objects_dir);
-  std::vector<sim::ObjectModel> out;
-  for (const auto& file : sim::list_object_files(dir)) out.push_back(sim::load_object_file(file));
-  return out;
-}
 
 sim::IcubPlatformParams platform(const GraspingSettings& s, std::vector<sim::ObjectModel> toys) {
   sim::IcubPlatformParams p = s.robot;
@@ -176,13 +169,7 @@ void GraspingExperiment::validate(const core::Config& c) const {
   const GraspingSettings s = core::read_keys<GraspingSettings>(c);
   core::require_valid(s.robot, "robot.");
   core::require_valid(s.grasp, "grasp.");
-  std::vector<sim::ObjectModel> toys;
-  try {
-    toys = load_toys(s);
-  } catch (const sim::ModelError& e) {
-    throw core::ConfigError(e.what());
-  }
-  if (toys.empty()) throw core::ConfigError("objects.dir: no object files (*.xml) to grasp");
+  const std::vector<sim::ObjectModel> toys = load_icub_toys(s.objects_dir);
   require_model_builds([&] { sim::make_icub_platform(platform(s, toys)); });
 }
 
@@ -192,7 +179,7 @@ std::unique_ptr<Results> GraspingExperiment::make_results(const core::Config& c)
 
 bool GraspingExperiment::run(const RunContext& ctx, Results& results) const {
   auto& out = results_as<GraspingResults>(results);
-  Protocol protocol(ctx, out, load_toys(out.settings));
+  Protocol protocol(ctx, out, load_icub_toys(out.settings.objects_dir));
   return protocol.run();
 }
 

@@ -1,0 +1,25 @@
+#include "experiments/icub_toys.h"
+
+#include "core/config.h"
+#include "sim/errors.h"
+#include "sim/model_template.h"
+
+namespace ontogeny::experiments {
+
+std::vector<sim::ObjectModel> load_icub_toys(const std::string& objects_dir) {
+  const std::filesystem::path dir = objects_dir.empty() ? sim::models_dir() / "icub" / "toys"
+                                                        : std::filesystem::path(objects_dir);
+  std::vector<sim::ObjectModel> out;
+  try {
+    for (const auto& file : sim::list_object_files(dir)) {
+      out.push_back(sim::load_object_file(file));
+    }
+  } catch (const sim::ModelError& e) {
+    throw core::ConfigError(e.what());
+  }
+  if (out.empty())
+    throw core::ConfigError("objects.dir: no object files (*.xml) in " + dir.string());
+  return out;
+}
+
+}  // namespace ontogeny::experiments
