@@ -8,6 +8,7 @@ ontogeny_library(ontogeny_experiments
     grasping/grasping_experiment.cc
     grasping/grasping_results.cc
     grasping/grasping_settings.cc
+    icub_toys.cc
     handeye/handeye_experiment.cc
     handeye/handeye_report.cc
     handeye/handeye_results.cc
@@ -19,6 +20,10 @@ ontogeny_library(ontogeny_experiments
     pas/pas_head_results.cc
     pas/pas_settings.cc
     pas/smp_open_loop.cc
+    reaching/icub_eyes.cc
+    reaching/reaching_experiment.cc
+    reaching/reaching_results.cc
+    reaching/reaching_settings.cc
     saccades/saccades_experiment.cc
     saccades/saccades_report.cc
     saccades/saccades_results.cc

@@ -4,6 +4,7 @@
 #include "experiments/handeye/handeye_experiment.h"
 #include "experiments/pas/pas_arm_experiment.h"
 #include "experiments/pas/pas_head_experiment.h"
+#include "experiments/reaching/reaching_experiment.h"
 #include "experiments/saccades/saccades_experiment.h"
 #include "experiments/scaffolding/scaffolding_experiment.h"
 
@@ -17,6 +18,7 @@ std::vector<std::unique_ptr<Experiment>> all_experiments() {
   out.push_back(std::make_unique<SaccadesExperiment>());
   out.push_back(std::make_unique<ScaffoldingExperiment>());
   out.push_back(std::make_unique<GraspingExperiment>());
+  out.push_back(std::make_unique<ReachingExperiment>());
   return out;
 }
 

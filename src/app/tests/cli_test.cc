@@ -524,6 +524,38 @@ TEST(Cli, GraspingClosesTheHandFurthestOnTheHammerAndLeastOnTheCube) {
   EXPECT_FALSE(fs::exists(empty / "out" / "summary.json"));
 }
 
+// Two late stages of hand regard: every movement visually elicited (Table II's rows 6+), K fields
+// grow from empty, the robot looks at its hand after most movements and what it fixates is its
+// hand (ground truth, which the learner never sees); with a wrist that barely wiggles (1 deg) the
+// motion detector finds the hand less often (seed 2: 0.83 / 1.00 -> 0.00 / 0.67 at stages 9 / 10).
+TEST(Cli, ReachingLooksAtItsHandAfterItsMovementsAndLearnsWhereItSawIt) {
+  const fs::path out = scratch("reaching");
+  const std::string base =
+      "run reaching --quiet --seed 2 --set lcas.first_stage=9"
+      " --set lcas.last_stage=10 --set study.max_hand_regard_s=40"
+      " --set reaching.requests_per_toy=1";
+  const Result r = run(base + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["complete"], true);
+  for (const int stage : {8, 9}) {  // stages 9 and 10
+    EXPECT_EQ(s["visual_share_per_stage"][stage], 1.0);
+    EXPECT_GE(s["hand_fixated_per_stage"][stage].get<double>(), 0.5) << stage + 1;
+    EXPECT_GE(s["hand_fixation_on_hand_per_stage"][stage].get<double>(), 0.6) << stage + 1;
+  }
+  EXPECT_TRUE(s["hand_fixated_per_stage"][0].is_null());  // stage 1 did not run
+  EXPECT_GE(s["left_k_fields_per_stage"][9].get<int>(), 5);
+  EXPECT_GE(
+      s["left_v_fields_per_stage"][9].get<int>() + s["right_v_fields_per_stage"][9].get<int>(), 3);
+  EXPECT_EQ(s["reach_requests_per_stage"][9], 3);
+  EXPECT_EQ(s["stage_transitions"].size(), 1u);
+  const fs::path stiff = scratch("reaching_stiff_wrist");
+  ASSERT_EQ(run(base + " --set eyes.wiggle_deg=1 --out " + stiff.string()).exit_code, 0);
+  const nlohmann::json t = read_json(stiff / "summary.json");
+  EXPECT_LT(t["hand_fixated_per_stage"][9].get<double>(),
+            s["hand_fixated_per_stage"][9].get<double>());
+}
+
 }  // namespace
 
 namespace {

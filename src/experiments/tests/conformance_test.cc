@@ -5,9 +5,9 @@ namespace ontogeny::experiments {
 namespace {
 
 ONTOGENY_EXPERIMENT_CONFORMANCE(HandeyeConformance, "handeye",
-                                {"handeye.arms=left", "handeye.movements=4",
-                                 "handeye.test_every=2", "handeye.test_positions=2",
-                                 "vm.babble_movements=30", "vm.refinements=5"});
+                                {"handeye.arms=left", "handeye.movements=4", "handeye.test_every=2",
+                                 "handeye.test_positions=2", "vm.babble_movements=30",
+                                 "vm.refinements=5"});
 ONTOGENY_EXPERIMENT_CONFORMANCE(PasHeadConformance, "pas-head",
                                 {"exploration.steps=2", "smp.epochs=10", "trfp.trajectories=1",
                                  "trfp.epochs=10", "tracking.seconds=2", "evading.seconds=1"});
@@ -18,10 +18,9 @@ ONTOGENY_EXPERIMENT_CONFORMANCE(PasArmConformance, "pas-arm",
 // Two stages (9 and 10) of a few fixations each: one stage transition, two stage tests and the
 // final test.
 ONTOGENY_EXPERIMENT_CONFORMANCE(SaccadesConformance, "saccades",
-                                {"lcas.first_stage=9", "lcas.last_stage=10",
-                                 "lcas.max_fixations=6", "lcas.window=2",
-                                 "saccades.progress_window=2", "test.stage_targets=2",
-                                 "test.final_targets=2"});
+                                {"lcas.first_stage=9", "lcas.last_stage=10", "lcas.max_fixations=6",
+                                 "lcas.window=2", "saccades.progress_window=2",
+                                 "test.stage_targets=2", "test.final_targets=2"});
 
 // A coarse gravity scan (63 postures, one cross-validation repeat), one guided and one unguided
 // trial of one mug, two novel objects and one autonomous lift: every phase runs (the seed's
@@ -34,6 +33,13 @@ ONTOGENY_EXPERIMENT_CONFORMANCE(ScaffoldingConformance, "scaffolding",
 // One grasp of each toy, cut short.
 ONTOGENY_EXPERIMENT_CONFORMANCE(GraspingConformance, "grasping",
                                 {"grasping.grasps_per_toy=1", "grasp.max_seconds=1"});
+
+// Two stages (5 and 6) of a few seconds of hand regard each and one request per toy: every kind
+// of movement, a stage transition and the reach requests run.
+ONTOGENY_EXPERIMENT_CONFORMANCE(ReachingConformance, "reaching",
+                                {"lcas.first_stage=5", "lcas.last_stage=6",
+                                 "study.max_hand_regard_s=8", "reaching.requests_per_toy=1",
+                                 "reach.max_steps=10"});
 
 }  // namespace
 }  // namespace ontogeny::experiments

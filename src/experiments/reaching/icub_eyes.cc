@@ -1,0 +1,173 @@
+#include "experiments/reaching/icub_eyes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "body/motion.h"
+#include "learning/saccades/vergence.h"
+#include "sim/icub_platform.h"
+
+namespace ontogeny::experiments::reaching {
+
+namespace n = sim::icub_names;
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr int kTilt = 0, kVersion = 1, kVergence = 2;  // in the eye group
+constexpr int kNeckPitch = 0, kNeckYaw = 2;            // in the neck group
+constexpr int kWristPitch = 5;                         // in an arm group
+
+perception::DevelopingVisionOptions relative_scaling() {
+  perception::DevelopingVisionOptions o;
+  o.scaling = perception::VisionScaling::kRelativeToMature;  // as `saccades`
+  return o;
+}
+
+body::MoveOptions head_move() {
+  body::MoveOptions m;
+  m.tolerance = 0.002;
+  m.settle_speed = 0.02;
+  m.timeout = 1.0;
+  return m;
+}
+
+}  // namespace
+
+IcubEyes::IcubEyes(sim::MujocoBody& body, perception::FeatureOptions detectors, EyesOptions options)
+    : body_(body),
+      options_(options),
+      left_vision_(perception::VisionTable::infant(), body.camera_intrinsics(n::kLeftCamera),
+                   relative_scaling()),
+      right_vision_(perception::VisionTable::infant(), body.camera_intrinsics(n::kRightCamera),
+                    relative_scaling()),
+      left_detectors_(detectors),
+      right_detectors_(detectors),
+      camera_(body.camera_intrinsics(n::kLeftCamera)) {}
+
+perception::DevelopedImage IcubEyes::developed(const char* camera) {
+  ++frames_;
+  const bool left = std::string(camera) == n::kLeftCamera;
+  return (left ? left_vision_ : right_vision_).apply(stage_, body_.capture_rgb(camera));
+}
+
+std::optional<Eigen::Vector2d> IcubEyes::find_hand(const char* camera,
+                                                   const std::string& arm_group) {
+  const Eigen::VectorXd rest = body_.joint_positions(arm_group);
+  const perception::DevelopedImage before = developed(camera);
+  Eigen::VectorXd wiggled = rest;
+  const auto& info = body_.joint_group(arm_group);
+  const double room_up = info.upper[kWristPitch] - rest[kWristPitch];
+  wiggled[kWristPitch] += (room_up > options_.wiggle_deg * kDeg ? 1.0 : -1.0) *
+                          options_.wiggle_deg * kDeg;  // towards the side with room
+  body_.command_positions(arm_group, wiggled);
+  body_.advance(options_.wiggle_seconds);
+  const perception::DevelopedImage after = developed(camera);
+  body_.command_positions(arm_group, rest);
+  body_.advance(options_.wiggle_seconds);
+  const bool left = std::string(camera) == n::kLeftCamera;
+  auto& detectors = left ? left_detectors_ : right_detectors_;
+  const auto moving = detectors.motion_targets(before.image, after.image, &after.field_mask);
+  if (moving.empty()) return std::nullopt;
+  return moving.front().retina_px;
+}
+
+std::optional<Eigen::Vector2d> IcubEyes::find_toy(const char* camera) {
+  const bool left = std::string(camera) == n::kLeftCamera;
+  const perception::DevelopedImage d = developed(camera);
+  auto& detectors = left ? left_detectors_ : right_detectors_;
+  for (const auto& t : detectors.colour_targets(d.image, &d.field_mask)) {  // largest first
+    if (left || std::abs(t.retina_px.y() - camera_.cy) <= options_.row_tolerance_px) {
+      return t.retina_px;
+    }
+  }
+  return std::nullopt;
+}
+
+bool IcubEyes::centre_once(const Eigen::Vector2d& pixel) {
+  // The left eye's turn that centres the pixel: right of centre turns right (version down),
+  // below turns down (tilt down).
+  const double d_yaw = -std::atan((pixel.x() - camera_.cx) / camera_.fx);
+  const double d_pitch = -std::atan((pixel.y() - camera_.cy) / camera_.fy);
+  Eigen::VectorXd eyes = body_.joint_positions(n::kEyes);
+  Eigen::VectorXd neck = body_.joint_positions(n::kNeck);
+  const auto& e = body_.joint_group(n::kEyes);
+  const auto& k = body_.joint_group(n::kNeck);
+  const double margin = options_.eye_margin_deg * kDeg;
+  auto split = [&](int eye, int neck_joint, double delta) {
+    const double wanted = eyes[eye] + delta;
+    const double held = std::clamp(wanted, e.lower[eye] + margin, e.upper[eye] - margin);
+    eyes[eye] = held;
+    neck[neck_joint] =
+        std::clamp(neck[neck_joint] + (wanted - held), k.lower[neck_joint], k.upper[neck_joint]);
+  };
+  const Eigen::VectorXd eyes_before = eyes, neck_before = neck;
+  split(kVersion, kNeckYaw, d_yaw);
+  split(kTilt, kNeckPitch, d_pitch);
+  if ((eyes - eyes_before).norm() + (neck - neck_before).norm() < 1e-6) return false;
+  body_.command_positions(n::kEyes, eyes);
+  body::move_joints(body_, n::kNeck, neck, head_move());
+  body::move_joints(body_, n::kEyes, eyes, head_move());
+  return true;
+}
+
+Look IcubEyes::fixate(const Finder& find) {
+  Look look;
+  for (int s = 0; s <= options_.max_saccades; ++s) {
+    const auto pixel = find(n::kLeftCamera);
+    if (!pixel) break;
+    const Eigen::Vector2d offset(pixel->x() - camera_.cx, pixel->y() - camera_.cy);
+    if (offset.norm() <= options_.fovea_px) {
+      look.fixated = true;
+      break;
+    }
+    if (s == options_.max_saccades || !centre_once(*pixel)) break;
+    ++look.saccades;
+  }
+  if (look.fixated) {
+    const auto verged = learning::saccades::converge_eyes(body_, [&]() -> std::optional<double> {
+      const auto p = find(n::kRightCamera);
+      if (!p) return std::nullopt;
+      return p->x() - body_.camera_intrinsics(n::kRightCamera).cx;
+    });
+    look.converged = verged.converged;
+  }
+  look.gaze = gaze();
+  look.head = head();
+  return look;
+}
+
+learning::reaching::Gaze IcubEyes::gaze() const {
+  const Eigen::VectorXd eyes = body_.joint_positions(n::kEyes);
+  const Eigen::VectorXd neck = body_.joint_positions(n::kNeck);
+  return {(neck[kNeckYaw] + eyes[kVersion]) / kDeg, (neck[kNeckPitch] + eyes[kTilt]) / kDeg,
+          eyes[kVergence] / kDeg};
+}
+
+Eigen::VectorXd IcubEyes::head() const {
+  Eigen::VectorXd h(6);
+  h << body_.joint_positions(n::kNeck), body_.joint_positions(n::kEyes);
+  return h;
+}
+
+void IcubEyes::look_to(const Eigen::VectorXd& head) {
+  body_.command_positions(n::kEyes, head.tail<3>());
+  body::move_joints(body_, n::kNeck, head.head<3>(), head_move());
+  body::move_joints(body_, n::kEyes, head.tail<3>(), head_move());
+}
+
+std::vector<Eigen::VectorXd> IcubEyes::search_postures(bool left_side) const {
+  const double side = left_side ? 1.0 : -1.0;  // neck yaw: positive looks left
+  std::vector<Eigen::VectorXd> out;
+  for (const double pitch_deg : {-30.0, -40.0}) {
+    for (const double yaw_deg : {20.0, 0.0, 40.0}) {
+      Eigen::VectorXd h = Eigen::VectorXd::Zero(6);
+      h[kNeckPitch] = pitch_deg * kDeg;
+      h[kNeckYaw] = side * yaw_deg * kDeg;
+      out.push_back(h);
+    }
+  }
+  return out;
+}
+
+}  // namespace ontogeny::experiments::reaching

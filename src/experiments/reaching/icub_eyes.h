@@ -1,0 +1,86 @@
+#pragma once
+// How the infant iCub looks in `reaching` (paper 000 Alg. 1, "saccade to the hand"): both eyes'
+// images developed for the stage (perception/developing_vision.h) and run through the feature
+// detectors; the hand found by the motion it makes when it wiggles its wrist (hand regard: the
+// infant watches its moving hand), a toy by its colour; and a binocular fixation.
+//
+// The fixation centres the target in the left eye by the camera's geometry (a target at pixel
+// offset d needs the eye turned by atan(d / f); the neck takes what the eyes' range cannot) and
+// then turns the right eye onto it by vergence (learning/saccades/vergence.h). The paper's
+// saccades are learned (the `saccades` experiment); here they are geometric, a departure that
+// `reaching`'s docs page lists: reaching by hand regard is what this experiment measures.
+
+#include <Eigen/Core>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "learning/reaching/gaze_reach.h"
+#include "perception/developing_vision.h"
+#include "perception/feature_detectors.h"
+#include "sim/mujoco_body.h"
+
+namespace ontogeny::experiments::reaching {
+
+struct EyesOptions {
+  double fovea_px = 4.0;        // a target this near the left image's centre is fixated
+  int max_saccades = 4;         // movements before a fixation gives up
+  double eye_margin_deg = 3.0;  // the eyes stay this far inside their range; the neck does more
+  double wiggle_deg = 8.0;      // the wrist pitch's wiggle that shows where the hand is
+  double wiggle_seconds = 0.1;
+  double row_tolerance_px = 10.0;  // the right eye's target lies within this of the left's row
+};
+
+// Where a target is in one camera's image, pixels (top-left origin); nullopt if not seen.
+using Finder = std::function<std::optional<Eigen::Vector2d>(const char* camera)>;
+
+struct Look {
+  bool fixated = false;    // the left eye has it in its fovea
+  bool converged = false;  // and the right eye too (the vergence converged)
+  int saccades = 0;
+  learning::reaching::Gaze gaze;
+  Eigen::VectorXd head;  // neck (3) and eyes (3) joints, rad
+};
+
+class IcubEyes {
+ public:
+  IcubEyes(sim::MujocoBody& body, perception::FeatureOptions detectors, EyesOptions options);
+
+  void set_stage(int stage) { stage_ = stage; }
+
+  // The hand of `arm_group` (a 7-joint iCub arm) in `camera`: the largest motion target while
+  // the wrist pitch wiggles and comes back.
+  std::optional<Eigen::Vector2d> find_hand(const char* camera, const std::string& arm_group);
+  // The largest colour target in `camera`; in the right eye, the largest within the row
+  // tolerance of the left image's centre row (where the left eye's fixated target is).
+  std::optional<Eigen::Vector2d> find_toy(const char* camera);
+
+  // A binocular fixation of what `find` finds.
+  Look fixate(const Finder& find);
+  learning::reaching::Gaze gaze() const;
+  Eigen::VectorXd head() const;
+  // The neck and eyes to `head` (6 joints), as a remembered look (saccadeVfield).
+  void look_to(const Eigen::VectorXd& head);
+  // Where to look for a hand not in view, in turn: the head (6 joints) turned down and towards
+  // the arm's side in a few steps, the eyes centred.
+  std::vector<Eigen::VectorXd> search_postures(bool left_side) const;
+
+  int frames() const { return frames_; }
+  // The current stage's developed field radius, px (infinite when it covers the image).
+  double field_radius_px() const { return left_vision_.filter(stage_).field_radius_px; }
+
+ private:
+  perception::DevelopedImage developed(const char* camera);
+  bool centre_once(const Eigen::Vector2d& pixel);  // false if the head cannot turn further
+
+  sim::MujocoBody& body_;
+  EyesOptions options_;
+  perception::DevelopingVision left_vision_, right_vision_;
+  perception::FeatureDetectors left_detectors_, right_detectors_;
+  body::CameraIntrinsics camera_;
+  int stage_ = 1;
+  int frames_ = 0;
+};
+
+}  // namespace ontogeny::experiments::reaching

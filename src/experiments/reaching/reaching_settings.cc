@@ -1,0 +1,54 @@
+#include "experiments/reaching/reaching_settings.h"
+
+#include "experiments/experiment.h"
+
+namespace ontogeny::experiments::reaching {
+
+void ReachingSettings::bind(core::Keys& k) {
+  bind_seed(k, seed);
+  bind_icub_body(k, robot);
+  k.choice("objects.dir", objects_dir, {},
+           "folder of toy object files (sim/object_file.h format) the experimenter shows; "
+           "empty: models/icub/toys (ball, cube, hammer)")
+      .integer("lcas.first_stage", first_stage, 1, 10, "first of paper 000's ten stages")
+      .integer("lcas.last_stage", last_stage, 1, 10, "last stage")
+      .choice("study.advance", advance, {"saturation", "protocol"},
+              "saturation: hand regard until both reach maps saturate or study.max_hand_regard_s "
+              "(LCAS, Alg. 1's K_stop); protocol: study.hand_regard_s of it (Table III); the reach "
+              "requests follow")
+      .number("study.hand_regard_s", hand_regard_s, 1.0, 3600.0,
+              "hand regard per stage, s of robot time (Table III: 120)")
+      .number("study.max_hand_regard_s", max_hand_regard_s, 1.0, 36000.0,
+              "saturation mode: the most hand regard per stage, s (ours)")
+      .integer("study.saturation_window", saturation_window, 1, 1000,
+               "an arm's reach map is saturated after this many of its movements without a new "
+               "K field, or at reach.k_stop (ours)")
+      .integer("reaching.requests_per_toy", requests_per_toy, 0, 100,
+               "reach requests per toy per stage (the experimenter shows it within reach)")
+      .number("reaching.success_m", success_m, 0.005, 0.5,
+              "a reach succeeds when the hand ends this near the toy's centre, m (ours)")
+      .number("reflexes.atnr_probability", atnr_probability, 0.0, 1.0,
+              "share of reflexes that are the ATNR while the head is turned > 10 deg (ours)")
+      .choice("reflexes.draw", movement_draw, {"deck", "independent"},
+              "each movement's kind from Table II's row: deck (ours: the shares exact over every "
+              "20 movements) or independent (a draw per movement)")
+      .number("reach.k_radius_m", reach.k_radius, 0.005, 0.2, "K field radius, m (ours)")
+      .number("reach.m_radius_deg", reach.m_radius_deg, 1.0, 45.0, "M field radius, deg (ours)")
+      .integer("reach.k_stop", reach.k_stop, 1, 10000, "K_pop that saturates an arm (paper: 200)")
+      .number("reach.babble_share", reach.babble_share, 0.0, 1.0,
+              "share of steps that babble even with samples near (ours)")
+      .integer("reach.max_steps", reach.max_steps, 1, 1000, "steps of a movement at most (ours)")
+      .number("reach.tolerance_m", reach.tolerance, 0.001, 0.1,
+              "a movement ends this near its target, m (the paper's figure is lost; ours)")
+      .number("reach.speed_m_s", reach.speed, 0.005, 1.0, "the hand's speed, m/s (ours)")
+      .number("gaze.v_radius_deg", gaze.v_radius_deg, 0.1, 30.0, "V field radius, deg (ours)")
+      .number("gaze.vergence_tolerance_deg", gaze.vergence_tolerance_deg, 0.1, 30.0,
+              "V links this far in vergence from a fixated toy take part, deg (ours)")
+      .integer("gaze.min_samples", gaze.min_samples, 1, 100,
+               "V links needed for a toy to be within reach (ours)")
+      .number("eyes.fovea_px", eyes.fovea_px, 0.5, 50.0, "a target this near the centre is fixated")
+      .number("eyes.wiggle_deg", eyes.wiggle_deg, 1.0, 30.0,
+              "the wrist wiggle that shows the hand to the motion detector, deg (ours)");
+}
+
+}  // namespace ontogeny::experiments::reaching

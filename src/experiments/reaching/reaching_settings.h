@@ -1,0 +1,44 @@
+#pragma once
+// The keys of `reaching`, each bound once to the field it sets (core/keys.h).
+
+#include <cstdint>
+#include <string>
+
+#include "core/keys.h"
+#include "experiments/reaching/icub_eyes.h"
+#include "learning/reaching/gaze_reach.h"
+#include "learning/reaching/reach_learner.h"
+#include "learning/reaching/reflexes.h"
+#include "sim/icub_platform.h"
+
+namespace ontogeny::experiments::reaching {
+
+struct ReachingSettings {
+  std::int64_t seed = 1;
+  std::string objects_dir;  // "" is models/icub/toys: the paper's ball, cube and hammer
+  int first_stage = 1;      // lcas.first_stage .. lcas.last_stage of paper 000's ten
+  int last_stage = 10;
+  // How a stage ends. "saturation" (LCAS's rule, Alg. 1's "until K_pop = K_stop"; the default,
+  // docs/experiments/reaching.md says why): hand regard goes on until both arms' reach maps are
+  // saturated, or max_hand_regard_s. "protocol" (Table III's timing): after hand_regard_s of hand
+  // regard. The reach requests follow either way.
+  std::string advance = "saturation";
+  double hand_regard_s = 120.0;      // Table III: 120 s of hand learning per stage
+  double max_hand_regard_s = 600.0;  // the saturation reading's cap per stage (ours)
+  int saturation_window = 30;        // hand-regard movements of an arm with no new K field (ours)
+  int requests_per_toy = 5;          // reach requests per toy per stage (Table III: 5 tests)
+  double success_m = 0.05;           // a reach succeeds with the hand this near the toy (ours)
+  double atnr_probability = 0.3;     // a reflex is the ATNR when the head is turned (ours)
+  // How each movement's kind is drawn from Table II's row: "deck" (ours: the shares exact over
+  // every 20 movements) or "independent" (a draw per movement, the literal reading).
+  std::string movement_draw = "deck";
+  learning::reaching::ReachOptions reach;
+  learning::reaching::ReflexOptions reflexes;
+  learning::reaching::GazeReachOptions gaze;
+  EyesOptions eyes;
+  sim::IcubPlatformParams robot;
+
+  void bind(core::Keys& keys);
+};
+
+}  // namespace ontogeny::experiments::reaching
