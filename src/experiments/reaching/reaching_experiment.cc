@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -284,6 +285,22 @@ class Protocol {
     return k;
   }
 
+  // Scoring only: the distance from `toy` (K) to the nearest of the hand's centre, palm and five
+  // fingertips.
+  double nearest_hand_part(const Arm& arm, const Eigen::Vector3d& toy) const {
+    const std::string side = arm.left ? "left_" : "right_";
+    double nearest =
+        (to_torso(body_->world().site_position(arm.left ? n::kLeftHandSite : n::kRightHandSite)) -
+         toy)
+            .norm();
+    for (const char* part :
+         {"palm", "thumb_tip", "index_tip", "middle_tip", "ring_tip", "little_tip"}) {
+      const Eigen::Vector3d p = to_torso(body_->world().site_position(side + part));
+      nearest = std::min(nearest, (p - toy).norm());
+    }
+    return nearest;
+  }
+
   // Scoring only: whether the arm's hand or fingers touch the toy now (a contact between one of
   // the arm's links, named l_* or r_*, and the toy's body).
   bool touches(const Arm& arm, const std::string& toy) const {
@@ -334,7 +351,7 @@ class Protocol {
     q.stage = stage;
     q.toy = t;
     q.left = arm.left;
-    q.error_m = q.estimate_error_m = std::nan("");
+    q.error_m = q.hand_error_m = q.estimate_error_m = std::nan("");
     const reaching::Look look = look_at_toy(arm);
     q.toy_centred = look.fixated;
     q.toy_fixated = look.fixated && look.converged;
@@ -371,6 +388,7 @@ class Protocol {
       q.carried_out = true;
       const char* site = arm.left ? n::kLeftHandSite : n::kRightHandSite;
       q.error_m = (to_torso(body_->world().site_position(site)) - toy).norm();
+      q.hand_error_m = nearest_hand_part(arm, toy);
       q.touched = touches(arm, toys_[static_cast<std::size_t>(t)].name);
       q.success = q.touched || q.error_m <= s_.success_m;
     }

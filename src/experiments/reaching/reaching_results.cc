@@ -45,7 +45,7 @@ std::optional<double> kind_share(const ReachingResults& r, int stage, int kind) 
 
 struct RequestCounts {
   int requests = 0, carried_out = 0, succeeded = 0, fixated = 0, within_reach = 0;
-  std::vector<double> errors;
+  std::vector<double> errors, hand_errors;
 };
 RequestCounts request_counts(const ReachingResults& r, int stage) {
   RequestCounts c;
@@ -58,6 +58,7 @@ RequestCounts request_counts(const ReachingResults& r, int stage) {
     ++c.carried_out;
     c.succeeded += q.success ? 1 : 0;
     c.errors.push_back(q.error_m);
+    c.hand_errors.push_back(q.hand_error_m);
   }
   return c;
 }
@@ -151,6 +152,8 @@ nlohmann::json ReachingResults::summary() const {
   });
   j["reach_error_m_per_stage"] =
       per_stage([&](int s) { return core::median(request_counts(*this, s).errors); });
+  j["reach_hand_error_m_per_stage"] =
+      per_stage([&](int s) { return core::median(request_counts(*this, s).hand_errors); });
   j["left_k_fields_per_stage"] =
       per_stage([&](int s) { return from_stage(*this, s, [](auto& x) { return x.k_left; }); });
   j["right_k_fields_per_stage"] =
@@ -180,13 +183,13 @@ std::vector<TableFile> ReachingResults::tables() const {
                r.new_v ? 1.0 : 0.0, r.fixation_truth_px, double(r.k_pop), double(r.v_pop)});
   }
   core::SeriesTable q({"stage", "toy", "left", "kind", "toy_centred", "toy_fixated", "within_reach",
-                       "carried_out", "touched", "success", "error_m", "estimate_error_m",
-                       "links_near", "nearest_link_deg"});
+                       "carried_out", "touched", "success", "error_m", "hand_error_m",
+                       "estimate_error_m", "links_near", "nearest_link_deg"});
   for (const RequestRecord& r : requests) {
     q.add_row({double(r.stage), double(r.toy), r.left ? 1.0 : 0.0, double(r.kind),
                r.toy_centred ? 1.0 : 0.0, r.toy_fixated ? 1.0 : 0.0, r.within_reach ? 1.0 : 0.0,
                r.carried_out ? 1.0 : 0.0, r.touched ? 1.0 : 0.0, r.success ? 1.0 : 0.0, r.error_m,
-               r.estimate_error_m, double(r.links_near), r.nearest_link_deg});
+               r.hand_error_m, r.estimate_error_m, double(r.links_near), r.nearest_link_deg});
   }
   return {{"movements.csv", std::move(m)}, {"requests.csv", std::move(q)}};
 }

@@ -44,6 +44,9 @@ struct RequestRecord {
   bool touched = false;           // carried out and the hand touches the toy at the end
   bool success = false;           // touched, or the hand's centre ended within success_m of it
   double error_m = 0.0;           // carried out: |hand - toy centre| at the end (ground truth); NaN
+  // carried out: from the toy's centre to the nearest of the hand's centre, palm and five
+  // fingertips (the part of the hand the reach brought nearest); NaN otherwise
+  double hand_error_m = 0.0;
   double estimate_error_m = 0.0;  // within reach: |K estimate - toy centre|; NaN otherwise
   int links_near = 0;             // fixated: the arm's V links that took part
   double nearest_link_deg = 0.0;  // fixated: gaze distance to the arm's nearest V link
