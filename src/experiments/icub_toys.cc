@@ -2,6 +2,7 @@
 
 #include "core/config.h"
 #include "sim/errors.h"
+#include "sim/icub_platform.h"
 #include "sim/model_template.h"
 
 namespace ontogeny::experiments {
@@ -20,6 +21,12 @@ std::vector<sim::ObjectModel> load_icub_toys(const std::string& objects_dir) {
   if (out.empty())
     throw core::ConfigError("objects.dir: no object files (*.xml) in " + dir.string());
   return out;
+}
+
+void park_toy(sim::MujocoBody& body, const std::vector<sim::ObjectModel>& toys, int t) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = sim::parked_object_position(t);
+  body.world().set_mocap_pose(toys.at(static_cast<std::size_t>(t)).name, X);
 }
 
 }  // namespace ontogeny::experiments

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/mujoco_body.h"
 #include "sim/object_file.h"
 
 namespace ontogeny::experiments {
@@ -12,5 +13,9 @@ namespace ontogeny::experiments {
 // The object files of `objects_dir` ("" for models/icub/toys), in file-name order. Throws
 // core::ConfigError naming the folder or the file when one cannot be read or none is there.
 std::vector<sim::ObjectModel> load_icub_toys(const std::string& objects_dir);
+
+// The experimenter puts toy `t` of `toys` (spliced into the platform in that order) back where it
+// is parked, out of sight (sim::parked_object_position).
+void park_toy(sim::MujocoBody& body, const std::vector<sim::ObjectModel>& toys, int t);
 
 }  // namespace ontogeny::experiments

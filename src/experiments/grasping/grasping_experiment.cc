@@ -143,11 +143,7 @@ class Protocol {
     body_->world().set_mocap_pose(toy.name, X_WT);
   }
 
-  void park(int t) {
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() = sim::parked_object_position(t);
-    body_->world().set_mocap_pose(toys_[static_cast<std::size_t>(t)].name, X);
-  }
+  void park(int t) { park_toy(*body_, toys_, t); }
 
   const RunContext& ctx_;
   GraspingResults& out_;

@@ -338,11 +338,7 @@ class Protocol {
     return std::atan((*px - Eigen::Vector2d(c.cx, c.cy)).norm() / c.fx) / kDeg;
   }
 
-  void park(int t) {
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() = sim::parked_object_position(t);
-    body_->world().set_mocap_pose(toys_[static_cast<std::size_t>(t)].name, X);
-  }
+  void park(int t) { park_toy(*body_, toys_, t); }
 
   // One reach request for toy `t`, shown within reach of `arm`.
   void request(int stage, int t, Arm& arm) {

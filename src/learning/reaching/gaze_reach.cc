@@ -81,15 +81,6 @@ double GazeReach::nearest_link_deg(const Gaze& gaze) const {
   return nearest;
 }
 
-std::optional<Eigen::VectorXd> GazeReach::head_for(const Gaze& gaze) const {
-  const auto field = v_.find(Eigen::Vector2d(gaze.yaw_deg, gaze.pitch_deg));
-  if (!field) return std::nullopt;
-  for (auto it = links_.rbegin(); it != links_.rend(); ++it) {
-    if (it->v_field == *field) return it->head;  // the newest link of that field
-  }
-  return std::nullopt;
-}
-
 std::optional<Eigen::VectorXd> GazeReach::head_near(const Eigen::Vector3d& hand,
                                                     double radius) const {
   const Link* best = nullptr;

@@ -60,10 +60,6 @@ class GazeReach {
   // Where a thing fixated at `gaze` is in K; nullopt with fewer than min_samples links near.
   std::optional<GazeEstimate> estimate(const Gaze& gaze) const;
 
-  // The head joints linked to the V field nearest `gaze` within its radius (the saccade to a
-  // remembered place, saccadeVfield); nullopt if no field covers it.
-  std::optional<Eigen::VectorXd> head_for(const Gaze& gaze) const;
-
   // How many links would take part in estimate(gaze), and the gaze distance (yaw, pitch; deg) to
   // the nearest link at any vergence (infinite with none): why a thing is or is not within reach.
   int links_near(const Gaze& gaze) const;

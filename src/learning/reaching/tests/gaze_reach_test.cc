@@ -57,17 +57,6 @@ TEST(GazeReach, NoEstimateFromTooFewLinksOrAnotherVergence) {
   EXPECT_TRUE(sparse.estimate({0.5, 0, 10}).has_value());
 }
 
-TEST(GazeReach, TheHeadForAPlaceIsTheNewestLinkOfItsField) {
-  GazeReach learner;
-  EXPECT_TRUE(learner.learn({0, 0, 10}, Eigen::Vector3d::Zero(), Eigen::VectorXd::Constant(6, 1)));
-  EXPECT_FALSE(learner.learn({1, 0, 10}, Eigen::Vector3d::Zero(), Eigen::VectorXd::Constant(6, 2)));
-  EXPECT_TRUE(learner.learn({9, 0, 10}, Eigen::Vector3d::Zero(), Eigen::VectorXd::Constant(6, 3)));
-  EXPECT_EQ(learner.v_pop(), 2);
-  EXPECT_DOUBLE_EQ((*learner.head_for({0.5, 0, 10}))[0], 2.0);
-  EXPECT_DOUBLE_EQ((*learner.head_for({9, 1, 10}))[0], 3.0);
-  EXPECT_FALSE(learner.head_for({30, 0, 10}).has_value());
-}
-
 TEST(GazeReach, WhereToLookForTheHandIsTheNearestLinkWithinTheRadius) {
   GazeReach learner;
   learner.learn({0, 0, 10}, Eigen::Vector3d(0.2, 0.1, 0.0), Eigen::VectorXd::Constant(6, 1));
