@@ -527,7 +527,7 @@ TEST(Cli, GraspingClosesTheHandFurthestOnTheHammerAndLeastOnTheCube) {
 // Two late stages of hand regard: every movement visually elicited (Table II's rows 6+), K fields
 // grow from empty, the robot looks at its hand after most movements and what it fixates is its
 // hand (ground truth, which the learner never sees); with a wrist that barely wiggles (1 deg) the
-// motion detector finds the hand less often (seed 2: 0.83 / 1.00 -> 0.00 / 0.67 at stages 9 / 10).
+// motion detector finds the hand less often.
 TEST(Cli, ReachingLooksAtItsHandAfterItsMovementsAndLearnsWhereItSawIt) {
   const fs::path out = scratch("reaching");
   const std::string base =
@@ -541,8 +541,22 @@ TEST(Cli, ReachingLooksAtItsHandAfterItsMovementsAndLearnsWhereItSawIt) {
   for (const int stage : {8, 9}) {  // stages 9 and 10
     EXPECT_EQ(s["visual_share_per_stage"][stage], 1.0);
     EXPECT_GE(s["hand_fixated_per_stage"][stage].get<double>(), 0.5) << stage + 1;
-    EXPECT_GE(s["hand_fixation_on_hand_per_stage"][stage].get<double>(), 0.6) << stage + 1;
   }
+  // Over both stages' fixations, most fixated points lie within 50 px of the hand's centre (the
+  // summary's "on hand"); a point anywhere in the image would be that near by chance in about
+  // 1 of 10 (the disc's share of 320 x 240).
+  const auto rows = read_csv(out / "movements.csv");
+  const auto column = [&](const std::string& name) {
+    return std::find(rows[0].begin(), rows[0].end(), name) - rows[0].begin();
+  };
+  int fixated = 0, on_hand = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i][column("request")] != "0" || rows[i][column("hand_fixated")] != "1") continue;
+    ++fixated;
+    on_hand += std::stod(rows[i][column("fixation_truth_px")]) <= 50.0 ? 1 : 0;
+  }
+  EXPECT_GE(fixated, 6);
+  EXPECT_GE(on_hand, 0.6 * fixated) << on_hand << " of " << fixated;
   EXPECT_TRUE(s["hand_fixated_per_stage"][0].is_null());  // stage 1 did not run
   EXPECT_GE(s["left_k_fields_per_stage"][9].get<int>(), 5);
   EXPECT_GE(

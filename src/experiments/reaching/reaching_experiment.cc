@@ -37,9 +37,12 @@ sim::IcubPlatformParams platform(const ReachingSettings& s, std::vector<sim::Obj
   return p;
 }
 
-learning::reaching::ArmGeometry arm_geometry(const sim::IcubPlatformParams& p, bool left) {
+// An arm's kinematics to a point `hand_point` m from the wrist along the hand.
+learning::reaching::ArmGeometry arm_geometry(const sim::IcubPlatformParams& p, bool left,
+                                             double hand_point) {
   learning::reaching::ArmGeometry g;
   g.left = left;
+  g.hand_offset = hand_point;
   g.upper_arm = p.upper_arm_length * p.arm_link_scale;
   g.forearm = p.forearm_length * p.arm_link_scale;
   return g;
@@ -76,11 +79,12 @@ class Protocol {
         lcas_(core::paper000_stages()),
         rng_(static_cast<std::uint64_t>(s_.seed)) {
     for (const bool left : {true, false}) {
-      arms_.push_back(Arm{left, left ? n::kLeftArm : n::kRightArm,
-                          learning::reaching::ReachLearner(
-                              learning::reaching::ArmKinematics(arm_geometry(params_, left)),
-                              left ? n::kLeftArm : n::kRightArm, s_.reach),
-                          learning::reaching::GazeReach(s_.gaze)});
+      arms_.push_back(
+          Arm{left, left ? n::kLeftArm : n::kRightArm,
+              learning::reaching::ReachLearner(
+                  learning::reaching::ArmKinematics(arm_geometry(params_, left, s_.hand_point)),
+                  left ? n::kLeftArm : n::kRightArm, s_.reach),
+              learning::reaching::GazeReach(s_.gaze)});
     }
     for (const auto& t : toys_) out_.toys.push_back(t.name);
     while (lcas_.stage() < s_.first_stage) lcas_.force_advance("lcas.first_stage", 0.0, 0);
@@ -253,7 +257,9 @@ class Protocol {
   // the arm's target box (the experimenter knows the robot's reach; the robot does not).
   Eigen::Vector3d present(int t, const Arm& arm) {
     const auto& info = body_->joint_group(arm.group);
-    const learning::reaching::ArmKinematics fk(arm_geometry(params_, arm.left));
+    // The experimenter's own idea of the arm's reach: where its hand's centre can go.
+    const learning::reaching::ArmKinematics fk(
+        arm_geometry(params_, arm.left, learning::reaching::ArmGeometry{}.hand_offset));
     const auto& o = s_.reach;
     Eigen::Vector3d k = Eigen::Vector3d::Zero(), best = k;
     double best_off_axis = std::numeric_limits<double>::infinity();
