@@ -33,8 +33,8 @@ void ReachingSettings::bind(core::Keys& k) {
               "each movement's kind from Table II's row: deck (ours: the shares exact over every "
               "20 movements) or independent (a draw per movement)")
       .number("reach.hand_point_m", hand_point, 0.0, 0.12,
-              "the learner's hand point, m from the wrist along the hand (ours 0.06: the hand's "
-              "middle; the spec's 0.03: its centre)")
+              "the learner's hand point, m from the wrist along the hand (0.03: the hand's "
+              "centre, as the spec)")
       .number("reach.k_radius_m", reach.k_radius, 0.005, 0.2, "K field radius, m (ours)")
       .number("reach.m_radius_deg", reach.m_radius_deg, 1.0, 45.0, "M field radius, deg (ours)")
       .integer("reach.k_stop", reach.k_stop, 1, 10000, "K_pop that saturates an arm (paper: 200)")

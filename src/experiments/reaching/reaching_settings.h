@@ -33,11 +33,10 @@ struct ReachingSettings {
   // every 20 movements) or "independent" (a draw per movement, the literal reading).
   std::string movement_draw = "deck";
   // The learner's hand point, m from the wrist along the hand: where its K, its reaches and its
-  // V links put "the hand". The spec's is the hand's centre, 0.03; the wiggle's fixation falls
-  // further out, on the fingers, and the V links then join two different points of the hand. 0.06
-  // is the middle of the hand from the wrist to the fingertips (0.11 m). Chosen on held-out seeds
-  // 11-12: success over their reaches at stages 7-10 0.34 at 0.03, 0.60 at 0.06.
-  double hand_point = 0.06;
+  // V links put "the hand". The spec's: the hand's centre, 0.03. The wiggle's fixation falls
+  // further out, on the fingers; 0.06 (the hand's middle) did better on held-out seeds 11-12 and
+  // worse on seeds 1-5 (docs/experiments/reaching.md), so the spec's value stays.
+  double hand_point = 0.03;
   learning::reaching::ReachOptions reach;
   learning::reaching::ReflexOptions reflexes;
   learning::reaching::GazeReachOptions gaze;
