@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -176,10 +177,15 @@ class Protocol {
       result = arm.reach.move(*body_, arm.reach.random_target(rng_), type, rng_);
       m.target_error_m = result.error;
     }
-    m.steps = result.steps;
-    m.new_k = result.new_k_field;
+    fill(m, result);
     arm.moves_without_new_k = m.new_k ? 0 : arm.moves_without_new_k + 1;
     return m;
+  }
+
+  // What every movement's row takes from its outcome.
+  static void fill(reaching::MovementRecord& m, const learning::reaching::ReachMove& result) {
+    m.steps = result.steps;
+    m.new_k = result.new_k_field;
   }
 
   void reflex(Arm& arm) {
@@ -215,14 +221,8 @@ class Protocol {
   // The toy where the eyes are, else a search on the arm's side (the experimenter holds it within
   // reach of that arm, in view of the eyes as they were).
   reaching::Look look_at_toy(const Arm& arm) {
-    const reaching::Finder toy = [&](const char* camera) { return eyes_.find_toy(camera); };
-    reaching::Look look = eyes_.fixate(toy);
-    for (const Eigen::VectorXd& posture : eyes_.search_postures(arm.left)) {
-      if (look.fixated && look.converged) break;
-      eyes_.look_to(posture);
-      look = eyes_.fixate(toy);
-    }
-    return look;
+    return search_and_fixate([&](const char* camera) { return eyes_.find_toy(camera); }, arm.left,
+                             [](const reaching::Look& l) { return l.fixated && l.converged; });
   }
 
   // Scoring only: how far the hand's centre projects from the left image's centre, px.
@@ -238,17 +238,22 @@ class Protocol {
   // Where the hand was seen near here before, if anywhere (v' linked to h), then a search
   // around the arm's side: the fixation of the first view in which the wiggle shows the hand.
   reaching::Look look_at_hand(const Arm& arm) {
-    const reaching::Finder hand = [&](const char* camera) {
-      return eyes_.find_hand(camera, arm.group);
-    };
     if (const auto head = arm.gaze.head_near(arm.reach.hand(*body_), s_.reach.k_radius)) {
       eyes_.look_to(*head);
     }
-    reaching::Look look = eyes_.fixate(hand);
-    for (const Eigen::VectorXd& posture : eyes_.search_postures(arm.left)) {
-      if (look.fixated) break;
+    return search_and_fixate([&](const char* camera) { return eyes_.find_hand(camera, arm.group); },
+                             arm.left, [](const reaching::Look& l) { return l.fixated; });
+  }
+
+  // A fixation where the eyes are, then at each search posture on that side in turn until
+  // `done` says the look is good enough.
+  reaching::Look search_and_fixate(const reaching::Finder& find, bool left_side,
+                                   const std::function<bool(const reaching::Look&)>& done) {
+    reaching::Look look = eyes_.fixate(find);
+    for (const Eigen::VectorXd& posture : eyes_.search_postures(left_side)) {
+      if (done(look)) break;
       eyes_.look_to(posture);
-      look = eyes_.fixate(hand);
+      look = eyes_.fixate(find);
     }
     return look;
   }
@@ -363,7 +368,7 @@ class Protocol {
     q.nearest_link_deg = std::nan("");
     if (q.toy_fixated) {
       estimate = arm.gaze.estimate(look.gaze);
-      q.links_near = arm.gaze.links_near(look.gaze);
+      q.links_near = estimate ? estimate->samples : arm.gaze.links_near(look.gaze);
       q.nearest_link_deg = arm.gaze.nearest_link_deg(look.gaze);
     }
     if (estimate) {
@@ -383,8 +388,9 @@ class Protocol {
       const auto r =
           arm.reach.move(*body_, estimate->k, learning::reaching::MovementType::kVisual, rng_);
       reaching::MovementRecord m;
-      m.stage = stage, m.left = arm.left, m.kind = 2, m.request = true;
-      m.target_error_m = r.error, m.steps = r.steps, m.new_k = r.new_k_field;
+      m.stage = stage, m.left = arm.left, m.kind = kind_index(kind), m.request = true;
+      m.target_error_m = r.error;
+      fill(m, r);
       m.k_pop = arm.reach.k_pop(), m.v_pop = arm.gaze.v_pop();
       out_.movements.push_back(m);
       q.carried_out = true;
