@@ -18,6 +18,7 @@
 //    written.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
@@ -35,10 +36,12 @@ using Settings = std::vector<std::string>;
 
 namespace detail {
 
+// A folder of this process's own: CTest runs each test in its own process, two at a time, and
+// two tests of one experiment both make a "count" run.
 inline std::filesystem::path fresh_folder(const std::string& experiment, const std::string& test) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("ontogeny-conformance-" + experiment + "-" + test + "-" +
-                    std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("ontogeny-conformance-" + experiment + "-" + test + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir;
 }
@@ -187,19 +190,19 @@ inline void bad_input_refused(const std::string& name, const Settings& sets) {
 }  // namespace detail
 
 // The four cases, for experiment `name` run with `sets` (its shortest settings).
-#define ONTOGENY_EXPERIMENT_CONFORMANCE(Suite, name, ...)                                  \
-  TEST(Suite, SameSeedSameSummaryAndEveryKeyRead) {                                       \
-    ::ontogeny::experiments::testing::detail::same_seed_same_summary_and_every_key_read(  \
-        name, __VA_ARGS__);                                                               \
-  }                                                                                       \
-  TEST(Suite, StopMidRunLeavesAWholeIncompleteFolder) {                                   \
+#define ONTOGENY_EXPERIMENT_CONFORMANCE(Suite, name, ...)                                    \
+  TEST(Suite, SameSeedSameSummaryAndEveryKeyRead) {                                          \
+    ::ontogeny::experiments::testing::detail::same_seed_same_summary_and_every_key_read(     \
+        name, __VA_ARGS__);                                                                  \
+  }                                                                                          \
+  TEST(Suite, StopMidRunLeavesAWholeIncompleteFolder) {                                      \
     ::ontogeny::experiments::testing::detail::interrupted_mid_run(name, __VA_ARGS__, false); \
-  }                                                                                       \
-  TEST(Suite, PhysicsFailureMidRunWritesWhatWasMeasured) {                                \
-    ::ontogeny::experiments::testing::detail::interrupted_mid_run(name, __VA_ARGS__, true); \
-  }                                                                                       \
-  TEST(Suite, BadInputIsRefusedBeforeAnythingIsWritten) {                                 \
-    ::ontogeny::experiments::testing::detail::bad_input_refused(name, __VA_ARGS__);       \
+  }                                                                                          \
+  TEST(Suite, PhysicsFailureMidRunWritesWhatWasMeasured) {                                   \
+    ::ontogeny::experiments::testing::detail::interrupted_mid_run(name, __VA_ARGS__, true);  \
+  }                                                                                          \
+  TEST(Suite, BadInputIsRefusedBeforeAnythingIsWritten) {                                    \
+    ::ontogeny::experiments::testing::detail::bad_input_refused(name, __VA_ARGS__);          \
   }
 
 }  // namespace ontogeny::experiments::testing
