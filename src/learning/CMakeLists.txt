@@ -10,6 +10,11 @@ ontogeny_library(ontogeny_learning
     pas/feature_predictor.cc
     pas/motion_lead.cc
     pas/pas.cc
+    proto_objects/feature_maps.cc
+    proto_objects/graph.cc
+    proto_objects/pair_tracker.cc
+    proto_objects/proto_object_builder.cc
+    proto_objects/proto_object_memory.cc
     reaching/arm_kinematics.cc
     reaching/gaze_reach.cc
     reaching/reach_learner.cc
@@ -27,6 +32,7 @@ add_subdirectory(grasping/tests)
 add_subdirectory(handeye/tests)
 add_subdirectory(mtrnn/tests)
 add_subdirectory(pas/tests)
+add_subdirectory(proto_objects/tests)
 add_subdirectory(reaching/tests)
 add_subdirectory(saccades/tests)
 add_subdirectory(scaffolding/tests)
