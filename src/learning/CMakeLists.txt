@@ -19,6 +19,9 @@ ontogeny_library(ontogeny_learning
     reaching/gaze_reach.cc
     reaching/reach_learner.cc
     reaching/reflexes.cc
+    recognition/hand_association.cc
+    recognition/posture_memory.cc
+    recognition/recogniser.cc
     saccades/saccade_learner.cc
     saccades/vergence.cc
     scaffolding/first_touch.cc
@@ -34,5 +37,6 @@ add_subdirectory(mtrnn/tests)
 add_subdirectory(pas/tests)
 add_subdirectory(proto_objects/tests)
 add_subdirectory(reaching/tests)
+add_subdirectory(recognition/tests)
 add_subdirectory(saccades/tests)
 add_subdirectory(scaffolding/tests)

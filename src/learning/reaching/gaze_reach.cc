@@ -81,8 +81,7 @@ double GazeReach::nearest_link_deg(const Gaze& gaze) const {
   return nearest;
 }
 
-std::optional<Eigen::VectorXd> GazeReach::head_near(const Eigen::Vector3d& hand,
-                                                    double radius) const {
+const GazeReach::Link* GazeReach::nearest_link(const Eigen::Vector3d& hand, double radius) const {
   const Link* best = nullptr;
   double nearest = radius;
   for (const Link& l : links_) {
@@ -92,8 +91,20 @@ std::optional<Eigen::VectorXd> GazeReach::head_near(const Eigen::Vector3d& hand,
       best = &l;
     }
   }
+  return best;
+}
+
+std::optional<Eigen::VectorXd> GazeReach::head_near(const Eigen::Vector3d& hand,
+                                                    double radius) const {
+  const Link* best = nearest_link(hand, radius);
   if (!best) return std::nullopt;
   return best->head;
+}
+
+std::optional<Gaze> GazeReach::gaze_near(const Eigen::Vector3d& hand, double radius) const {
+  const Link* best = nearest_link(hand, radius);
+  if (!best) return std::nullopt;
+  return best->gaze;
 }
 
 }  // namespace ontogeny::learning::reaching

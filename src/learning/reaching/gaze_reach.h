@@ -68,6 +68,9 @@ class GazeReach {
   // The head joints of the link whose hand lies nearest `hand` (K), if within `radius` m: where
   // to look for the hand when it is there again (v' = the V field linked to h, saccadeVfield).
   std::optional<Eigen::VectorXd> head_near(const Eigen::Vector3d& hand, double radius) const;
+  // The gaze of that same link: where the hand at `hand` is expected to be seen (the hand
+  // association of paper 000 Sec. III, learning/recognition/hand_association.h).
+  std::optional<Gaze> gaze_near(const Eigen::Vector3d& hand, double radius) const;
 
   int v_pop() const { return v_.size(); }
   int links() const { return static_cast<int>(links_.size()); }
@@ -80,6 +83,8 @@ class GazeReach {
     Eigen::VectorXd head;
     int v_field = -1;
   };
+  // The link whose hand lies nearest `hand`, if within `radius` m.
+  const Link* nearest_link(const Eigen::Vector3d& hand, double radius) const;
   // The links that take part at `gaze`, as weighted samples of the hand's place.
   std::vector<core::PlacedMotor> taking_part(const Gaze& gaze) const;
 
