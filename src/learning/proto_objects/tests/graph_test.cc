@@ -5,6 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+#include <random>
+#include <set>
+
 namespace ontogeny::learning::proto_objects {
 namespace {
 
@@ -53,6 +58,54 @@ TEST(Graphs, KnownConfidencesGiveKnownComponents) {
   const auto strict = observed_graphs(fr, 0.65);
   ASSERT_EQ(strict.size(), 2u);
   EXPECT_EQ(strict[0].instances, (std::vector<int>{1, 6}));
+}
+
+// A second implementation: components by breadth-first search over the kept edges.
+std::vector<std::vector<int>> components_by_search(const TrackedFrame& fr, double threshold) {
+  std::map<int, std::vector<int>> next;
+  for (const auto& p : fr.pairs) {
+    if (p.confidence() < threshold - kConfidenceTolerance) continue;
+    next[p.a].push_back(p.b);
+    next[p.b].push_back(p.a);
+  }
+  std::set<int> seen;
+  std::vector<std::vector<int>> out;
+  for (const auto& [start, unused] : next) {
+    if (seen.count(start)) continue;
+    std::vector<int> component, queue = {start};
+    seen.insert(start);
+    while (!queue.empty()) {
+      const int x = queue.back();
+      queue.pop_back();
+      component.push_back(x);
+      for (int y : next[x]) {
+        if (seen.insert(y).second) queue.push_back(y);
+      }
+    }
+    std::sort(component.begin(), component.end());
+    out.push_back(component);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(Graphs, UnionFindAgreesWithASearchOnRandomFrames) {
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> confidence(0.0, 1.0);
+  std::bernoulli_distribution linked(0.15);
+  for (int trial = 0; trial < 100; ++trial) {
+    TrackedFrame fr;
+    for (int i = 0; i < 12; ++i) fr.instances.push_back(instance(i, colour(i % 5), i, 0));
+    for (int a = 0; a < 12; ++a) {
+      for (int b = a + 1; b < 12; ++b) {
+        if (linked(rng)) fr.pairs.push_back(pair(fr, a, b, confidence(rng)));
+      }
+    }
+    std::vector<std::vector<int>> found;
+    for (const auto& g : observed_graphs(fr)) found.push_back(g.instances);
+    std::sort(found.begin(), found.end());
+    EXPECT_EQ(found, components_by_search(fr, 0.5)) << trial;
+  }
 }
 
 TEST(Graphs, TwoObjectsMovingAtDifferentMomentsGiveOneGraphEach) {

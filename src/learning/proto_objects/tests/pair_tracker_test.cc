@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "core/check.h"
@@ -138,6 +139,44 @@ TEST(PairTracker, InstancesContinueByNearestFirstAndEachOnce) {
   EXPECT_EQ(fresh, 1);
   // Same-feature instances never pair.
   EXPECT_TRUE(third.pairs.empty());
+}
+
+TEST(PairTracker, SaliencyProperty_ContinuationsAreUnderFortyPixelsOnceEachAndMaximal) {
+  // Random frames of a few features: every continued instance moved < 40 px from an instance of
+  // its own feature, no instance is continued twice, and no new instance had a free instance of
+  // its feature within 40 px (the greedy matching leaves no match undone).
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> px(0.0, 120.0);
+  std::uniform_int_distribution<int> count(0, 4), kind(0, 2);
+  const FeatureId features[] = {kA, kB, kC};
+  PairTracker tracker;
+  PairMemory memory;
+  std::vector<Instance> before;
+  for (int t = 0; t < 300; ++t) {
+    std::vector<DetectedFeature> fr;
+    const int n = count(rng);
+    for (int i = 0; i < n; ++i) fr.push_back(at(features[kind(rng)], px(rng), px(rng)));
+    const std::vector<Instance> now = tracker.step(fr, memory, true).instances;
+    std::vector<bool> used(before.size(), false);
+    for (const Instance& x : now) {
+      if (!x.salient()) continue;
+      const auto it = std::find_if(before.begin(), before.end(),
+                                   [&](const Instance& b) { return b.id == x.id; });
+      ASSERT_NE(it, before.end());
+      EXPECT_EQ(it->feature, x.feature);
+      EXPECT_LT((it->retina_px - x.retina_px).norm(), 40.0);
+      EXPECT_FALSE(used[static_cast<std::size_t>(it - before.begin())]);
+      used[static_cast<std::size_t>(it - before.begin())] = true;
+    }
+    for (const Instance& x : now) {
+      if (x.salient()) continue;
+      for (std::size_t i = 0; i < before.size(); ++i) {
+        if (used[i] || before[i].feature != x.feature) continue;
+        EXPECT_GE((before[i].retina_px - x.retina_px).norm(), 40.0);
+      }
+    }
+    before = now;
+  }
 }
 
 TEST(PairTracker, AnInvalidFrameRestartsInstancesButNotPairStrengths) {

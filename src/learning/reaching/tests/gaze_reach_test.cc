@@ -64,6 +64,10 @@ TEST(GazeReach, WhereToLookForTheHandIsTheNearestLinkWithinTheRadius) {
   EXPECT_DOUBLE_EQ((*learner.head_near(Eigen::Vector3d(0.2, 0.17, 0.0), 0.05))[0], 2.0);
   EXPECT_DOUBLE_EQ((*learner.head_near(Eigen::Vector3d(0.2, 0.13, 0.0), 0.05))[0], 1.0);
   EXPECT_FALSE(learner.head_near(Eigen::Vector3d(0.4, 0.1, 0.0), 0.05).has_value());
+  // The same link's gaze: where the hand is expected to be seen.
+  EXPECT_DOUBLE_EQ(learner.gaze_near(Eigen::Vector3d(0.2, 0.17, 0.0), 0.05)->yaw_deg, 5.0);
+  EXPECT_DOUBLE_EQ(learner.gaze_near(Eigen::Vector3d(0.2, 0.13, 0.0), 0.05)->yaw_deg, 0.0);
+  EXPECT_FALSE(learner.gaze_near(Eigen::Vector3d(0.4, 0.1, 0.0), 0.05).has_value());
 }
 
 TEST(GazeReach, MisuseIsAFailedCheck) {
