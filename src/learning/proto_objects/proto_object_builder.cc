@@ -82,17 +82,19 @@ std::vector<std::vector<DetectedFeature>> microsaccade_frames(
   std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI);
   std::normal_distribution<double> jitter(0.0, 1.0);
   std::vector<std::vector<DetectedFeature>> out;
-  std::vector<DetectedFeature> current = still;
+  std::vector<DetectedFeature> base = still;  // rigidly shifted, frame after frame
   for (int k = 0; k < options.frames; ++k) {
     const double r = magnitude(rng), a = angle(rng);
     const Eigen::Vector2d shift(r * std::cos(a), r * std::sin(a));
-    for (auto& f : current) {
-      f.retina_px += shift;
+    std::vector<DetectedFeature> shown = base;
+    for (std::size_t i = 0; i < base.size(); ++i) {
+      base[i].retina_px += shift;
+      shown[i].retina_px = base[i].retina_px;
       if (options.jitter_px > 0.0) {
-        f.retina_px += options.jitter_px * Eigen::Vector2d(jitter(rng), jitter(rng));
+        shown[i].retina_px += options.jitter_px * Eigen::Vector2d(jitter(rng), jitter(rng));
       }
     }
-    out.push_back(current);
+    out.push_back(std::move(shown));
   }
   return out;
 }

@@ -28,7 +28,7 @@ struct MicrosaccadeOptions {
   int frames = 10;      // simulated frames after the still one [O]
   double min_px = 1.0;  // the shift's magnitude, uniform in [min_px, max_px] [O]
   double max_px = 3.0;
-  double jitter_px = 0.0;        // per-instance Gaussian jitter (drift and tremor), sd [O]
+  double jitter_px = 0.0;        // sd of per-instance jitter about the shifted place [O]
   std::string validate() const;  // "" or a message naming the field
 };
 

@@ -87,5 +87,21 @@ TEST(Microsaccades, SimulatedFramesAreRigidShiftsOfTheStillFrame) {
   }
 }
 
+TEST(Microsaccades, JitterIsAboutTheShiftedPlaceAndDoesNotAccumulate) {
+  // No shift, jitter sd 0.5 px over 200 frames: a random walk would wander ~7 px; jitter about
+  // the place stays within 6 sd (3 px) of it.
+  MicrosaccadeOptions o;
+  o.frames = 200;
+  o.min_px = o.max_px = 0.0;
+  o.jitter_px = 0.5;
+  std::mt19937_64 rng(9);
+  const auto still = object_at(100, 100);
+  for (const auto& fr : microsaccade_frames(still, o, rng)) {
+    for (std::size_t i = 0; i < fr.size(); ++i) {
+      EXPECT_LT((fr[i].retina_px - still[i].retina_px).norm(), 3.0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ontogeny::learning::proto_objects
