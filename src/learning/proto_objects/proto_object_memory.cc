@@ -22,10 +22,29 @@ bool ranks_before(const Candidate& a, const Candidate& b) {
   return a.po < b.po;
 }
 
+nlohmann::json feature_json(const FeatureId& f) {
+  return nlohmann::json::array({static_cast<int>(f.kind), f.field});
+}
+
 nlohmann::json features_json(const std::vector<FeatureId>& fs) {
   nlohmann::json out = nlohmann::json::array();
-  for (const auto& f : fs) out.push_back({static_cast<int>(f.kind), f.field});
+  for (const auto& f : fs) out.push_back(feature_json(f));
   return out;
+}
+
+FeatureId feature_from_json(const nlohmann::json& j) {
+  ONTOGENY_CHECK(j.is_array() && j.size() == 2 && j[0].is_number_integer() &&
+                     j[1].is_number_integer() && j[0].get<int>() >= 0 &&
+                     j[0].get<int>() < kFeatureKinds,
+                 "ProtoObjectMemory: a feature must be [kind, field], got {}", j.dump());
+  return {static_cast<FeatureKind>(j[0].get<int>()), j[1].get<int>()};
+}
+
+// `j[key]`, checked to be there.
+const nlohmann::json& member(const nlohmann::json& j, const char* key) {
+  ONTOGENY_CHECK(j.is_object() && j.contains(key), "ProtoObjectMemory: no '{}' in {}", key,
+                 j.dump().substr(0, 200));
+  return j[key];
 }
 
 }  // namespace
@@ -165,7 +184,7 @@ nlohmann::json ProtoObjectMemory::to_json() const {
   for (const auto& po : pos_) {
     nlohmann::json edges = nlohmann::json::array();
     for (const auto& [a, b] : po.edges) {
-      edges.push_back(nlohmann::json::array({features_json({a})[0], features_json({b})[0]}));
+      edges.push_back(nlohmann::json::array({feature_json(a), feature_json(b)}));
     }
     nlohmann::json triggers = nlohmann::json::object();
     for (const auto& [stage, n] : po.triggers_per_stage) triggers[std::to_string(stage)] = n;
@@ -186,6 +205,42 @@ nlohmann::json ProtoObjectMemory::to_json() const {
             {"stable_frames", options_.stable_frames},
             {"grow_on_supergraph", options_.grow_on_supergraph}}},
           {"proto_objects", list}};
+}
+
+ProtoObjectMemory ProtoObjectMemory::from_json(const nlohmann::json& j) {
+  const nlohmann::json& o = member(j, "options");
+  ProtoObjectOptions options;
+  options.observed_weight = member(o, "observed_weight").get<double>();
+  options.trigger_threshold = member(o, "trigger_threshold").get<double>();
+  options.stable_frames = member(o, "stable_frames").get<int>();
+  options.grow_on_supergraph = member(o, "grow_on_supergraph").get<bool>();
+  ProtoObjectMemory memory(options);
+  for (const auto& e : member(j, "proto_objects")) {
+    ProtoObject po;
+    po.id = member(e, "id").get<int>();
+    ONTOGENY_CHECK(po.id == memory.size(), "ProtoObjectMemory: id {} where {} was expected", po.id,
+                   memory.size());
+    for (const auto& f : member(e, "features")) po.features.push_back(feature_from_json(f));
+    for (const auto& p : member(e, "edges")) {
+      ONTOGENY_CHECK(p.is_array() && p.size() == 2, "ProtoObjectMemory: an edge is {}", p.dump());
+      po.edges.push_back(pair_key(feature_from_json(p[0]), feature_from_json(p[1])));
+    }
+    ONTOGENY_CHECK(
+        ascending_unique(po.features) && std::is_sorted(po.edges.begin(), po.edges.end()),
+        "ProtoObjectMemory: proto-object {}'s features or edges are not sorted", po.id);
+    po.created_stage = member(e, "created_stage").get<int>();
+    po.created_in = member(e, "created_in").get<std::string>() == "hand" ? Session::kHandRegard
+                                                                         : Session::kObject;
+    po.created_time_s = member(e, "created_time_s").get<double>();
+    for (const auto& [stage, n] : member(e, "triggers_per_stage").items()) {
+      po.triggers_per_stage[std::stoi(stage)] = n.get<int>();
+    }
+    po.hand_associations = member(e, "hand_associations").get<int>();
+    po.object_associations = member(e, "object_associations").get<int>();
+    po.label = member(e, "label").get<std::string>();
+    memory.pos_.push_back(std::move(po));
+  }
+  return memory;
 }
 
 }  // namespace ontogeny::learning::proto_objects

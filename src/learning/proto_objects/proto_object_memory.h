@@ -118,8 +118,11 @@ class ProtoObjectMemory {
   void forget_stability() { stable_.clear(); }
   const ProtoObjectOptions& options() const { return options_; }
 
-  // {"options": {...}, "proto_objects": [{id, features: [[kind, field]...], edges, ...}]}.
+  // {"options": {...}, "proto_objects": [{id, features: [[kind, field]...], edges, ...}]}, and
+  // back (without the stability counts: restore between frames that break it anyway, e.g. at a
+  // stage's end). A document of another shape is a failed check (core::InternalError).
   nlohmann::json to_json() const;
+  static ProtoObjectMemory from_json(const nlohmann::json& j);
 
  private:
   int create(const ObservedGraph& g, const LearnContext& context);

@@ -72,7 +72,34 @@ nlohmann::json PostureMemory::to_json() const {
     }
     grasps[std::to_string(po)] = l;
   }
-  return {{"postures", postures_.to_json()}, {"grasps", grasps}};
+  return {{"options",
+           {{"posture_radius_deg", options_.posture_radius_deg},
+            {"habituation_grasps", options_.habituation_grasps}}},
+          {"postures", postures_.to_json()},
+          {"grasps", grasps}};
+}
+
+PostureMemory PostureMemory::from_json(const nlohmann::json& j) {
+  ONTOGENY_CHECK(j.is_object() && j.contains("options") && j.contains("postures") &&
+                     j.contains("grasps") && j["grasps"].is_object(),
+                 "PostureMemory: expected {{options, postures, grasps}}");
+  PostureMemoryOptions options;
+  options.posture_radius_deg = j["options"].at("posture_radius_deg").get<double>();
+  options.habituation_grasps = j["options"].at("habituation_grasps").get<int>();
+  core::SparseFieldMap postures = core::SparseFieldMap::from_json(j["postures"]);
+  ONTOGENY_CHECK(postures.radius() == options.posture_radius_deg,
+                 "PostureMemory: the postures' radius {} is not the options' {}", postures.radius(),
+                 options.posture_radius_deg);
+  PostureMemory m(postures.dimensions(), options);
+  m.postures_ = std::move(postures);
+  for (const auto& [po, list] : j["grasps"].items()) {
+    for (const auto& r : list) {
+      const int field = r.at("field").get<int>();
+      ONTOGENY_CHECK(field >= 0 && field < m.postures_.size(), "PostureMemory: field {}", field);
+      m.by_po_[std::stoi(po)].push_back({field, r.at("closure_percent").get<double>()});
+    }
+  }
+  return m;
 }
 
 }  // namespace ontogeny::learning::recognition

@@ -51,8 +51,10 @@ class PostureMemory {
   const core::SparseFieldMap& postures() const { return postures_; }
   const PostureMemoryOptions& options() const { return options_; }
 
-  // {"postures": <SparseFieldMap>, "grasps": {"<po>": [{"field", "closure_percent"}]}}.
+  // {"options": {...}, "postures": <SparseFieldMap>, "grasps": {"<po>": [{"field",
+  // "closure_percent"}]}}, and back; a document of another shape is a failed check.
   nlohmann::json to_json() const;
+  static PostureMemory from_json(const nlohmann::json& j);
 
  private:
   PostureMemoryOptions options_;

@@ -163,5 +163,23 @@ TEST(ProtoObjectMemory, CandidatesShareAFeatureAndSortByMThenId) {
   EXPECT_EQ(json["proto_objects"].size(), 4u);
 }
 
+TEST(ProtoObjectMemory, RoundTripsThroughJson) {
+  ProtoObjectOptions o;
+  o.stable_frames = 1;
+  ProtoObjectMemory memory(o);
+  ObservedGraph g = graph({f(0), f(1), {FeatureKind::kEdges, 3}});
+  g.edges = {pair_key(f(0), f(1)), pair_key(f(1), {FeatureKind::kEdges, 3})};
+  memory.learn_frame({g}, {4, Session::kHandRegard, 12.5, {}});
+  memory.learn_frame({graph({f(5), f(6)})}, {5, Session::kObject, 20.0, {}});
+  memory.learn_frame({graph({f(5), f(6)})}, {6, Session::kObject, 21.0, {}});
+  memory.set_label(1, "cube");
+  const ProtoObjectMemory back = ProtoObjectMemory::from_json(memory.to_json());
+  EXPECT_EQ(back.to_json(), memory.to_json());
+  EXPECT_EQ(back.at(0).edges, memory.at(0).edges);
+  EXPECT_EQ(back.at(1).triggers_per_stage, (std::map<int, int>{{5, 1}, {6, 1}}));
+  EXPECT_EQ(back.options().stable_frames, 1);
+  EXPECT_THROW(ProtoObjectMemory::from_json(nlohmann::json::object()), core::InternalError);
+}
+
 }  // namespace
 }  // namespace ontogeny::learning::proto_objects

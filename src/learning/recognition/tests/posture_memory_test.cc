@@ -49,5 +49,17 @@ TEST(PostureMemory, TakesAlgorithmTwosResultInRadians) {
   EXPECT_DOUBLE_EQ(*m.mean_closure(3), 77.0);
 }
 
+TEST(PostureMemory, RoundTripsThroughJson) {
+  PostureMemory m(3);
+  m.add(0, Eigen::Vector3d(10, 20, 30), 55.0);
+  m.add(0, Eigen::Vector3d(12, 20, 30), 57.0);
+  m.add(4, Eigen::Vector3d(60, 70, 80), 97.0);
+  const PostureMemory back = PostureMemory::from_json(m.to_json());
+  EXPECT_EQ(back.to_json(), m.to_json());
+  EXPECT_DOUBLE_EQ(*back.mean_closure(0), 56.0);
+  EXPECT_EQ(back.postures().size(), 2);
+  EXPECT_THROW(PostureMemory::from_json(nlohmann::json::array()), core::InternalError);
+}
+
 }  // namespace
 }  // namespace ontogeny::learning::recognition
