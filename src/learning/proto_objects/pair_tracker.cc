@@ -171,22 +171,35 @@ Events PairTracker::events(const PairInstance& p, bool both_moved) const {
   return e;
 }
 
-void PairTracker::update_strengths(PairInstance& p, PairMemory& memory, bool learn) const {
+double PairTracker::update_instance(PairInstance& p) const {
   const EventWeights& w = options_.weights;
   const Events& e = p.events;
   const double instance_delta = w.appearance * e.appearance + w.movement * e.movement +
                                 w.instance_similarity * e.similarity -
                                 w.instance_disconnection * e.disconnection;
-  const double pair_delta =
-      w.pair_similarity * e.similarity - w.pair_disconnection * e.disconnection;
+  const bool increment = options_.strength_rule == StrengthRule::kIncrement;
+  p.s_i = clamp_if(options_.clamp_strengths, (increment ? p.s_i : 0.0) + instance_delta);
+  return w.pair_similarity * e.similarity - w.pair_disconnection * e.disconnection;
+}
+
+void PairTracker::update_pairs(std::vector<PairInstance>& pairs, const std::vector<double>& deltas,
+                               PairMemory& memory) const {
+  // The deltas each abstraction gets this frame, in pair order.
+  std::map<PairKey, std::vector<double>> by_key;
+  for (std::size_t i = 0; i < pairs.size(); ++i) by_key[pairs[i].key].push_back(deltas[i]);
   const bool increment = options_.strength_rule == StrengthRule::kIncrement;
   const bool clamp = options_.clamp_strengths;
-  p.s_i = clamp_if(clamp, (increment ? p.s_i : 0.0) + instance_delta);
-  const double s_p = memory.strength(p.key);
-  if (learn) {
-    memory.set(p.key, clamp_if(clamp, (increment ? s_p : 0.0) + pair_delta));
+  for (const auto& [key, ds] : by_key) {
+    double s_p = memory.strength(key);
+    if (options_.pair_update == PairUpdate::kBestInstance) {
+      s_p = clamp_if(clamp, (increment ? s_p : 0.0) + *std::max_element(ds.begin(), ds.end()));
+    } else {
+      for (std::size_t k = 0; k < ds.size(); ++k) {
+        s_p = clamp_if(clamp, (increment || k > 0 ? s_p : 0.0) + ds[k]);
+      }
+    }
+    memory.set(key, s_p);
   }
-  p.s_p = memory.strength(p.key);
 }
 
 const TrackedFrame& PairTracker::step(const std::vector<DetectedFeature>& frame, PairMemory& memory,
@@ -201,6 +214,7 @@ const TrackedFrame& PairTracker::step(const std::vector<DetectedFeature>& frame,
   for (auto& p : current_.pairs) previous[{p.a, p.b}] = std::move(p);
 
   TrackedFrame next;
+  std::vector<double> deltas;  // per pair instance, its S^p delta
   for (std::size_t i = 0; i < instances.size(); ++i) {
     const Instance& x = instances[i];
     if (!x.salient()) continue;
@@ -222,10 +236,12 @@ const TrackedFrame& PairTracker::step(const std::vector<DetectedFeature>& frame,
       p.window.push_back(p.distance_px);
       if (static_cast<int>(p.window.size()) > options_.monitor_frames) p.window.pop_front();
       p.events = events(p, x.moved && y.moved);
-      update_strengths(p, memory, learn);
+      deltas.push_back(update_instance(p));
       next.pairs.push_back(std::move(p));
     }
   }
+  if (learn) update_pairs(next.pairs, deltas, memory);
+  for (auto& p : next.pairs) p.s_p = memory.strength(p.key);
   next.instances = std::move(instances);
   current_ = std::move(next);
   return current_;

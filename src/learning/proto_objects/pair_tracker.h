@@ -27,6 +27,11 @@
 //   kInstantaneous [P literal]: the same sums without the previous value (then S^p <= 0.01 and
 //                            no confidence ever reaches the graphs' 0.5).
 //   confidence = S^p * S^i (eq. 1).
+// Several pair instances of one abstraction in a frame (two instances of a feature beside one of
+// another) change its S^p once (pair_update): kBestInstance [R, default] by the largest of their
+// deltas, so that S^p counts frames of co-motion (its 50th E^S frame gives 0.5) and a second,
+// unrelated instance of a feature elsewhere neither speeds it up nor unlearns it;
+// kEveryInstance by each delta in turn.
 // S^p changes only while learning (recognition reads it frozen, and meets no new pair there).
 
 #include <Eigen/Core>
@@ -50,6 +55,7 @@ enum class SimilarityRule { kRelative, kLiteral };
 // kDisplacement [R, default]: an instance moved when displaced >= move_px since the last frame.
 // kField [O]: when it entered another retina cell of a square grid of field_cell_px.
 enum class MoveRule { kDisplacement, kField };
+enum class PairUpdate { kBestInstance, kEveryInstance };
 
 struct EventWeights {
   double appearance = 0.01;             // w^A
@@ -75,6 +81,7 @@ struct PairTrackerOptions {
   double disconnect_px = 4.0;
   EventWeights weights;
   StrengthRule strength_rule = StrengthRule::kIncrement;
+  PairUpdate pair_update = PairUpdate::kBestInstance;
   bool clamp_strengths = true;   // [R] S^i and S^p in [0, 1]
   std::string validate() const;  // "" or a message naming the field
 };
@@ -157,7 +164,11 @@ class PairTracker {
   std::vector<Instance> track(const std::vector<DetectedFeature>& frame);
   bool moved(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
   Events events(const PairInstance& p, bool both_moved) const;
-  void update_strengths(PairInstance& p, PairMemory& memory, bool learn) const;
+  // S^i of `p` from its events; returns its S^p delta (eq. 2b).
+  double update_instance(PairInstance& p) const;
+  // Each abstraction's S^p changed once by its instances' deltas (pair_update).
+  void update_pairs(std::vector<PairInstance>& pairs, const std::vector<double>& deltas,
+                    PairMemory& memory) const;
 
   PairTrackerOptions options_;
   TrackedFrame current_;

@@ -179,6 +179,30 @@ TEST(PairTracker, SaliencyProperty_ContinuationsAreUnderFortyPixelsOnceEachAndMa
   }
 }
 
+TEST(PairTracker, AnAbstractionLearnsOncePerFrameFromItsBestInstance) {
+  // B at (110 + 3t, 100); A1 at (110 + 3t, 120) moves rigidly with it; A2, a second instance of
+  // A, stands still at (100, 100), so pair (A2, B) is the disconnection test's: d = 10 + 3t, E^D
+  // at t = 10. Pair {A, B} has two instances each frame, (B, A1) first (ids 0, 1), then (B, A2).
+  //   kBestInstance: S^p += the larger delta once a frame: +0.01 for each t = 3..12 -> 0.10 (A2's
+  //   -1 at t = 10 does not unlearn it).
+  //   kEveryInstance: +0.01 for t = 3..9 (0.07); at t = 10, +0.01 then -1 -> 0; t = 11, 12 ->
+  //   0.02.
+  auto s_p = [](PairUpdate rule) {
+    PairTrackerOptions o;
+    o.pair_update = rule;
+    PairTracker tracker(o);
+    PairMemory memory;
+    for (int t = 0; t <= 12; ++t) {
+      tracker.step(frame({at(kB, 110 + 3 * t, 100), at(kA, 110 + 3 * t, 120), at(kA, 100, 100)}),
+                   memory, true);
+    }
+    EXPECT_EQ(tracker.current().pairs.size(), 2u);
+    return memory.strength(pair_key(kA, kB));
+  };
+  EXPECT_NEAR(s_p(PairUpdate::kBestInstance), 0.10, 1e-9);
+  EXPECT_NEAR(s_p(PairUpdate::kEveryInstance), 0.02, 1e-9);
+}
+
 TEST(PairTracker, AnInvalidFrameRestartsInstancesButNotPairStrengths) {
   // 10 E^S (t = 3..12) give S^p = 0.10. After reset() the instances are new again: the first
   // pair frame (t = 14) has S^i = 0.11 and S^p still 0.10; its third (t = 16) adds one E^S: 0.11.
