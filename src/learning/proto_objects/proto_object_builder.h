@@ -13,7 +13,8 @@
 // retina, sees the frame once, then microsaccade_frames shifted copies, each displaced from the
 // last by one random vector (the same for every instance) of magnitude U[min_px, max_px] plus
 // optional independent jitter, with S^p frozen; the graphs after the last copy are what is seen.
-// A rigid shift keeps every distance, so from the third copy on S^i = 1 and confidence = S^p.
+// A rigid shift keeps every distance, so the first copy from the third on that moves >= move_px
+// gives E^S and S^i = 1 (shifts under move_px have no E^M); the confidence is then S^p.
 
 #include <random>
 #include <vector>
