@@ -121,7 +121,7 @@ std::unique_ptr<MujocoBody> make_icub_platform(const IcubPlatformParams& p) {
                   {icub_names::kRightCamera, p.image_width, p.image_height}};
   spec.touch_sensors.assign(std::begin(icub_names::kTouchSensors),
                             std::end(icub_names::kTouchSensors));
-  spec.frames = {icub_names::kLeftPalmSite, icub_names::kRightPalmSite};
+  spec.frames = {icub_names::kLeftPalmSite, icub_names::kRightPalmSite, icub_names::kLeftEyeSite};
   spec.control_period = p.control_period;
   return MujocoBody::from_xml(xml, spec);
 }

@@ -39,8 +39,9 @@ inline constexpr const char* kTouchSensors[kTouchSensorCount] = {
     "left_thumb_tip",   "left_index_tip", "left_middle_tip",  "left_ring_tip",
     "left_little_tip",  "left_palm",      "right_thumb_tip",  "right_index_tip",
     "right_middle_tip", "right_ring_tip", "right_little_tip", "right_palm"};
+// The left eye's centre, a Body frame (head kinematics): its +x is the camera's line of sight.
+inline constexpr const char* kLeftEyeSite = "left_eye_centre";
 // Ground truth for scoring and scripted actors (world access only).
-inline constexpr const char* kLeftEyeSite = "left_eye_centre";  // camera and rotation centre
 inline constexpr const char* kRightEyeSite = "right_eye_centre";
 inline constexpr const char* kLeftShoulderSite = "l_shoulder";
 inline constexpr const char* kRightShoulderSite = "r_shoulder";
@@ -181,7 +182,8 @@ inline Eigen::Vector3d parked_object_position(int i) {
 // the six joint groups of icub_names::kGroups with the joints of kIcubJoints in that order, each
 // minus the locked joints (a group left empty is left out); cameras left_camera and right_camera
 // at image_width x image_height; the twelve touch sensors of icub_names::kTouchSensors; frames
-// l_palm_centre and r_palm_centre (kLeftPalmSite, kRightPalmSite).
+// l_palm_centre and r_palm_centre (kLeftPalmSite, kRightPalmSite), and left_eye_centre
+// (kLeftEyeSite; its +x is the left camera's line of sight).
 // Params that fail validate() are a failed check (core::InternalError: callers validate user input
 // first); throws ModelError if the model will not load.
 std::unique_ptr<MujocoBody> make_icub_platform(const IcubPlatformParams& params = {});

@@ -23,6 +23,13 @@ struct ArmGeometry {
   double upper_arm = 0.15228;       // m (the iCub's; scaled by the platform's arm_link_scale)
   double forearm = 0.1373;          // m
   double hand_offset = 0.03;        // m from the wrist to the hand centre
+  double hand_length = 0.11;        // m from the wrist to the middle fingertip, fingers straight
+};
+
+// What of its hand a look fixates.
+struct FixatedHandPoint {
+  Eigen::Vector3d point;  // on the hand's axis, torso frame
+  double miss_m = 0.0;    // how far the line of sight passes from it
 };
 
 class ArmKinematics {
@@ -34,6 +41,13 @@ class ArmKinematics {
   Eigen::Vector3d hand_point(const Eigen::VectorXd& q) const;
   // The same from the 4 reach joints, the wrist at `wrist` (3 angles, radians).
   Eigen::Vector3d hand_point(const Eigen::Vector4d& reach, const Eigen::Vector3d& wrist) const;
+  // The wrist's frame (the hand runs down its -z) for the arm's 7 joints.
+  Eigen::Isometry3d wrist_frame(const Eigen::VectorXd& q) const;
+  // The point of the hand's axis (wrist to hand_length along it) nearest the line of sight from
+  // `eye` along `sight` (torso frame): which part of its hand the robot fixates, from its arm's
+  // and its head's kinematics; a large miss says the look was not on the hand.
+  FixatedHandPoint fixated_hand_point(const Eigen::VectorXd& q, const Eigen::Vector3d& eye,
+                                      const Eigen::Vector3d& sight) const;
 
   const ArmGeometry& geometry() const { return g_; }
 

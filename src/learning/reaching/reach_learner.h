@@ -99,6 +99,7 @@ class ReachLearner {
   // The hand point now, by forward kinematics of the encoders.
   Eigen::Vector3d hand(const body::Body& body) const;
 
+  const ArmKinematics& kinematics() const { return fk_; }
   int k_pop() const { return k_.size(); }
   bool saturated() const { return k_pop() >= options_.k_stop; }
   const core::SparseFieldMap& k_map() const { return k_; }
