@@ -77,7 +77,13 @@ std::optional<Eigen::Vector2d> IcubEyes::find_toy(const char* camera) {
   const perception::DevelopedImage d = developed(camera);
   auto& detectors = left ? left_detectors_ : right_detectors_;
   for (const auto& t : detectors.colour_targets(d.image, &d.field_mask)) {  // largest first
-    if (left || std::abs(t.retina_px.y() - camera_.cy) <= options_.row_tolerance_px) {
+    if (left) {
+      left_toy_colour_ = t.colour;
+      return t.retina_px;
+    }
+    // The right eye's match: the left's colour, on (about) the left's fixated row.
+    const bool same_colour = !left_toy_colour_ || t.colour == *left_toy_colour_;
+    if (same_colour && std::abs(t.retina_px.y() - camera_.cy) <= options_.row_tolerance_px) {
       return t.retina_px;
     }
   }
@@ -111,25 +117,51 @@ bool IcubEyes::centre_once(const Eigen::Vector2d& pixel) {
   return true;
 }
 
-Look IcubEyes::fixate(const Finder& find) {
-  Look look;
+bool IcubEyes::centre(const Finder& find, int& saccades) {
   for (int s = 0; s <= options_.max_saccades; ++s) {
     const auto pixel = find(n::kLeftCamera);
-    if (!pixel) break;
+    if (!pixel) return false;
     const Eigen::Vector2d offset(pixel->x() - camera_.cx, pixel->y() - camera_.cy);
-    if (offset.norm() <= options_.fovea_px) {
-      look.fixated = true;
-      break;
-    }
-    if (s == options_.max_saccades || !centre_once(*pixel)) break;
-    ++look.saccades;
+    if (offset.norm() <= options_.fovea_px) return true;
+    if (s == options_.max_saccades || !centre_once(*pixel)) return false;
+    ++saccades;
+  }
+  return false;
+}
+
+bool IcubEyes::head_follows() {
+  Eigen::VectorXd eyes = body_.joint_positions(n::kEyes);
+  Eigen::VectorXd neck = body_.joint_positions(n::kNeck);
+  const auto& k = body_.joint_group(n::kNeck);
+  const double left_eye_yaw = eyes[kVersion] - 0.5 * eyes[kVergence];
+  const double yaw =
+      std::clamp(neck[kNeckYaw] + left_eye_yaw, k.lower[kNeckYaw], k.upper[kNeckYaw]);
+  const double pitch =
+      std::clamp(neck[kNeckPitch] + eyes[kTilt], k.lower[kNeckPitch], k.upper[kNeckPitch]);
+  eyes[kVersion] -= yaw - neck[kNeckYaw];
+  eyes[kTilt] -= pitch - neck[kNeckPitch];
+  if (std::abs(yaw - neck[kNeckYaw]) + std::abs(pitch - neck[kNeckPitch]) < 0.5 * kDeg) {
+    return false;
+  }
+  neck[kNeckYaw] = yaw, neck[kNeckPitch] = pitch;
+  body_.command_positions(n::kEyes, eyes);
+  body::move_joints(body_, n::kNeck, neck, head_move());
+  body::move_joints(body_, n::kEyes, eyes, head_move());
+  return true;
+}
+
+Look IcubEyes::fixate(const Finder& find) {
+  Look look;
+  look.fixated = centre(find, look.saccades);
+  for (int r = 0; look.fixated && options_.head_follows && r < 2 && head_follows(); ++r) {
+    look.fixated = centre(find, look.saccades);
   }
   if (look.fixated) {
     const auto verged = learning::saccades::converge_eyes(body_, [&]() -> std::optional<double> {
       const auto p = find(n::kRightCamera);
       if (!p) return std::nullopt;
       return p->x() - body_.camera_intrinsics(n::kRightCamera).cx;
-    });
+    }, options_.vergence);
     look.converged = verged.converged;
   }
   look.gaze = gaze();

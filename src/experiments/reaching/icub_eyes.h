@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "learning/reaching/gaze_reach.h"
+#include "learning/saccades/vergence.h"
 #include "perception/developing_vision.h"
 #include "perception/feature_detectors.h"
 #include "sim/mujoco_body.h"
@@ -30,6 +31,12 @@ struct EyesOptions {
   double wiggle_deg = 8.0;      // the wrist pitch's wiggle that shows where the hand is
   double wiggle_seconds = 0.1;
   double row_tolerance_px = 10.0;  // the right eye's target lies within this of the left's row
+  // After a fixation the head turns to where the left eye looks and the eyes turn back by as
+  // much (twice at most, re-centring the target each time), so that one place is fixated with
+  // one head configuration wherever the gaze came from (ours, off by default: on held-out seeds
+  // 11-12 it did not raise reach success and cost V fields; reaching.md has the figures).
+  bool head_follows = false;
+  learning::saccades::VergenceOptions vergence;  // the right eye's convergence on the target
 };
 
 // Where a target is in one camera's image, pixels (top-left origin); nullopt if not seen.
@@ -52,8 +59,9 @@ class IcubEyes {
   // The hand of `arm_group` (a 7-joint iCub arm) in `camera`: the largest motion target while
   // the wrist pitch wiggles and comes back.
   std::optional<Eigen::Vector2d> find_hand(const char* camera, const std::string& arm_group);
-  // The largest colour target in `camera`; in the right eye, the largest within the row
-  // tolerance of the left image's centre row (where the left eye's fixated target is).
+  // The largest colour target in `camera`; in the right eye, the largest of the colour the left
+  // eye last found within the row tolerance of the left image's centre row (where the left
+  // eye's fixated target is).
   std::optional<Eigen::Vector2d> find_toy(const char* camera);
 
   // A binocular fixation of what `find` finds.
@@ -73,6 +81,10 @@ class IcubEyes {
  private:
   perception::DevelopedImage developed(const char* camera);
   bool centre_once(const Eigen::Vector2d& pixel);  // false if the head cannot turn further
+  // Saccades until the target is in the left fovea (true) or lost or the head is stuck.
+  bool centre(const Finder& find, int& saccades);
+  // The neck takes over the left eye's turn in the head; false if it moved (almost) nothing.
+  bool head_follows();
 
   sim::MujocoBody& body_;
   EyesOptions options_;
@@ -81,6 +93,7 @@ class IcubEyes {
   body::CameraIntrinsics camera_;
   int stage_ = 1;
   int frames_ = 0;
+  std::optional<int> left_toy_colour_;  // the colour class of the left eye's last toy
 };
 
 }  // namespace ontogeny::experiments::reaching

@@ -65,6 +65,7 @@ struct Arm {
   learning::reaching::ReachLearner reach;
   learning::reaching::GazeReach gaze;
   int moves_without_new_k = 0;
+  int moves_without_new_v = 0;  // hand-regard movements since its last new V field
 };
 
 class Protocol {
@@ -140,18 +141,23 @@ class Protocol {
     return true;
   }
 
+  // Saturated: the K map (K_stop, or no new field over the window) and, with
+  // study.saturation_maps = k_and_v, the V map too (no new field over the window).
   bool saturated(const Arm& a) const {
-    return a.reach.saturated() || a.moves_without_new_k >= s_.saturation_window;
+    const bool k = a.reach.saturated() || a.moves_without_new_k >= s_.saturation_window;
+    const bool v = s_.saturation_maps == "k" || a.moves_without_new_v >= s_.saturation_window;
+    return k && v;
   }
   bool all_saturated() const { return saturated(arms_[0]) && saturated(arms_[1]); }
 
   // A stage's end: LCAS lifts to the next row, and says why.
   void advance(int stage) {
-    std::string reason = s_.advance == "saturation" && all_saturated() ? "both reach maps saturated"
+    std::string reason = s_.advance == "saturation" && all_saturated() ? "both arms' maps saturated"
                          : s_.advance == "saturation" ? "hand regard cap (study.max_hand_regard_s)"
                                                       : "protocol complete (Table III)";
     for (const Arm& a : arms_) {
-      reason += fmt::format("; reach_{} K_pop {} ({})", a.left ? "left" : "right", a.reach.k_pop(),
+      reason += fmt::format("; reach_{} K_pop {} V_pop {} ({})", a.left ? "left" : "right",
+                            a.reach.k_pop(), a.gaze.v_pop(),
                             saturated(a) ? "saturated" : "not saturated");
     }
     lcas_.force_advance(reason, body_->time(), 0);
@@ -211,11 +217,26 @@ class Protocol {
     reaching::MovementRecord m = move(stage, arm, draw_kind(regard_deck_));
     const reaching::Look look = look_at_hand(arm);
     m.hand_fixated = look.fixated && look.converged;
-    if (m.hand_fixated) m.new_v = arm.gaze.learn(look.gaze, arm.reach.hand(*body_), look.head);
+    if (m.hand_fixated) {
+      const learning::reaching::FixatedHandPoint seen = fixated_hand_point(arm);
+      m.sight_miss_m = seen.miss_m;
+      const Eigen::Vector3d k =
+          s_.link_point == "hand_centre" ? arm.reach.hand(*body_) : seen.point;
+      if (seen.miss_m <= s_.sight_miss_m) m.new_v = arm.gaze.learn(look.gaze, k, look.head);
+    }
+    arm.moves_without_new_v = m.new_v ? 0 : arm.moves_without_new_v + 1;
     m.fixation_truth_px = m.hand_fixated ? truth_px(arm) : std::nan("");
     m.k_pop = arm.reach.k_pop();
     m.v_pop = arm.gaze.v_pop();
     out_.movements.push_back(m);
+  }
+
+  // The part of its hand the left eye's line of sight meets, from the arm's and the head's
+  // kinematics.
+  learning::reaching::FixatedHandPoint fixated_hand_point(const Arm& arm) const {
+    const Eigen::Isometry3d eye_W = body_->frame_pose(n::kLeftEyeSite);
+    return arm.reach.kinematics().fixated_hand_point(
+        body_->joint_positions(arm.group), to_torso(eye_W.translation()), eye_W.linear().col(0));
   }
 
   // The toy where the eyes are, else a search on the arm's side (the experimenter holds it within
@@ -351,6 +372,53 @@ class Protocol {
 
   void park(int t) { park_toy(*body_, toys_, t); }
 
+  // A visually elicited reach to `target` (K), then up to reaching.corrections corrective
+  // reaches while the hand feels no touch: the robot looks at its hand and at the toy again,
+  // and moves its hand by the difference of the V links' estimates at the two gazes (their common
+  // bias cancels) from the fixated part of its hand.
+  void reach_for(int stage, Arm& arm, Eigen::Vector3d target, reaching::RequestRecord& q) {
+    for (int c = 0;; ++c) {
+      const auto r =
+          arm.reach.move(*body_, target, learning::reaching::MovementType::kVisual, rng_);
+      reaching::MovementRecord m;
+      m.stage = stage, m.left = arm.left, m.kind = kind_index(MovementKind::kVisual);
+      m.request = true;
+      m.target_error_m = r.error;
+      fill(m, r);
+      m.k_pop = arm.reach.k_pop(), m.v_pop = arm.gaze.v_pop();
+      out_.movements.push_back(m);
+      if (c >= s_.corrections || feels_touch(arm)) return;
+      const auto next = corrected_target(arm);
+      if (!next) return;
+      target = *next;
+      ++q.corrections;
+    }
+  }
+
+  // Where the toy is, from a look at the hand and one at the toy; nullopt where either look
+  // fails or the links give no estimate at one of the gazes.
+  std::optional<Eigen::Vector3d> corrected_target(Arm& arm) {
+    const reaching::Look hand = look_at_hand(arm);
+    if (!hand.fixated || !hand.converged) return std::nullopt;
+    const learning::reaching::FixatedHandPoint seen = fixated_hand_point(arm);
+    if (seen.miss_m > s_.sight_miss_m) return std::nullopt;
+    const auto at_hand = arm.gaze.estimate(hand.gaze);
+    const reaching::Look toy = look_at_toy(arm);
+    if (!at_hand || !toy.fixated || !toy.converged) return std::nullopt;
+    const auto at_toy = arm.gaze.estimate(toy.gaze);
+    if (!at_toy) return std::nullopt;
+    return Eigen::Vector3d(seen.point + (at_toy->k - at_hand->k));
+  }
+
+  // The arm's own touch sensors (fingertips and palm) feel a contact.
+  bool feels_touch(const Arm& arm) const {
+    const std::string side = arm.left ? "left_" : "right_";
+    for (const char* sensor : n::kTouchSensors) {
+      if (std::string_view(sensor).starts_with(side) && body_->touch(sensor) > 0.0) return true;
+    }
+    return false;
+  }
+
   // One reach request for toy `t`, shown within reach of `arm`.
   void request(int stage, int t, Arm& arm) {
     const Eigen::Vector3d toy = present(t, arm);
@@ -385,14 +453,7 @@ class Protocol {
       m.k_pop = arm.reach.k_pop(), m.v_pop = arm.gaze.v_pop();
       out_.movements.push_back(m);
     } else if (q.within_reach) {
-      const auto r =
-          arm.reach.move(*body_, estimate->k, learning::reaching::MovementType::kVisual, rng_);
-      reaching::MovementRecord m;
-      m.stage = stage, m.left = arm.left, m.kind = kind_index(kind), m.request = true;
-      m.target_error_m = r.error;
-      fill(m, r);
-      m.k_pop = arm.reach.k_pop(), m.v_pop = arm.gaze.v_pop();
-      out_.movements.push_back(m);
+      reach_for(stage, arm, estimate->k, q);
       q.carried_out = true;
       const char* site = arm.left ? n::kLeftHandSite : n::kRightHandSite;
       q.error_m = (to_torso(body_->world().site_position(site)) - toy).norm();

@@ -176,20 +176,23 @@ nlohmann::json ReachingResults::summary() const {
 
 std::vector<TableFile> ReachingResults::tables() const {
   core::SeriesTable m({"stage", "left", "kind", "request", "target_error_m", "steps", "new_k",
-                       "hand_fixated", "new_v", "fixation_truth_px", "k_pop", "v_pop"});
+                       "hand_fixated", "new_v", "sight_miss_m", "fixation_truth_px", "k_pop",
+                       "v_pop"});
   for (const MovementRecord& r : movements) {
     m.add_row({double(r.stage), r.left ? 1.0 : 0.0, double(r.kind), r.request ? 1.0 : 0.0,
                r.target_error_m, double(r.steps), r.new_k ? 1.0 : 0.0, r.hand_fixated ? 1.0 : 0.0,
-               r.new_v ? 1.0 : 0.0, r.fixation_truth_px, double(r.k_pop), double(r.v_pop)});
+               r.new_v ? 1.0 : 0.0, r.sight_miss_m, r.fixation_truth_px, double(r.k_pop),
+               double(r.v_pop)});
   }
   core::SeriesTable q({"stage", "toy", "left", "kind", "toy_centred", "toy_fixated", "within_reach",
                        "carried_out", "touched", "success", "error_m", "hand_error_m",
-                       "estimate_error_m", "links_near", "nearest_link_deg"});
+                       "estimate_error_m", "links_near", "nearest_link_deg", "corrections"});
   for (const RequestRecord& r : requests) {
     q.add_row({double(r.stage), double(r.toy), r.left ? 1.0 : 0.0, double(r.kind),
                r.toy_centred ? 1.0 : 0.0, r.toy_fixated ? 1.0 : 0.0, r.within_reach ? 1.0 : 0.0,
                r.carried_out ? 1.0 : 0.0, r.touched ? 1.0 : 0.0, r.success ? 1.0 : 0.0, r.error_m,
-               r.hand_error_m, r.estimate_error_m, double(r.links_near), r.nearest_link_deg});
+               r.hand_error_m, r.estimate_error_m, double(r.links_near), r.nearest_link_deg,
+               double(r.corrections)});
   }
   return {{"movements.csv", std::move(m)}, {"requests.csv", std::move(q)}};
 }

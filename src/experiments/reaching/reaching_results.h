@@ -26,6 +26,7 @@ struct MovementRecord {
   bool new_k = false;
   bool hand_fixated = false;  // hand regard: the hand was fixated with both eyes afterwards
   bool new_v = false;
+  double sight_miss_m = std::nan("");  // how far the line of sight passed from the hand's axis
   // Ground truth, never seen by the learner: after a fixation, how far the hand's centre
   // projects from the left image's centre, px (NaN when not fixated).
   double fixation_truth_px = 0.0;
@@ -36,14 +37,15 @@ struct RequestRecord {
   int stage = 0;
   int toy = 0;  // index into ReachingResults::toys
   bool left = true;
-  int kind = 0;                   // the movement type drawn for it
-  bool toy_centred = false;       // in the left eye's fovea
-  bool toy_fixated = false;       // with both eyes
-  bool within_reach = false;      // the V links gave an estimate near a learned K field
-  bool carried_out = false;       // V drawn and within reach: the arm reached
-  bool touched = false;           // carried out and the hand touches the toy at the end
-  bool success = false;           // touched, or the hand's centre ended within success_m of it
-  double error_m = 0.0;           // carried out: |hand - toy centre| at the end (ground truth); NaN
+  int kind = 0;               // the movement type drawn for it
+  bool toy_centred = false;   // in the left eye's fovea
+  bool toy_fixated = false;   // with both eyes
+  bool within_reach = false;  // the V links gave an estimate near a learned K field
+  bool carried_out = false;   // V drawn and within reach: the arm reached
+  int corrections = 0;        // corrective reaches after the first
+  bool touched = false;       // carried out and the hand touches the toy at the end
+  bool success = false;       // touched, or the hand's centre ended within success_m of it
+  double error_m = 0.0;       // carried out: |hand - toy centre| at the end (ground truth); NaN
   // carried out: from the toy's centre to the nearest of the hand's centre, palm and five
   // fingertips (the part of the hand the reach brought nearest); NaN otherwise
   double hand_error_m = 0.0;

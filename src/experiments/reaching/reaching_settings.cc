@@ -23,8 +23,14 @@ void ReachingSettings::bind(core::Keys& k) {
       .integer("study.saturation_window", saturation_window, 1, 1000,
                "an arm's reach map is saturated after this many of its movements without a new "
                "K field, or at reach.k_stop (ours)")
+      .choice("study.saturation_maps", saturation_maps, {"k_and_v", "k"},
+              "saturation mode: which of an arm's maps must saturate, k_and_v (ours: V too, no "
+              "new V field over the window) or k (Alg. 1: K_pop = K_stop)")
       .integer("reaching.requests_per_toy", requests_per_toy, 0, 100,
                "reach requests per toy per stage (the experimenter shows it within reach)")
+      .integer("reaching.corrections", corrections, 0, 10,
+               "corrective reaches after a reach that ends without a touch, each from a look at "
+               "the hand and at the toy (ours: 2; 0 for the spec's single open-loop reach)")
       .number("reaching.success_m", success_m, 0.005, 0.5,
               "a reach succeeds when the hand ends this near the toy's centre, m (ours)")
       .number("reflexes.atnr_probability", atnr_probability, 0.0, 1.0,
@@ -44,12 +50,22 @@ void ReachingSettings::bind(core::Keys& k) {
       .number("reach.tolerance_m", reach.tolerance, 0.001, 0.1,
               "a movement ends this near its target, m (the paper's figure is lost; ours)")
       .number("reach.speed_m_s", reach.speed, 0.005, 1.0, "the hand's speed, m/s (ours)")
+      .choice("gaze.link_point", link_point, {"fixated", "hand_centre"},
+              "what a V link records in K: fixated (ours: the point of the hand's axis nearest "
+              "the left eye's line of sight) or hand_centre (the spec's: the hand point)")
+      .number("gaze.sight_miss_m", sight_miss_m, 0.0, 1e9,
+              "a look whose line of sight misses the hand's axis by more than this, m, learns no "
+              "V link (ours: 0.03; 1e9 for the spec's form, every converged look)")
       .number("gaze.v_radius_deg", gaze.v_radius_deg, 0.1, 30.0, "V field radius, deg (ours)")
       .number("gaze.vergence_tolerance_deg", gaze.vergence_tolerance_deg, 0.1, 30.0,
               "V links this far in vergence from a fixated toy take part, deg (ours)")
       .integer("gaze.min_samples", gaze.min_samples, 1, 100,
                "V links needed for a toy to be within reach (ours)")
       .number("eyes.fovea_px", eyes.fovea_px, 0.5, 50.0, "a target this near the centre is fixated")
+      .flag("eyes.head_follows", eyes.head_follows,
+            "after a fixation the neck takes over the eyes' turn, so that a place is fixated "
+            "with one head configuration (ours; false: the eyes stay where the saccade left "
+            "them)")
       .number("eyes.wiggle_deg", eyes.wiggle_deg, 1.0, 30.0,
               "the wrist wiggle that shows the hand to the motion detector, deg (ours)");
 }

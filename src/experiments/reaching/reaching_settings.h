@@ -25,10 +25,13 @@ struct ReachingSettings {
   std::string advance = "saturation";
   double hand_regard_s = 120.0;      // Table III: 120 s of hand learning per stage
   double max_hand_regard_s = 600.0;  // the saturation reading's cap per stage (ours)
-  int saturation_window = 30;        // hand-regard movements of an arm with no new K field (ours)
-  int requests_per_toy = 5;          // reach requests per toy per stage (Table III: 5 tests)
-  double success_m = 0.05;           // a reach succeeds with the hand this near the toy (ours)
-  double atnr_probability = 0.3;     // a reflex is the ATNR when the head is turned (ours)
+  // Which maps must saturate: "k_and_v" (ours: the gaze half learns on while the hand is seen)
+  // or "k" (Alg. 1's K_pop = K_stop alone).
+  std::string saturation_maps = "k_and_v";
+  int saturation_window = 30;     // hand-regard movements of an arm with no new K field (ours)
+  int requests_per_toy = 5;       // reach requests per toy per stage (Table III: 5 tests)
+  double success_m = 0.05;        // a reach succeeds with the hand this near the toy (ours)
+  double atnr_probability = 0.3;  // a reflex is the ATNR when the head is turned (ours)
   // How each movement's kind is drawn from Table II's row: "deck" (ours: the shares exact over
   // every 20 movements) or "independent" (a draw per movement, the literal reading).
   std::string movement_draw = "deck";
@@ -37,6 +40,15 @@ struct ReachingSettings {
   // further out, on the fingers; 0.06 (the hand's middle) did better on held-out seeds 11-12 and
   // worse on seeds 1-5 (docs/experiments/reaching.md), so the spec's value stays.
   double hand_point = 0.03;
+  // What a V link records in K: "fixated" (ours), the point of the hand's axis nearest the left
+  // eye's line of sight; "hand_centre" (the spec's), the hand point whatever part was looked at.
+  std::string link_point = "fixated";
+  // A look whose line of sight passes farther than this from the hand's axis is not on the hand
+  // and learns no V link (ours; the spec's form: infinite, every converged look is the hand's).
+  double sight_miss_m = 0.03;
+  // Corrective reaches after a visually elicited reach that ends without a touch (ours; the
+  // spec's form: 0, one open-loop reach).
+  int corrections = 2;
   learning::reaching::ReachOptions reach;
   learning::reaching::ReflexOptions reflexes;
   learning::reaching::GazeReachOptions gaze;

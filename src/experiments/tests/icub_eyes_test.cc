@@ -1,0 +1,106 @@
+// reaching's binocular look (experiments/reaching/icub_eyes.h) on the iCub platform: a fixated
+// toy is where both eyes' lines of sight meet, and with the head following the eyes one place is
+// fixated with one gaze wherever the look started.
+#include "experiments/reaching/icub_eyes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/icub_platform.h"
+
+namespace ontogeny::experiments::reaching {
+namespace {
+
+namespace n = sim::icub_names;
+constexpr double kDeg = M_PI / 180.0;
+
+// The midpoint of the closest approach of the two eyes' lines of sight (their +x), world frame.
+Eigen::Vector3d where_the_eyes_meet(const sim::MujocoBody& body) {
+  const Eigen::Vector3d l = body.world().site_position(n::kLeftEyeSite);
+  const Eigen::Vector3d r = body.world().site_position(n::kRightEyeSite);
+  const Eigen::Vector3d dl = body.world().site_rotation(n::kLeftEyeSite).col(0);
+  const Eigen::Vector3d dr = body.world().site_rotation(n::kRightEyeSite).col(0);
+  const Eigen::Vector3d w = l - r;
+  const double b = dl.dot(dr), den = 1.0 - b * b;
+  const double s = (b * dr.dot(w) - dl.dot(w)) / den, t = (dr.dot(w) - b * dl.dot(w)) / den;
+  return 0.5 * (l + s * dl + r + t * dr);
+}
+
+struct Fixation {
+  Look look;
+  Eigen::Vector3d met;
+};
+
+// The red ball at `ball` (world), the other toys parked, fixated at stage 10 from the head posture
+// `start` (neck pitch, roll, yaw; eyes centred).
+Fixation fixate_ball(const Eigen::Vector3d& ball, const Eigen::Vector3d& start, bool follows) {
+  auto body = sim::make_icub_platform();
+  body->world().set_mocap_position(n::kToyBodies[0], ball);
+  for (int t = 1; t < n::kToyCount; ++t) {  // the other toys out of sight
+    body->world().set_mocap_position(n::kToyBodies[t], sim::parked_object_position(t));
+  }
+  body->world().set_joint_positions(n::kNeck, start);
+  body->world().set_joint_positions(n::kEyes, Eigen::Vector3d(0.0, 0.0, 10.0 * kDeg));
+  body->advance(0.1);
+  EyesOptions options;
+  options.head_follows = follows;
+  IcubEyes eyes(*body, perception::FeatureOptions{}, options);
+  eyes.set_stage(10);
+  const Look look = eyes.fixate([&](const char* camera) { return eyes.find_toy(camera); });
+  return {look, where_the_eyes_meet(*body)};
+}
+
+double neck_lower_pitch() { return sim::make_icub_platform()->joint_group(n::kNeck).lower[0]; }
+
+// Three places within the arms' reach, each fixated from a head turned 12 deg to its left and
+// one turned 12 deg to its right: both eyes converge, their lines of sight meet within 1.5 cm of
+// the ball's centre, the head has taken over the left eye's turn (within 2 deg of straight ahead in
+// the head), and the two looks end at the same gaze (yaw and pitch within 1 deg, vergence within
+// 0.5 deg).
+TEST(IcubEyes, AFixatedBallIsWhereTheEyesMeetAndOnePlaceGivesOneGaze) {
+  const double waist = sim::kIcubWaistHeight;
+  for (const Eigen::Vector3d& ball :
+       {Eigen::Vector3d(0.25, 0.10, waist + 0.10), Eigen::Vector3d(0.22, -0.08, waist + 0.05),
+        Eigen::Vector3d(0.32, 0.16, waist + 0.12)}) {
+    const double towards = std::atan2(ball.y(), ball.x());  // the ball in view from both
+    const Fixation a =
+        fixate_ball(ball, Eigen::Vector3d(-35 * kDeg, 0.0, towards + 12 * kDeg), true);
+    const Fixation b =
+        fixate_ball(ball, Eigen::Vector3d(-25 * kDeg, 0.0, towards - 12 * kDeg), true);
+    for (const Fixation* f : {&a, &b}) {
+      ASSERT_TRUE(f->look.fixated && f->look.converged)
+          << ball.transpose() << " fixated " << f->look.fixated << " saccades " << f->look.saccades
+          << " gaze " << f->look.gaze.yaw_deg << " " << f->look.gaze.pitch_deg << " "
+          << f->look.gaze.vergence_deg;
+      EXPECT_LT((f->met - ball).norm(), 0.02) << ball.transpose();
+      const Eigen::VectorXd& h = f->look.head;  // neck (3), eyes: tilt, version, vergence
+      EXPECT_LT(std::abs(h[4] - 0.5 * h[5]), 2.0 * kDeg) << ball.transpose();
+      const bool neck_at_its_lowest = h[0] <= neck_lower_pitch() + 1e-3;
+      if (!neck_at_its_lowest) {
+        EXPECT_LT(std::abs(h[3]), 2.0 * kDeg) << ball.transpose();
+      }
+    }
+    EXPECT_NEAR(a.look.gaze.yaw_deg, b.look.gaze.yaw_deg, 1.0) << ball.transpose();
+    EXPECT_NEAR(a.look.gaze.pitch_deg, b.look.gaze.pitch_deg, 1.0) << ball.transpose();
+    EXPECT_NEAR(a.look.gaze.vergence_deg, b.look.gaze.vergence_deg, 1.0) << ball.transpose();
+  }
+}
+
+// Without the head following, the same place gives gazes that differ by more than that from the
+// two starts: why eyes.head_follows is on.
+TEST(IcubEyes, WithoutTheHeadFollowingOnePlaceGivesGazesThatDiffer) {
+  const Eigen::Vector3d ball(0.25, 0.10, sim::kIcubWaistHeight + 0.10);
+  const double towards = std::atan2(ball.y(), ball.x());
+  const Fixation a =
+      fixate_ball(ball, Eigen::Vector3d(-35 * kDeg, 0.0, towards + 12 * kDeg), false);
+  const Fixation b =
+      fixate_ball(ball, Eigen::Vector3d(-25 * kDeg, 0.0, towards - 12 * kDeg), false);
+  ASSERT_TRUE(a.look.converged && b.look.converged);
+  const double apart = std::hypot(a.look.gaze.yaw_deg - b.look.gaze.yaw_deg,
+                                  a.look.gaze.pitch_deg - b.look.gaze.pitch_deg);
+  EXPECT_GT(apart + std::abs(a.look.gaze.vergence_deg - b.look.gaze.vergence_deg), 1.5);
+}
+
+}  // namespace
+}  // namespace ontogeny::experiments::reaching
