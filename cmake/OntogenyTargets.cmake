@@ -25,14 +25,19 @@ function(ontogeny_library name)
   ontogeny_target_options(${name})
 endfunction()
 
-# ontogeny_test(NAME SOURCES ... LIBS ...): one GoogleTest program, registered with CTest.
+# ontogeny_test(NAME SOURCES ... LIBS ... [LABELS ...]): one GoogleTest program, registered
+# with CTest; LABELS (e.g. browser) let `ctest -L LABEL` run its tests alone.
 function(ontogeny_test name)
   if(NOT ONTOGENY_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
   ontogeny_target_options(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(properties TIMEOUT 600)
+  if(ARG_LABELS)
+    list(APPEND properties LABELS "${ARG_LABELS}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
