@@ -55,8 +55,16 @@ void retina_map(report::Report& rep, const StageResult& s) {
                   s.field_of_view_px.x(), s.field_of_view_px.y()));
 }
 
+// A motor map's activated fields; a map with none (a short run whose saccades never centred a
+// target with it) is a sentence, not an empty plot.
 void motor_map(report::Report& rep, const std::string& title, const std::vector<MapField>& fields,
                const std::string& x, const std::string& y) {
+  if (fields.empty()) {
+    rep.add_paragraph(title +
+                      ": no field activated (no saccade of this run centred its target "
+                      "with this map), so there is nothing to draw.");
+    return;
+  }
   std::vector<Circle> circles;
   for (const MapField& f : fields) circles.push_back({f.centre.x(), f.centre.y(), f.radius});
   rep.add_field_map(fmt::format("{}: {} activated fields", title, fields.size()), {.label = x},
