@@ -10,3 +10,13 @@ ontogeny_test(hostile_tests
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(hostile_tests PRIVATE ONTOGENY_BINARY="$<TARGET_FILE:ontogeny>")
 add_dependencies(hostile_tests ontogeny)
+
+# Every experiment's report and a sweep's opened in headless Chromium (ctest -L browser;
+# docs/development.md); screenshots go to build/browser-screenshots/.
+ontogeny_test(browser_tests
+  SOURCES browser_test.cc
+  LIBS ontogeny_report_browser
+  LABELS browser)
+target_compile_definitions(browser_tests PRIVATE ONTOGENY_BINARY="$<TARGET_FILE:ontogeny>"
+  ONTOGENY_BROWSER_SCREENSHOTS="${PROJECT_BINARY_DIR}/browser-screenshots")
+add_dependencies(browser_tests ontogeny)
