@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <optional>
 
 #include "core/stage_controller.h"
@@ -12,6 +13,9 @@
 
 namespace ontogeny::experiments::reaching {
 namespace {
+
+// A bar the report leaves out (Chart.js leaves a gap): the stage had nothing to measure.
+constexpr double kNoBar = std::numeric_limits<double>::quiet_NaN();
 
 // One value per stage 1-10, null where the stage did not run or `value` has nothing.
 nlohmann::json per_stage(const std::function<std::optional<double>(int)>& value) {
@@ -205,9 +209,9 @@ void ReachingResults::draw_report(report::Report& r, const RunStatus& /*status*/
   const auto& table = core::paper000_arm_timeline();
   for (const StageRecord& s : stages) {
     labels.push_back(fmt::format("{}", s.stage));
-    reflex.push_back(kind_share(*this, s.stage, 0).value_or(0.0));
-    elbow.push_back(kind_share(*this, s.stage, 1).value_or(0.0));
-    visual.push_back(kind_share(*this, s.stage, 2).value_or(0.0));
+    reflex.push_back(kind_share(*this, s.stage, 0).value_or(kNoBar));
+    elbow.push_back(kind_share(*this, s.stage, 1).value_or(kNoBar));
+    visual.push_back(kind_share(*this, s.stage, 2).value_or(kNoBar));
     paper_reflex.push_back(table[static_cast<std::size_t>(std::min(s.stage, 7) - 1)].reflex / 100);
     k_left.push_back(s.k_left);
     k_right.push_back(s.k_right);
@@ -215,7 +219,7 @@ void ReachingResults::draw_report(report::Report& r, const RunStatus& /*status*/
     requested.push_back(c.requests);
     carried.push_back(c.carried_out);
     succeeded.push_back(c.succeeded);
-    fixated.push_back(hand_fixated_share(*this, s.stage).value_or(0.0));
+    fixated.push_back(hand_fixated_share(*this, s.stage).value_or(kNoBar));
   }
   r.add_paragraph(fmt::format(
       "Seed {}. Each stage: {} s of hand regard (arm movements of Table II's kinds, each followed "
@@ -228,7 +232,8 @@ void ReachingResults::draw_report(report::Report& r, const RunStatus& /*status*/
                   {{.label = "reflex (R)", .y = reflex},
                    {.label = "elbow locked (E)", .y = elbow},
                    {.label = "visually elicited (V)", .y = visual},
-                   {.label = "paper: R", .y = paper_reflex, .dashed = true}});
+                   {.label = "paper: R", .y = paper_reflex, .dashed = true}},
+                  "A stage with no hand-regard movements has no bars.");
   r.add_bar_chart("K fields per hand (K_pop; K_stop = 200)", {.label = "stage"},
                   {.label = "K fields", .min = 0.0}, labels,
                   {{.label = "left", .y = k_left}, {.label = "right", .y = k_right}});
@@ -240,7 +245,8 @@ void ReachingResults::draw_report(report::Report& r, const RunStatus& /*status*/
                   "Paper: no reach carried out at stage 1; all succeed after stage 6.");
   r.add_bar_chart("Hand fixated with both eyes after a hand-regard movement", {.label = "stage"},
                   {.label = "share", .min = 0.0, .max = 1.0}, labels,
-                  {{.label = "fixated", .y = fixated}});
+                  {{.label = "fixated", .y = fixated}},
+                  "A stage with no hand-regard movements has no bar.");
   std::vector<std::vector<std::string>> rows;
   for (const nlohmann::json& t : transitions) {
     rows.push_back({fmt::format("{} -> {}", t["from"].get<int>(), t["to"].get<int>()),
