@@ -169,9 +169,13 @@ std::string run_chromium(const BrowserOptions& options, const std::string& flags
   fs::create_directories(options.work_dir);
   const fs::path log = options.work_dir / "chromium.log";
   std::ostringstream command;
-  command << "timeout --kill-after=5 " << options.timeout_s << " "
+  // Chromium's own config and cache (crash reports among them) go to the scratch folder too.
+  command << "XDG_CONFIG_HOME=" << shell_quoted((options.work_dir / "config").string())
+          << " XDG_CACHE_HOME=" << shell_quoted((options.work_dir / "cache").string())
+          << " timeout --kill-after=5 " << options.timeout_s << " "
           << shell_quoted(options.chromium.string())
           << " --headless --disable-gpu --disable-dev-shm-usage --no-first-run"
+          << " --disable-crash-reporter"
           << " --no-default-browser-check --disable-extensions --disable-sync"
           << " --disable-background-networking --disable-component-update --mute-audio"
           << " --hide-scrollbars" << (::geteuid() == 0 ? " --no-sandbox" : "")

@@ -10,8 +10,8 @@
 // threshold). Chromium's --dump-dom prints the DOM, from which the probe's JSON is read back.
 //
 // Contracts:
-//  * Needs no network and no display: --headless, --disable-gpu, a throwaway profile in
-//    `work_dir`, --no-sandbox when run as root.
+//  * Needs no network and no display: --headless, --disable-gpu, a throwaway profile (and
+//    Chromium's config and cache) in `work_dir`, --no-sandbox when run as root.
 //  * Chromium failing to start or run (or running past its time limit) throws std::runtime_error
 //    naming the command and its log file; a page with problems is a value, not an error.
 //  * Sizes are CSS pixels at device scale 1 unless `scale` says otherwise.
