@@ -162,12 +162,9 @@ std::string file_url(const fs::path& path) {
   return url;
 }
 
-// Runs Chromium headless on `url` with `flags`; returns its stdout. Its stderr goes to
-// work_dir/chromium.log.
-std::string run_chromium(const BrowserOptions& options, const std::string& flags,
-                         const std::string& url, int window_height_px) {
-  fs::create_directories(options.work_dir);
-  const fs::path log = options.work_dir / "chromium.log";
+// The shell command line that runs Chromium headless on `url` with `flags`, its stderr to `log`.
+std::string chromium_command(const BrowserOptions& options, const std::string& flags,
+                             const std::string& url, int window_height_px, const fs::path& log) {
   std::ostringstream command;
   // Chromium's own config and cache (crash reports among them) go to the scratch folder too.
   command << "XDG_CONFIG_HOME=" << shell_quoted((options.work_dir / "config").string())
@@ -182,8 +179,18 @@ std::string run_chromium(const BrowserOptions& options, const std::string& flags
           << " --user-data-dir=" << shell_quoted((options.work_dir / "profile").string())
           << " --window-size=" << options.window_width_px << "," << window_height_px << " " << flags
           << " " << shell_quoted(url) << " 2>" << shell_quoted(log.string());
-  FILE* pipe = popen(command.str().c_str(), "r");
-  if (pipe == nullptr) throw std::runtime_error("browser check: cannot start " + command.str());
+  return command.str();
+}
+
+// Runs Chromium headless on `url` with `flags`; returns its stdout. Its stderr goes to
+// work_dir/chromium.log.
+std::string run_chromium(const BrowserOptions& options, const std::string& flags,
+                         const std::string& url, int window_height_px) {
+  fs::create_directories(options.work_dir);
+  const fs::path log = options.work_dir / "chromium.log";
+  const std::string command = chromium_command(options, flags, url, window_height_px, log);
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) throw std::runtime_error("browser check: cannot start " + command);
   std::string out;
   std::array<char, 65536> buffer{};
   for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
@@ -195,7 +202,7 @@ std::string run_chromium(const BrowserOptions& options, const std::string& flags
     throw std::runtime_error(
         "browser check: Chromium exited with " + std::to_string(code) +
         (code == 124 ? " (ran past " + std::to_string(options.timeout_s) + " s)" : std::string()) +
-        "; command: " + command.str() + "; its log: " + log.string());
+        "; command: " + command + "; its log: " + log.string());
   }
   return out;
 }
