@@ -2,6 +2,7 @@
 # The only module that includes mujoco.h; its public headers do not.
 ontogeny_library(ontogeny_sim
   SOURCES
+    body_watch.cc
     handeye_platform.cc
     icub_platform.cc
     model_template.cc
@@ -13,7 +14,9 @@ ontogeny_library(ontogeny_sim
     offscreen_renderer.cc
     range_camera.cc
     scaffolding_platform.cc
+    scene_view.cc
     scripted_person.cc
+    video_recorder.cc
   PUBLIC_LIBS ontogeny_body
   # libEGL is dlopen'ed only when ONTOGENY_GL=egl (see offscreen_renderer.cc): linking it would
   # make MuJoCo's GL loader pick EGL over OSMesa and break the default backend.

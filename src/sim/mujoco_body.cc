@@ -11,6 +11,7 @@
 
 #include "core/check.h"
 #include "core/profile.h"
+#include "sim/body_watch.h"
 #include "sim/mjcf_compiler.h"
 #include "sim/offscreen_renderer.h"
 
@@ -153,10 +154,13 @@ struct MujocoBody::Impl {
   std::vector<Frame> frames;
   std::vector<Wrench> wrenches;
   std::unique_ptr<OffscreenRenderer> renderer;
+  std::vector<std::unique_ptr<ControlObserver>> observers;
+  std::uint64_t steps_per_period = 1;
   std::uint64_t steps = 0;
   int warnings_seen[mjNWARNING] = {};
 
   ~Impl() {
+    observers.clear();
     renderer.reset();
     if (d) mj_deleteData(d);
     if (m) mj_deleteModel(m);
@@ -344,6 +348,7 @@ std::unique_ptr<MujocoBody> MujocoBody::from_xml(const std::string& mjcf, const 
                      " s is not a positive multiple of the model timestep " +
                      std::to_string(m->opt.timestep) + " s");
   }
+  impl->steps_per_period = static_cast<std::uint64_t>(std::max(1L, std::lround(ratio)));
 
   // Joint groups: each joint scalar and driven by a position servo.
   const auto joints = model_names(m, mjOBJ_JOINT, m->njnt);
@@ -464,7 +469,9 @@ std::unique_ptr<MujocoBody> MujocoBody::from_xml(const std::string& mjcf, const 
   }
 
   impl->reset_state();
-  return std::unique_ptr<MujocoBody>(new MujocoBody(std::move(impl)));
+  auto body = std::unique_ptr<MujocoBody>(new MujocoBody(std::move(impl)));
+  attach_body_watch(*body);
+  return body;
 }
 
 // --- joints --------------------------------------------------------------------------------------
@@ -666,7 +673,18 @@ void MujocoBody::advance(double seconds) {
     }
     ++s.steps;
     s.check_state(t_before);
+    if (!s.observers.empty() && s.steps % s.steps_per_period == 0) {
+      for (auto& o : s.observers) o->after_control_period(*this);
+    }
   }
+}
+
+const mjModel_* MujocoBody::mj_model() const { return impl_->m; }
+mjData_* MujocoBody::mj_data() const { return impl_->d; }
+
+void MujocoBody::add_observer(std::unique_ptr<ControlObserver> observer) {
+  ONTOGENY_CHECK(observer != nullptr, "add_observer: null observer");
+  impl_->observers.push_back(std::move(observer));
 }
 
 void MujocoBody::reset() { impl_->reset_state(); }

@@ -27,6 +27,9 @@
 #include "sim/errors.h"
 #include "sim/world_probe.h"
 
+struct mjModel_;
+struct mjData_;
+
 namespace ontogeny::sim {
 
 // A Body joint group: its name and the MJCF joints in it, in order. Every joint must be a hinge
@@ -64,6 +67,19 @@ struct BodySpec {
   // points of its links whose pose the robot knows from its own kinematics.
   std::vector<std::string> frames;
   double control_period = 0.01;  // s; a multiple of the model's timestep
+};
+
+class MujocoBody;
+
+// Watches a body's control periods: the video recorder and the viewer (sim/body_watch.h).
+class ControlObserver {
+ public:
+  virtual ~ControlObserver() = default;
+  // Called after each whole control period that advance() simulates (every control_period() of
+  // steps since construction), once the step's checks have passed. It may render the body
+  // (sim/scene_view.h) but must not change its state, so that a watched run is the same run; it
+  // may throw to end the run (the viewer's quit).
+  virtual void after_control_period(MujocoBody& body) = 0;
 };
 
 class MujocoBody final : public body::Body {
@@ -133,6 +149,8 @@ class MujocoBody final : public body::Body {
   std::uint64_t physics_steps() const;
   // The MuJoCo timestep, s.
   double timestep() const;
+  // Adds an observer of this body's control periods, owned by the body from now on.
+  void add_observer(std::unique_ptr<ControlObserver> observer);
 
   // --- the world around the robot ---------------------------------------------------------------
   // Ground truth and the scripted actors' hands (sim/world_probe.h); never for learners. Owned by
@@ -142,6 +160,10 @@ class MujocoBody final : public body::Body {
 
  private:
   friend class WorldProbe;
+  friend class SceneView;
+  // The engine's model and state, for SceneView (which reads them only).
+  const mjModel_* mj_model() const;
+  mjData_* mj_data() const;
   struct Impl;
   explicit MujocoBody(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;

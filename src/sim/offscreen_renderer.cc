@@ -73,7 +73,7 @@ const EglApi& egl_api() {
 
 }  // namespace
 
-struct OffscreenRenderer::Impl {
+struct OffscreenGl::Impl {
   std::string backend;
   int buffer_width = 0;
   int buffer_height = 0;
@@ -84,16 +84,6 @@ struct OffscreenRenderer::Impl {
   EGLDisplay egl_display = EGL_NO_DISPLAY;
   EGLSurface egl_surface = EGL_NO_SURFACE;
   EGLContext egl_context = EGL_NO_CONTEXT;
-  // MuJoCo
-  mjrContext context;
-  mjvScene scene;
-  mjvOption option;
-  mjvCamera camera;
-  bool mjr_made = false;
-  bool scene_made = false;
-  std::vector<unsigned char> rgb_scratch;
-  std::vector<float> depth_scratch;
-  double znear = 0.0, zfar = 0.0;
 
   void make_osmesa() {
     osmesa = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
@@ -168,24 +158,55 @@ struct OffscreenRenderer::Impl {
     egl_display = EGL_NO_DISPLAY;
   }
 
+  ~Impl() { destroy_gl(); }
+};
+
+OffscreenGl::OffscreenGl(int width, int height) : impl_(std::make_unique<Impl>()) {
+  Impl& g = *impl_;
+  g.backend = chosen_backend();
+  g.buffer_width = width;
+  g.buffer_height = height;
+  if (g.backend == "osmesa") {
+    g.make_osmesa();
+  } else {
+    g.make_egl();
+  }
+}
+
+OffscreenGl::~OffscreenGl() = default;
+void OffscreenGl::make_current() { impl_->make_current(); }
+const std::string& OffscreenGl::backend() const { return impl_->backend; }
+
+struct OffscreenRenderer::Impl {
+  std::unique_ptr<OffscreenGl> gl;  // before the MuJoCo context, so destroyed after it
+  // MuJoCo
+  mjrContext context;
+  mjvScene scene;
+  mjvOption option;
+  mjvCamera camera;
+  bool mjr_made = false;
+  bool scene_made = false;
+  std::vector<unsigned char> rgb_scratch;
+  std::vector<float> depth_scratch;
+  int buffer_width = 0, buffer_height = 0;
+  double znear = 0.0, zfar = 0.0;
+
   ~Impl() {
     if (scene_made) mjv_freeScene(&scene);
     if (mjr_made) {
       try {
-        make_current();
+        gl->make_current();
       } catch (...) {
         // Freeing without a current context leaks GL objects at worst; never throw here.
       }
       mjr_freeContext(&context);
     }
-    destroy_gl();
   }
 };
 
 OffscreenRenderer::OffscreenRenderer(const mjModel_* model_in, int max_width, int max_height)
     : impl_(std::make_unique<Impl>()) {
   Impl& r = *impl_;
-  r.backend = chosen_backend();
   // mjr_makeContext sizes the offscreen buffer from the model; size it to the largest camera on
   // a private copy of the visual settings rather than asking every model to get it right. No
   // larger: the models' 640x480 behind 320x240 cameras cost pas-head about 5% more CPU time under
@@ -199,18 +220,14 @@ OffscreenRenderer::OffscreenRenderer(const mjModel_* model_in, int max_width, in
   r.znear = model->vis.map.znear * model->stat.extent;
   r.zfar = model->vis.map.zfar * model->stat.extent;
   try {
-    if (r.backend == "osmesa") {
-      r.make_osmesa();
-    } else {
-      r.make_egl();
-    }
-    r.make_current();
+    r.gl = std::make_unique<OffscreenGl>(r.buffer_width, r.buffer_height);
+    r.gl->make_current();
     mjr_defaultContext(&r.context);
     mjr_makeContext(model, &r.context, mjFONTSCALE_100);
     r.mjr_made = true;
     mjr_setBuffer(mjFB_OFFSCREEN, &r.context);
     if (r.context.currentBuffer != mjFB_OFFSCREEN) {
-      throw std::runtime_error(r.backend + ": the offscreen framebuffer is not supported");
+      throw std::runtime_error(r.gl->backend() + ": the offscreen framebuffer is not supported");
     }
   } catch (...) {
     mj_deleteModel(model);
@@ -240,7 +257,7 @@ void OffscreenRenderer::render(const mjModel_* model, mjData_* data, int camera_
   ONTOGENY_CHECK(width <= r.buffer_width && height <= r.buffer_height,
                  "OffscreenRenderer: image larger than the offscreen buffer ({}x{}, buffer {}x{})",
                  width, height, r.buffer_width, r.buffer_height);
-  r.make_current();
+  r.gl->make_current();
   mjr_setBuffer(mjFB_OFFSCREEN, &r.context);
   r.camera.fixedcamid = camera_id;
   {
@@ -275,6 +292,6 @@ void OffscreenRenderer::render(const mjModel_* model, mjData_* data, int camera_
 
 double OffscreenRenderer::znear() const { return impl_->znear; }
 double OffscreenRenderer::zfar() const { return impl_->zfar; }
-const std::string& OffscreenRenderer::backend() const { return impl_->backend; }
+const std::string& OffscreenRenderer::backend() const { return impl_->gl->backend(); }
 
 }  // namespace ontogeny::sim

@@ -15,6 +15,24 @@ struct mjData_;
 
 namespace ontogeny::sim {
 
+// An offscreen OpenGL context of the $ONTOGENY_GL backend with a width x height colour and depth
+// buffer. Throws std::runtime_error if none can be made.
+class OffscreenGl {
+ public:
+  OffscreenGl(int width, int height);
+  ~OffscreenGl();
+  OffscreenGl(const OffscreenGl&) = delete;
+  OffscreenGl& operator=(const OffscreenGl&) = delete;
+  // Makes this context the thread's current one; throws std::runtime_error if it cannot.
+  void make_current();
+  // "osmesa" or "egl".
+  const std::string& backend() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 class OffscreenRenderer {
  public:
   // Makes the GL and MuJoCo render contexts for `model`; the offscreen buffer is max_width x
