@@ -115,6 +115,10 @@ class Results {
   // report.html: its title, then its content below the runner's notice of an incomplete run.
   virtual std::string report_title() const = 0;
   virtual void draw_report(report::Report& report, const RunStatus& status) const = 0;
+  // The run's phase and a few key numbers as they stand, for the video's and the viewer's
+  // overlay: short lines separated by '\n'; "" by default. Called between the protocol's steps
+  // (from inside the body's advance), so it reads only what the protocol has filled so far.
+  virtual std::string caption() const { return ""; }
 };
 
 class Experiment {

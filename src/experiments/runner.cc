@@ -9,8 +9,11 @@
 
 #include "body/body.h"
 #include "core/check.h"
+#include "core/video_encoder.h"
 #include "experiments/registry.h"
 #include "report/report.h"
+#include "sim/body_watch.h"
+#include "sim/video_recorder.h"
 
 #ifndef ONTOGENY_VERSION
 #define ONTOGENY_VERSION "unknown"
@@ -35,7 +38,7 @@ nlohmann::json summary_header(const std::string& experiment, std::int64_t seed, 
 
 // The files a run of this experiment writes, so that an earlier run's never sit beside ours.
 std::vector<std::string> run_files(const Results& fresh) {
-  std::vector<std::string> names{"summary.json", "report.html"};
+  std::vector<std::string> names{"summary.json", "report.html", kVideoFile};
   for (const TableFile& t : fresh.tables()) names.push_back(t.file);
   for (const JsonFile& d : fresh.documents()) names.push_back(d.file);
   return names;
@@ -58,8 +61,75 @@ std::optional<std::string> foreign_file(const std::filesystem::path& dir,
   return std::nullopt;
 }
 
+// The video's options when the config asks for one.
+std::optional<sim::VideoOptions> video_options(const core::Config& config) {
+  if (!config.schema().find("video.record") || !config.get_bool("video.record")) {
+    return std::nullopt;
+  }
+  sim::VideoOptions o;
+  o.period_s = config.get_double("video.period_s");
+  o.max_frames = static_cast<int>(config.get_int("video.max_frames"));
+  o.fps = config.get_double("video.fps");
+  return o;
+}
+
+// What the video came to, for the report and the command's warning.
+struct VideoNote {
+  int frames = 0;
+  double covered_s = 0.0;
+  int time_lapse = 1;
+  std::string error;
+};
+
+// Runs the protocol, recording every body it makes when the config asks for a video. A video
+// that cannot be made is a note, never the run's failure.
+bool run_protocol(const Experiment& experiment, const RunContext& ctx, Results& results,
+                  const core::RunFolder& folder, std::optional<VideoNote>* note) {
+  const std::optional<sim::VideoOptions> options = video_options(ctx.config);
+  if (!options) return experiment.run(ctx, results);
+  const std::string title = fmt::format("{}, seed {}", experiment.name(), ctx.config.get_int("seed"));
+  std::unique_ptr<sim::VideoRecorder> video;
+  try {
+    video = std::make_unique<sim::VideoRecorder>(
+        folder.file(kVideoFile), *options,
+        [&results, title] {
+          const std::string c = results.caption();
+          return c.empty() ? title : title + "\n" + c;
+        });
+  } catch (const std::runtime_error& e) {
+    *note = VideoNote{.error = e.what()};
+    return experiment.run(ctx, results);
+  }
+  // The video ends however the protocol does: completed, stopped, or a physics failure.
+  struct Finish {
+    sim::VideoRecorder& v;
+    std::optional<VideoNote>* note;
+    ~Finish() {
+      const std::string error = v.finish();
+      *note = VideoNote{v.frames(), v.covered_seconds(), v.time_lapse(), error};
+    }
+  } finish{*video, note};
+  const sim::ScopedBodyWatch watch(video->observer_factory());
+  return experiment.run(ctx, results);
+}
+
+// The report's video section.
+void add_video(report::Report& report, const VideoNote& v) {
+  std::string caption = fmt::format(
+      "{} frames over {:.1f} s of body time; left: the scene from a free camera; right: the "
+      "robot's cameras, as it sees them.",
+      v.frames, v.covered_s);
+  if (v.time_lapse > 1) {
+    caption += fmt::format(
+        " To keep the file small, frames grow further apart as the run goes on: the end plays "
+        "{}x faster than the start (the overlay says how much).",
+        v.time_lapse);
+  }
+  report.add_video("Video of the run", kVideoFile, sim::VideoRecorder::kWidth, caption);
+}
+
 void write_report(const Results& results, const RunStatus& status, const core::RunFolder& folder,
-                  bool stopped) {
+                  bool stopped, const std::optional<VideoNote>& video) {
   report::Report report(results.report_title());
   if (!status.complete) {
     report.add_notice(
@@ -71,6 +141,9 @@ void write_report(const Results& results, const RunStatus& status, const core::R
                                     "its parts.") +
                   " What follows is what was measured.");
   }
+  if (video && video->frames > 0 && std::filesystem::exists(folder.file(kVideoFile))) {
+    add_video(report, *video);
+  }
   results.draw_report(report, status);
   report.write(folder.file("report.html"));
 }
@@ -78,10 +151,11 @@ void write_report(const Results& results, const RunStatus& status, const core::R
 // Every file but summary.json, then summary.json.
 void write_results(const Experiment& experiment, const core::Config& config,
                    const Results& results, const RunStatus& status, bool stopped,
-                   double wall_seconds, const core::RunFolder& folder) {
+                   double wall_seconds, const core::RunFolder& folder,
+                   const std::optional<VideoNote>& video) {
   for (const TableFile& t : results.tables()) folder.write_text(t.file, t.table.to_csv());
   for (const JsonFile& d : results.documents()) folder.write_json(d.file, d.content);
-  write_report(results, status, folder, stopped);
+  write_report(results, status, folder, stopped, video);
   nlohmann::json summary = summary_header(experiment.name(), config.get_int("seed"),
                                           status.complete, results.sim_seconds, wall_seconds);
   if (!status.error.empty()) summary["error"] = status.error;
@@ -114,8 +188,10 @@ RunOutcome run_in_folder(const Experiment& experiment, const core::Config& confi
 
   RunStatus status;
   bool finished = false;
+  std::optional<VideoNote> video;
   try {
-    finished = experiment.run(RunContext{config, stop, show_progress}, *results);
+    finished =
+        run_protocol(experiment, RunContext{config, stop, show_progress}, *results, folder, &video);
   } catch (const body::PhysicsError& e) {
     status.error = e.what();
   }
@@ -125,7 +201,7 @@ RunOutcome run_in_folder(const Experiment& experiment, const core::Config& confi
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   RunOutcome out;
   try {
-    write_results(experiment, config, *results, status, stopped, wall, folder);
+    write_results(experiment, config, *results, status, stopped, wall, folder, video);
   } catch (const core::RunFolderError& e) {
     // summary.json comes last, so the folder has none: it does not claim to be whole.
     out.exit_code = kExitCannotWrite;
@@ -138,6 +214,9 @@ RunOutcome run_in_folder(const Experiment& experiment, const core::Config& confi
   out.complete = status.complete;
   out.folder = folder.path();
   out.message = status.error;
+  if (video && !video->error.empty()) {
+    out.warning = fmt::format("no video.mp4 ({}); the run's results are whole", video->error);
+  }
   // 130 means a stop request and nothing else.
   out.exit_code = !status.error.empty() ? kExitSimulationFailed
                   : status.complete     ? kExitComplete
@@ -145,6 +224,37 @@ RunOutcome run_in_folder(const Experiment& experiment, const core::Config& confi
                                         : kExitIncomplete;
   return out;
 }
+
+core::ConfigSchema run_keys() {
+  core::ConfigSchema s;
+  s.add_bool("video.record", false,
+             "write video.mp4: the scene beside the robot's cameras, with the phase (needs "
+             "ffmpeg)")
+      .add_double("video.period_s", 0.1, 0.001, 1000.0,
+                  "body seconds between frames at the start; the spacing doubles each time half "
+                  "the frames left are used")
+      .add_int("video.max_frames", 1200, 1, 100000, "frames at most, whatever the run's length")
+      .add_double("video.fps", 10.0, 1.0, 120.0, "playback frames per second");
+  return s;
+}
+
+core::ConfigSchema run_schema(const Experiment& experiment) {
+  core::ConfigSchema schema = experiment.schema();
+  schema.merge(run_keys());
+  return schema;
+}
+
+namespace {
+
+// config.json: the resolved config, without the video's keys when there is no video (a run
+// without video writes what runs always did; its repeat with --config gets the same defaults).
+nlohmann::json config_document(const core::Config& config) {
+  nlohmann::json j = config.to_json();
+  if (!video_options(config)) j.erase("video");
+  return j;
+}
+
+}  // namespace
 
 RunOutcome run_command(const RunRequest& request, const StopRequest& stop) {
   auto refused = [](std::string message) {
@@ -163,10 +273,15 @@ RunOutcome run_command(const RunRequest& request, const StopRequest& stop) {
   if (request.seed) sets.push_back(fmt::format("seed={}", *request.seed));
   std::optional<core::Config> config;
   try {
-    config = core::Config::resolve(experiment->schema(), request.config_file, sets);
+    config = core::Config::resolve(run_schema(*experiment), request.config_file, sets);
     experiment->validate(*config);
   } catch (const core::ConfigError& e) {
     return refused(e.what());
+  }
+  if (video_options(*config)) {
+    if (const auto why = core::video_unavailable()) {
+      return refused(fmt::format("video.record: no video can be made here: {}", *why));
+    }
   }
   const std::filesystem::path out =
       request.out.empty()
@@ -182,7 +297,7 @@ RunOutcome run_command(const RunRequest& request, const StopRequest& stop) {
   std::optional<core::RunFolder> folder;
   try {
     folder = core::RunFolder::open(out);
-    folder->write_json("config.json", config->to_json());
+    folder->write_json("config.json", config_document(*config));
   } catch (const core::RunFolderError& e) {
     return refused(e.what());
   }

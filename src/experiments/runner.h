@@ -44,8 +44,18 @@ struct RunOutcome {
   int exit_code = kExitComplete;
   bool complete = false;
   std::string message;           // what went wrong: the bad input, or the physics failure
+  std::string warning;           // a problem that spared the results (the video could not be made)
   std::filesystem::path folder;  // the run folder; empty when the input was refused
 };
+
+// The keys every run has besides its experiment's: the video's (video.record, video.period_s,
+// video.max_frames, video.fps; docs/video-and-viewer.md). config.json holds them only when
+// video.record is on, so a run without video writes what it always did.
+core::ConfigSchema run_keys();
+// The experiment's keys and run_keys(): what `ontogeny run` resolves a config against.
+core::ConfigSchema run_schema(const Experiment& experiment);
+// The run's video file in its folder.
+inline constexpr const char* kVideoFile = "video.mp4";
 
 // Runs one command: bad input (unknown experiment or key, a value out of range, an unwritable
 // folder) is an outcome with exit code 2 and nothing written, never an exception.

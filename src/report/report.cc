@@ -420,6 +420,14 @@ void Report::add_notice(const std::string& text) {
   body_ += "<p class=\"notice\" role=\"alert\">" + escape_html(text) + "</p>\n";
 }
 
+void Report::add_video(const std::string& title, const std::string& file, int width_px,
+                       const std::string& caption) {
+  open_figure(title, width_px);
+  body_ += "<video class=\"ontogeny-video\" controls preload=\"metadata\" width=\"" +
+           std::to_string(width_px) + "\" src=\"" + escape_html(file) + "\"></video>\n";
+  close_figure(caption);
+}
+
 void Report::add_table(const std::vector<std::string>& header,
                        const std::vector<std::vector<std::string>>& rows,
                        const std::string& caption) {

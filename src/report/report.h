@@ -80,6 +80,11 @@ class Report {
   /// did not complete. Element: <p class="notice" role="alert">.
   void add_notice(const std::string& text);
 
+  /// A video file beside report.html (its name relative to the report, e.g. "video.mp4"), played
+  /// in the page: <figure><video class="ontogeny-video" controls src=FILE>.
+  void add_video(const std::string& title, const std::string& file, int width_px,
+                 const std::string& caption = "");
+
   /// A table; `header` may be empty (no header row), rows may differ in length.
   void add_table(const std::vector<std::string>& header,
                  const std::vector<std::vector<std::string>>& rows,

@@ -15,6 +15,7 @@
 
 #include "core/config.h"
 #include "experiments/registry.h"
+#include "experiments/runner.h"
 #include "sweep/process.h"
 
 namespace ontogeny::sweep {
@@ -159,7 +160,8 @@ void validate_plan(const SweepPlan& plan) {
     for (const auto& [k, v] : run.values) sets.push_back(k + "=" + v);
     sets.push_back(fmt::format("seed={}", run.seed));
     try {
-      const core::Config config = core::Config::resolve(experiment->schema(), std::nullopt, sets);
+      const core::Config config =
+          core::Config::resolve(experiments::run_schema(*experiment), std::nullopt, sets);
       experiment->validate(config);
     } catch (const core::ConfigError& e) {
       throw std::invalid_argument(

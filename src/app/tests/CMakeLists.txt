@@ -10,3 +10,12 @@ ontogeny_test(hostile_tests
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(hostile_tests PRIVATE ONTOGENY_BINARY="$<TARGET_FILE:ontogeny>")
 add_dependencies(hostile_tests ontogeny)
+
+# Video of a run (docs/video-and-viewer.md), label `video`; skipped where ffmpeg is missing.
+add_executable(video_tests video_test.cc)
+target_link_libraries(video_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gmock
+                      GTest::gtest_main)
+ontogeny_target_options(video_tests)
+target_compile_definitions(video_tests PRIVATE ONTOGENY_BINARY="$<TARGET_FILE:ontogeny>")
+add_dependencies(video_tests ontogeny)
+gtest_discover_tests(video_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS video TIMEOUT 600)

@@ -124,4 +124,12 @@ void GraspingResults::draw_report(report::Report& r, const RunStatus& /*status*/
       "Order by mean closure: " + closure_order(*this) + ". Paper: hammer 97 > ball 78 > cube 55.");
 }
 
+std::string GraspingResults::caption() const {
+  if (grasps.empty()) return "placing the first toy in the palm";
+  const GraspRecord& g = grasps.back();
+  const std::string toy = g.toy < static_cast<int>(toys.size()) ? toys[g.toy] : "?";
+  return fmt::format("{} grasp {}: closure {:.0f} %{}", toy, g.grasp + 1, g.closure_percent,
+                     g.held ? ", held" : "");
+}
+
 }  // namespace ontogeny::experiments::grasping

@@ -46,6 +46,7 @@ class GraspingResults final : public Results {
   nlohmann::json summary() const override;
   std::vector<TableFile> tables() const override;
   std::string report_title() const override;
+  std::string caption() const override;
   void draw_report(report::Report& report, const RunStatus& status) const override;
 
   // The closures of toy `t`'s grasps that ran (the palm felt the toy).

@@ -1,5 +1,7 @@
 #include "experiments/handeye/handeye_results.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -269,5 +271,18 @@ std::vector<TableFile> HandEyeResults::tables() const {
 }
 
 std::vector<JsonFile> HandEyeResults::documents() const { return {{"memory.json", memory(*this)}}; }
+
+std::string HandEyeResults::caption() const {
+  if (arms.empty()) {
+    return fmt::format("eye babbling: {} samples, {} VM fields", vm.samples, vm.fields_learned);
+  }
+  const ArmResult& a = arms.back();
+  std::string text = fmt::format("{} arm: movement {}, repeated {}, links {}", a.arm, a.rows.size(),
+                                 a.repeated, a.links.size());
+  if (const auto s = a.success_at(static_cast<int>(a.rows.size()))) {
+    text += fmt::format("\nreach success {:.2f}", *s);
+  }
+  return text;
+}
 
 }  // namespace ontogeny::experiments::handeye

@@ -100,6 +100,7 @@ class HandEyeResults final : public Results {
   // memory.json: the learned VM fields, and per arm the VMM and HSM fields and the links.
   std::vector<JsonFile> documents() const override;
   std::string report_title() const override;
+  std::string caption() const override;
   void draw_report(report::Report& report, const RunStatus& status) const override;
 };
 

@@ -312,4 +312,11 @@ void PasArmResults::draw_report(report::Report& r, const RunStatus& /*status*/) 
   r.end_row();
 }
 
+std::string PasArmResults::caption() const {
+  if (steps.empty()) return "learning the SMP, then the reaches";
+  const ReachStep& s = steps.back();
+  return fmt::format("{} reach {}: visual error {:.3f}{}", s.wide ? "wide" : "near", s.trial + 1,
+                     s.true_error, s.goal_seen ? "" : ", marker not seen");
+}
+
 }  // namespace ontogeny::experiments::pas

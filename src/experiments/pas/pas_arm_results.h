@@ -76,6 +76,7 @@ class PasArmResults final : public Results {
   // series.csv (one row per PAS cycle) and reach_trials.csv (one row per finished trial).
   std::vector<TableFile> tables() const override;
   std::string report_title() const override;
+  std::string caption() const override;
   void draw_report(report::Report& report, const RunStatus& status) const override;
 };
 

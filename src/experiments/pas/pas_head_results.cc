@@ -80,4 +80,12 @@ void PasHeadResults::draw_report(report::Report& r, const RunStatus& /*status*/)
                   tracking_seconds));
 }
 
+std::string PasHeadResults::caption() const {
+  if (steps.empty()) return "learning the SMP and the TRFP";
+  const TrackingStep& s = steps.back();
+  return fmt::format("tracking {:.1f} s: error {:.3f}{}{}", s.t, s.true_error,
+                     s.evading ? ", evading" : s.resting ? ", cup resting" : "",
+                     s.seen ? "" : ", cup not seen");
+}
+
 }  // namespace ontogeny::experiments::pas

@@ -51,6 +51,7 @@ class PasHeadResults final : public Results {
   // series.csv: one row per PAS cycle.
   std::vector<TableFile> tables() const override;
   std::string report_title() const override;
+  std::string caption() const override;
   void draw_report(report::Report& report, const RunStatus& status) const override;
 };
 

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -247,6 +249,15 @@ void ReachingResults::draw_report(report::Report& r, const RunStatus& /*status*/
                     t["reason"].get<std::string>()});
   }
   r.add_table({"transition", "reason"}, rows);
+}
+
+std::string ReachingResults::caption() const {
+  if (movements.empty()) return "stage 1: reflexes";
+  const MovementRecord& m = movements.back();
+  static constexpr const char* kKinds[] = {"R (reflex)", "E (elbow locked)", "V"};
+  return fmt::format("stage {}: movement {} {} of the {} arm, K {} fields\nreach requests {}",
+                     m.stage, movements.size(), kKinds[std::clamp(m.kind, 0, 2)],
+                     m.left ? "left" : "right", m.k_pop, requests.size());
 }
 
 }  // namespace ontogeny::experiments::reaching

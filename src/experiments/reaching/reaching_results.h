@@ -72,6 +72,7 @@ class ReachingResults final : public Results {
   nlohmann::json summary() const override;
   std::vector<TableFile> tables() const override;
   std::string report_title() const override;
+  std::string caption() const override;
   void draw_report(report::Report& report, const RunStatus& status) const override;
 };
 

@@ -1,5 +1,7 @@
 #include "experiments/saccades/saccades_results.h"
 
+#include <fmt/format.h>
+
 #include "core/stats.h"
 
 namespace ontogeny::experiments::saccades {
@@ -138,5 +140,14 @@ std::optional<double> SaccadeTest::mean_saccades_to_fixate() const {
 nlohmann::json SaccadesResults::summary() const { return summarise(*this); }
 
 std::vector<TableFile> SaccadesResults::tables() const { return {{"series.csv", series}}; }
+
+std::string SaccadesResults::caption() const {
+  if (final_test_run) return "final test";
+  if (stages.empty()) return "stage 1";
+  const StageResult& s = stages.back();
+  return fmt::format("vision stage {} ({:.0f} weeks): fixations {}, fixated {}\nretina fields {}, "
+                     "links {}",
+                     s.vision_stage, s.age_weeks, s.fixations, s.fixated, s.retina_fields, s.links);
+}
 
 }  // namespace ontogeny::experiments::saccades

@@ -102,6 +102,7 @@ class SaccadesResults final : public Results {
   // series.csv: one row per fixation and test trial.
   std::vector<TableFile> tables() const override;
   std::string report_title() const override;
+  std::string caption() const override;
   // Developed images per stage side by side, the Fig. 2 counterpart (field and acuity per
   // stage), error, fixation and fields per stage, the retina and motor maps, the transitions.
   void draw_report(report::Report& report, const RunStatus& status) const override;

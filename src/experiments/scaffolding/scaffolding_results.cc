@@ -1,5 +1,7 @@
 #include "experiments/scaffolding/scaffolding_results.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 namespace ontogeny::experiments::scaffolding {
@@ -101,6 +103,15 @@ std::vector<TableFile> ScaffoldingResults::tables() const {
 
 std::string ScaffoldingResults::report_title() const {
   return "Ontogeny: learning to grasp with parental scaffolding (paper 003)";
+}
+
+std::string ScaffoldingResults::caption() const {
+  if (guided_done + unguided_done + autonomous_done == 0) {
+    return fmt::format("gravity scan: {} postures", samples.size());
+  }
+  return fmt::format("lifts: guided {}/{}, unguided {}/{}, autonomous {}/{}", guided_lifts,
+                     guided_done, unguided_lifts, unguided_done, autonomous_lifts,
+                     autonomous_done);
 }
 
 }  // namespace ontogeny::experiments::scaffolding

@@ -81,6 +81,7 @@ class ScaffoldingResults final : public Results {
   // series.csv: the gravity samples (R_BS row-major, force, moment); trials.csv.
   std::vector<TableFile> tables() const override;
   std::string report_title() const override;
+  std::string caption() const override;
   // Table I and Fig. 2, the trials' range images (Fig. 3), p_H and p_B (Fig. 4-5), the scores
   // and labelled views (Fig. 6) and the autonomous lifts (Fig. 7).
   void draw_report(report::Report& report, const RunStatus& status) const override;
