@@ -51,6 +51,7 @@ add_subdirectory(src/perception)
 add_subdirectory(src/learning)
 add_subdirectory(src/experiments)
 add_subdirectory(src/sweep)
+add_subdirectory(src/viewer)
 add_subdirectory(src/app)
 
 if(ONTOGENY_BUILD_BENCHMARKS)

@@ -28,6 +28,7 @@
 #include "sweep/slurm_backend.h"
 #include "sweep/sweep.h"
 #include "sweep/sweep_summary.h"
+#include "viewer/viewer.h"
 
 namespace {
 
@@ -86,21 +87,27 @@ void install_crash_handler() {
 #endif
 }
 
+void list_keys(const core::ConfigSchema& schema) {
+  for (const core::KeySpec& k : schema.keys()) {
+    std::cout << fmt::format("    {:<28} default {:<8} {}; {}\n", k.key,
+                             core::format_value(k.default_value), k.allowed(), k.help);
+  }
+}
+
 int list_experiments() {
   for (const auto& e : ex::all_experiments()) {
     std::cout << e->name() << ": " << e->description() << "\n  keys (--set key=value):\n";
-    const core::ConfigSchema schema = e->schema();
-    for (const core::KeySpec& k : schema.keys()) {
-      std::cout << fmt::format("    {:<28} default {:<8} {}; {}\n", k.key,
-                               core::format_value(k.default_value), k.allowed(), k.help);
-    }
+    list_keys(e->schema());
   }
+  std::cout << "every experiment: the video (--video is --set video.record=true):\n";
+  list_keys(ex::run_keys());
   return 0;
 }
 
 int run_experiment(ex::RunRequest request, bool quiet) {
   request.show_progress = !quiet && ::isatty(STDERR_FILENO) == 1;
   const ex::RunOutcome out = ex::run_command(request, ex::StopRequest(g_stop));
+  if (!out.warning.empty()) std::fprintf(stderr, "ontogeny: warning: %s\n", out.warning.c_str());
   switch (out.exit_code) {
     case ex::kExitBadInput:
       std::fprintf(stderr, "ontogeny: %s\n", out.message.c_str());
@@ -193,6 +200,16 @@ int run_sweep(ontogeny::sweep::SweepPlan plan, const std::string& seeds,
   return out.failed > 0 ? ex::kExitIncomplete : 0;
 }
 
+// `ontogeny view`: 0 when the window was closed or the run ended, 2 for bad input, 1 when no
+// window could be opened.
+int view_live(const ontogeny::viewer::ViewRequest& request) {
+  const ontogeny::viewer::ViewOutcome out = ontogeny::viewer::view(request, g_stop);
+  if (!out.message.empty()) {
+    std::fprintf(out.exit_code == 0 ? stdout : stderr, "ontogeny: %s\n", out.message.c_str());
+  }
+  return out.exit_code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -206,7 +223,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   ex::RunRequest args;
   std::string seed, out, config_file;
-  bool quiet = false;
+  bool quiet = false, video = false;
   CLI::App* run = app.add_subcommand("run", "run an experiment and write its run folder");
   run->add_option("experiment", args.experiment, "experiment name (see `ontogeny list`)")
       ->required();
@@ -216,6 +233,7 @@ int main(int argc, char** argv) {
   run->add_option("--config", config_file, "a config.json to start from");
   run->add_option("--set", args.sets, "override a config key: --set key=value (repeatable)");
   run->add_flag("--quiet", quiet, "no progress bar");
+  run->add_flag("--video", video, "write video.mp4 (same as --set video.record=true)");
   CLI::App* list = app.add_subcommand("list", "name the experiments and their settable keys");
   ontogeny::sweep::SweepPlan plan;
   std::string sweep_seeds, sweep_out;
@@ -236,11 +254,24 @@ int main(int argc, char** argv) {
   sweep->add_option("--time-limit", backend.slurm.time_limit,
                     "Slurm time limit per run, as sbatch --time takes it (e.g. 30, 2:00:00)");
   sweep->add_option("--out", sweep_out, "the sweep's folder")->required();
+  ontogeny::viewer::ViewRequest view_request;
+  std::string view_model;
+  CLI::App* view = app.add_subcommand(
+      "view", "watch an experiment run live in a window, or look at a model file");
+  view->add_option("experiment", view_request.experiment, "experiment name (or --model)");
+  view->add_option("--model", view_model, "a platform template or MJCF file (an object file)");
+  view->add_option("--set", view_request.sets, "override a config key: --set key=value");
+  view->add_flag("--paused", view_request.paused, "start paused (a model file always does)");
+  view->add_option("--frames", view_request.frames,
+                   "draw every control period and quit after this many frames (tests)");
+  view->add_option("--screenshot", view_request.screenshot,
+                   "with --frames: write the window as a PNG at the last frame");
   // CLI11 would only say "A subcommand is required": name the word typed.
   if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "run" &&
-      std::string(argv[1]) != "list" && std::string(argv[1]) != "sweep") {
+      std::string(argv[1]) != "list" && std::string(argv[1]) != "sweep" &&
+      std::string(argv[1]) != "view") {
     std::fprintf(stderr,
-                 "ontogeny: unknown command '%s'; commands: run, sweep, list (see --help)\n",
+                 "ontogeny: unknown command '%s'; commands: run, sweep, view, list (see --help)\n",
                  argv[1]);
     return ex::kExitBadInput;
   }
@@ -254,6 +285,10 @@ int main(int argc, char** argv) {
   }
   try {
     if (*list) return list_experiments();
+    if (*view) {
+      view_request.model = view_model;
+      return view_live(view_request);
+    }
     if (*sweep) {
       plan.out = sweep_out;
       backend.workers_given = workers->count() > 0;
@@ -261,6 +296,7 @@ int main(int argc, char** argv) {
     }
     if (*run) {
       if (!seed.empty()) args.sets.push_back("seed=" + seed);
+      if (video) args.sets.push_back("video.record=true");
       args.out = out;
       if (!config_file.empty()) args.config_file = config_file;
       return run_experiment(args, quiet);

@@ -16,4 +16,14 @@ std::vector<std::uint8_t> encode_png(const body::ImageRGB& image) {
   return out;
 }
 
+body::ImageRGB decode_png(const std::vector<std::uint8_t>& bytes) {
+  if (bytes.empty()) return {};
+  const cv::Mat bgr = cv::imdecode(bytes, cv::IMREAD_COLOR);
+  if (bgr.empty()) return {};
+  body::ImageRGB image(bgr.cols, bgr.rows);
+  cv::Mat rgb(bgr.rows, bgr.cols, CV_8UC3, image.pixels.data());
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  return image;
+}
+
 }  // namespace ontogeny::perception

@@ -129,7 +129,7 @@ const std::string kHandeye = "run handeye --quiet --out {dir}/out ";
 std::vector<Case> command_line_cases() {
   return {
       {"NoCommand", "", 2, {"A subcommand is required"}},
-      {"UnknownCommand", "frobnicate", 2, {"unknown command 'frobnicate'; commands: run, sweep, list"}},
+      {"UnknownCommand", "frobnicate", 2, {"unknown command 'frobnicate'; commands: run, sweep, view, list"}},
       {"RunWithoutExperiment", "run", 2, {"experiment is required"}},
       {"UnknownExperiment", "run handeyes --out {dir}/out", 2,
        {"unknown experiment 'handeyes'; experiments: handeye"}},
