@@ -115,12 +115,32 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
   if (pipe(fds) != 0) throw std::runtime_error("video: cannot make a pipe to ffmpeg");
   fcntl(fds[1], F_SETFD, FD_CLOEXEC);
   // veryfast and CRF 28: a software-rendered scene compresses well; the size is docs' table.
-  const std::vector<std::string> argv = {ffmpeg_program(), "-hide_banner", "-loglevel", "error",
-                                         "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s",
-                                         fmt::format("{}x{}", width, height), "-r",
-                                         fmt::format("{}", fps), "-i", "-", "-c:v", "libx264",
-                                         "-preset", "veryfast", "-crf", "28", "-pix_fmt",
-                                         "yuv420p", "-movflags", "+faststart", file.string()};
+  const std::vector<std::string> argv = {ffmpeg_program(),
+                                         "-hide_banner",
+                                         "-loglevel",
+                                         "error",
+                                         "-y",
+                                         "-f",
+                                         "rawvideo",
+                                         "-pix_fmt",
+                                         "rgb24",
+                                         "-s",
+                                         fmt::format("{}x{}", width, height),
+                                         "-r",
+                                         fmt::format("{}", fps),
+                                         "-i",
+                                         "-",
+                                         "-c:v",
+                                         "libx264",
+                                         "-preset",
+                                         "veryfast",
+                                         "-crf",
+                                         "28",
+                                         "-pix_fmt",
+                                         "yuv420p",
+                                         "-movflags",
+                                         "+faststart",
+                                         file.string()};
   pid_ = spawn(argv, fds[0], log_);
   close(fds[0]);
   if (pid_ < 0) {

@@ -3,11 +3,12 @@
 // down a pipe to `ffmpeg -f rawvideo ... -c:v libx264 -pix_fmt yuv420p`. No codec library is
 // linked; a machine without ffmpeg still runs everything but video.
 
+#include <sys/types.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <sys/types.h>
 
 namespace ontogeny::core {
 

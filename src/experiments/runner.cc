@@ -87,12 +87,12 @@ bool run_protocol(const Experiment& experiment, const RunContext& ctx, Results& 
                   const core::RunFolder& folder, std::optional<VideoNote>* note) {
   const std::optional<sim::VideoOptions> options = video_options(ctx.config);
   if (!options) return experiment.run(ctx, results);
-  const std::string title = fmt::format("{}, seed {}", experiment.name(), ctx.config.get_int("seed"));
+  const std::string title =
+      fmt::format("{}, seed {}", experiment.name(), ctx.config.get_int("seed"));
   std::unique_ptr<sim::VideoRecorder> video;
   try {
-    video = std::make_unique<sim::VideoRecorder>(
-        folder.file(kVideoFile), *options,
-        [&results, title] {
+    video =
+        std::make_unique<sim::VideoRecorder>(folder.file(kVideoFile), *options, [&results, title] {
           const std::string c = results.caption();
           return c.empty() ? title : title + "\n" + c;
         });
@@ -149,10 +149,9 @@ void write_report(const Results& results, const RunStatus& status, const core::R
 }
 
 // Every file but summary.json, then summary.json.
-void write_results(const Experiment& experiment, const core::Config& config,
-                   const Results& results, const RunStatus& status, bool stopped,
-                   double wall_seconds, const core::RunFolder& folder,
-                   const std::optional<VideoNote>& video) {
+void write_results(const Experiment& experiment, const core::Config& config, const Results& results,
+                   const RunStatus& status, bool stopped, double wall_seconds,
+                   const core::RunFolder& folder, const std::optional<VideoNote>& video) {
   for (const TableFile& t : results.tables()) folder.write_text(t.file, t.table.to_csv());
   for (const JsonFile& d : results.documents()) folder.write_json(d.file, d.content);
   write_report(results, status, folder, stopped, video);

@@ -31,8 +31,8 @@ struct SceneView::Impl {
   int width, height;
   OffscreenGl gl;
   mjrContext context;
-  mjvScene scene;         // the free camera's, with shadows
-  mjvScene robot_scene;   // as the body renders its cameras
+  mjvScene scene;        // the free camera's, with shadows
+  mjvScene robot_scene;  // as the body renders its cameras
   mjvOption option;
   mjvCamera free_camera;
   mjvCamera fixed_camera;
@@ -81,7 +81,8 @@ SceneView::SceneView(MujocoBody& body, int width, int height, const SceneCameraP
   mj_deleteModel(sized);
   mjr_setBuffer(mjFB_OFFSCREEN, &v.context);
   if (v.context.currentBuffer != mjFB_OFFSCREEN) {
-    throw std::runtime_error(v.gl.backend() + ": the scene view's offscreen buffer is not supported");
+    throw std::runtime_error(v.gl.backend() +
+                             ": the scene view's offscreen buffer is not supported");
   }
   mjv_defaultOption(&v.option);
   mjv_makeScene(v.m, &v.scene, 4000);

@@ -95,9 +95,10 @@ bool VideoRecorder::frame_due(double control_period) {
   const double spacing = options_.period_s * time_lapse();
   if (encoder_.frames() > 0 && since_frame_s_ < spacing - 1e-9) return false;
   since_frame_s_ = 0.0;
-  // Half of what is left of the budget at each spacing: the spacing doubles at 1/2, 3/4, ...
-  const double used = static_cast<double>(encoder_.frames() + 1) / options_.max_frames;
-  if (used > 1.0 - std::pow(0.5, level_ + 1) && level_ < 30) ++level_;
+  // The spacing doubles after each tenth of the budget: the frames then reach 1023 times the
+  // body time of the first tenth (at the defaults 120 frames, 12 s: 3.4 hours in all).
+  const int per_level = std::max(1, options_.max_frames / kLevels);
+  if ((encoder_.frames() + 1) % per_level == 0 && level_ < 30) ++level_;
   return true;
 }
 
@@ -112,8 +113,9 @@ void VideoRecorder::fail(const std::string& why) {
 }
 
 std::string VideoRecorder::finish() {
+  // ffmpeg's own account (its exit status and last words) says more than a broken pipe.
   const std::string encoder_error = encoder_.finish();
-  if (error_.empty()) error_ = encoder_error;
+  if (!encoder_error.empty()) error_ = encoder_error;
   return error_;
 }
 

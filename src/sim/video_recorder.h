@@ -2,9 +2,11 @@
 // A run's video: the scene from a free camera beside what the robot's cameras see, with the
 // run's caption (its phase and key numbers) on top, one MP4 for every body the run makes.
 //
-// Bounded, whatever the run's length: frames come `period_s` of body time apart until half of
-// `max_frames` is spent, then twice as far apart until three quarters, and so on, so the whole
-// run fits and its later parts play faster (the caption says how much). Rendered with its own
+// Bounded, whatever the run's length: frames come `period_s` of body time apart for the first
+// tenth of `max_frames`, then twice as far apart for the next tenth, and so on: the budget covers
+// 1023 times the first tenth's body time (3.4 hours at the defaults), the start plays at
+// `fps * period_s` times real time and later parts faster (the caption says how much); a longer
+// run's video ends with the budget. Rendered with its own
 // offscreen GL context per body (sim/scene_view.h): the robot's images, its renderer and the
 // physics are untouched, so a run with video measures what a run without does.
 
@@ -47,8 +49,7 @@ class VideoRecorder {
   // Ends the file. "" when it was written, else why not (the run's results stand either way).
   std::string finish();
   int frames() const { return encoder_.frames(); }
-  // Body seconds the video covers (summed over bodies), and the largest spacing used, times
-  // period_s.
+  // Body seconds the video covers (summed over bodies), and the spacing reached, in period_s.
   double covered_seconds() const { return covered_s_; }
   int time_lapse() const { return 1 << level_; }
 
@@ -57,6 +58,8 @@ class VideoRecorder {
   static constexpr int kHeight = 480;
   static constexpr int kColumnWidth = 320;
   static constexpr int kWidth = kSceneWidth + kColumnWidth;
+  // The budget is spent in this many parts, each at twice the previous part's frame spacing.
+  static constexpr int kLevels = 10;
 
  private:
   class BodyRecorder;

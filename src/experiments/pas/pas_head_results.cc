@@ -84,7 +84,9 @@ std::string PasHeadResults::caption() const {
   if (steps.empty()) return "learning the SMP and the TRFP";
   const TrackingStep& s = steps.back();
   return fmt::format("tracking {:.1f} s: error {:.3f}{}{}", s.t, s.true_error,
-                     s.evading ? ", evading" : s.resting ? ", cup resting" : "",
+                     s.evading   ? ", evading"
+                     : s.resting ? ", cup resting"
+                                 : "",
                      s.seen ? "" : ", cup not seen");
 }
 

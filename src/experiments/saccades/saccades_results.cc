@@ -145,9 +145,10 @@ std::string SaccadesResults::caption() const {
   if (final_test_run) return "final test";
   if (stages.empty()) return "stage 1";
   const StageResult& s = stages.back();
-  return fmt::format("vision stage {} ({:.0f} weeks): fixations {}, fixated {}\nretina fields {}, "
-                     "links {}",
-                     s.vision_stage, s.age_weeks, s.fixations, s.fixated, s.retina_fields, s.links);
+  return fmt::format(
+      "vision stage {} ({:.0f} weeks): fixations {}, fixated {}\nretina fields {}, "
+      "links {}",
+      s.vision_stage, s.age_weeks, s.fixations, s.fixated, s.retina_fields, s.links);
 }
 
 }  // namespace ontogeny::experiments::saccades

@@ -110,8 +110,7 @@ std::string ScaffoldingResults::caption() const {
     return fmt::format("gravity scan: {} postures", samples.size());
   }
   return fmt::format("lifts: guided {}/{}, unguided {}/{}, autonomous {}/{}", guided_lifts,
-                     guided_done, unguided_lifts, unguided_done, autonomous_lifts,
-                     autonomous_done);
+                     guided_done, unguided_lifts, unguided_done, autonomous_lifts, autonomous_done);
 }
 
 }  // namespace ontogeny::experiments::scaffolding

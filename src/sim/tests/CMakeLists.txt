@@ -1,5 +1,6 @@
 ontogeny_test(sim_tests
   SOURCES
+    body_watch_test.cc
     handeye_platform_test.cc
     icub_platform_test.cc
     model_template_test.cc

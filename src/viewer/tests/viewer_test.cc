@@ -26,10 +26,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A scene is drawn when the image's grey levels spread this much (a blank frame has 0) and this
-// share of its pixels differ from the top-left background.
+// A scene is drawn when the grey levels of the window's middle (clear of the text in the
+// corners) spread this much (a blank frame has 0) and this share of its pixels differ from the
+// background (the window's top-left pixel): a lone mug fills about a fifth of it.
 constexpr double kMinGreyStddev = 8.0;
-constexpr double kMinShareUnlikeCorner = 0.2;
+constexpr double kMinShareUnlikeBackground = 0.1;
 
 struct Result {
   int exit_code = -1;
@@ -122,15 +123,15 @@ class ViewerTest : public ::testing::Test {
 
 double grey(const std::uint8_t* p) { return (p[0] + p[1] + p[2]) / 3.0; }
 
-// Grey-level standard deviation and the share of pixels unlike the top-left one, over the
-// rectangle [x0, x1) x [y0, y1).
+// Grey-level standard deviation and the share of pixels unlike the image's top-left one, over
+// the rectangle [x0, x1) x [y0, y1).
 struct Spread {
-  double stddev = 0.0, unlike_corner = 0.0;
+  double stddev = 0.0, unlike_background = 0.0;
 };
 Spread spread(const body::ImageRGB& image, int x0, int y0, int x1, int y1) {
   double sum = 0, sum2 = 0;
   int unlike = 0;
-  const std::uint8_t* corner = image.at(x0, y0);
+  const std::uint8_t* corner = image.at(0, 0);
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
       const std::uint8_t* p = image.at(x, y);
@@ -147,9 +148,10 @@ Spread spread(const body::ImageRGB& image, int x0, int y0, int x1, int y1) {
 void expect_scene_drawn(const body::ImageRGB& image) {
   ASSERT_EQ(image.width, 1280);
   ASSERT_EQ(image.height, 720);
-  const Spread s = spread(image, 0, 0, image.width, image.height);
+  const int w = image.width, h = image.height;
+  const Spread s = spread(image, w / 4, h / 4, 3 * w / 4, 3 * h / 4);
   EXPECT_GT(s.stddev, kMinGreyStddev);
-  EXPECT_GT(s.unlike_corner, kMinShareUnlikeCorner);
+  EXPECT_GT(s.unlike_background, kMinShareUnlikeBackground);
 }
 
 TEST_F(ViewerTest, PlatformTemplateIsDrawn) {
