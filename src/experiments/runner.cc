@@ -230,8 +230,8 @@ core::ConfigSchema run_keys() {
              "write video.mp4: the scene beside the robot's cameras, with the phase (needs "
              "ffmpeg)")
       .add_double("video.period_s", 0.1, 0.001, 1000.0,
-                  "body seconds between frames at the start; the spacing doubles each time half "
-                  "the frames left are used")
+                  "body seconds between frames at the start; the spacing doubles after each "
+                  "tenth of video.max_frames")
       .add_int("video.max_frames", 1200, 1, 100000, "frames at most, whatever the run's length")
       .add_double("video.fps", 10.0, 1.0, 120.0, "playback frames per second");
   return s;
