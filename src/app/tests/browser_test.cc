@@ -73,10 +73,11 @@ std::vector<std::string> listed_experiments() {
   std::vector<std::string> names;
   std::istringstream lines(r.output);
   for (std::string line; std::getline(lines, line);) {
+    // "name: description"; a heading of keys shared by every experiment has a space in it.
     const std::size_t colon = line.find(':');
-    if (!line.empty() && line[0] != ' ' && colon != std::string::npos) {
-      names.push_back(line.substr(0, colon));
-    }
+    if (line.empty() || line[0] == ' ' || colon == std::string::npos) continue;
+    const std::string name = line.substr(0, colon);
+    if (name.find(' ') == std::string::npos) names.push_back(name);
   }
   return names;
 }

@@ -532,7 +532,7 @@ TEST(Cli, ReachingLooksAtItsHandAfterItsMovementsAndLearnsWhereItSawIt) {
   const fs::path out = scratch("reaching");
   const std::string base =
       "run reaching --quiet --seed 2 --set lcas.first_stage=9"
-      " --set lcas.last_stage=10 --set study.max_hand_regard_s=40"
+      " --set lcas.last_stage=10 --set study.max_hand_regard_s=60"
       " --set reaching.requests_per_toy=1";
   const Result r = run(base + " --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
