@@ -225,12 +225,18 @@ void ReachingResults::draw_report(report::Report& r, const RunStatus& /*status*/
     succeeded.push_back(c.succeeded);
     fixated.push_back(hand_fixated_share(*this, s.stage).value_or(kNoBar));
   }
+  const std::string regard =
+      settings.advance == "saturation"
+          ? fmt::format("hand regard until both arms' maps saturate, {} s at most",
+                        settings.max_hand_regard_s)
+          : fmt::format("{} s of hand regard", settings.hand_regard_s);
   r.add_paragraph(fmt::format(
-      "Seed {}. Each stage: {} s of hand regard (arm movements of Table II's kinds, each followed "
-      "by a look at the hand), then {} reach requests per toy, the toy held within reach by the "
-      "experimenter; a request is carried out only when a visually elicited movement is drawn "
-      "and the V links place the toy within reach. Stage advance: {}.",
-      settings.seed, settings.hand_regard_s, settings.requests_per_toy, settings.advance));
+      "Seed {}. Each stage: {} (arm movements of Table II's kinds, each followed by a look at the "
+      "hand), then {} reach requests per toy, the toy held within reach by the experimenter; a "
+      "request is carried out only when a visually elicited movement is drawn and the V links "
+      "place the toy within reach, and up to {} corrective reaches follow one that ends without "
+      "a touch. Stage advance: {}.",
+      settings.seed, regard, settings.requests_per_toy, settings.corrections, settings.advance));
   r.add_bar_chart("Movements by kind per stage (Table II)", {.label = "stage"},
                   {.label = "share of movements", .min = 0.0, .max = 1.0}, labels,
                   {{.label = "reflex (R)", .y = reflex},
