@@ -17,7 +17,6 @@
 #include <string>
 #include <vector>
 
-#include "app/tests/run_program.h"
 #include "perception/image_io.h"
 
 extern char** environ;
@@ -33,10 +32,21 @@ namespace fs = std::filesystem;
 constexpr double kMinGreyStddev = 8.0;
 constexpr double kMinShareUnlikeBackground = 0.1;
 
-using Result = app_testing::ProgramResult;
+struct Result {
+  int exit_code = -1;
+  std::string output;
+};
 
-// `command` in a shell, its stdout and stderr together.
-Result run(const std::string& command) { return app_testing::run_shell(command + " 2>&1"); }
+Result run(const std::string& command) {
+  Result r;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  return r;
+}
 
 bool on_path(const std::string& program) {
   return run("command -v " + program + " >/dev/null").exit_code == 0;
