@@ -3,6 +3,7 @@
 ontogeny_library(ontogeny_experiments
   SOURCES
     experiment.cc
+    headlines.cc
     registry.cc
     runner.cc
     grasping/grasping_experiment.cc

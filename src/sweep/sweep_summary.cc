@@ -13,6 +13,7 @@
 #include "core/check.h"
 #include "core/run_folder.h"
 #include "core/stats.h"
+#include "experiments/headlines.h"
 #include "report/report.h"
 
 namespace ontogeny::sweep {
@@ -139,25 +140,52 @@ void write_sweep_outputs(const SweepPlan& plan, const std::vector<SweepRun>& run
   folder.write_text("sweep.csv", csv);
 
   const std::vector<ConditionSummary> summary = summarise(runs, per_run);
-  std::string table = "condition,label,runs,complete,key,n,median,q1,q3,ci_low,ci_high\n";
+  // The experiment's headline keys first, in their order, each with the paper's value.
+  const std::vector<experiments::Headline> headlines = experiments::headlines(plan.experiment);
+  auto headline_rank = [&](const std::string& key) {
+    const auto it = std::find_if(headlines.begin(), headlines.end(),
+                                 [&](const experiments::Headline& h) { return h.key == key; });
+    return static_cast<std::size_t>(it - headlines.begin());  // headlines.size(): not one
+  };
+  std::string table =
+      "condition,label,runs,complete,key,n,median,q1,q3,ci_low,ci_high,headline,paper\n";
   report::Report html(fmt::format("Ontogeny sweep: {}", plan.experiment));
   html.add_paragraph(fmt::format(
       "{} runs: {} seed(s) x {} condition(s). Per condition and key: the median over the complete "
-      "runs, the quartiles, and a bootstrap 95 % interval of the median (2000 resamples).",
+      "runs, the quartiles, and a bootstrap 95 % interval of the median (2000 resamples); the "
+      "experiment's headline metrics first, the paper's value beside each (blank where the paper "
+      "gives none).",
       runs.size(), plan.seeds.size(), summary.size()));
   for (const ConditionSummary& c : summary) {
-    std::vector<std::vector<std::string>> rows;
-    for (const MetricSummary& m : c.metrics) {
-      table += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", c.condition, csv_field(c.label),
-                           c.runs, c.complete, csv_field(m.key), m.n, number(m.median),
-                           number(m.q1), number(m.q3), number(m.ci_low), number(m.ci_high));
-      rows.push_back({m.key, number(m.median), fmt::format("{} - {}", number(m.q1), number(m.q3)),
-                      fmt::format("{} - {}", number(m.ci_low), number(m.ci_high)),
-                      std::to_string(m.n)});
+    std::vector<const MetricSummary*> ordered;
+    for (const MetricSummary& m : c.metrics) ordered.push_back(&m);
+    std::stable_sort(ordered.begin(), ordered.end(), [&](const auto* a, const auto* b) {
+      return headline_rank(a->key) < headline_rank(b->key);
+    });
+    std::vector<std::vector<std::string>> head_rows, rows;
+    for (const MetricSummary* m : ordered) {
+      const std::size_t rank = headline_rank(m->key);
+      const bool headline = rank < headlines.size();
+      const std::string paper = headline ? headlines[rank].paper : "";
+      table += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", c.condition,
+                           csv_field(c.label), c.runs, c.complete, csv_field(m->key), m->n,
+                           number(m->median), number(m->q1), number(m->q3), number(m->ci_low),
+                           number(m->ci_high), headline ? 1 : 0, csv_field(paper));
+      std::vector<std::string> row{
+          m->key, number(m->median), fmt::format("{} - {}", number(m->q1), number(m->q3)),
+          fmt::format("{} - {}", number(m->ci_low), number(m->ci_high)), std::to_string(m->n)};
+      if (headline) row.insert(row.begin() + 1, paper);
+      (headline ? head_rows : rows).push_back(std::move(row));
     }
     html.add_heading(fmt::format("Condition {}: {}", c.condition, c.label));
+    const std::string complete = fmt::format("{} of {} runs complete.", c.complete, c.runs);
+    if (!head_rows.empty()) {
+      html.add_table(
+          {"headline key", "paper", "median", "quartiles", "95 % interval of the median", "runs"},
+          head_rows, "The headline metrics. " + complete);
+    }
     html.add_table({"key", "median", "quartiles", "95 % interval of the median", "runs"}, rows,
-                   fmt::format("{} of {} runs complete.", c.complete, c.runs));
+                   head_rows.empty() ? complete : "The other keys.");
   }
   folder.write_text("summary.csv", table);
   folder.write_text("report.html", html.html());

@@ -24,6 +24,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::EndsWith;
 using ::testing::HasSubstr;
 
 using Result = ontogeny::app_testing::ProgramResult;
@@ -604,7 +605,16 @@ TEST(Cli, SweepRunsEveryConditionAndSeedAndResumes) {
   int lines = 0;
   for (std::string line; std::getline(csv, line);) ++lines;
   EXPECT_EQ(lines, 5);  // header and 4 runs
-  EXPECT_TRUE(fs::exists(out / "summary.csv"));
+  // summary.csv: the paper's value beside a headline, Table IV's hammer closure (97 %), in the
+  // last two columns (headline, paper) of both conditions' rows.
+  std::ifstream summary(out / "summary.csv");
+  int hammer_rows = 0;
+  for (std::string line; std::getline(summary, line);) {
+    if (line.find(",closure_percent_hammer,") == std::string::npos) continue;
+    ++hammer_rows;
+    EXPECT_THAT(line, EndsWith(",1,97"));
+  }
+  EXPECT_EQ(hammer_rows, 2);
   EXPECT_TRUE(fs::exists(out / "report.html"));
   // Bad input is refused before any run: a key no experiment has, an unknown backend, a Slurm
   // option on the local backend, the Slurm backend where Slurm's commands are not on PATH.

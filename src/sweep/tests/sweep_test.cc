@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "core/check.h"
@@ -95,6 +96,39 @@ TEST(Sweep, SummariesComeFromTheCompleteRunsNumbers) {
   EXPECT_EQ(first, "c0-seed1,0,1,1,a,0.5");
   EXPECT_TRUE(fs::exists(dir / "summary.csv"));
   EXPECT_TRUE(fs::exists(dir / "report.html"));
+  fs::remove_all(dir);
+}
+
+// summary.csv puts the experiment's headline keys first, the paper's value beside each
+// (experiments/headlines.h; handeye's reach success after 80 movements: paper 001's ~0.70), and
+// "" beside a headline the paper gives none for and beside every other key.
+TEST(Sweep, SummaryShowsThePapersValueBesideEachHeadline) {
+  const fs::path dir = fs::temp_directory_path() / "ontogeny-sweep-paper-test";
+  fs::remove_all(dir);
+  SweepPlan plan{"handeye", {1, 2}, {}, {}, dir, 1};
+  const auto runs = expand(plan);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    fs::create_directories(runs[i].folder);
+    std::ofstream(runs[i].folder / "summary.json") << nlohmann::json{
+        {"complete", true},
+        {"arms", 2},
+        {"reach_success_final", 1.0},
+        {"reach_success_at_80",
+         0.5 + 0.5 * static_cast<double>(i)}}.dump();
+  }
+  write_sweep_outputs(plan, runs);
+  std::ifstream csv(dir / "summary.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(csv, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[0],
+            "condition,label,runs,complete,key,n,median,q1,q3,ci_low,ci_high,headline,paper");
+  EXPECT_EQ(lines[1], "0,defaults,2,2,reach_success_at_80,2,0.75,0.625,0.875,0.5,1,1,~0.70");
+  EXPECT_EQ(lines[2], "0,defaults,2,2,reach_success_final,2,1,1,1,1,1,1,");
+  EXPECT_EQ(lines[3], "0,defaults,2,2,arms,2,2,2,2,2,2,0,");
+  std::ifstream report(dir / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(report)), {});
+  EXPECT_NE(html.find("<td>~0.70</td>"), std::string::npos);
   fs::remove_all(dir);
 }
 
