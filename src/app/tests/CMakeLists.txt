@@ -1,13 +1,13 @@
 ontogeny_test(cli_tests
   SOURCES cli_test.cc
-  LIBS nlohmann_json::nlohmann_json)
+  LIBS ontogeny_core nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE ONTOGENY_BINARY="$<TARGET_FILE:ontogeny>")
 add_dependencies(cli_tests ontogeny)
 
 # The hostile-input suite (bad input, files, folders, signals, low memory): docs/development.md.
 ontogeny_test(hostile_tests
   SOURCES hostile_test.cc
-  LIBS nlohmann_json::nlohmann_json)
+  LIBS ontogeny_core nlohmann_json::nlohmann_json)
 target_compile_definitions(hostile_tests PRIVATE ONTOGENY_BINARY="$<TARGET_FILE:ontogeny>")
 add_dependencies(hostile_tests ontogeny)
 
@@ -23,8 +23,8 @@ add_dependencies(browser_tests ontogeny)
 
 # Video of a run (docs/video-and-viewer.md), label `video`; skipped where ffmpeg is missing.
 add_executable(video_tests video_test.cc)
-target_link_libraries(video_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gmock
-                      GTest::gtest_main)
+target_link_libraries(video_tests PRIVATE ontogeny_core nlohmann_json::nlohmann_json GTest::gtest
+                      GTest::gmock GTest::gtest_main)
 ontogeny_target_options(video_tests)
 target_compile_definitions(video_tests PRIVATE ONTOGENY_BINARY="$<TARGET_FILE:ontogeny>")
 add_dependencies(video_tests ontogeny)

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "report/testing/browser_check.h"
-#include "run_program.h"
+#include "core/testing/run_program.h"
 
 namespace {
 
@@ -55,8 +55,8 @@ std::vector<std::string> short_run_names() {
   return names;
 }
 
-ontogeny::app_testing::ProgramResult ontogeny_program(const std::string& args) {
-  return ontogeny::app_testing::run_shell(std::string(ONTOGENY_BINARY) + " " + args + " 2>&1");
+ontogeny::core::testing::ProgramResult ontogeny_program(const std::string& args) {
+  return ontogeny::core::testing::run_shell(std::string(ONTOGENY_BINARY) + " " + args + " 2>&1");
 }
 
 // Per-process folders, so two test runs on one machine never share files.

@@ -19,7 +19,7 @@
 #include <string>
 #include <thread>
 
-#include "run_program.h"
+#include "core/testing/run_program.h"
 
 namespace {
 
@@ -27,10 +27,10 @@ namespace fs = std::filesystem;
 using ::testing::EndsWith;
 using ::testing::HasSubstr;
 
-using Result = ontogeny::app_testing::ProgramResult;
+using Result = ontogeny::core::testing::ProgramResult;
 
 Result run(const std::string& args) {
-  return ontogeny::app_testing::run_shell(std::string(ONTOGENY_BINARY) + " " + args + " 2>&1");
+  return ontogeny::core::testing::run_shell(std::string(ONTOGENY_BINARY) + " " + args + " 2>&1");
 }
 
 // Per-process folders, so two test runs on one machine never share files.
@@ -629,15 +629,15 @@ TEST(Cli, SweepRunsEveryConditionAndSeedAndResumes) {
   const Result partition = run("sweep grasping --seeds 1 --partition debug" + bad_out);
   EXPECT_EQ(partition.exit_code, 2);
   EXPECT_THAT(partition.output, HasSubstr("--partition and --time-limit are for --backend slurm"));
-  const Result no_slurm = ontogeny::app_testing::run_shell(
+  const Result no_slurm = ontogeny::core::testing::run_shell(
       "PATH=/nonexistent " + std::string(ONTOGENY_BINARY) +
       " sweep grasping --seeds 1 --backend slurm" + bad_out + " 2>&1");
   EXPECT_EQ(no_slurm.exit_code, 2);
   EXPECT_THAT(no_slurm.output, HasSubstr("--backend slurm: 'sbatch' is not on PATH"));
   // Where Slurm is installed, a SLURM_CONF naming no file (sbatch would retry it for a minute).
-  const Result which = ontogeny::app_testing::run_shell("command -v sbatch squeue scancel");
+  const Result which = ontogeny::core::testing::run_shell("command -v sbatch squeue scancel");
   if (which.exit_code == 0) {
-    const Result no_conf = ontogeny::app_testing::run_shell(
+    const Result no_conf = ontogeny::core::testing::run_shell(
         "SLURM_CONF=/nonexistent/slurm.conf " + std::string(ONTOGENY_BINARY) +
         " sweep grasping --seeds 1 --backend slurm" + bad_out + " 2>&1");
     EXPECT_EQ(no_conf.exit_code, 2);

@@ -23,7 +23,7 @@
 #include <thread>
 #include <vector>
 
-#include "run_program.h"
+#include "core/testing/run_program.h"
 
 namespace {
 
@@ -56,12 +56,12 @@ std::string replace_all(std::string text, const std::string& from, const std::st
   return text;
 }
 
-using Result = ontogeny::app_testing::ProgramResult;
+using Result = ontogeny::core::testing::ProgramResult;
 
 // Runs the program in `dir` (its working directory, so a MUJOCO_LOG.TXT would land there) with
 // stdin closed, so a prompt cannot wait.
 Result run_in(const fs::path& dir, const std::string& prefix, const std::string& args) {
-  return ontogeny::app_testing::run_shell("cd '" + dir.string() + "' && " + prefix + "exec " +
+  return ontogeny::core::testing::run_shell("cd '" + dir.string() + "' && " + prefix + "exec " +
                                           ONTOGENY_BINARY + " " + args + " </dev/null 2>&1");
 }
 

@@ -15,13 +15,13 @@
 #include <sstream>
 #include <string>
 
-#include "run_program.h"
+#include "core/testing/run_program.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-using Result = ontogeny::app_testing::ProgramResult;
+using Result = ontogeny::core::testing::ProgramResult;
 
 // The shortest handeye run that moves an arm (the conformance kit's).
 const std::string kShortHandeye =
@@ -31,7 +31,7 @@ const std::string kShortHandeye =
 constexpr int kMaxFrames = 40;
 
 Result run(const std::string& env, const std::string& args) {
-  return ontogeny::app_testing::run_shell(env + " " + ONTOGENY_BINARY + " " + args + " 2>&1");
+  return ontogeny::core::testing::run_shell(env + " " + ONTOGENY_BINARY + " " + args + " 2>&1");
 }
 
 fs::path scratch(const std::string& name) {
@@ -61,7 +61,7 @@ nlohmann::json measured(nlohmann::json summary) {
 }
 
 bool have_ffmpeg() {
-  return ontogeny::app_testing::run_shell(
+  return ontogeny::core::testing::run_shell(
              "command -v ffmpeg >/dev/null && command -v ffprobe "
              ">/dev/null")
              .exit_code == 0;
@@ -69,7 +69,7 @@ bool have_ffmpeg() {
 
 // The video's decoded frame count and codec, as ffprobe reports them ("frames codec").
 std::string probe(const fs::path& video) {
-  return ontogeny::app_testing::run_shell(
+  return ontogeny::core::testing::run_shell(
              "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
              "stream=nb_read_frames,codec_name -of default=noprint_wrappers=1 " +
              video.string())

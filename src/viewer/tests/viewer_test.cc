@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "core/testing/run_program.h"
 #include "perception/image_io.h"
 
 extern char** environ;
@@ -32,21 +33,10 @@ namespace fs = std::filesystem;
 constexpr double kMinGreyStddev = 8.0;
 constexpr double kMinShareUnlikeBackground = 0.1;
 
-struct Result {
-  int exit_code = -1;
-  std::string output;
-};
+using Result = core::testing::ProgramResult;
 
-Result run(const std::string& command) {
-  Result r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-  return r;
-}
+// `command` in a shell, its stdout and stderr together.
+Result run(const std::string& command) { return core::testing::run_shell(command + " 2>&1"); }
 
 bool on_path(const std::string& program) {
   return run("command -v " + program + " >/dev/null").exit_code == 0;

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <string>
 
-namespace ontogeny::app_testing {
+namespace ontogeny::core::testing {
 
 struct ProgramResult {
   int exit_code = -1;
@@ -26,4 +26,4 @@ inline ProgramResult run_shell(const std::string& command) {
   return r;
 }
 
-}  // namespace ontogeny::app_testing
+}  // namespace ontogeny::core::testing
