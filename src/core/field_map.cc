@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/check.h"
+#include "core/exact_json.h"
 
 namespace ontogeny::core {
 
@@ -157,12 +158,35 @@ void LinkSet::ensure_sources(int count) {
 nlohmann::json LinkSet::to_json() const {
   nlohmann::json links = nlohmann::json::array();
   for (const Link& l : links_) {
-    links.push_back(
-        {{"from", l.from},
-         {"to", l.to},
-         {"motor", std::vector<double>(l.motor.data(), l.motor.data() + l.motor.size())}});
+    links.push_back({{"from", l.from}, {"to", l.to}, {"motor", exact_vector(l.motor)}});
   }
-  return {{"links", links}, {"new", new_count_}, {"multiple", multiple_count_}};
+  return {{"sources", by_source_.size()},
+          {"links", links},
+          {"new", new_count_},
+          {"multiple", multiple_count_}};
+}
+
+LinkSet LinkSet::from_json(const nlohmann::json& j) {
+  constexpr const char* kWhat = "LinkSet::from_json";
+  const int sources = json_int(json_member(j, "sources", kWhat), kWhat);
+  ONTOGENY_CHECK(sources >= 0, "{}: {} sources", kWhat, sources);
+  LinkSet set(sources);
+  const nlohmann::json& links = json_member(j, "links", kWhat);
+  ONTOGENY_CHECK(links.is_array(), "{}: 'links' is not an array", kWhat);
+  for (const nlohmann::json& l : links) {
+    const int from = json_int(json_member(l, "from", kWhat), kWhat);
+    const int to = json_int(json_member(l, "to", kWhat), kWhat);
+    ONTOGENY_CHECK(from >= 0 && from < sources && to >= 0, "{}: a link {} -> {} with {} sources",
+                   kWhat, from, to, sources);
+    // Re-adding in order rebuilds by_source_ and the counts exactly as add() made them.
+    const LinkKind kind = set.add(from, to, exact_vector_from_json(json_member(l, "motor", kWhat)));
+    ONTOGENY_CHECK(kind != LinkKind::kExisting, "{}: link {} -> {} twice", kWhat, from, to);
+  }
+  ONTOGENY_CHECK(json_int(json_member(j, "new", kWhat), kWhat) == set.new_count_ &&
+                     json_int(json_member(j, "multiple", kWhat), kWhat) == set.multiple_count_,
+                 "{}: 'new' and 'multiple' disagree with the links ({} and {})", kWhat,
+                 set.new_count_, set.multiple_count_);
+  return set;
 }
 
 LinkKind LinkSet::add(int from, int to, const Eigen::VectorXd& motor) {

@@ -103,8 +103,13 @@ class LinkSet {
   explicit LinkSet(int source_capacity);
   // Room for links from sources 0..count-1 (a growing source map, core/sparse_field_map.h).
   void ensure_sources(int count);
-  // {"links": [{"from", "to", "motor": [...]}], "new", "multiple"}.
+  // {"sources": n, "links": [{"from", "to", "motor": [...]}], "new", "multiple"} (motor values
+  // exact, core/exact_json.h), and back: from_json re-adds the links in order, so links(),
+  // links_from() and the counts come back as they were. A document of another shape, a link from
+  // a source beyond "sources", a repeated link or counts that disagree with the links are a
+  // failed check (core::InternalError).
   nlohmann::json to_json() const;
+  static LinkSet from_json(const nlohmann::json& j);
 
   LinkKind add(int from, int to, const Eigen::VectorXd& motor);
   bool linked(int from, int to) const;

@@ -138,5 +138,48 @@ TEST(LinkSetGrowing, EnsureSourcesMakesRoomAndJsonListsTheLinks) {
   EXPECT_EQ(j["multiple"], 1);
 }
 
+// from_json(to_json()) gives back the same links, sources and counts: it answers and grows as
+// the original does.
+TEST(LinkSetJson, FromJsonRestoresLinksSourcesAndCounts) {
+  LinkSet links(4);
+  links.add(0, 1, Eigen::Vector2d(0.1, 1.0 / 3.0));
+  links.add(0, 2, Eigen::Vector2d(-0.0, 5e-324));
+  links.add(3, 1, Eigen::Vector2d(std::nextafter(1.0, 2.0), 2.0));
+  const nlohmann::json j = links.to_json();
+  LinkSet back = LinkSet::from_json(nlohmann::json::parse(j.dump()));
+  EXPECT_EQ(back.to_json().dump(), j.dump());
+  EXPECT_EQ(back.new_count(), 2);
+  EXPECT_EQ(back.multiple_count(), 1);
+  EXPECT_EQ(back.links_from(0), links.links_from(0));
+  EXPECT_TRUE(back.links_from(2).empty());  // an unlinked source is still there
+  for (int i = 0; i < links.size(); ++i) {
+    EXPECT_EQ(back.links()[i].motor, links.links()[i].motor);
+  }
+  // Both grow alike from here.
+  EXPECT_EQ(back.add(2, 0, Eigen::Vector2d::Ones()), links.add(2, 0, Eigen::Vector2d::Ones()));
+  EXPECT_EQ(back.add(3, 0, Eigen::Vector2d::Ones()), links.add(3, 0, Eigen::Vector2d::Ones()));
+  EXPECT_EQ(back.to_json().dump(), links.to_json().dump());
+}
+
+TEST(LinkSetJson, MalformedDocumentsAreRefused) {
+  LinkSet links(2);
+  links.add(1, 0, Eigen::Vector2d::Zero());
+  const nlohmann::json good = links.to_json();
+  EXPECT_THROW(LinkSet::from_json(nlohmann::json::array()), InternalError);
+  nlohmann::json beyond = good;
+  beyond["sources"] = 1;  // the link leaves source 1
+  EXPECT_THROW(LinkSet::from_json(beyond), InternalError);
+  nlohmann::json twice = good;
+  twice["links"].push_back(good["links"][0]);
+  twice["multiple"] = 1;
+  EXPECT_THROW(LinkSet::from_json(twice), InternalError);
+  nlohmann::json counts = good;
+  counts["new"] = 2;
+  EXPECT_THROW(LinkSet::from_json(counts), InternalError);
+  nlohmann::json motor = good;
+  motor["links"][0]["motor"] = "none";
+  EXPECT_THROW(LinkSet::from_json(motor), InternalError);
+}
+
 }  // namespace
 }  // namespace ontogeny::core

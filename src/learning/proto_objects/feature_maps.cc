@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "core/exact_json.h"
 
 namespace ontogeny::learning::proto_objects {
 namespace {
@@ -147,6 +148,29 @@ int FeatureMaps::size() const {
   int n = 0;
   for (const auto& m : maps_) n += m.size();
   return n;
+}
+
+nlohmann::json FeatureMaps::state_json() const {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& m : maps_) out[m.name()] = m.to_json();
+  return out;
+}
+
+void FeatureMaps::restore_state(const nlohmann::json& j) {
+  std::vector<core::SparseFieldMap> maps;
+  for (const auto& mine : maps_) {
+    const nlohmann::json& saved =
+        core::json_member(j, mine.name().c_str(), "FeatureMaps::restore_state");
+    core::SparseFieldMap map = core::SparseFieldMap::from_json(saved);
+    // The shape comes from the options and the table above, never from the checkpoint.
+    ONTOGENY_CHECK(map.name() == mine.name() && map.dimensions() == mine.dimensions() &&
+                       map.radius() == mine.radius() &&
+                       saved["periods"] == mine.to_json()["periods"],
+                   "FeatureMaps::restore_state: the {} map has another shape or radius ({})",
+                   mine.name(), map.radius());
+    maps.push_back(std::move(map));
+  }
+  maps_ = std::move(maps);
 }
 
 }  // namespace ontogeny::learning::proto_objects

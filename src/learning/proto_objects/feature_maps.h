@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -82,6 +83,13 @@ class FeatureMaps {
   const core::SparseFieldMap& map(FeatureKind kind) const;
   int size() const;  // fields over all four maps
   const FeatureMapOptions& options() const { return options_; }
+
+  // The four maps' fields for a checkpoint ({"motion": map, ...}, core::SparseFieldMap's JSON), and
+  // back into FeatureMaps made with the same options. A document of another shape, or a map whose
+  // dimension, radius or periods differ from this one's, is a failed check (core::InternalError)
+  // that leaves the maps unchanged.
+  nlohmann::json state_json() const;
+  void restore_state(const nlohmann::json& j);
 
  private:
   void check_observation(const FeatureObservation& observation) const;

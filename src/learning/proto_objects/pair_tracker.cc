@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "core/check.h"
+#include "core/exact_json.h"
 
 namespace ontogeny::learning::proto_objects {
 namespace {
@@ -79,7 +80,9 @@ double PairMemory::strength(const PairKey& key) const {
 nlohmann::json PairMemory::to_json() const {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& [key, s_p] : s_p_) {
-    out.push_back({{"a", feature_json(key.first)}, {"b", feature_json(key.second)}, {"s_p", s_p}});
+    out.push_back({{"a", feature_json(key.first)},
+                   {"b", feature_json(key.second)},
+                   {"s_p", core::exact_number(s_p)}});
   }
   return out;
 }
@@ -88,10 +91,11 @@ PairMemory PairMemory::from_json(const nlohmann::json& j) {
   ONTOGENY_CHECK(j.is_array(), "PairMemory: expected an array, got {}", j.type_name());
   PairMemory m;
   for (const auto& e : j) {
-    ONTOGENY_CHECK(e.is_object() && e.contains("a") && e.contains("b") && e.contains("s_p") &&
-                       e["s_p"].is_number(),
+    ONTOGENY_CHECK(e.is_object() && e.contains("a") && e.contains("b") && e.contains("s_p"),
                    "PairMemory: an entry must be {{a, b, s_p}}, got {}", e.dump());
-    m.set(pair_key(feature_from_json(e["a"]), feature_from_json(e["b"])), e["s_p"].get<double>());
+    const PairKey key = pair_key(feature_from_json(e["a"]), feature_from_json(e["b"]));
+    ONTOGENY_CHECK(!m.contains(key), "PairMemory: a pair twice in {}", e.dump());
+    m.set(key, core::exact_double(e["s_p"]));
   }
   return m;
 }
@@ -102,6 +106,13 @@ PairTracker::PairTracker(PairTrackerOptions options) : options_(options) {
 }
 
 void PairTracker::reset() { current_ = {}; }
+
+void PairTracker::reset(int next_instance_id) {
+  ONTOGENY_CHECK(next_instance_id >= 0, "PairTracker::reset: next instance id {}",
+                 next_instance_id);
+  reset();
+  next_instance_id_ = next_instance_id;
+}
 
 bool PairTracker::moved(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const {
   if (options_.move_rule == MoveRule::kDisplacement) return (to - from).norm() >= options_.move_px;

@@ -100,8 +100,8 @@ class PairMemory {
   int size() const { return static_cast<int>(s_p_.size()); }
   const std::map<PairKey, double>& pairs() const { return s_p_; }
 
-  // [{"a": [kind, field], "b": [kind, field], "s_p": x}, ...], and back (a failed check on a
-  // document of another shape).
+  // [{"a": [kind, field], "b": [kind, field], "s_p": x}, ...] (x exact, core/exact_json.h), and
+  // back (a failed check on a document of another shape or with a pair twice).
   nlohmann::json to_json() const;
   static PairMemory from_json(const nlohmann::json& j);
 
@@ -156,6 +156,10 @@ class PairTracker {
                            bool learn);
   // An invalid frame (the eyes moved): every instance and pair instance is forgotten.
   void reset();
+  // The same, numbering new instances from `next_instance_id` on: a tracker rebuilt from a
+  // checkpoint gives the ids the saved one would have (reset() keeps counting).
+  void reset(int next_instance_id);
+  int next_instance_id() const { return next_instance_id_; }
 
   const TrackedFrame& current() const { return current_; }
   const PairTrackerOptions& options() const { return options_; }

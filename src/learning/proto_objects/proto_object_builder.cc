@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "core/exact_json.h"
 
 namespace ontogeny::learning::proto_objects {
 
@@ -56,6 +57,27 @@ FrameResult ProtoObjectBuilder::learn(const std::vector<DetectedFeature>& frame,
 void ProtoObjectBuilder::invalid_frame() {
   tracker_.reset();
   memory_.forget_stability();
+}
+
+nlohmann::json ProtoObjectBuilder::state_json() const {
+  return {{"pairs", pairs_.to_json()},
+          {"proto_objects", memory_.to_json()},
+          {"next_instance_id", tracker_.next_instance_id()}};
+}
+
+void ProtoObjectBuilder::restore_state(const nlohmann::json& j) {
+  constexpr const char* kWhat = "ProtoObjectBuilder::restore_state";
+  PairMemory pairs = PairMemory::from_json(core::json_member(j, "pairs", kWhat));
+  ProtoObjectMemory memory =
+      ProtoObjectMemory::from_json(core::json_member(j, "proto_objects", kWhat));
+  const int next_id = core::json_int(core::json_member(j, "next_instance_id", kWhat), kWhat);
+  ONTOGENY_CHECK(next_id >= 0, "{}: next instance id {}", kWhat, next_id);
+  // The options are this builder's; a memory saved under others would not resume the same run.
+  ONTOGENY_CHECK(memory.to_json()["options"] == memory_.to_json()["options"],
+                 "{}: the PO memory was saved with other options", kWhat);
+  pairs_ = std::move(pairs);
+  memory_ = std::move(memory);  // from_json keeps no stability counts
+  tracker_.reset(next_id);
 }
 
 std::vector<ObservedGraph> ProtoObjectBuilder::observe(const std::vector<DetectedFeature>& frame) {

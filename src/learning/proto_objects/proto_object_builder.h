@@ -16,6 +16,7 @@
 // A rigid shift keeps every distance, so the first copy from the third on that moves >= move_px
 // gives E^S and S^i = 1 (shifts under move_px have no E^M); the confidence is then S^p.
 
+#include <nlohmann/json.hpp>
 #include <random>
 #include <vector>
 
@@ -71,6 +72,15 @@ class ProtoObjectBuilder {
   const ProtoObjectMemory& memory() const { return memory_; }
   ProtoObjectMemory& memory() { return memory_; }
   const ProtoObjectBuilderOptions& options() const { return options_; }
+
+  // The learned state for a checkpoint: {"pairs": S^p memory, "proto_objects": PO memory,
+  // "next_instance_id"}. restore_state replaces them in a builder made with the same options and
+  // forgets the retina and the feature sets' stability, as invalid_frame() does (so checkpoint
+  // where a frame is invalid anyway, e.g. at a stage's end); instance ids go on from where the
+  // saved builder's were. A document of another shape, or a PO memory saved with other options,
+  // is a failed check (core::InternalError) that leaves the builder unchanged.
+  nlohmann::json state_json() const;
+  void restore_state(const nlohmann::json& j);
 
  private:
   ProtoObjectBuilderOptions options_;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "core/exact_json.h"
 
 namespace ontogeny::learning::proto_objects {
 namespace {
@@ -193,7 +194,7 @@ nlohmann::json ProtoObjectMemory::to_json() const {
                     {"edges", edges},
                     {"created_stage", po.created_stage},
                     {"created_in", po.created_in == Session::kHandRegard ? "hand" : "object"},
-                    {"created_time_s", po.created_time_s},
+                    {"created_time_s", core::exact_number(po.created_time_s)},
                     {"triggers_per_stage", triggers},
                     {"hand_associations", po.hand_associations},
                     {"object_associations", po.object_associations},
@@ -208,6 +209,20 @@ nlohmann::json ProtoObjectMemory::to_json() const {
 }
 
 ProtoObjectMemory ProtoObjectMemory::from_json(const nlohmann::json& j) {
+  // A member of the wrong type (nlohmann's type_error) or a stage that is not a number is a
+  // document of another shape too.
+  try {
+    return read_memory(j);
+  } catch (const nlohmann::json::exception& e) {
+    ONTOGENY_CHECK(false, "ProtoObjectMemory::from_json: {}", e.what());
+  } catch (const std::logic_error& e) {
+    if (dynamic_cast<const core::InternalError*>(&e)) throw;
+    ONTOGENY_CHECK(false, "ProtoObjectMemory::from_json: {}", e.what());
+  }
+  return ProtoObjectMemory();  // not reached
+}
+
+ProtoObjectMemory ProtoObjectMemory::read_memory(const nlohmann::json& j) {
   const nlohmann::json& o = member(j, "options");
   ProtoObjectOptions options;
   options.observed_weight = member(o, "observed_weight").get<double>();
@@ -229,9 +244,11 @@ ProtoObjectMemory ProtoObjectMemory::from_json(const nlohmann::json& j) {
         ascending_unique(po.features) && std::is_sorted(po.edges.begin(), po.edges.end()),
         "ProtoObjectMemory: proto-object {}'s features or edges are not sorted", po.id);
     po.created_stage = member(e, "created_stage").get<int>();
-    po.created_in = member(e, "created_in").get<std::string>() == "hand" ? Session::kHandRegard
-                                                                         : Session::kObject;
-    po.created_time_s = member(e, "created_time_s").get<double>();
+    const std::string created_in = member(e, "created_in").get<std::string>();
+    ONTOGENY_CHECK(created_in == "hand" || created_in == "object",
+                   "ProtoObjectMemory: created_in '{}', expected 'hand' or 'object'", created_in);
+    po.created_in = created_in == "hand" ? Session::kHandRegard : Session::kObject;
+    po.created_time_s = core::exact_double(member(e, "created_time_s"));
     for (const auto& [stage, n] : member(e, "triggers_per_stage").items()) {
       po.triggers_per_stage[std::stoi(stage)] = n.get<int>();
     }

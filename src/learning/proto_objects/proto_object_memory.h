@@ -125,6 +125,7 @@ class ProtoObjectMemory {
   static ProtoObjectMemory from_json(const nlohmann::json& j);
 
  private:
+  static ProtoObjectMemory read_memory(const nlohmann::json& j);  // from_json, unguarded
   int create(const ObservedGraph& g, const LearnContext& context);
   void associate(ProtoObject& po, const LearnContext& context, bool at_hand);
 

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/check.h"
+#include "core/exact_json.h"
 #include "core/field_map.h"
 
 namespace ontogeny::learning::reaching {
@@ -105,6 +106,42 @@ std::optional<Gaze> GazeReach::gaze_near(const Eigen::Vector3d& hand, double rad
   const Link* best = nearest_link(hand, radius);
   if (!best) return std::nullopt;
   return best->gaze;
+}
+
+nlohmann::json GazeReach::state_json() const {
+  nlohmann::json links = nlohmann::json::array();
+  for (const Link& l : links_) {
+    links.push_back({{"gaze",
+                      {core::exact_number(l.gaze.yaw_deg), core::exact_number(l.gaze.pitch_deg),
+                       core::exact_number(l.gaze.vergence_deg)}},
+                     {"hand", core::exact_vector(l.hand)},
+                     {"head", core::exact_vector(l.head)},
+                     {"v_field", l.v_field}});
+  }
+  return {{"v", v_.to_json()}, {"links", links}};
+}
+
+void GazeReach::restore_state(const nlohmann::json& j) {
+  constexpr const char* kWhat = "GazeReach::restore_state";
+  core::SparseFieldMap v = core::SparseFieldMap::from_json(core::json_member(j, "v", kWhat));
+  ONTOGENY_CHECK(v.dimensions() == v_.dimensions() && v.radius() == v_.radius(),
+                 "{}: a V map of {} dims and radius {}, expected {} and {}", kWhat, v.dimensions(),
+                 v.radius(), v_.dimensions(), v_.radius());
+  const nlohmann::json& links_j = core::json_member(j, "links", kWhat);
+  ONTOGENY_CHECK(links_j.is_array(), "{}: 'links' is not an array", kWhat);
+  std::vector<Link> links;
+  for (const nlohmann::json& l : links_j) {
+    const Eigen::VectorXd g = core::exact_vector_from_json(core::json_member(l, "gaze", kWhat), 3);
+    const int field = core::json_int(core::json_member(l, "v_field", kWhat), kWhat);
+    ONTOGENY_CHECK(field >= 0 && field < v.size(), "{}: a link to V field {} of {}", kWhat, field,
+                   v.size());
+    links.push_back({{g[0], g[1], g[2]},
+                     core::exact_vector_from_json(core::json_member(l, "hand", kWhat), 3),
+                     core::exact_vector_from_json(core::json_member(l, "head", kWhat)),
+                     field});
+  }
+  v_ = std::move(v);
+  links_ = std::move(links);
 }
 
 }  // namespace ontogeny::learning::reaching

@@ -17,6 +17,7 @@
 // thing is not known to be within reach.
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,6 +76,13 @@ class GazeReach {
   int v_pop() const { return v_.size(); }
   int links() const { return static_cast<int>(links_.size()); }
   const core::SparseFieldMap& v_map() const { return v_; }
+
+  // The learned state (the V map and every link) for a checkpoint, exact (core/exact_json.h), and
+  // back into a GazeReach made with the same options. A document of another shape, a V map of
+  // another radius or a link to a V field that is not there is a failed check
+  // (core::InternalError) that leaves this unchanged.
+  nlohmann::json state_json() const;
+  void restore_state(const nlohmann::json& j);
 
  private:
   struct Link {

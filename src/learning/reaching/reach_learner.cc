@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/check.h"
+#include "core/exact_json.h"
 
 namespace ontogeny::learning::reaching {
 namespace {
@@ -58,6 +59,70 @@ ReachLearner::ReachLearner(ArmKinematics kinematics, std::string arm_group, Reac
       sample_fields_("samples", 3, options.k_radius) {
   const std::string problem = options_.validate();
   ONTOGENY_CHECK(problem.empty(), "{}", problem);
+}
+
+namespace {
+
+// A restored map must be one this learner would have made: same dimension and radius.
+core::SparseFieldMap map_like(const core::SparseFieldMap& mine, const nlohmann::json& j) {
+  core::SparseFieldMap map = core::SparseFieldMap::from_json(j);
+  ONTOGENY_CHECK(map.name() == mine.name() && map.dimensions() == mine.dimensions() &&
+                     map.radius() == mine.radius(),
+                 "ReachLearner::restore_state: map '{}' ({} dims, radius {}) where '{}' ({}, {}) "
+                 "was expected",
+                 map.name(), map.dimensions(), map.radius(), mine.name(), mine.dimensions(),
+                 mine.radius());
+  return map;
+}
+
+}  // namespace
+
+nlohmann::json ReachLearner::state_json() const {
+  nlohmann::json samples = nlohmann::json::array();
+  for (const auto& kept : samples_) {
+    nlohmann::json field = nlohmann::json::array();
+    for (const Sample& s : kept) {
+      field.push_back({{"dq", core::exact_vector(s.dq)}, {"dh", core::exact_vector(s.dh)}});
+    }
+    samples.push_back(std::move(field));
+  }
+  return {{"k", k_.to_json()},
+          {"m", m_.to_json()},
+          {"sample_fields", sample_fields_.to_json()},
+          {"samples", samples},
+          {"k_to_m", k_to_m_.to_json()}};
+}
+
+void ReachLearner::restore_state(const nlohmann::json& j) {
+  constexpr const char* kWhat = "ReachLearner::restore_state";
+  // Everything is read and checked before anything is replaced.
+  core::SparseFieldMap k = map_like(k_, core::json_member(j, "k", kWhat));
+  core::SparseFieldMap m = map_like(m_, core::json_member(j, "m", kWhat));
+  core::SparseFieldMap fields =
+      map_like(sample_fields_, core::json_member(j, "sample_fields", kWhat));
+  const nlohmann::json& samples_j = core::json_member(j, "samples", kWhat);
+  ONTOGENY_CHECK(samples_j.is_array() && static_cast<int>(samples_j.size()) == fields.size(),
+                 "{}: expected one sample list per sample field ({})", kWhat, fields.size());
+  std::vector<std::deque<Sample>> samples;
+  for (const nlohmann::json& field : samples_j) {
+    ONTOGENY_CHECK(field.is_array() && static_cast<int>(field.size()) <= options_.samples_per_field,
+                   "{}: a sample list of {} entries, at most {} kept", kWhat, field.size(),
+                   options_.samples_per_field);
+    auto& kept = samples.emplace_back();
+    for (const nlohmann::json& s : field) {
+      kept.push_back({core::exact_vector_from_json(core::json_member(s, "dq", kWhat), 4),
+                      core::exact_vector_from_json(core::json_member(s, "dh", kWhat), 3)});
+    }
+  }
+  core::LinkSet links = core::LinkSet::from_json(core::json_member(j, "k_to_m", kWhat));
+  for (const core::Link& l : links.links()) {
+    ONTOGENY_CHECK(l.from < k.size() && l.to < m.size() && l.motor.size() == 4,
+                   "{}: a K->M link {} -> {} beyond the maps ({} K, {} M fields)", kWhat, l.from,
+                   l.to, k.size(), m.size());
+  }
+  k_ = std::move(k), m_ = std::move(m), sample_fields_ = std::move(fields);
+  samples_ = std::move(samples);
+  k_to_m_ = std::move(links);
 }
 
 Eigen::Vector3d ReachLearner::random_target(std::mt19937_64& rng) const {

@@ -22,6 +22,7 @@
 
 #include <Eigen/Core>
 #include <deque>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <vector>
@@ -107,6 +108,14 @@ class ReachLearner {
   const core::LinkSet& k_to_m() const { return k_to_m_; }
   int samples() const;  // kept, over every sample field
   const ReachOptions& options() const { return options_; }
+
+  // The learned state (K, M and sample maps, the kept samples, the K->M links) for a checkpoint,
+  // exact (core/exact_json.h), and back into a learner made with the same kinematics, group and
+  // options: a restored learner moves as the saved one would have. A document of another shape,
+  // or maps whose dimension or radius differ from this learner's, are a failed check
+  // (core::InternalError) that leaves the learner unchanged.
+  nlohmann::json state_json() const;
+  void restore_state(const nlohmann::json& j);
 
  private:
   struct Sample {

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/check.h"
+#include "core/exact_json.h"
 
 namespace ontogeny::learning::reaching {
 namespace {
@@ -50,6 +51,44 @@ MovementKind MovementDeck::deal(const core::ArmMovementMix& row, std::mt19937_64
   const MovementKind k = deck_.back();
   deck_.pop_back();
   return k;
+}
+
+namespace {
+
+// Table II's letters for the kinds, as the deck's JSON writes them.
+constexpr const char* kKindLetters[] = {"R", "E", "V"};
+
+MovementKind kind_from_letter(const nlohmann::json& j) {
+  for (int k = 0; k < 3 && j.is_string(); ++k) {
+    if (j.get_ref<const std::string&>() == kKindLetters[k]) return static_cast<MovementKind>(k);
+  }
+  ONTOGENY_CHECK(false, "MovementDeck::from_json: a card {}, expected \"R\", \"E\" or \"V\"",
+                 j.dump());
+  return MovementKind::kReflex;  // not reached
+}
+
+}  // namespace
+
+nlohmann::json MovementDeck::to_json() const {
+  nlohmann::json deck = nlohmann::json::array();
+  for (MovementKind k : deck_) deck.push_back(kKindLetters[static_cast<int>(k)]);
+  return {{"cards", cards_},
+          {"deck", deck},
+          {"row",
+           {core::exact_number(reflex_), core::exact_number(elbow_), core::exact_number(visual_)}}};
+}
+
+MovementDeck MovementDeck::from_json(const nlohmann::json& j) {
+  constexpr const char* kWhat = "MovementDeck::from_json";
+  MovementDeck out(core::json_int(core::json_member(j, "cards", kWhat), kWhat));
+  const nlohmann::json& deck = core::json_member(j, "deck", kWhat);
+  ONTOGENY_CHECK(deck.is_array() && static_cast<int>(deck.size()) <= out.cards_,
+                 "{}: a deck of at most {} cards expected, got {}", kWhat, out.cards_,
+                 deck.dump().substr(0, 200));
+  for (const nlohmann::json& card : deck) out.deck_.push_back(kind_from_letter(card));
+  const Eigen::VectorXd row = core::exact_vector_from_json(core::json_member(j, "row", kWhat), 3);
+  out.reflex_ = row[0], out.elbow_ = row[1], out.visual_ = row[2];
+  return out;
 }
 
 Eigen::VectorXd extension_reflex_target(const body::JointGroupInfo& arm, const Eigen::VectorXd& q,

@@ -14,6 +14,7 @@
 // face's side and flexes the other. Both move by minimum-jerk set-points.
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <vector>
@@ -38,6 +39,12 @@ class MovementDeck {
  public:
   explicit MovementDeck(int cards = 10);
   MovementKind deal(const core::ArmMovementMix& row, std::mt19937_64& rng);
+
+  // {"cards", "deck": [kind...], "row": [reflex, elbow, visual]} (exact, core/exact_json.h; -1s
+  // before the first deal), and back: the restored deck deals what this one would. A document of
+  // another shape is a failed check (core::InternalError).
+  nlohmann::json to_json() const;
+  static MovementDeck from_json(const nlohmann::json& j);
 
  private:
   int cards_;

@@ -1,3 +1,3 @@
 ontogeny_test(reaching_tests
-  SOURCES gaze_reach_test.cc reach_learner_test.cc reflexes_test.cc
+  SOURCES checkpoint_test.cc gaze_reach_test.cc reach_learner_test.cc reflexes_test.cc
   LIBS ontogeny_learning)
