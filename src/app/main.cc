@@ -222,7 +222,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Ontogeny: robots that develop sensorimotor skills the way infants do"};
   app.require_subcommand(1);
   ex::RunRequest args;
-  std::string seed, out, config_file;
+  std::string seed, out, config_file, resume;
   bool quiet = false, video = false;
   CLI::App* run = app.add_subcommand("run", "run an experiment and write its run folder");
   run->add_option("experiment", args.experiment, "experiment name (see `ontogeny list`)")
@@ -234,6 +234,8 @@ int main(int argc, char** argv) {
   run->add_option("--set", args.sets, "override a config key: --set key=value (repeatable)");
   run->add_flag("--quiet", quiet, "no progress bar");
   run->add_flag("--video", video, "write video.mp4 (same as --set video.record=true)");
+  run->add_option("--resume", resume,
+                  "go on from this run folder's last checkpoint, with its config.json (infant)");
   CLI::App* list = app.add_subcommand("list", "name the experiments and their settable keys");
   ontogeny::sweep::SweepPlan plan;
   std::string sweep_seeds, sweep_out;
@@ -299,6 +301,7 @@ int main(int argc, char** argv) {
       if (video) args.sets.push_back("video.record=true");
       args.out = out;
       if (!config_file.empty()) args.config_file = config_file;
+      if (!resume.empty()) args.resume = resume;
       return run_experiment(args, quiet);
     }
   } catch (const std::bad_alloc& e) {

@@ -10,6 +10,11 @@ ontogeny_library(ontogeny_experiments
     grasping/grasping_results.cc
     grasping/grasping_settings.cc
     icub_toys.cc
+    infant/experimenter.cc
+    infant/infant_experiment.cc
+    infant/infant_report.cc
+    infant/infant_results.cc
+    infant/infant_settings.cc
     handeye/handeye_experiment.cc
     handeye/handeye_report.cc
     handeye/handeye_results.cc
@@ -24,6 +29,7 @@ ontogeny_library(ontogeny_experiments
     reaching/icub_eyes.cc
     reaching/reaching_experiment.cc
     reaching/reaching_results.cc
+    reaching/reaching_session.cc
     reaching/reaching_settings.cc
     saccades/saccades_experiment.cc
     saccades/saccades_report.cc

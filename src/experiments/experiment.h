@@ -76,7 +76,15 @@ struct RunContext {
   const core::Config& config;
   const StopRequest& stop_requested;
   bool show_progress = true;  // a progress bar on a terminal
+  // The run folder, for an experiment's checkpoints (null where a test runs a protocol bare).
+  const core::RunFolder* folder = nullptr;
+  // Go on from the folder's checkpoint (`ontogeny run EXPERIMENT --resume DIR`).
+  bool resume = false;
 };
+
+// A resumable experiment's checkpoint in its run folder: written after each completed part,
+// read by --resume, removed when a fresh run starts in the folder.
+inline constexpr const char* kCheckpointFile = "checkpoint.cbor";
 
 // How the run ended, for the report's opening lines.
 struct RunStatus {
@@ -138,6 +146,8 @@ class Experiment {
   // to its end; false when it stopped early (ctx.stop_requested) or could not do all its parts.
   // Throws body::PhysicsError when the simulation fails; the runner writes what `results` holds.
   virtual bool run(const RunContext& ctx, Results& results) const = 0;
+  // Whether run() writes checkpoints to ctx.folder and can go on from one (ctx.resume).
+  virtual bool resumable() const { return false; }
 };
 
 // Binds the key every experiment has, "seed"; call it first in a settings struct's bind().

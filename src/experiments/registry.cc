@@ -2,6 +2,7 @@
 
 #include "experiments/grasping/grasping_experiment.h"
 #include "experiments/handeye/handeye_experiment.h"
+#include "experiments/infant/infant_experiment.h"
 #include "experiments/pas/pas_arm_experiment.h"
 #include "experiments/pas/pas_head_experiment.h"
 #include "experiments/reaching/reaching_experiment.h"
@@ -19,6 +20,7 @@ std::vector<std::unique_ptr<Experiment>> all_experiments() {
   out.push_back(std::make_unique<ScaffoldingExperiment>());
   out.push_back(std::make_unique<GraspingExperiment>());
   out.push_back(std::make_unique<ReachingExperiment>());
+  out.push_back(std::make_unique<InfantExperiment>());
   return out;
 }
 

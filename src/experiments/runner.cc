@@ -51,7 +51,7 @@ std::optional<std::string> foreign_file(const std::filesystem::path& dir,
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) return std::nullopt;
   std::vector<std::string> ours = run_files(*experiment.make_results(config));
-  ours.insert(ours.end(), {"config.json", ".ontogeny.lock"});
+  ours.insert(ours.end(), {"config.json", ".ontogeny.lock", kCheckpointFile});
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
     if (entry.is_regular_file() && std::find(ours.begin(), ours.end(), name) == ours.end()) {
@@ -179,18 +179,21 @@ void require_plotting_library() {
 
 RunOutcome run_in_folder(const Experiment& experiment, const core::Config& config,
                          const core::RunFolder& folder, const StopRequest& stop,
-                         bool show_progress) {
+                         bool show_progress, bool resume) {
   const auto start = std::chrono::steady_clock::now();
   require_plotting_library();  // fail before simulating, not after
   std::unique_ptr<Results> results = experiment.make_results(config);
-  folder.remove_stale(run_files(*results));
+  std::vector<std::string> stale = run_files(*results);
+  if (!resume) stale.push_back(kCheckpointFile);  // a fresh run never goes on from an old one
+  folder.remove_stale(stale);
 
   RunStatus status;
   bool finished = false;
   std::optional<VideoNote> video;
   try {
     finished =
-        run_protocol(experiment, RunContext{config, stop, show_progress}, *results, folder, &video);
+        run_protocol(experiment, RunContext{config, stop, show_progress, &folder, resume}, *results,
+                     folder, &video);
   } catch (const body::PhysicsError& e) {
     status.error = e.what();
   }
@@ -253,6 +256,27 @@ nlohmann::json config_document(const core::Config& config) {
   return j;
 }
 
+// Why `--resume DIR` cannot be done, if it cannot: the experiment writes no checkpoints, the
+// command also sets keys (a resumed run is the run it continues), or DIR holds no config.json.
+std::optional<std::string> resume_refusal(const RunRequest& request, const Experiment& experiment) {
+  const std::filesystem::path& dir = *request.resume;
+  if (!experiment.resumable()) {
+    return fmt::format("{} writes no checkpoints, so it cannot be resumed; run it again instead",
+                       experiment.name());
+  }
+  if (!request.sets.empty() || request.seed || request.config_file || !request.out.empty()) {
+    return fmt::format(
+        "--resume {} goes on with that folder's config.json; it takes no --set, --seed, "
+        "--config or --out",
+        dir.string());
+  }
+  if (!std::filesystem::is_regular_file(dir / "config.json")) {
+    return fmt::format("--resume {}: no config.json there, so it is not a run folder",
+                       dir.string());
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 RunOutcome run_command(const RunRequest& request, const StopRequest& stop) {
@@ -267,12 +291,17 @@ RunOutcome run_command(const RunRequest& request, const StopRequest& stop) {
     return refused(fmt::format("unknown experiment '{}'; experiments: {}", request.experiment,
                                experiment_names()));
   }
+  if (request.resume) {
+    if (const auto why = resume_refusal(request, *experiment)) return refused(*why);
+  }
   // Resolve and validate everything before anything is written.
   std::vector<std::string> sets = request.sets;
   if (request.seed) sets.push_back(fmt::format("seed={}", *request.seed));
+  const std::optional<std::filesystem::path> config_file =
+      request.resume ? std::optional(*request.resume / "config.json") : request.config_file;
   std::optional<core::Config> config;
   try {
-    config = core::Config::resolve(run_schema(*experiment), request.config_file, sets);
+    config = core::Config::resolve(run_schema(*experiment), config_file, sets);
     experiment->validate(*config);
   } catch (const core::ConfigError& e) {
     return refused(e.what());
@@ -283,7 +312,8 @@ RunOutcome run_command(const RunRequest& request, const StopRequest& stop) {
     }
   }
   const std::filesystem::path out =
-      request.out.empty()
+      request.resume ? *request.resume
+      : request.out.empty()
           ? std::filesystem::path(fmt::format("runs/{}-seed{}", experiment->name(),
                                               config->get_int("seed")))
           : request.out;
@@ -300,7 +330,8 @@ RunOutcome run_command(const RunRequest& request, const StopRequest& stop) {
   } catch (const core::RunFolderError& e) {
     return refused(e.what());
   }
-  return run_in_folder(*experiment, *config, *folder, stop, request.show_progress);
+  return run_in_folder(*experiment, *config, *folder, stop, request.show_progress,
+                       request.resume.has_value());
 }
 
 }  // namespace ontogeny::experiments

@@ -38,6 +38,8 @@ struct RunRequest {
   std::optional<std::filesystem::path> config_file;
   std::vector<std::string> sets;  // "key=value", applied after the config file
   bool show_progress = false;
+  // Go on from this run folder's checkpoint with its config.json (a resumable experiment only).
+  std::optional<std::filesystem::path> resume;
 };
 
 struct RunOutcome {
@@ -65,7 +67,7 @@ RunOutcome run_command(const RunRequest& request, const StopRequest& stop);
 // there), and writes its results.
 RunOutcome run_in_folder(const Experiment& experiment, const core::Config& config,
                          const core::RunFolder& folder, const StopRequest& stop,
-                         bool show_progress);
+                         bool show_progress, bool resume = false);
 
 // Throws std::runtime_error, before any simulation, if report.html could not be drawn (the
 // plotting library is missing).

@@ -128,8 +128,9 @@ constexpr const char* kBootstrap = R"js(
     });
     var options = baseOptions(datasets);
     options.scales = {
-      x: { type: 'category', title: { display: !!spec.x.label, text: spec.x.label || '' } },
-      y: linearScale(spec.y, { beginAtZero: true })
+      x: { type: 'category', stacked: !!spec.stacked,
+           title: { display: !!spec.x.label, text: spec.x.label || '' } },
+      y: linearScale(spec.y, { beginAtZero: true, stacked: !!spec.stacked })
     };
     return new Chart(canvas, { type: 'bar', data: { labels: spec.categories, datasets: datasets },
                                options: options });
@@ -470,9 +471,13 @@ void Report::add_line_chart(const std::string& title, const Axis& x, const Axis&
 
 void Report::add_bar_chart(const std::string& title, const Axis& x, const Axis& y,
                            const std::vector<std::string>& categories,
-                           const std::vector<Series>& series, const std::string& caption) {
-  json spec = {
-      {"type", "bar"}, {"x", axis_json(x)}, {"y", axis_json(y)}, {"categories", categories}};
+                           const std::vector<Series>& series, const std::string& caption,
+                           bool stacked) {
+  json spec = {{"type", "bar"},
+               {"x", axis_json(x)},
+               {"y", axis_json(y)},
+               {"categories", categories},
+               {"stacked", stacked}};
   json& out = spec["series"] = json::array();
   for (const Series& s : series) {
     if (s.y.size() != categories.size()) {

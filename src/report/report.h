@@ -97,10 +97,11 @@ class Report {
 
   /// Grouped bars, one group per category, one bar per series (its y[i] for categories[i]).
   /// `x.min`/`x.max` are ignored. Throws core::InternalError when a series' y does not have one
-  /// value per category.
+  /// value per category. With `stacked`, a category's bars stand on one another (Fig. 11's
+  /// successes by how they were resolved).
   void add_bar_chart(const std::string& title, const Axis& x, const Axis& y,
                      const std::vector<std::string>& categories, const std::vector<Series>& series,
-                     const std::string& caption = "");
+                     const std::string& caption = "", bool stacked = false);
 
   /// Circles whose radius is in data units (e.g. learned VMM and HSM receptive fields), segments
   /// linking them, and labels at the circles' centres; fast for a few thousand items. An unset

@@ -2,12 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cmath>
-#include <functional>
-#include <limits>
-#include <numbers>
-#include <optional>
 #include <random>
 
 #include "core/progress.h"
@@ -15,58 +9,22 @@
 #include "experiments/icub_toys.h"
 #include "experiments/reaching/icub_eyes.h"
 #include "experiments/reaching/reaching_results.h"
+#include "experiments/reaching/reaching_session.h"
 #include "experiments/reaching/reaching_settings.h"
-#include "learning/reaching/gaze_reach.h"
-#include "learning/reaching/reach_learner.h"
-#include "learning/reaching/reflexes.h"
 #include "sim/icub_platform.h"
 
 namespace ontogeny::experiments {
 
-namespace n = sim::icub_names;
-using learning::reaching::MovementKind;
 using reaching::ReachingResults;
 using reaching::ReachingSettings;
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 sim::IcubPlatformParams platform(const ReachingSettings& s, std::vector<sim::ObjectModel> toys) {
   sim::IcubPlatformParams p = s.robot;
   p.objects = std::move(toys);
   return p;
 }
-
-// An arm's kinematics to a point `hand_point` m from the wrist along the hand.
-learning::reaching::ArmGeometry arm_geometry(const sim::IcubPlatformParams& p, bool left,
-                                             double hand_point) {
-  learning::reaching::ArmGeometry g;
-  g.left = left;
-  g.hand_offset = hand_point;
-  g.upper_arm = p.upper_arm_length * p.arm_link_scale;
-  g.forearm = p.forearm_length * p.arm_link_scale;
-  return g;
-}
-
-// The torso frame (the learner's K) is the world frame moved down to the waist.
-Eigen::Vector3d to_torso(const Eigen::Vector3d& p_W) {
-  return p_W - Eigen::Vector3d(0.0, 0.0, sim::kIcubWaistHeight);
-}
-
-int kind_index(MovementKind k) {
-  return k == MovementKind::kReflex ? 0 : k == MovementKind::kElbowLocked ? 1 : 2;
-}
-
-// One arm: its group, its reach learner (K, M and the samples) and its gaze links (V).
-struct Arm {
-  bool left;
-  std::string group;
-  learning::reaching::ReachLearner reach;
-  learning::reaching::GazeReach gaze;
-  int moves_without_new_k = 0;
-  int moves_without_new_v = 0;  // hand-regard movements since its last new V field
-};
 
 class Protocol {
  public:
@@ -79,15 +37,9 @@ class Protocol {
         body_(sim::make_icub_platform(params_)),
         eyes_(*body_, perception::FeatureOptions{}, s_.eyes),
         lcas_(core::paper000_stages()),
-        rng_(static_cast<std::uint64_t>(s_.seed)) {
-    for (const bool left : {true, false}) {
-      arms_.push_back(
-          Arm{left, left ? n::kLeftArm : n::kRightArm,
-              learning::reaching::ReachLearner(
-                  learning::reaching::ArmKinematics(arm_geometry(params_, left, s_.hand_point)),
-                  left ? n::kLeftArm : n::kRightArm, s_.reach),
-              learning::reaching::GazeReach(s_.gaze)});
-    }
+        rng_(static_cast<std::uint64_t>(s_.seed)),
+        session_(s_, params_, toys_, lcas_, rng_, {out_.movements, out_.requests}) {
+    session_.attach(*body_, eyes_);
     for (const auto& t : toys_) out_.toys.push_back(t.name);
     while (lcas_.stage() < s_.first_stage) lcas_.force_advance("lcas.first_stage", 0.0, 0);
   }
@@ -106,363 +58,48 @@ class Protocol {
   }
 
  private:
-  const core::ArmMovementMix& row() const { return lcas_.arm_movement(); }
-  // Hand regard and reach requests each deal from their own deck, so that hand regard's shares
-  // hold to Table II whatever the requests draw.
-  MovementKind draw_kind(learning::reaching::MovementDeck& deck) {
-    return s_.movement_draw == "deck" ? deck.deal(row(), rng_)
-                                      : learning::reaching::draw_movement(row(), rng_);
-  }
-
   bool run_stage(int stage) {
     eyes_.set_stage(lcas_.constraints().vision_stage);
     reaching::StageRecord record;
     record.stage = stage;
     const double start = body_->time();
     const double budget = s_.advance == "saturation" ? s_.max_hand_regard_s : s_.hand_regard_s;
+    auto& arms = session_.arms();
     for (int turn = 0; body_->time() - start < budget; ++turn) {
       if (ctx_.stop_requested) return false;
-      if (s_.advance == "saturation" && all_saturated()) break;
-      hand_regard(stage, arms_[static_cast<std::size_t>(turn % 2)]);
+      if (s_.advance == "saturation" && session_.all_saturated()) break;
+      session_.hand_regard(stage, arms[static_cast<std::size_t>(turn % 2)]);
     }
     record.hand_regard_s = body_->time() - start;
     for (int t = 0; t < static_cast<int>(toys_.size()); ++t) {
       for (int r = 0; r < s_.requests_per_toy; ++r) {
         if (ctx_.stop_requested) return false;
-        request(stage, t, arms_[static_cast<std::size_t>(r % 2)]);
+        session_.request(stage, t, arms[static_cast<std::size_t>(r % 2)]);
       }
     }
-    const Arm &l = arms_[0], &rt = arms_[1];
+    const reaching::Arm &l = arms[0], &rt = arms[1];
     record.k_left = l.reach.k_pop(), record.k_right = rt.reach.k_pop();
     record.m_left = l.reach.m_map().size(), record.m_right = rt.reach.m_map().size();
     record.v_left = l.gaze.v_pop(), record.v_right = rt.gaze.v_pop();
-    record.saturated_left = saturated(l), record.saturated_right = saturated(rt);
+    record.saturated_left = session_.saturated(l), record.saturated_right = session_.saturated(rt);
     out_.stages.push_back(record);
     return true;
   }
 
-  // Saturated: the K map (K_stop, or no new field over the window) and, with
-  // study.saturation_maps = k_and_v, the V map too (no new field over the window).
-  bool saturated(const Arm& a) const {
-    const bool k = a.reach.saturated() || a.moves_without_new_k >= s_.saturation_window;
-    const bool v = s_.saturation_maps == "k" || a.moves_without_new_v >= s_.saturation_window;
-    return k && v;
-  }
-  bool all_saturated() const { return saturated(arms_[0]) && saturated(arms_[1]); }
-
   // A stage's end: LCAS lifts to the next row, and says why.
   void advance(int stage) {
-    std::string reason = s_.advance == "saturation" && all_saturated() ? "both arms' maps saturated"
+    const bool all = session_.all_saturated();
+    std::string reason = s_.advance == "saturation" && all ? "both arms' maps saturated"
                          : s_.advance == "saturation" ? "hand regard cap (study.max_hand_regard_s)"
                                                       : "protocol complete (Table III)";
-    for (const Arm& a : arms_) {
+    for (const reaching::Arm& a : session_.arms()) {
       reason += fmt::format("; reach_{} K_pop {} V_pop {} ({})", a.left ? "left" : "right",
                             a.reach.k_pop(), a.gaze.v_pop(),
-                            saturated(a) ? "saturated" : "not saturated");
+                            session_.saturated(a) ? "saturated" : "not saturated");
     }
     lcas_.force_advance(reason, body_->time(), 0);
     out_.transitions.push_back(
         {{"from", stage}, {"to", stage + 1}, {"time", body_->time()}, {"reason", reason}});
-  }
-
-  // One movement of `arm` of kind `kind` towards a random target; learns its end point.
-  reaching::MovementRecord move(int stage, Arm& arm, MovementKind kind) {
-    reaching::MovementRecord m;
-    m.stage = stage;
-    m.left = arm.left;
-    m.kind = kind_index(kind);
-    learning::reaching::ReachMove result;
-    if (kind == MovementKind::kReflex) {
-      reflex(arm);
-      result = arm.reach.learn_here(*body_);
-      m.target_error_m = std::nan("");
-    } else {
-      const auto type = kind == MovementKind::kVisual
-                            ? learning::reaching::MovementType::kVisual
-                            : learning::reaching::MovementType::kElbowLocked;
-      result = arm.reach.move(*body_, arm.reach.random_target(rng_), type, rng_);
-      m.target_error_m = result.error;
-    }
-    fill(m, result);
-    arm.moves_without_new_k = m.new_k ? 0 : arm.moves_without_new_k + 1;
-    return m;
-  }
-
-  // What every movement's row takes from its outcome.
-  static void fill(reaching::MovementRecord& m, const learning::reaching::ReachMove& result) {
-    m.steps = result.steps;
-    m.new_k = result.new_k_field;
-  }
-
-  void reflex(Arm& arm) {
-    const Eigen::VectorXd q = body_->joint_positions(arm.group);
-    const auto& info = body_->joint_group(arm.group);
-    const double neck_yaw = body_->joint_positions(n::kNeck)[2];
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    Eigen::VectorXd target;
-    if (std::abs(neck_yaw) > 10.0 * kDeg && u(rng_) < s_.atnr_probability) {
-      const bool face_side = (neck_yaw > 0.0) == arm.left;  // the face turned to this arm's side
-      target = learning::reaching::atnr_target(info, q, face_side, s_.reflexes, rng_);
-    } else {
-      target = learning::reaching::extension_reflex_target(info, q, s_.reflexes, rng_);
-    }
-    const double seconds = std::uniform_real_distribution<double>(s_.reflexes.min_seconds,
-                                                                  s_.reflexes.max_seconds)(rng_);
-    learning::reaching::minimum_jerk_move(*body_, arm.group, target, seconds);
-  }
-
-  // Hand regard: a movement of Table II's kind, then a look at the hand; the fixated hand
-  // teaches a V field linked to where it is.
-  void hand_regard(int stage, Arm& arm) {
-    reaching::MovementRecord m = move(stage, arm, draw_kind(regard_deck_));
-    const reaching::Look look = look_at_hand(arm);
-    m.hand_fixated = look.fixated && look.converged;
-    if (m.hand_fixated) {
-      const learning::reaching::FixatedHandPoint seen = fixated_hand_point(arm);
-      m.sight_miss_m = seen.miss_m;
-      const Eigen::Vector3d k =
-          s_.link_point == "hand_centre" ? arm.reach.hand(*body_) : seen.point;
-      if (seen.miss_m <= s_.sight_miss_m) m.new_v = arm.gaze.learn(look.gaze, k, look.head);
-    }
-    arm.moves_without_new_v = m.new_v ? 0 : arm.moves_without_new_v + 1;
-    m.fixation_truth_px = m.hand_fixated ? truth_px(arm) : std::nan("");
-    m.k_pop = arm.reach.k_pop();
-    m.v_pop = arm.gaze.v_pop();
-    out_.movements.push_back(m);
-  }
-
-  // The part of its hand the left eye's line of sight meets, from the arm's and the head's
-  // kinematics.
-  learning::reaching::FixatedHandPoint fixated_hand_point(const Arm& arm) const {
-    const Eigen::Isometry3d eye_W = body_->frame_pose(n::kLeftEyeSite);
-    return arm.reach.kinematics().fixated_hand_point(
-        body_->joint_positions(arm.group), to_torso(eye_W.translation()), eye_W.linear().col(0));
-  }
-
-  // The toy where the eyes are, else a search on the arm's side (the experimenter holds it within
-  // reach of that arm, in view of the eyes as they were).
-  reaching::Look look_at_toy(const Arm& arm) {
-    return search_and_fixate([&](const char* camera) { return eyes_.find_toy(camera); }, arm.left,
-                             [](const reaching::Look& l) { return l.fixated && l.converged; });
-  }
-
-  // Scoring only: how far the hand's centre projects from the left image's centre, px.
-  double truth_px(const Arm& arm) const {
-    const char* site = arm.left ? n::kLeftHandSite : n::kRightHandSite;
-    const auto p =
-        body_->world().project_to_pixels(n::kLeftCamera, body_->world().site_position(site));
-    if (!p) return std::numeric_limits<double>::infinity();
-    const body::CameraIntrinsics c = body_->camera_intrinsics(n::kLeftCamera);
-    return (*p - Eigen::Vector2d(c.cx, c.cy)).norm();
-  }
-
-  // Where the hand was seen near here before, if anywhere (v' linked to h), then a search
-  // around the arm's side: the fixation of the first view in which the wiggle shows the hand.
-  reaching::Look look_at_hand(const Arm& arm) {
-    if (const auto head = arm.gaze.head_near(arm.reach.hand(*body_), s_.reach.k_radius)) {
-      eyes_.look_to(*head);
-    }
-    return search_and_fixate([&](const char* camera) { return eyes_.find_hand(camera, arm.group); },
-                             arm.left, [](const reaching::Look& l) { return l.fixated; });
-  }
-
-  // A fixation where the eyes are, then at each search posture on that side in turn until
-  // `done` says the look is good enough.
-  reaching::Look search_and_fixate(const reaching::Finder& find, bool left_side,
-                                   const std::function<bool(const reaching::Look&)>& done) {
-    reaching::Look look = eyes_.fixate(find);
-    for (const Eigen::VectorXd& posture : eyes_.search_postures(left_side)) {
-      if (done(look)) break;
-      eyes_.look_to(posture);
-      look = eyes_.fixate(find);
-    }
-    return look;
-  }
-
-  // The experimenter holds toy `t` where `arm`'s hand could be: a random posture's hand point in
-  // the arm's target box (the experimenter knows the robot's reach; the robot does not).
-  Eigen::Vector3d present(int t, const Arm& arm) {
-    const auto& info = body_->joint_group(arm.group);
-    // The experimenter's own idea of the arm's reach: where its hand's centre can go.
-    const learning::reaching::ArmKinematics fk(
-        arm_geometry(params_, arm.left, learning::reaching::ArmGeometry{}.hand_offset));
-    const auto& o = s_.reach;
-    Eigen::Vector3d k = Eigen::Vector3d::Zero(), best = k;
-    double best_off_axis = std::numeric_limits<double>::infinity();
-    for (int tries = 0; tries < 500; ++tries) {
-      Eigen::VectorXd q = body_->joint_positions(arm.group);
-      for (int j = 0; j < 4; ++j) {
-        q[j] = std::uniform_real_distribution<double>(info.lower[j], info.upper[j])(rng_);
-      }
-      k = fk.hand_point(q);
-      const double side = arm.left ? k.y() : -k.y();
-      const bool in_box = k.x() >= o.target_lo.x() && k.x() <= o.target_hi.x() &&
-                          side >= o.target_lo.y() && side <= o.target_hi.y() &&
-                          k.z() >= o.target_lo.z() && k.z() <= o.target_hi.z();
-      if (!in_box) continue;
-      if (in_view(k)) {  // "keeps them in view" (spec 4.13)
-        best = k;
-        break;
-      }
-      const double off = off_axis_deg(k);  // else as near the line of sight as the arm allows
-      if (off < best_off_axis) best_off_axis = off, best = k;
-    }
-    k = best;
-    const sim::ObjectModel& toy = toys_[static_cast<std::size_t>(t)];
-    const Eigen::Vector3d centre_T = 0.5 * (toy.bounds_lo + toy.bounds_hi);
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() = k + Eigen::Vector3d(0.0, 0.0, sim::kIcubWaistHeight) - centre_T;
-    body_->world().set_mocap_pose(toy.name, X);
-    body_->advance(body_->control_period());
-    return k;
-  }
-
-  // Scoring only: the distance from `toy` (K) to the nearest of the hand's centre, palm and five
-  // fingertips.
-  double nearest_hand_part(const Arm& arm, const Eigen::Vector3d& toy) const {
-    const std::string side = arm.left ? "left_" : "right_";
-    double nearest =
-        (to_torso(body_->world().site_position(arm.left ? n::kLeftHandSite : n::kRightHandSite)) -
-         toy)
-            .norm();
-    for (const char* part :
-         {"palm", "thumb_tip", "index_tip", "middle_tip", "ring_tip", "little_tip"}) {
-      const Eigen::Vector3d p = to_torso(body_->world().site_position(side + part));
-      nearest = std::min(nearest, (p - toy).norm());
-    }
-    return nearest;
-  }
-
-  // Scoring only: whether the arm's hand or fingers touch the toy now (a contact between one of
-  // the arm's links, named l_* or r_*, and the toy's body).
-  bool touches(const Arm& arm, const std::string& toy) const {
-    const std::string side = arm.left ? "l_" : "r_";
-    for (const auto& c : body_->world().contacts()) {
-      const bool a = c.body1 == toy && c.body2.rfind(side, 0) == 0;
-      const bool b = c.body2 == toy && c.body1.rfind(side, 0) == 0;
-      if (a || b) return true;
-    }
-    return false;
-  }
-
-  // Whether a point (K) is inside both eyes' developed fields now: where the experimenter holds
-  // a toy so that the infant can see it.
-  bool in_view(const Eigen::Vector3d& k) const {
-    const Eigen::Vector3d p_W = k + Eigen::Vector3d(0.0, 0.0, sim::kIcubWaistHeight);
-    for (const char* camera : {n::kLeftCamera, n::kRightCamera}) {
-      const auto px = body_->world().project_to_pixels(camera, p_W);
-      const body::CameraIntrinsics c = body_->camera_intrinsics(camera);
-      if (!px || px->x() < 0 || px->y() < 0 || px->x() >= c.width || px->y() >= c.height) {
-        return false;
-      }
-      const double r = eyes_.field_radius_px();
-      if ((*px - Eigen::Vector2d(c.cx, c.cy)).norm() > 0.8 * r) return false;
-    }
-    return true;
-  }
-
-  // The angle between the left camera's line of sight and the direction to a point (K), deg.
-  double off_axis_deg(const Eigen::Vector3d& k) const {
-    const Eigen::Vector3d p_W = k + Eigen::Vector3d(0.0, 0.0, sim::kIcubWaistHeight);
-    const auto px = body_->world().project_to_pixels(n::kLeftCamera, p_W);
-    if (!px) return 180.0;
-    const body::CameraIntrinsics c = body_->camera_intrinsics(n::kLeftCamera);
-    return std::atan((*px - Eigen::Vector2d(c.cx, c.cy)).norm() / c.fx) / kDeg;
-  }
-
-  void park(int t) { park_toy(*body_, toys_, t); }
-
-  // A visually elicited reach to `target` (K), then up to reaching.corrections corrective
-  // reaches while the hand feels no touch: the robot looks at its hand and at the toy again,
-  // and moves its hand by the difference of the V links' estimates at the two gazes (their common
-  // bias cancels) from the fixated part of its hand.
-  void reach_for(int stage, Arm& arm, Eigen::Vector3d target, reaching::RequestRecord& q) {
-    for (int c = 0;; ++c) {
-      const auto r =
-          arm.reach.move(*body_, target, learning::reaching::MovementType::kVisual, rng_);
-      reaching::MovementRecord m;
-      m.stage = stage, m.left = arm.left, m.kind = kind_index(MovementKind::kVisual);
-      m.request = true;
-      m.target_error_m = r.error;
-      fill(m, r);
-      m.k_pop = arm.reach.k_pop(), m.v_pop = arm.gaze.v_pop();
-      out_.movements.push_back(m);
-      if (c >= s_.corrections || feels_touch(arm)) return;
-      const auto next = corrected_target(arm);
-      if (!next) return;
-      target = *next;
-      ++q.corrections;
-    }
-  }
-
-  // Where the toy is, from a look at the hand and one at the toy; nullopt where either look
-  // fails or the links give no estimate at one of the gazes.
-  std::optional<Eigen::Vector3d> corrected_target(Arm& arm) {
-    const reaching::Look hand = look_at_hand(arm);
-    if (!hand.fixated || !hand.converged) return std::nullopt;
-    const learning::reaching::FixatedHandPoint seen = fixated_hand_point(arm);
-    if (seen.miss_m > s_.sight_miss_m) return std::nullopt;
-    const auto at_hand = arm.gaze.estimate(hand.gaze);
-    const reaching::Look toy = look_at_toy(arm);
-    if (!at_hand || !toy.fixated || !toy.converged) return std::nullopt;
-    const auto at_toy = arm.gaze.estimate(toy.gaze);
-    if (!at_toy) return std::nullopt;
-    return Eigen::Vector3d(seen.point + (at_toy->k - at_hand->k));
-  }
-
-  // The arm's own touch sensors (fingertips and palm) feel a contact.
-  bool feels_touch(const Arm& arm) const {
-    const std::string side = arm.left ? "left_" : "right_";
-    for (const char* sensor : n::kTouchSensors) {
-      if (std::string_view(sensor).starts_with(side) && body_->touch(sensor) > 0.0) return true;
-    }
-    return false;
-  }
-
-  // One reach request for toy `t`, shown within reach of `arm`.
-  void request(int stage, int t, Arm& arm) {
-    const Eigen::Vector3d toy = present(t, arm);
-    reaching::RequestRecord q;
-    q.stage = stage;
-    q.toy = t;
-    q.left = arm.left;
-    q.error_m = q.hand_error_m = q.estimate_error_m = std::nan("");
-    const reaching::Look look = look_at_toy(arm);
-    q.toy_centred = look.fixated;
-    q.toy_fixated = look.fixated && look.converged;
-    const MovementKind kind = draw_kind(request_deck_);
-    q.kind = kind_index(kind);
-    std::optional<learning::reaching::GazeEstimate> estimate;
-    q.nearest_link_deg = std::nan("");
-    if (q.toy_fixated) {
-      estimate = arm.gaze.estimate(look.gaze);
-      q.links_near = estimate ? estimate->samples : arm.gaze.links_near(look.gaze);
-      q.nearest_link_deg = arm.gaze.nearest_link_deg(look.gaze);
-    }
-    if (estimate) {
-      const auto& k_map = arm.reach.k_map();
-      for (int f = 0; f < k_map.size() && !q.within_reach; ++f) {
-        q.within_reach =
-            k_map.distance(estimate->k, k_map.field(f).centre) <= 2.0 * s_.reach.k_radius;
-      }
-      q.estimate_error_m = (estimate->k - toy).norm();
-    }
-    if (kind != MovementKind::kVisual) {
-      reaching::MovementRecord m = move(stage, arm, kind);  // the reflexes take the arm over
-      m.request = true;
-      m.k_pop = arm.reach.k_pop(), m.v_pop = arm.gaze.v_pop();
-      out_.movements.push_back(m);
-    } else if (q.within_reach) {
-      reach_for(stage, arm, estimate->k, q);
-      q.carried_out = true;
-      const char* site = arm.left ? n::kLeftHandSite : n::kRightHandSite;
-      q.error_m = (to_torso(body_->world().site_position(site)) - toy).norm();
-      q.hand_error_m = nearest_hand_part(arm, toy);
-      q.touched = touches(arm, toys_[static_cast<std::size_t>(t)].name);
-      q.success = q.touched || q.error_m <= s_.success_m;
-    }
-    out_.requests.push_back(q);
-    park(t);
   }
 
   const RunContext& ctx_;
@@ -473,9 +110,8 @@ class Protocol {
   std::unique_ptr<sim::MujocoBody> body_;
   reaching::IcubEyes eyes_;
   core::StageController lcas_;
-  std::vector<Arm> arms_;
   std::mt19937_64 rng_;
-  learning::reaching::MovementDeck regard_deck_, request_deck_;
+  reaching::ReachingSession session_;
 };
 
 }  // namespace

@@ -6,12 +6,18 @@ namespace ontogeny::experiments::reaching {
 
 void ReachingSettings::bind(core::Keys& k) {
   bind_seed(k, seed);
+  k.integer("lcas.first_stage", first_stage, 1, 10, "first of paper 000's ten stages")
+      .integer("lcas.last_stage", last_stage, 1, 10, "last stage")
+      .integer("reaching.requests_per_toy", requests_per_toy, 0, 100,
+               "reach requests per toy per stage (the experimenter shows it within reach)");
+  bind_arms(k);
+}
+
+void ReachingSettings::bind_arms(core::Keys& k) {
   bind_icub_body(k, robot);
   k.choice("objects.dir", objects_dir, {},
            "folder of toy object files (sim/object_file.h format) the experimenter shows; "
            "empty: models/icub/toys (ball, cube, hammer)")
-      .integer("lcas.first_stage", first_stage, 1, 10, "first of paper 000's ten stages")
-      .integer("lcas.last_stage", last_stage, 1, 10, "last stage")
       .choice("study.advance", advance, {"saturation", "protocol"},
               "saturation: hand regard until both reach maps saturate or study.max_hand_regard_s "
               "(LCAS, Alg. 1's K_stop); protocol: study.hand_regard_s of it (Table III); the reach "
@@ -26,8 +32,6 @@ void ReachingSettings::bind(core::Keys& k) {
       .choice("study.saturation_maps", saturation_maps, {"k_and_v", "k"},
               "saturation mode: which of an arm's maps must saturate, k_and_v (ours: V too, no "
               "new V field over the window) or k (Alg. 1: K_pop = K_stop)")
-      .integer("reaching.requests_per_toy", requests_per_toy, 0, 100,
-               "reach requests per toy per stage (the experimenter shows it within reach)")
       .integer("reaching.corrections", corrections, 0, 10,
                "corrective reaches after a reach that ends without a touch, each from a look at "
                "the hand and at the toy (ours: 2; 0 for the spec's single open-loop reach)")

@@ -56,6 +56,9 @@ struct ReachingSettings {
   sim::IcubPlatformParams robot;
 
   void bind(core::Keys& keys);
+  // Every key but the seed, the stages and the scripted requests: the body, the toys, the
+  // learners and hand regard, which the whole study (`infant`) shares.
+  void bind_arms(core::Keys& keys);
 };
 
 }  // namespace ontogeny::experiments::reaching

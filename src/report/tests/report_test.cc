@@ -208,6 +208,13 @@ TEST_F(ReportTest, LineChartJsonRoundTripsExactly) {
   EXPECT_EQ(spec["series"][1]["color"], "#123456");
 }
 
+TEST_F(ReportTest, AStackedBarChartSaysSo) {
+  Report report("stacked");
+  report.add_bar_chart("bars", {"stage"}, {"trials"}, {"1", "2"},
+                       {{"visual", {}, {1.0, 2.0}}, {"grasp", {}, {0.0, 1.0}}}, "", true);
+  EXPECT_EQ(chart_spec(report.html(), 0)["stacked"], true);
+}
+
 TEST_F(ReportTest, BarChartAndFieldMapSpecsCarryTheirData) {
   Report report("specs");
   report.add_bar_chart("bars", {"arm"}, {"error", 0.0, {}}, {"left", "right"},
@@ -222,6 +229,7 @@ TEST_F(ReportTest, BarChartAndFieldMapSpecsCarryTheirData) {
             (std::vector<std::string>{"left", "right"}));
   EXPECT_EQ(bars["series"][0]["y"].get<std::vector<double>>(), (std::vector<double>{1.5, 2.5}));
   EXPECT_TRUE(bars["series"][1]["y"][1].is_null());
+  EXPECT_EQ(bars["stacked"], false);
 
   const nlohmann::json field = chart_spec(page, 1);
   EXPECT_EQ(field["type"], "field");

@@ -1,0 +1,129 @@
+// infant's report.html: the counterparts of paper 000's Fig. 7-12 and Table IV, each with what
+// the paper states (its figures survive only as captions and prose).
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "core/stats.h"
+#include "experiments/grasping/grasping_results.h"
+#include "experiments/infant/infant_results.h"
+#include "report/report.h"
+
+namespace ontogeny::experiments::infant {
+
+namespace {
+
+constexpr int kStages = 10;
+
+std::vector<std::string> stage_labels() {
+  std::vector<std::string> out;
+  for (int s = 1; s <= kStages; ++s) out.push_back(std::to_string(s));
+  return out;
+}
+
+// A per-stage list of the summary as numbers (NaN for null).
+std::vector<double> values(const nlohmann::json& list) {
+  std::vector<double> out;
+  for (const auto& v : list) out.push_back(v.is_number() ? v.get<double>() : std::nan(""));
+  return out;
+}
+
+std::vector<double> stage_x() {
+  std::vector<double> x;
+  for (int s = 1; s <= kStages; ++s) x.push_back(s);
+  return x;
+}
+
+std::string percent(std::optional<double> v) {
+  return v ? fmt::format("{:.1f}", *v) : "n/a";
+}
+
+void table_iv(const InfantResults& r, report::Report& page) {
+  std::vector<std::vector<std::string>> rows;
+  for (int t = 0; t < static_cast<int>(r.toys.size()); ++t) {
+    const std::vector<double> c = r.closures(t);
+    std::string paper = "n/a";
+    for (const auto& p : grasping::kTableIV) {
+      if (r.toys[t] == p.toy) paper = fmt::format("{:.0f} (σ {:.3f})", p.mean, p.sd);
+    }
+    rows.push_back({r.toys[t], std::to_string(c.size()), percent(core::mean(c)),
+                    percent(core::sample_standard_deviation(c)), paper});
+  }
+  page.add_table({"toy", "held grasps", "closure %", "σ", "paper (Table IV)"}, rows,
+                 "Table IV's counterpart from the study's own grasps (object sessions and tests).");
+}
+
+}  // namespace
+
+void InfantResults::draw_report(report::Report& page, const RunStatus&) const {
+  const nlohmann::json s = summary();
+  const auto labels = stage_labels();
+  page.add_paragraph(fmt::format(
+      "{} stages completed; {} proto-objects; {} recognition trials, {} of them successful. "
+      "docs/experiments/infant.md lists every departure from the paper.",
+      stages.size(), s["proto_objects_total"].get<int>(), trials.size(),
+      s["recognition_success_total"].is_number()
+          ? fmt::format("{:.0f}%", 100.0 * s["recognition_success_total"].get<double>())
+          : "n/a"));
+  page.add_line_chart(
+      "Fig. 7: the hand recognised during hand regard", {.label = "stage", .min = 1, .max = 10},
+      {.label = "share of frames", .min = 0.0, .max = 1.0},
+      {{.label = "hand recognised (of frames with a hand in view)", .x = stage_x(),
+        .y = values(s["hand_recognised_per_stage"])},
+       {.label = "a hand in view (of all frames)", .x = stage_x(),
+        .y = values(s["hand_in_view_share_per_stage"]), .dashed = true}},
+      "The paper: the hand is recognised from stage 1 on, with a dip at stage 7.");
+  page.add_bar_chart("Fig. 8: reach requests, carried out and held", {.label = "stage"},
+                     {.label = "requests", .min = 0.0}, labels,
+                     {{.label = "requested", .y = values(s["reach_requests_per_stage"])},
+                      {.label = "carried out", .y = values(s["reaches_carried_out_per_stage"])}},
+                     "The paper: no reach at stage 1; every request succeeds after stage 6; "
+                     "requests drop as the toys become habitual.");
+  std::vector<report::Series> created;
+  for (auto it = s["new_proto_objects_per_stage"].begin();
+       it != s["new_proto_objects_per_stage"].end(); ++it) {
+    created.push_back({.label = it.key(), .y = values(it.value())});
+  }
+  page.add_bar_chart("Fig. 9: new proto-objects per stage, by what they show", {.label = "stage"},
+                     {.label = "new proto-objects", .min = 0.0}, labels, created,
+                     "The paper: more new proto-objects as vision develops; the ball the fewest.");
+  page.add_line_chart("Fig. 10: features per graph", {.label = "stage", .min = 1, .max = 10},
+                      {.label = "features (N^o)", .min = 0.0},
+                      {{.label = "graphs that made or triggered a PO", .x = stage_x(),
+                        .y = values(s["features_per_graph_per_stage"])}},
+                      "The paper: more features at stages 6-8, when edges are seen.");
+  page.add_bar_chart(
+      "Fig. 11: recognition successes by how they were resolved", {.label = "stage"},
+      {.label = "successful trials", .min = 0.0}, labels,
+      {{.label = "by sight (confident)",
+        .y = values(s["recognition_success_visual_per_stage"]),
+        .color = "#222222"},
+       {.label = "educated guess", .y = values(s["recognition_success_guess_per_stage"]),
+        .color = "#e6b800"},
+       {.label = "resolved by a grasp", .y = values(s["recognition_success_grasp_per_stage"]),
+        .color = "#2a9d3a"}},
+      "The paper: low certainty early; from stage 6 grasps resolve ambiguity, and confident "
+      "visual successes rise.",
+      true);
+  page.add_line_chart("Fig. 11's certainty", {.label = "stage", .min = 1, .max = 10},
+                      {.label = "share of trials", .min = 0.0, .max = 1.0},
+                      {{.label = "certain (by sight or grasp)", .x = stage_x(),
+                        .y = values(s["recognition_certainty_per_stage"])},
+                       {.label = "ambiguous (eq. 5)", .x = stage_x(),
+                        .y = values(s["ambiguous_share_per_stage"]), .dashed = true}});
+  const nlohmann::json& f = s["recognition_failures_per_stage"];
+  page.add_bar_chart("Fig. 12: recognition failures by cause", {.label = "stage"},
+                     {.label = "failed trials", .min = 0.0}, labels,
+                     {{.label = "vision", .y = values(f["vision"])},
+                      {.label = "wrong guess", .y = values(f["guess"])},
+                      {.label = "grasp information", .y = values(f["grasp"])}},
+                     "The paper: most failures at stage 5 are due to the underdeveloped vision.",
+                     true);
+  table_iv(*this, page);
+  page.add_bar_chart("K fields per hand", {.label = "stage"}, {.label = "K fields", .min = 0.0},
+                     labels,
+                     {{.label = "left", .y = values(s["left_k_fields_per_stage"])},
+                      {.label = "right", .y = values(s["right_k_fields_per_stage"])}});
+}
+
+}  // namespace ontogeny::experiments::infant

@@ -1,0 +1,301 @@
+#include "experiments/infant/infant_results.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "core/stats.h"
+#include "experiments/grasping/grasping_results.h"
+#include "report/report.h"
+
+// The rows as JSON, field by field, for the checkpoint (CBOR keeps NaN, so every value returns
+// exactly).
+namespace ontogeny::experiments::reaching {
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(MovementRecord, stage, left, kind, request, target_error_m,
+                                   steps, new_k, hand_fixated, new_v, sight_miss_m,
+                                   fixation_truth_px, k_pop, v_pop)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RequestRecord, stage, toy, left, kind, toy_centred,
+                                   toy_fixated, within_reach, carried_out, corrections, touched,
+                                   success, error_m, hand_error_m, estimate_error_m, links_near,
+                                   nearest_link_deg)
+}  // namespace ontogeny::experiments::reaching
+
+namespace ontogeny::experiments::infant {
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PoEvent, stage, phase, time_s, session_toy, po, created,
+                                   features, label, hand_associated)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyRequest, phase, po, reach, grasped, held, closure_percent)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GraspRow, stage, phase, toy, po, held, closure_percent)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrialRecord, stage, toy, trial, close, fixated, graphs,
+                                   candidates, guess, ambiguous, certainty, reached, held,
+                                   closure_percent, answer, answer_label, how, success)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StageRecord, stage, hand_regard_s, learning_frames,
+                                   valid_frames, hand_in_view_frames, hand_recognised_frames,
+                                   k_left, k_right, v_left, v_right, features_sum, features_graphs,
+                                   seconds)
+
+const char* phase_name(Phase p) {
+  return p == Phase::kHandRegard ? "hand_regard" : p == Phase::kObjects ? "objects" : "tests";
+}
+
+nlohmann::json InfantResults::to_json() const {
+  return {{"movements", movements}, {"reaching_rows", reaching_rows}, {"requests", requests},
+          {"po_events", po_events}, {"grasps", grasps},               {"trials", trials},
+          {"stages", stages},       {"transitions", transitions}};
+}
+
+void InfantResults::restore(const nlohmann::json& j) {
+  j.at("movements").get_to(movements);
+  j.at("reaching_rows").get_to(reaching_rows);
+  j.at("requests").get_to(requests);
+  j.at("po_events").get_to(po_events);
+  j.at("grasps").get_to(grasps);
+  j.at("trials").get_to(trials);
+  j.at("stages").get_to(stages);
+  transitions = j.at("transitions").get<std::vector<nlohmann::json>>();
+}
+
+namespace {
+
+constexpr int kStages = 10;
+
+// One value per stage 1..10 (null where `value` gives nullopt).
+template <class F>
+nlohmann::json per_stage(F value) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int s = 1; s <= kStages; ++s) out.push_back(number_or_null(value(s)));
+  return out;
+}
+
+std::optional<double> share(int part, int whole) {
+  if (whole <= 0) return std::nullopt;
+  return static_cast<double>(part) / whole;
+}
+
+}  // namespace
+
+const StageRecord* InfantResults::stage(int s) const {
+  for (const StageRecord& r : stages) {
+    if (r.stage == s) return &r;
+  }
+  return nullptr;
+}
+
+template <class Pred>
+int InfantResults::count_trials(int s, Pred pred) const {
+  int n = 0;
+  for (const TrialRecord& t : trials) n += t.stage == s && pred(t) ? 1 : 0;
+  return n;
+}
+
+std::optional<double> InfantResults::hand_recognised(int s) const {
+  const StageRecord* r = stage(s);
+  if (r == nullptr) return std::nullopt;
+  return share(r->hand_recognised_frames, r->hand_in_view_frames);
+}
+
+InfantResults::RequestCounts InfantResults::request_counts(int s) const {
+  RequestCounts c;
+  for (const StudyRequest& q : requests) {
+    if (q.reach.stage != s) continue;
+    ++c.requests;
+    c.carried_out += q.reach.carried_out ? 1 : 0;
+    c.held += q.held ? 1 : 0;
+  }
+  return c;
+}
+
+std::vector<double> InfantResults::closures(int toy) const {
+  std::vector<double> out;
+  for (const GraspRow& g : grasps) {
+    if (g.toy == toy && g.held) out.push_back(g.closure_percent);
+  }
+  return out;
+}
+
+// A trial's failure cause (Fig. 12): nothing recognised or a confident answer wrong is the
+// vision's; a wrong educated guess the guess's; a wrong answer after a grasp the grasp's.
+std::string failure_cause(const TrialRecord& t) {
+  if (t.success) return "";
+  if (t.how == "guess") return "guess";
+  if (t.how == "grasp") return "grasp";
+  return "vision";
+}
+
+nlohmann::json InfantResults::summary() const {
+  nlohmann::json j;
+  j["toys"] = toys;
+  j["stages_completed"] = static_cast<int>(stages.size());
+  j["hand_recognised_per_stage"] = per_stage([&](int s) { return hand_recognised(s); });
+  j["hand_in_view_share_per_stage"] = per_stage([&](int s) -> std::optional<double> {
+    const StageRecord* r = stage(s);
+    return r ? share(r->hand_in_view_frames, r->learning_frames) : std::nullopt;
+  });
+  j["reach_requests_per_stage"] = per_stage([&](int s) -> std::optional<double> {
+    return stage(s) ? std::optional<double>(request_counts(s).requests) : std::nullopt;
+  });
+  j["reaches_carried_out_per_stage"] = per_stage([&](int s) -> std::optional<double> {
+    return stage(s) ? std::optional<double>(request_counts(s).carried_out) : std::nullopt;
+  });
+  j["reach_success_per_stage"] = per_stage([&](int s) {
+    const RequestCounts c = request_counts(s);
+    return share(c.held, c.carried_out);
+  });
+  j["features_per_graph_per_stage"] = per_stage([&](int s) -> std::optional<double> {
+    const StageRecord* r = stage(s);
+    if (r == nullptr || r->features_graphs == 0) return std::nullopt;
+    return static_cast<double>(r->features_sum) / r->features_graphs;
+  });
+  add_recognition(j);
+  add_proto_objects(j);
+  add_body(j);
+  j["saccade_fixation_rate_final"] = nullptr;  // the study has no saccade phase yet
+  j["stage_transitions"] = transitions;
+  return j;
+}
+
+void InfantResults::add_recognition(nlohmann::json& j) const {
+  auto rate = [&](auto pred) {
+    return per_stage([&, pred](int s) {
+      return share(count_trials(s, pred), count_trials(s, [](const TrialRecord&) { return true; }));
+    });
+  };
+  j["recognition_success_per_stage"] = rate([](const TrialRecord& t) { return t.success; });
+  j["recognition_certainty_per_stage"] =
+      rate([](const TrialRecord& t) { return t.how == "visual" || t.how == "grasp"; });
+  j["ambiguous_share_per_stage"] = rate([](const TrialRecord& t) { return t.ambiguous; });
+  for (const char* how : {"visual", "guess", "grasp"}) {
+    const std::string h = how;
+    j[fmt::format("recognition_success_{}_per_stage", h)] = per_stage([&](int s) {
+      return stage(s) ? std::optional<double>(count_trials(
+                            s, [&](const TrialRecord& t) { return t.success && t.how == h; }))
+                      : std::nullopt;
+    });
+  }
+  j["grasp_resolved_per_stage"] = j["recognition_success_grasp_per_stage"];
+  nlohmann::json failures;
+  for (const char* cause : {"vision", "guess", "grasp"}) {
+    const std::string c = cause;
+    failures[c] = per_stage([&](int s) {
+      return stage(s) ? std::optional<double>(count_trials(
+                            s, [&](const TrialRecord& t) { return failure_cause(t) == c; }))
+                      : std::nullopt;
+    });
+  }
+  j["recognition_failures_per_stage"] = failures;
+  int successes = 0;
+  for (const TrialRecord& t : trials) successes += t.success ? 1 : 0;
+  j["recognition_trials"] = static_cast<int>(trials.size());
+  j["recognition_success_total"] =
+      number_or_null(share(successes, static_cast<int>(trials.size())));
+}
+
+void InfantResults::add_proto_objects(nlohmann::json& j) const {
+  std::vector<std::string> labels = toys;
+  labels.insert(labels.end(), {"hand", "background"});
+  nlohmann::json created;
+  for (const std::string& label : labels) {
+    created[label] = per_stage([&](int s) -> std::optional<double> {
+      if (!stage(s)) return std::nullopt;
+      int n = 0;
+      for (const PoEvent& e : po_events) n += e.stage == s && e.created && e.label == label;
+      return n;
+    });
+  }
+  j["new_proto_objects_per_stage"] = created;
+  int total = 0;
+  for (const PoEvent& e : po_events) total += e.created ? 1 : 0;
+  j["proto_objects_total"] = total;
+}
+
+void InfantResults::add_body(nlohmann::json& j) const {
+  for (int t = 0; t < static_cast<int>(toys.size()); ++t) {
+    const std::vector<double> c = closures(t);
+    j["closure_percent_" + toys[t]] = number_or_null(core::mean(c));
+    j["closure_sd_" + toys[t]] = number_or_null(core::sample_standard_deviation(c));
+    j["grasps_held_" + toys[t]] = static_cast<int>(c.size());
+  }
+  j["left_k_fields_per_stage"] = per_stage([&](int s) -> std::optional<double> {
+    return stage(s) ? std::optional<double>(stage(s)->k_left) : std::nullopt;
+  });
+  j["right_k_fields_per_stage"] = per_stage([&](int s) -> std::optional<double> {
+    return stage(s) ? std::optional<double>(stage(s)->k_right) : std::nullopt;
+  });
+}
+
+std::vector<TableFile> InfantResults::tables() const {
+  core::SeriesTable st({"stage", "hand_regard_s", "learning_frames", "valid_frames",
+                        "hand_in_view_frames", "hand_recognised_frames", "k_left", "k_right",
+                        "v_left", "v_right", "features_sum", "features_graphs", "seconds"});
+  for (const StageRecord& r : stages) {
+    st.add_row({double(r.stage), r.hand_regard_s, double(r.learning_frames),
+                double(r.valid_frames), double(r.hand_in_view_frames),
+                double(r.hand_recognised_frames), double(r.k_left), double(r.k_right),
+                double(r.v_left), double(r.v_right), double(r.features_sum),
+                double(r.features_graphs), r.seconds});
+  }
+  // Labels as numbers: a toy's index, -1 the hand, -2 the background.
+  auto label_code = [&](const std::string& label) {
+    for (std::size_t t = 0; t < toys.size(); ++t) {
+      if (toys[t] == label) return double(t);
+    }
+    return label == "hand" ? -1.0 : -2.0;
+  };
+  core::SeriesTable pe({"stage", "phase", "time_s", "session_toy", "po", "created", "features",
+                        "label", "hand_associated"});
+  for (const PoEvent& e : po_events) {
+    pe.add_row({double(e.stage), double(e.phase), e.time_s, double(e.session_toy), double(e.po),
+                double(e.created), double(e.features), label_code(e.label),
+                double(e.hand_associated)});
+  }
+  core::SeriesTable rq({"stage", "phase", "po", "toy", "left", "kind", "within_reach",
+                        "carried_out", "corrections", "touched", "grasped", "held",
+                        "closure_percent", "error_m"});
+  for (const StudyRequest& q : requests) {
+    rq.add_row({double(q.reach.stage), double(q.phase), double(q.po), double(q.reach.toy),
+                double(q.reach.left), double(q.reach.kind), double(q.reach.within_reach),
+                double(q.reach.carried_out), double(q.reach.corrections), double(q.reach.touched),
+                double(q.grasped), double(q.held), q.closure_percent, q.reach.error_m});
+  }
+  core::SeriesTable gr({"stage", "phase", "toy", "po", "held", "closure_percent"});
+  for (const GraspRow& g : grasps) {
+    gr.add_row({double(g.stage), double(g.phase), double(g.toy), double(g.po), double(g.held),
+                g.closure_percent});
+  }
+  // How, as a number: 0 none, 1 visual, 2 guess, 3 grasp.
+  auto how_code = [](const std::string& h) {
+    return h == "visual" ? 1.0 : h == "guess" ? 2.0 : h == "grasp" ? 3.0 : 0.0;
+  };
+  core::SeriesTable tr({"stage", "toy", "trial", "close", "fixated", "graphs", "candidates",
+                        "guess", "ambiguous", "certainty", "reached", "held", "closure_percent",
+                        "answer", "answer_label", "how", "success"});
+  for (const TrialRecord& t : trials) {
+    tr.add_row({double(t.stage), double(t.toy), double(t.trial), double(t.close),
+                double(t.fixated), double(t.graphs), double(t.candidates), double(t.guess),
+                double(t.ambiguous), t.certainty, double(t.reached), double(t.held),
+                t.closure_percent, double(t.answer),
+                t.answer_label.empty() ? std::nan("") : label_code(t.answer_label),
+                how_code(t.how), double(t.success)});
+  }
+  return {{"stages.csv", st},
+          {"po_events.csv", pe},
+          {"reach_requests.csv", rq},
+          {"grasps.csv", gr},
+          {"recognition_trials.csv", tr}};
+}
+
+std::vector<JsonFile> InfantResults::documents() const { return {{"memory.json", memory}}; }
+
+std::string InfantResults::report_title() const {
+  return "infant: paper 000's whole study (ten stages under LCAS)";
+}
+
+std::string InfantResults::caption() const {
+  if (stages.empty()) return "stage 1";
+  const StageRecord& r = stages.back();
+  return fmt::format("stage {} done\nK left {} right {}\ntrials {}", r.stage, r.k_left, r.k_right,
+                     trials.size());
+}
+
+}  // namespace ontogeny::experiments::infant

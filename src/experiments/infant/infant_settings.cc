@@ -1,0 +1,62 @@
+#include "experiments/infant/infant_settings.h"
+
+#include "experiments/experiment.h"
+
+namespace ontogeny::experiments::infant {
+
+InfantSettings::InfantSettings() {
+  arms.advance = "protocol";  // Table III: 120 s of hand regard per stage
+  arms.requests_per_toy = 0;  // reach requests come from the proto-objects (spec §4.14)
+}
+
+void InfantSettings::bind(core::Keys& k) {
+  bind_seed(k, arms.seed);
+  k.integer("study.first_stage", arms.first_stage, 1, 10,
+            "the study's first stage (ours: 1, the paper's; a later one starts with empty "
+            "memories at that stage's constraints)")
+      .integer("study.last_stage", arms.last_stage, 1, 10,
+            "the study's last stage of paper 000's ten (a shorter study for tests)");
+  arms.bind_arms(k);
+  k.number("study.object_s", object_s, 1.0, 3600.0,
+           "learning time per toy per stage, s of robot time (Table III: 60)")
+      .integer("study.trials_per_object", trials_per_object, 0, 100,
+               "recognition trials per toy per stage (Table III: 5)")
+      .number("po.frame_period_s", frame_period_s, 0.02, 1.0,
+              "body time between proto-object frames, s (ours: 10 Hz)")
+      .number("po.still_deg", still_deg, 0.0, 10.0,
+              "a frame is valid when no eye or neck joint moved more than this since the last, "
+              "deg (ours)")
+      .number("po.salient_px", po.pairs.salient_px, 1.0, 200.0,
+              "d_min: an instance continues within this many pixels (paper: 40)")
+      .number("po.graph_confidence", po.graph_confidence, 0.0, 1.0,
+              "pair confidence from which pairs form graphs (paper: 0.5)")
+      .number("po.trigger_threshold", po.proto_objects.trigger_threshold, 0.0, 1.0,
+              "M at or above which an observed graph triggers a stored PO (ours)")
+      .integer("po.stable_frames", po.proto_objects.stable_frames, 1, 100,
+               "consecutive frames of a feature set before a new PO (ours)")
+      .integer("po.microsaccade_frames", po.microsaccades.frames, 1, 100,
+               "simulated frames of a still object's recognition (ours)")
+      .number("recognition.ambiguity", recognition.ambiguity, 0.0, 1.0,
+              "eq. 5: ambiguous when cPO_2 / cPO_1 is at least this (paper: 0.8)")
+      .number("recognition.hand_match_deg", hand.match_deg, 0.1, 45.0,
+              "a thing seen this near the hand's predicted gaze is the hand, deg (ours)")
+      .integer("grasp.habituation", postures.habituation_grasps, 1, 100,
+               "grasps of a proto-object after which it is no longer reached for (paper: 5)")
+      .number("reach.request_refractory_s", request_refractory_s, 0.0, 60.0,
+              "body time between reach requests, s (ours)")
+      .number("po.retrigger_s", retrigger_s, 0.0, 60.0,
+              "a proto-object's trigger asks for a reach after this long without one, s (ours)")
+      .number("experimenter.leg_min_s", experimenter.leg_min_s, 0.1, 60.0,
+              "a leg of the presented toy's movement lasts at least this long, s (ours)")
+      .number("experimenter.leg_max_s", experimenter.leg_max_s, 0.1, 60.0,
+              "and at most this long, s (ours)")
+      .number("experimenter.turn_max_deg", experimenter.turn_max_deg, 0.0, 360.0,
+              "a leg turns the toy by up to this much about a random axis, deg (ours; from "
+              "experimenter.turn_min_deg)")
+      .number("experimenter.turn_min_deg", experimenter.turn_min_deg, 0.0, 360.0,
+              "a leg turns the toy by at least this much, deg (ours)")
+      .number("experimenter.far_m", experimenter.far_m, 0.1, 1.0,
+              "a far test toy lies at least this far from both hands, m (ours)");
+}
+
+}  // namespace ontogeny::experiments::infant
