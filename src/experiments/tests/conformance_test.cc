@@ -41,5 +41,12 @@ ONTOGENY_EXPERIMENT_CONFORMANCE(ReachingConformance, "reaching",
                                  "study.max_hand_regard_s=8", "reaching.requests_per_toy=1",
                                  "reach.max_steps=10"});
 
+// Two late stages (9 and 10) of a few seconds each: hand regard, an object session per toy with
+// its reach requests, one recognition trial per toy, a stage transition and a checkpoint.
+ONTOGENY_EXPERIMENT_CONFORMANCE(InfantConformance, "infant",
+                                {"study.first_stage=9", "study.last_stage=10",
+                                 "study.hand_regard_s=6", "study.object_s=4",
+                                 "study.trials_per_object=1", "reach.max_steps=10"});
+
 }  // namespace
 }  // namespace ontogeny::experiments

@@ -1,0 +1,120 @@
+// The study's resume and its experimenter's legs.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+
+#include "experiments/infant/experimenter.h"
+#include "experiments/testing/conformance.h"
+
+namespace ontogeny::experiments {
+namespace {
+
+namespace kit = testing::detail;
+
+// Three short stages: the stop lands in the middle of them.
+const testing::Settings kShortStudy = {"study.first_stage=8",  "study.last_stage=10",
+                                       "study.hand_regard_s=6", "study.object_s=4",
+                                       "study.trials_per_object=1", "reach.max_steps=10"};
+
+RunOutcome resume(const std::filesystem::path& folder) {
+  RunRequest request;
+  request.experiment = "infant";
+  request.resume = folder;
+  const std::atomic<bool> never{false};
+  return run_command(request, StopRequest(never));
+}
+
+TEST(InfantResume, AStudyStoppedMidStageAndResumedEndsWithTheUninterruptedSummary) {
+  const std::atomic<bool> never{false};
+  const auto whole = kit::fresh_folder("infant", "whole");
+  ASSERT_EQ(kit::run("infant", kShortStudy, whole, StopRequest(never)).exit_code, kExitComplete);
+  const std::int64_t checks = kit::checks_of_a_whole_run("infant", kShortStudy);
+
+  const auto cut = kit::fresh_folder("infant", "cut");
+  // Past the first stage's checkpoint, before the last stage's end.
+  const RunOutcome stopped =
+      kit::run("infant", kShortStudy, cut, StopRequest(never, checks * 3 / 5, false));
+  ASSERT_EQ(stopped.exit_code, kExitStopped);
+  ASSERT_TRUE(std::filesystem::exists(cut / kCheckpointFile)) << "the stop kept no checkpoint";
+  const RunOutcome resumed = resume(cut);
+  ASSERT_EQ(resumed.exit_code, kExitComplete) << resumed.message;
+  EXPECT_EQ(kit::summary_without_wall_clock(cut), kit::summary_without_wall_clock(whole));
+  std::filesystem::remove_all(whole);
+  std::filesystem::remove_all(cut);
+}
+
+TEST(InfantResume, AFreshRunInTheFolderForgetsTheOldCheckpoint) {
+  const std::atomic<bool> never{false};
+  const auto dir = kit::fresh_folder("infant", "fresh");
+  ASSERT_EQ(kit::run("infant", kShortStudy, dir, StopRequest(never, 5, false)).exit_code,
+            kExitStopped);
+  std::filesystem::create_directories(dir);
+  kit::run("infant", kShortStudy, dir, StopRequest(never, 1, false));
+  EXPECT_FALSE(std::filesystem::exists(dir / kCheckpointFile));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(InfantResume, ResumeIsRefusedWithKeysForAnExperimentWithoutCheckpointsOrWithoutAFolder) {
+  const auto dir = kit::fresh_folder("infant", "refused");
+  std::filesystem::create_directories(dir);
+  const std::atomic<bool> never{false};
+  RunRequest request;
+  request.experiment = "infant";
+  request.resume = dir;
+  EXPECT_EQ(run_command(request, StopRequest(never)).exit_code, kExitBadInput);  // no config.json
+  request.sets = {"seed=2"};
+  EXPECT_EQ(run_command(request, StopRequest(never)).exit_code, kExitBadInput);
+  request.sets.clear();
+  request.experiment = "grasping";
+  const RunOutcome grasping = run_command(request, StopRequest(never));
+  EXPECT_EQ(grasping.exit_code, kExitBadInput);
+  EXPECT_NE(grasping.message.find("cannot be resumed"), std::string::npos) << grasping.message;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ExperimenterLeg, StartsWhereTheToyIsAndEndsAtTheWaypointTurnedByItsAngle) {
+  std::mt19937_64 rng(7);
+  infant::ExperimenterOptions o;
+  infant::ToyPose from;
+  from.centre = Eigen::Vector3d(0.1, 0.2, 0.3);
+  from.turn = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()));
+  const Eigen::Vector3d to(0.3, -0.1, 0.5);
+  const infant::Leg leg(from, to, o, rng);
+  EXPECT_GE(leg.seconds(), o.leg_min_s);
+  EXPECT_LE(leg.seconds(), o.leg_max_s + o.pause_max_s);
+  EXPECT_LT((leg.at(0.0).centre - from.centre).norm(), 1e-12);
+  EXPECT_LT(leg.at(0.0).turn.angularDistance(from.turn), 1e-9);
+  const infant::ToyPose end = leg.at(leg.seconds());
+  EXPECT_LT((end.centre - to).norm(), 1e-12);
+  const double turned = end.turn.angularDistance(from.turn) * 180.0 / M_PI;
+  EXPECT_GE(turned, o.turn_min_deg - 1e-9);
+  EXPECT_LE(turned, o.turn_max_deg + 1e-9);
+}
+
+TEST(ExperimenterLeg, HalfWayThroughTheMoveIsHalfWayThere) {
+  infant::ExperimenterOptions o;
+  o.pause_probability = 0.0;  // so that seconds() is the move alone
+  std::mt19937_64 rng(3);
+  const infant::ToyPose from;
+  const Eigen::Vector3d to(1.0, 2.0, -1.0);
+  const infant::Leg leg(from, to, o, rng);
+  EXPECT_LT((leg.at(0.5 * leg.seconds()).centre - 0.5 * to).norm(), 1e-12);
+}
+
+TEST(ExperimenterTurn, RandomTurnsAreUnitQuaternionsSpreadOverTheSphere) {
+  std::mt19937_64 rng(11);
+  Eigen::Vector3d mean_x = Eigen::Vector3d::Zero();
+  const int n = 4000;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Quaterniond q = infant::random_turn(rng);
+    EXPECT_NEAR(q.norm(), 1.0, 1e-12);
+    mean_x += q * Eigen::Vector3d::UnitX();
+  }
+  // A uniform rotation sends x anywhere on the sphere: the mean direction is near zero.
+  EXPECT_LT((mean_x / n).norm(), 0.05);
+}
+
+}  // namespace
+}  // namespace ontogeny::experiments
