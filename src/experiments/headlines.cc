@@ -40,9 +40,14 @@ std::vector<Headline> headlines(const std::string& experiment) {
             {"saccades_to_fixate_final", ""},
             {"detection_rate_final", ""}};
   }
-  // Paper 000, Table IV (kTableIV, which the grasping report also draws from).
-  if (experiment == "grasping") {
+  // Paper 000, Table IV (kTableIV, which the grasping report also draws from); the whole study
+  // adds its recognition ("recognising objects in most of the cases") before the closures.
+  if (experiment == "grasping" || experiment == "infant") {
     std::vector<Headline> out;
+    if (experiment == "infant") {
+      out.push_back({"recognition_success_total", "most cases"});
+      out.push_back({"proto_objects_total", ""});
+    }
     for (const char* toy : {"hammer", "ball", "cube"}) {
       for (const grasping::PaperClosure& p : grasping::kTableIV) {
         if (std::string(p.toy) != toy) continue;

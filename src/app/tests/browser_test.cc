@@ -47,6 +47,9 @@ const std::map<std::string, std::string> kShortRuns = {
     {"reaching",
      "--set lcas.first_stage=5 --set lcas.last_stage=6 --set study.max_hand_regard_s=8"
      " --set reaching.requests_per_toy=1 --set reach.max_steps=10"},
+    {"infant",
+     "--set study.first_stage=9 --set study.last_stage=10 --set study.hand_regard_s=6"
+     " --set study.object_s=4 --set study.trials_per_object=1 --set reach.max_steps=10"},
 };
 
 std::vector<std::string> short_run_names() {

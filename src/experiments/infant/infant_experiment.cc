@@ -324,7 +324,7 @@ class Study {
     sim::MujocoBody& body = *world_->body;
     const auto& arms = session_.arms();
     infant::ToyPose pose;
-    pose.centre = to_world(session_.reachable_place(arms[world_side()], world_rng_));
+    pose.centre = to_world(waypoint(arms[world_side()], true));
     show(t, pose);
     learning_ = false;
     session_.look_at_toy(arms[world_side()]);  // she shows it; the infant looks
@@ -332,8 +332,8 @@ class Study {
     wanted_.clear();
     const double end = body.time() + s_.object_s;
     while (body.time() < end) {
-      const infant::Leg leg(pose, to_world(session_.reachable_place(arms[world_side()],
-                                                                    world_rng_)),
+      const bool reachable = uniform01() < s_.experimenter.reach_share;
+      const infant::Leg leg(pose, to_world(waypoint(arms[world_side()], reachable)),
                             s_.experimenter, world_rng_);
       for (double t0 = body.time(); body.time() - t0 < leg.seconds() && body.time() < end;) {
         if (ctx_.stop_requested) return false;
@@ -440,8 +440,7 @@ class Study {
     const std::size_t side = world_side();
     infant::ToyPose pose;
     pose.turn = infant::random_turn(world_rng_);
-    pose.centre = to_world(r.close ? session_.reachable_place(session_.arms()[side], world_rng_)
-                                   : far_place());
+    pose.centre = to_world(r.close ? waypoint(session_.arms()[side], true) : far_place());
     show(t, pose);
     world_->body->advance(world_->body->control_period());
     const reaching::Look look = session_.look_at_toy(session_.arms()[side]);
@@ -498,6 +497,39 @@ class Study {
     r.answer = answer.po;
     r.answer_label = builder_.memory().at(answer.po).label;
     r.how = rec::resolution_name(answer.how);
+  }
+
+  double uniform01() { return std::uniform_real_distribution<double>(0.0, 1.0)(world_rng_); }
+
+  // Where the experimenter takes the toy next (spec §4.13): in the left eye's developed field as
+  // the eyes are now, at a depth she picks, clear of both hands, and with `reachable` where
+  // `arm` can reach; the best of 300 tries (the nearest the image's centre) if none is all that.
+  Eigen::Vector3d waypoint(const reaching::Arm& arm, bool reachable) {
+    sim::MujocoBody& body = *world_->body;
+    const infant::ExperimenterOptions& o = s_.experimenter;
+    const Eigen::Isometry3d eye = body.frame_pose(n::kLeftEyeSite);
+    const body::CameraIntrinsics c = body.camera_intrinsics(n::kLeftCamera);
+    const double radius = o.field_share * std::min(world_->eyes->field_radius_px(), o.max_px);
+    const Eigen::Vector3d hands[2] = {body.world().site_position(n::kLeftHandSite),
+                                      body.world().site_position(n::kRightHandSite)};
+    std::uniform_real_distribution<double> off(-0.5, 0.5), depth(o.depth_min_m, o.depth_max_m);
+    Eigen::Vector3d best = eye.translation() + 0.3 * eye.linear().col(0);
+    double best_px = std::numeric_limits<double>::infinity();
+    for (int tries = 0; tries < 300; ++tries) {
+      const Eigen::Vector3d dir = (eye.linear().col(0) + off(world_rng_) * eye.linear().col(1) +
+                                   off(world_rng_) * eye.linear().col(2))
+                                      .normalized();
+      const Eigen::Vector3d p = eye.translation() + depth(world_rng_) * dir;
+      const auto px = body.world().project_to_pixels(n::kLeftCamera, p);
+      if (!px) continue;
+      const double from_centre = (*px - Eigen::Vector2d(c.cx, c.cy)).norm();
+      const bool clear = (p - hands[0]).norm() >= o.hand_clearance_m &&
+                         (p - hands[1]).norm() >= o.hand_clearance_m;
+      const bool ok = clear && (!reachable || session_.in_target_box(arm, to_torso(p)));
+      if (ok && from_centre <= radius) return to_torso(p);
+      if (ok && from_centre < best_px) best_px = from_centre, best = p;
+    }
+    return to_torso(best);
   }
 
   // A test place far from both hands, in view: along the left eye's line of sight, turned a

@@ -28,6 +28,8 @@ void InfantSettings::bind(core::Keys& k) {
               "deg (ours)")
       .number("po.salient_px", po.pairs.salient_px, 1.0, 200.0,
               "d_min: an instance continues within this many pixels (paper: 40)")
+      .number("po.relative_floor_px", po.pairs.relative_floor_px, 0.0, 100.0,
+              "E^S: a pair's distance is reliable within 0.2 x max(d_mu, this), px (ours: 5)")
       .number("po.graph_confidence", po.graph_confidence, 0.0, 1.0,
               "pair confidence from which pairs form graphs (paper: 0.5)")
       .number("po.trigger_threshold", po.proto_objects.trigger_threshold, 0.0, 1.0,
@@ -55,6 +57,11 @@ void InfantSettings::bind(core::Keys& k) {
               "experimenter.turn_min_deg)")
       .number("experimenter.turn_min_deg", experimenter.turn_min_deg, 0.0, 360.0,
               "a leg turns the toy by at least this much, deg (ours)")
+      .number("experimenter.max_px", experimenter.max_px, 1.0, 1000.0,
+              "the toy's waypoints lie within 0.8 of the developed field's radius of the image "
+              "centre, and at most this many pixels from it (ours)")
+      .number("experimenter.reach_share", experimenter.reach_share, 0.0, 1.0,
+              "share of the toy's waypoints where an arm can reach (spec: 0.6)")
       .number("experimenter.far_m", experimenter.far_m, 0.1, 1.0,
               "a far test toy lies at least this far from both hands, m (ours)");
 }

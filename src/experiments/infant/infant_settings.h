@@ -28,6 +28,15 @@ struct ExperimenterOptions {
   double pause_min_s = 0.2;
   double pause_max_s = 0.8;
   double far_m = 0.25;  // a far test toy is at least this far from both hands
+  // Waypoints [O, spec §4.13]: a pixel within field_share of the developed field's radius (at
+  // most max_px) of the left image's centre, at depth_min..depth_max m from the left eye, a
+  // share reach_share of them where an arm can reach, none nearer a hand than hand_clearance_m.
+  double field_share = 0.8;
+  double max_px = 100.0;
+  double depth_min_m = 0.22;
+  double depth_max_m = 0.50;
+  double reach_share = 0.6;
+  double hand_clearance_m = 0.06;
 };
 
 struct InfantSettings {

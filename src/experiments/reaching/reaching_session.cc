@@ -199,7 +199,6 @@ Eigen::Vector3d ReachingSession::reachable_place(const Arm& arm, std::mt19937_64
   // The experimenter's own idea of the arm's reach: where its hand's centre can go.
   const learning::reaching::ArmKinematics fk(
       arm_geometry(params_, arm.left, learning::reaching::ArmGeometry{}.hand_offset));
-  const auto& o = s_.reach;
   Eigen::Vector3d k = Eigen::Vector3d::Zero(), best = k;
   double best_off_axis = std::numeric_limits<double>::infinity();
   for (int tries = 0; tries < 500; ++tries) {
@@ -208,11 +207,7 @@ Eigen::Vector3d ReachingSession::reachable_place(const Arm& arm, std::mt19937_64
       q[j] = std::uniform_real_distribution<double>(info.lower[j], info.upper[j])(rng);
     }
     k = fk.hand_point(q);
-    const double side = arm.left ? k.y() : -k.y();
-    const bool in_box = k.x() >= o.target_lo.x() && k.x() <= o.target_hi.x() &&
-                        side >= o.target_lo.y() && side <= o.target_hi.y() &&
-                        k.z() >= o.target_lo.z() && k.z() <= o.target_hi.z();
-    if (!in_box) continue;
+    if (!in_target_box(arm, k)) continue;
     if (in_view(k)) {  // "keeps them in view" (spec 4.13)
       best = k;
       break;
@@ -221,6 +216,13 @@ Eigen::Vector3d ReachingSession::reachable_place(const Arm& arm, std::mt19937_64
     if (off < best_off_axis) best_off_axis = off, best = k;
   }
   return best;
+}
+
+bool ReachingSession::in_target_box(const Arm& arm, const Eigen::Vector3d& k) const {
+  const auto& o = s_.reach;
+  const double side = arm.left ? k.y() : -k.y();
+  return k.x() >= o.target_lo.x() && k.x() <= o.target_hi.x() && side >= o.target_lo.y() &&
+         side <= o.target_hi.y() && k.z() >= o.target_lo.z() && k.z() <= o.target_hi.z();
 }
 
 // Scoring only: the distance from `toy` (K) to the nearest of the hand's centre, palm and five

@@ -75,6 +75,9 @@ class ReachingSession {
   // A toy's place (K) that the experimenter knows `arm` can reach and the eyes see as they are
   // now (else as near their line of sight as the arm allows), drawn from `rng`.
   Eigen::Vector3d reachable_place(const Arm& arm, std::mt19937_64& rng) const;
+  // Whether a point (K) lies in the arm's target box (reach.target_lo/hi, its side mirrored):
+  // where the experimenter knows the arm can reach.
+  bool in_target_box(const Arm& arm, const Eigen::Vector3d& k) const;
   // The toy where the eyes are, else a search on the arm's side.
   Look look_at_toy(const Arm& arm);
   // The arm's own touch sensors feel a contact.
