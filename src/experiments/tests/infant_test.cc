@@ -6,6 +6,7 @@
 #include <random>
 
 #include "experiments/infant/experimenter.h"
+#include "experiments/infant/infant_results.h"
 #include "experiments/testing/conformance.h"
 
 namespace ontogeny::experiments {
@@ -72,6 +73,61 @@ TEST(InfantResume, ResumeIsRefusedWithKeysForAnExperimentWithoutCheckpointsOrWit
   EXPECT_EQ(grasping.exit_code, kExitBadInput);
   EXPECT_NE(grasping.message.find("cannot be resumed"), std::string::npos) << grasping.message;
   std::filesystem::remove_all(dir);
+}
+
+// Hand-counted records: stage 3 with two trials (a confident success, a wrong guess), one
+// object-session request carried out and held, one PO of the cube made there.
+TEST(InfantSummary, PerStageFiguresAreTheRecordsCountedByStage) {
+  infant::InfantResults r{infant::InfantSettings{}};
+  r.toys = {"ball", "cube", "hammer"};
+  infant::StageRecord st;
+  st.stage = 3, st.hand_in_view_frames = 8, st.hand_recognised_frames = 2;
+  st.features_sum = 9, st.features_graphs = 3;
+  r.stages.push_back(st);
+  infant::TrialRecord good, bad;
+  good.stage = bad.stage = 3;
+  good.success = true, good.how = "visual", good.answer = 1, good.answer_label = "cube";
+  bad.how = "guess", bad.ambiguous = true, bad.answer = 2, bad.answer_label = "ball";
+  r.trials = {good, bad};
+  infant::StudyRequest q;
+  q.reach.stage = 3, q.reach.carried_out = true, q.held = true;
+  r.requests = {q, infant::StudyRequest{.reach = {.stage = 3}}};
+  r.po_events.push_back({.stage = 3, .po = 0, .created = true, .features = 3, .label = "cube"});
+  r.grasps.push_back({.stage = 3, .toy = 1, .po = 0, .held = true, .closure_percent = 40.0});
+  r.grasps.push_back({.stage = 3, .toy = 1, .po = 0, .held = true, .closure_percent = 60.0});
+  const nlohmann::json s = r.summary();
+  EXPECT_EQ(s["hand_recognised_per_stage"][2], 0.25);
+  EXPECT_TRUE(s["hand_recognised_per_stage"][1].is_null());  // stage 2 did not run
+  EXPECT_EQ(s["features_per_graph_per_stage"][2], 3.0);
+  EXPECT_EQ(s["recognition_success_per_stage"][2], 0.5);
+  EXPECT_EQ(s["recognition_certainty_per_stage"][2], 0.5);
+  EXPECT_EQ(s["ambiguous_share_per_stage"][2], 0.5);
+  EXPECT_EQ(s["recognition_failures_per_stage"]["guess"][2], 1.0);
+  EXPECT_EQ(s["recognition_failures_per_stage"]["vision"][2], 0.0);
+  EXPECT_EQ(s["reach_requests_per_stage"][2], 2.0);
+  EXPECT_EQ(s["reaches_carried_out_per_stage"][2], 1.0);
+  EXPECT_EQ(s["reach_success_per_stage"][2], 1.0);
+  EXPECT_EQ(s["new_proto_objects_per_stage"]["cube"][2], 1.0);
+  EXPECT_EQ(s["new_proto_objects_per_stage"]["ball"][2], 0.0);
+  EXPECT_EQ(s["closure_percent_cube"], 50.0);
+  EXPECT_NEAR(s["closure_sd_cube"].get<double>(), std::sqrt(200.0), 1e-12);
+  EXPECT_EQ(s["recognition_success_total"], 0.5);
+}
+
+TEST(InfantSummary, ResultsRoundTripThroughTheCheckpointExactly) {
+  infant::InfantResults r{infant::InfantSettings{}};
+  infant::TrialRecord t;
+  t.certainty = std::nan("");  // NaN must come back as NaN: CBOR keeps it
+  t.closure_percent = 0.1 + 0.2;
+  r.trials = {t};
+  r.transitions = {{{"from", 1}, {"to", 2}, {"reason", "x"}}};
+  const auto bytes = nlohmann::json::to_cbor(r.to_json());
+  infant::InfantResults back{infant::InfantSettings{}};
+  back.restore(nlohmann::json::from_cbor(bytes));
+  ASSERT_EQ(back.trials.size(), 1u);
+  EXPECT_TRUE(std::isnan(back.trials[0].certainty));
+  EXPECT_EQ(back.trials[0].closure_percent, 0.1 + 0.2);
+  EXPECT_EQ(back.transitions, r.transitions);
 }
 
 TEST(ExperimenterLeg, StartsWhereTheToyIsAndEndsAtTheWaypointTurnedByItsAngle) {
