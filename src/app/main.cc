@@ -305,8 +305,8 @@ int main(int argc, char** argv) {
       return run_experiment(args, quiet);
     }
   } catch (const std::bad_alloc& e) {
-    std::fprintf(stderr, "ontogeny: out of memory (%s); the run folder has no summary.json\n",
-                 e.what());
+    std::fprintf(stderr, "ontogeny: out of memory (%s)%s; the run folder has no summary.json\n",
+                 e.what(), memory_hint().c_str());
     return 1;
   } catch (const std::exception& e) {
     // Anything else is a bug or an environment problem (no GL, missing model files): say what.

@@ -2,6 +2,7 @@
 // the paper states (its figures survive only as captions and prose).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/stats.h"
@@ -38,6 +39,38 @@ std::string percent(std::optional<double> v) {
   return v ? fmt::format("{:.1f}", *v) : "n/a";
 }
 
+// Whether any series has a value above zero: a chart of zeros and gaps says nothing a sentence
+// cannot, and a reader might take it for a chart that failed to draw.
+bool anything(const std::vector<report::Series>& series) {
+  for (const auto& s : series) {
+    for (const double y : s.y) {
+      if (y > 0.0) return true;
+    }
+  }
+  return false;
+}
+
+// A bar chart, or the sentence that there is nothing to draw.
+void bars_or_none(report::Report& page, const std::string& title, const std::string& y_label,
+                  const std::vector<report::Series>& series, const std::string& caption,
+                  bool stacked = false) {
+  if (!anything(series)) {
+    page.add_paragraph(title + ": nothing to draw (all zero) in this run. " + caption);
+    return;
+  }
+  page.add_bar_chart(title, {.label = "stage"}, {.label = y_label, .min = 0.0}, stage_labels(),
+                     series, caption, stacked);
+}
+
+// Fig. 8's third bar: the object sessions' requests whose grasp held, per stage.
+std::vector<double> held_per_stage(const InfantResults& r) {
+  std::vector<double> out;
+  for (int s = 1; s <= kStages; ++s) {
+    out.push_back(r.stage(s) ? r.request_counts(s).held : std::nan(""));
+  }
+  return out;
+}
+
 void table_iv(const InfantResults& r, report::Report& page) {
   std::vector<std::vector<std::string>> rows;
   for (int t = 0; t < static_cast<int>(r.toys.size()); ++t) {
@@ -57,7 +90,6 @@ void table_iv(const InfantResults& r, report::Report& page) {
 
 void InfantResults::draw_report(report::Report& page, const RunStatus&) const {
   const nlohmann::json s = summary();
-  const auto labels = stage_labels();
   page.add_paragraph(fmt::format(
       "{} stages completed; {} proto-objects; {} recognition trials, {} of them successful. "
       "docs/experiments/infant.md lists every departure from the paper.",
@@ -73,10 +105,10 @@ void InfantResults::draw_report(report::Report& page, const RunStatus&) const {
        {.label = "a hand in view (of all frames)", .x = stage_x(),
         .y = values(s["hand_in_view_share_per_stage"]), .dashed = true}},
       "The paper: the hand is recognised from stage 1 on, with a dip at stage 7.");
-  page.add_bar_chart("Fig. 8: reach requests, carried out and held", {.label = "stage"},
-                     {.label = "requests", .min = 0.0}, labels,
+  bars_or_none(page, "Fig. 8: reach requests, carried out and held", "requests",
                      {{.label = "requested", .y = values(s["reach_requests_per_stage"])},
-                      {.label = "carried out", .y = values(s["reaches_carried_out_per_stage"])}},
+                      {.label = "carried out", .y = values(s["reaches_carried_out_per_stage"])},
+                      {.label = "held (a grasp)", .y = held_per_stage(*this)}},
                      "The paper: no reach at stage 1; every request succeeds after stage 6; "
                      "requests drop as the toys become habitual.");
   std::vector<report::Series> created;
@@ -84,17 +116,21 @@ void InfantResults::draw_report(report::Report& page, const RunStatus&) const {
        it != s["new_proto_objects_per_stage"].end(); ++it) {
     created.push_back({.label = it.key(), .y = values(it.value())});
   }
-  page.add_bar_chart("Fig. 9: new proto-objects per stage, by what they show", {.label = "stage"},
-                     {.label = "new proto-objects", .min = 0.0}, labels, created,
+  bars_or_none(page, "Fig. 9: new proto-objects per stage, by what they show", "new proto-objects",
+                     created,
                      "The paper: more new proto-objects as vision develops; the ball the fewest.");
-  page.add_line_chart("Fig. 10: features per graph", {.label = "stage", .min = 1, .max = 10},
-                      {.label = "features (N^o)", .min = 0.0},
-                      {{.label = "graphs that made or triggered a PO", .x = stage_x(),
-                        .y = values(s["features_per_graph_per_stage"])}},
-                      "The paper: more features at stages 6-8, when edges are seen.");
-  page.add_bar_chart(
-      "Fig. 11: recognition successes by how they were resolved", {.label = "stage"},
-      {.label = "successful trials", .min = 0.0}, labels,
+  const std::vector<double> features = values(s["features_per_graph_per_stage"]);
+  if (std::none_of(features.begin(), features.end(), [](double v) { return std::isfinite(v); })) {
+    page.add_paragraph("Fig. 10: no graph made or triggered a proto-object in this run.");
+  } else {
+    page.add_line_chart("Fig. 10: features per graph", {.label = "stage", .min = 1, .max = 10},
+                        {.label = "features (N^o)", .min = 0.0},
+                        {{.label = "graphs that made or triggered a PO", .x = stage_x(),
+                          .y = features}},
+                        "The paper: more features at stages 6-8, when edges are seen.");
+  }
+  bars_or_none(
+      page, "Fig. 11: recognition successes by how they were resolved", "successful trials",
       {{.label = "by sight (confident)",
         .y = values(s["recognition_success_visual_per_stage"]),
         .color = "#222222"},
@@ -112,18 +148,17 @@ void InfantResults::draw_report(report::Report& page, const RunStatus&) const {
                        {.label = "ambiguous (eq. 5)", .x = stage_x(),
                         .y = values(s["ambiguous_share_per_stage"]), .dashed = true}});
   const nlohmann::json& f = s["recognition_failures_per_stage"];
-  page.add_bar_chart("Fig. 12: recognition failures by cause", {.label = "stage"},
-                     {.label = "failed trials", .min = 0.0}, labels,
+  bars_or_none(page, "Fig. 12: recognition failures by cause", "failed trials",
                      {{.label = "vision", .y = values(f["vision"])},
                       {.label = "wrong guess", .y = values(f["guess"])},
                       {.label = "grasp information", .y = values(f["grasp"])}},
                      "The paper: most failures at stage 5 are due to the underdeveloped vision.",
                      true);
   table_iv(*this, page);
-  page.add_bar_chart("K fields per hand", {.label = "stage"}, {.label = "K fields", .min = 0.0},
-                     labels,
-                     {{.label = "left", .y = values(s["left_k_fields_per_stage"])},
-                      {.label = "right", .y = values(s["right_k_fields_per_stage"])}});
+  bars_or_none(page, "K fields per hand", "K fields",
+               {{.label = "left", .y = values(s["left_k_fields_per_stage"])},
+                {.label = "right", .y = values(s["right_k_fields_per_stage"])}},
+               "K_stop = 200.");
 }
 
 }  // namespace ontogeny::experiments::infant
