@@ -30,6 +30,13 @@ void InfantSettings::bind(core::Keys& k) {
               "d_min: an instance continues within this many pixels (paper: 40)")
       .number("po.relative_floor_px", po.pairs.relative_floor_px, 0.0, 100.0,
               "E^S: a pair's distance is reliable within 0.2 x max(d_mu, this), px (ours: 5)")
+      .number("po.disconnect_px", po.pairs.disconnect_px, 0.0, 100.0,
+              "E^D: a pair disconnects when its distance leaves its mean by more than "
+              "max(0.5 d_mu, this), px (ours: 4)")
+      .number("po.move_px", po.pairs.move_px, 0.0, 50.0,
+              "E^M: an instance moved when it shifted at least this far, px (ours: 1.5)")
+      .number("po.edge_radius", features.radius[3], 1.0, 500.0,
+              "the edges map's field radius (paper: 20)")
       .number("po.graph_confidence", po.graph_confidence, 0.0, 1.0,
               "pair confidence from which pairs form graphs (paper: 0.5)")
       .number("po.trigger_threshold", po.proto_objects.trigger_threshold, 0.0, 1.0,
