@@ -168,15 +168,7 @@ class Study {
 
   // LCAS lifts to the next stage and says why (Table III's protocol, or saturation).
   void advance(int stage) {
-    const bool all = session_.all_saturated();
-    std::string reason = s_.arms.advance == "saturation" && all ? "both arms' maps saturated"
-                         : s_.arms.advance == "saturation"
-                             ? "hand regard cap (study.max_hand_regard_s)"
-                             : "protocol complete (Table III)";
-    for (const reaching::Arm& a : session_.arms()) {
-      reason += fmt::format("; reach_{} K_pop {} V_pop {}", a.left ? "left" : "right",
-                            a.reach.k_pop(), a.gaze.v_pop());
-    }
+    const std::string reason = session_.stage_end_reason();
     lcas_.force_advance(reason, study_time_, 0);
     out_.transitions.push_back(
         {{"from", stage}, {"to", stage + 1}, {"time", study_time_}, {"reason", reason}});

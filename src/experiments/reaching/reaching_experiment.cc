@@ -88,15 +88,7 @@ class Protocol {
 
   // A stage's end: LCAS lifts to the next row, and says why.
   void advance(int stage) {
-    const bool all = session_.all_saturated();
-    std::string reason = s_.advance == "saturation" && all ? "both arms' maps saturated"
-                         : s_.advance == "saturation" ? "hand regard cap (study.max_hand_regard_s)"
-                                                      : "protocol complete (Table III)";
-    for (const reaching::Arm& a : session_.arms()) {
-      reason += fmt::format("; reach_{} K_pop {} V_pop {} ({})", a.left ? "left" : "right",
-                            a.reach.k_pop(), a.gaze.v_pop(),
-                            session_.saturated(a) ? "saturated" : "not saturated");
-    }
+    const std::string reason = session_.stage_end_reason();
     lcas_.force_advance(reason, body_->time(), 0);
     out_.transitions.push_back(
         {{"from", stage}, {"to", stage + 1}, {"time", body_->time()}, {"reason", reason}});

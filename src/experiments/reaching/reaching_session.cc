@@ -85,6 +85,19 @@ bool ReachingSession::saturated(const Arm& a) const {
   return k && v;
 }
 
+std::string ReachingSession::stage_end_reason() const {
+  const bool saturation = s_.advance == "saturation";
+  std::string reason = saturation && all_saturated() ? "both arms' maps saturated"
+                       : saturation ? "hand regard cap (study.max_hand_regard_s)"
+                                    : "protocol complete (Table III)";
+  for (const Arm& a : arms_) {
+    reason += fmt::format("; reach_{} K_pop {} V_pop {} ({})", a.left ? "left" : "right",
+                          a.reach.k_pop(), a.gaze.v_pop(),
+                          saturated(a) ? "saturated" : "not saturated");
+  }
+  return reason;
+}
+
 // One movement of `arm` of kind `kind` towards a random target; learns its end point.
 MovementRecord ReachingSession::move(int stage, Arm& arm, MovementKind kind) {
   MovementRecord m;

@@ -71,6 +71,9 @@ class ReachingSession {
   // study.saturation_maps = k_and_v, the V map too.
   bool saturated(const Arm& a) const;
   bool all_saturated() const { return saturated(arms_[0]) && saturated(arms_[1]); }
+  // Why a stage ends, for LCAS's log: the reading of study.advance that ended it, and each
+  // arm's K_pop, V_pop and whether it is saturated.
+  std::string stage_end_reason() const;
 
   // A toy's place (K) that the experimenter knows `arm` can reach and the eyes see as they are
   // now (else as near their line of sight as the arm allows), drawn from `rng`.
