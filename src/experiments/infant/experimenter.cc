@@ -31,8 +31,9 @@ Leg::Leg(const ToyPose& from, const Eigen::Vector3d& to, const ExperimenterOptio
   axis_ = Eigen::Vector3d(n(rng), n(rng), n(rng));
   if (axis_.norm() < 1e-9) axis_ = Eigen::Vector3d::UnitZ();
   axis_.normalize();
-  pause_s_ =
-      uniform(rng, 0.0, 1.0) < o.pause_probability ? uniform(rng, o.pause_min_s, o.pause_max_s) : 0.0;
+  pause_s_ = uniform(rng, 0.0, 1.0) < o.pause_probability
+                 ? uniform(rng, o.pause_min_s, o.pause_max_s)
+                 : 0.0;
 }
 
 ToyPose Leg::at(double t) const {

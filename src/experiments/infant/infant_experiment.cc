@@ -149,12 +149,12 @@ class Study {
 
   std::unique_ptr<StageWorld> make_world(int vision) {
     auto w = std::make_unique<StageWorld>(sim::make_icub_platform(params_));
-    w->eyes = std::make_unique<reaching::IcubEyes>(*w->body, perception::FeatureOptions{},
-                                                   s_.arms.eyes);
+    w->eyes =
+        std::make_unique<reaching::IcubEyes>(*w->body, perception::FeatureOptions{}, s_.arms.eyes);
     w->eyes->set_stage(vision);
     vision_stage_ = vision;
-    const int period = std::max(
-        1, static_cast<int>(std::lround(s_.frame_period_s / w->body->control_period())));
+    const int period =
+        std::max(1, static_cast<int>(std::lround(s_.frame_period_s / w->body->control_period())));
     w->body->add_observer(std::make_unique<FrameTap>(period, [this] { frame(); }));
     session_.attach(*w->body, *w->eyes);
     // A stage starts afresh: nothing on the retina, no request or trigger pending.
@@ -230,7 +230,8 @@ class Study {
         po::to_observations(features, image.image.width, image.image.height, s_.features));
     po::LearnContext context;
     context.stage = stage_;
-    context.session = phase_ == Phase::kHandRegard ? po::Session::kHandRegard : po::Session::kObject;
+    context.session =
+        phase_ == Phase::kHandRegard ? po::Session::kHandRegard : po::Session::kObject;
     context.time_s = now();
     const auto predicted = predicted_hand_gazes();
     const learning::reaching::Gaze fixation = world_->eyes->gaze();
@@ -384,8 +385,8 @@ class Study {
       q.held = g.object_held;
       q.closure_percent = g.closure_percent;
       if (g.object_held && p >= 0 && phase != Phase::kTests) postures_.add(p, g);
-      out_.grasps.push_back({stage_, static_cast<int>(phase), t, p, g.object_held,
-                             g.closure_percent});
+      out_.grasps.push_back(
+          {stage_, static_cast<int>(phase), t, p, g.object_held, g.closure_percent});
     }
     rest_arms();
     learning_ = was_learning;
@@ -440,7 +441,8 @@ class Study {
     const std::optional<po::ObservedGraph> graph = seen_graph(r);
     std::optional<rec::VisualGuess> guess;
     if (graph) {
-      const auto candidates = rec::recognition_candidates(builder_.memory(), graph->features, false);
+      const auto candidates =
+          rec::recognition_candidates(builder_.memory(), graph->features, false);
       r.candidates = static_cast<int>(candidates.size());
       guess = rec::visual_guess(candidates, s_.recognition);
     }

@@ -35,9 +35,7 @@ std::vector<double> stage_x() {
   return x;
 }
 
-std::string percent(std::optional<double> v) {
-  return v ? fmt::format("{:.1f}", *v) : "n/a";
-}
+std::string percent(std::optional<double> v) { return v ? fmt::format("{:.1f}", *v) : "n/a"; }
 
 // Whether any series has a value above zero: a chart of zeros and gaps says nothing a sentence
 // cannot, and a reader might take it for a chart that failed to draw.
@@ -97,63 +95,70 @@ void InfantResults::draw_report(report::Report& page, const RunStatus&) const {
       s["recognition_success_total"].is_number()
           ? fmt::format("{:.0f}%", 100.0 * s["recognition_success_total"].get<double>())
           : "n/a"));
-  page.add_line_chart(
-      "Fig. 7: the hand recognised during hand regard", {.label = "stage", .min = 1, .max = 10},
-      {.label = "share of frames", .min = 0.0, .max = 1.0},
-      {{.label = "hand recognised (of frames with a hand in view)", .x = stage_x(),
-        .y = values(s["hand_recognised_per_stage"])},
-       {.label = "a hand in view (of all frames)", .x = stage_x(),
-        .y = values(s["hand_in_view_share_per_stage"]), .dashed = true}},
-      "The paper: the hand is recognised from stage 1 on, with a dip at stage 7.");
+  page.add_line_chart("Fig. 7: the hand recognised during hand regard",
+                      {.label = "stage", .min = 1, .max = 10},
+                      {.label = "share of frames", .min = 0.0, .max = 1.0},
+                      {{.label = "hand recognised (of frames with a hand in view)",
+                        .x = stage_x(),
+                        .y = values(s["hand_recognised_per_stage"])},
+                       {.label = "a hand in view (of all frames)",
+                        .x = stage_x(),
+                        .y = values(s["hand_in_view_share_per_stage"]),
+                        .dashed = true}},
+                      "The paper: the hand is recognised from stage 1 on, with a dip at stage 7.");
   bars_or_none(page, "Fig. 8: reach requests, carried out and held", "requests",
-                     {{.label = "requested", .y = values(s["reach_requests_per_stage"])},
-                      {.label = "carried out", .y = values(s["reaches_carried_out_per_stage"])},
-                      {.label = "held (a grasp)", .y = held_per_stage(*this)}},
-                     "The paper: no reach at stage 1; every request succeeds after stage 6; "
-                     "requests drop as the toys become habitual.");
+               {{.label = "requested", .y = values(s["reach_requests_per_stage"])},
+                {.label = "carried out", .y = values(s["reaches_carried_out_per_stage"])},
+                {.label = "held (a grasp)", .y = held_per_stage(*this)}},
+               "The paper: no reach at stage 1; every request succeeds after stage 6; "
+               "requests drop as the toys become habitual.");
   std::vector<report::Series> created;
   for (auto it = s["new_proto_objects_per_stage"].begin();
        it != s["new_proto_objects_per_stage"].end(); ++it) {
     created.push_back({.label = it.key(), .y = values(it.value())});
   }
   bars_or_none(page, "Fig. 9: new proto-objects per stage, by what they show", "new proto-objects",
-                     created,
-                     "The paper: more new proto-objects as vision develops; the ball the fewest.");
+               created,
+               "The paper: more new proto-objects as vision develops; the ball the fewest.");
   const std::vector<double> features = values(s["features_per_graph_per_stage"]);
   if (std::none_of(features.begin(), features.end(), [](double v) { return std::isfinite(v); })) {
     page.add_paragraph("Fig. 10: no graph made or triggered a proto-object in this run.");
   } else {
-    page.add_line_chart("Fig. 10: features per graph", {.label = "stage", .min = 1, .max = 10},
-                        {.label = "features (N^o)", .min = 0.0},
-                        {{.label = "graphs that made or triggered a PO", .x = stage_x(),
-                          .y = features}},
-                        "The paper: more features at stages 6-8, when edges are seen.");
+    page.add_line_chart(
+        "Fig. 10: features per graph", {.label = "stage", .min = 1, .max = 10},
+        {.label = "features (N^o)", .min = 0.0},
+        {{.label = "graphs that made or triggered a PO", .x = stage_x(), .y = features}},
+        "The paper: more features at stages 6-8, when edges are seen.");
   }
   bars_or_none(
       page, "Fig. 11: recognition successes by how they were resolved", "successful trials",
       {{.label = "by sight (confident)",
         .y = values(s["recognition_success_visual_per_stage"]),
         .color = "#222222"},
-       {.label = "educated guess", .y = values(s["recognition_success_guess_per_stage"]),
+       {.label = "educated guess",
+        .y = values(s["recognition_success_guess_per_stage"]),
         .color = "#e6b800"},
-       {.label = "resolved by a grasp", .y = values(s["recognition_success_grasp_per_stage"]),
+       {.label = "resolved by a grasp",
+        .y = values(s["recognition_success_grasp_per_stage"]),
         .color = "#2a9d3a"}},
       "The paper: low certainty early; from stage 6 grasps resolve ambiguity, and confident "
       "visual successes rise.",
       true);
   page.add_line_chart("Fig. 11's certainty", {.label = "stage", .min = 1, .max = 10},
                       {.label = "share of trials", .min = 0.0, .max = 1.0},
-                      {{.label = "certain (by sight or grasp)", .x = stage_x(),
+                      {{.label = "certain (by sight or grasp)",
+                        .x = stage_x(),
                         .y = values(s["recognition_certainty_per_stage"])},
-                       {.label = "ambiguous (eq. 5)", .x = stage_x(),
-                        .y = values(s["ambiguous_share_per_stage"]), .dashed = true}});
+                       {.label = "ambiguous (eq. 5)",
+                        .x = stage_x(),
+                        .y = values(s["ambiguous_share_per_stage"]),
+                        .dashed = true}});
   const nlohmann::json& f = s["recognition_failures_per_stage"];
   bars_or_none(page, "Fig. 12: recognition failures by cause", "failed trials",
-                     {{.label = "vision", .y = values(f["vision"])},
-                      {.label = "wrong guess", .y = values(f["guess"])},
-                      {.label = "grasp information", .y = values(f["grasp"])}},
-                     "The paper: most failures at stage 5 are due to the underdeveloped vision.",
-                     true);
+               {{.label = "vision", .y = values(f["vision"])},
+                {.label = "wrong guess", .y = values(f["guess"])},
+                {.label = "grasp information", .y = values(f["grasp"])}},
+               "The paper: most failures at stage 5 are due to the underdeveloped vision.", true);
   table_iv(*this, page);
   bars_or_none(page, "K fields per hand", "K fields",
                {{.label = "left", .y = values(s["left_k_fields_per_stage"])},

@@ -16,9 +16,9 @@ namespace ontogeny::experiments::reaching {
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(MovementRecord, stage, left, kind, request, target_error_m,
                                    steps, new_k, hand_fixated, new_v, sight_miss_m,
                                    fixation_truth_px, k_pop, v_pop)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RequestRecord, stage, toy, left, kind, toy_centred,
-                                   toy_fixated, within_reach, carried_out, corrections, touched,
-                                   success, error_m, hand_error_m, estimate_error_m, links_near,
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RequestRecord, stage, toy, left, kind, toy_centred, toy_fixated,
+                                   within_reach, carried_out, corrections, touched, success,
+                                   error_m, hand_error_m, estimate_error_m, links_near,
                                    nearest_link_deg)
 }  // namespace ontogeny::experiments::reaching
 
@@ -30,18 +30,18 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GraspRow, stage, phase, toy, po, held, closur
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrialRecord, stage, toy, trial, close, fixated, graphs,
                                    candidates, guess, ambiguous, certainty, reached, held,
                                    closure_percent, answer, answer_label, how, success)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StageRecord, stage, hand_regard_s, learning_frames,
-                                   valid_frames, hand_in_view_frames, hand_recognised_frames,
-                                   k_left, k_right, v_left, v_right, features_sum, features_graphs,
-                                   seconds)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StageRecord, stage, hand_regard_s, learning_frames, valid_frames,
+                                   hand_in_view_frames, hand_recognised_frames, k_left, k_right,
+                                   v_left, v_right, features_sum, features_graphs, seconds)
 
 const char* phase_name(Phase p) {
   return p == Phase::kHandRegard ? "hand_regard" : p == Phase::kObjects ? "objects" : "tests";
 }
 
 nlohmann::json InfantResults::to_json() const {
-  return {{"movements", movements}, {"reaching_rows", reaching_rows}, {"requests", requests},
-          {"po_events", po_events}, {"grasps", grasps},               {"trials", trials},
+  return {{"movements", movements}, {"reaching_rows", reaching_rows},
+          {"requests", requests},   {"po_events", po_events},
+          {"grasps", grasps},       {"trials", trials},
           {"stages", stages},       {"transitions", transitions}};
 }
 
@@ -229,10 +229,9 @@ std::vector<TableFile> InfantResults::tables() const {
                         "hand_in_view_frames", "hand_recognised_frames", "k_left", "k_right",
                         "v_left", "v_right", "features_sum", "features_graphs", "seconds"});
   for (const StageRecord& r : stages) {
-    st.add_row({double(r.stage), r.hand_regard_s, double(r.learning_frames),
-                double(r.valid_frames), double(r.hand_in_view_frames),
-                double(r.hand_recognised_frames), double(r.k_left), double(r.k_right),
-                double(r.v_left), double(r.v_right), double(r.features_sum),
+    st.add_row({double(r.stage), r.hand_regard_s, double(r.learning_frames), double(r.valid_frames),
+                double(r.hand_in_view_frames), double(r.hand_recognised_frames), double(r.k_left),
+                double(r.k_right), double(r.v_left), double(r.v_right), double(r.features_sum),
                 double(r.features_graphs), r.seconds});
   }
   // Labels as numbers: a toy's index, -1 the hand, -2 the background.
@@ -271,12 +270,11 @@ std::vector<TableFile> InfantResults::tables() const {
                         "guess", "ambiguous", "certainty", "reached", "held", "closure_percent",
                         "answer", "answer_label", "how", "success"});
   for (const TrialRecord& t : trials) {
-    tr.add_row({double(t.stage), double(t.toy), double(t.trial), double(t.close),
-                double(t.fixated), double(t.graphs), double(t.candidates), double(t.guess),
-                double(t.ambiguous), t.certainty, double(t.reached), double(t.held),
-                t.closure_percent, double(t.answer),
-                t.answer_label.empty() ? std::nan("") : label_code(t.answer_label),
-                how_code(t.how), double(t.success)});
+    tr.add_row({double(t.stage), double(t.toy), double(t.trial), double(t.close), double(t.fixated),
+                double(t.graphs), double(t.candidates), double(t.guess), double(t.ambiguous),
+                t.certainty, double(t.reached), double(t.held), t.closure_percent, double(t.answer),
+                t.answer_label.empty() ? std::nan("") : label_code(t.answer_label), how_code(t.how),
+                double(t.success)});
   }
   return {{"stages.csv", st},
           {"po_events.csv", pe},

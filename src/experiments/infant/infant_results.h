@@ -4,8 +4,8 @@
 // stage the counterparts of Fig. 7-12 and Table IV.
 
 #include <map>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,12 +23,12 @@ const char* phase_name(Phase p);  // "hand_regard", "objects", "tests"
 struct PoEvent {
   int stage = 0;
   int phase = 0;
-  double time_s = 0.0;  // study time
+  double time_s = 0.0;   // study time
   int session_toy = -1;  // the toy of the object session, -1 in hand regard
   int po = -1;
   bool created = false;
-  int features = 0;    // N^o of the graph
-  std::string label;   // ground truth of the graph: a toy's name, "hand" or "background"
+  int features = 0;              // N^o of the graph
+  std::string label;             // ground truth of the graph: a toy's name, "hand" or "background"
   bool hand_associated = false;  // the PO, after this event
 };
 
@@ -57,14 +57,14 @@ struct TrialRecord {
   int stage = 0;
   int toy = 0;
   int trial = 0;
-  bool close = false;        // placed near a hand (trials 1, 3, 5), else far
-  bool fixated = false;      // the eyes found and fixated it
-  int graphs = 0;            // observed graphs after the microsaccades
+  bool close = false;    // placed near a hand (trials 1, 3, 5), else far
+  bool fixated = false;  // the eyes found and fixated it
+  int graphs = 0;        // observed graphs after the microsaccades
   int candidates = 0;
-  int guess = -1;            // p1; -1 when nothing was recognised
+  int guess = -1;  // p1; -1 when nothing was recognised
   bool ambiguous = false;
-  double certainty = 0.0;    // 1 - cPO_2 / cPO_1; NaN when nothing was recognised
-  bool reached = false;      // a reach was carried out to resolve the ambiguity
+  double certainty = 0.0;  // 1 - cPO_2 / cPO_1; NaN when nothing was recognised
+  bool reached = false;    // a reach was carried out to resolve the ambiguity
   bool held = false;
   double closure_percent = 0.0;  // NaN without a held grasp
   int answer = -1;               // the PO answered; -1 for none
@@ -77,7 +77,7 @@ struct StageRecord {
   int stage = 0;
   double hand_regard_s = 0.0;
   int learning_frames = 0, valid_frames = 0;
-  int hand_in_view_frames = 0;    // hand regard, ground truth: a hand inside the developed field
+  int hand_in_view_frames = 0;     // hand regard, ground truth: a hand inside the developed field
   int hand_recognised_frames = 0;  // hand regard: a hand-associated PO from a hand graph
   int k_left = 0, k_right = 0, v_left = 0, v_right = 0;
   int features_sum = 0, features_graphs = 0;  // Fig. 10: N^o over graphs that made or hit a PO
@@ -115,7 +115,7 @@ class InfantResults final : public Results {
   struct RequestCounts {
     int requests = 0, carried_out = 0, held = 0;
   };
-  RequestCounts request_counts(int s) const;  // the object sessions' reach requests
+  RequestCounts request_counts(int s) const;           // the object sessions' reach requests
   std::optional<double> hand_recognised(int s) const;  // Fig. 7: of the frames with a hand in view
   std::vector<double> closures(int toy) const;         // of the held grasps, %
   template <class Pred>

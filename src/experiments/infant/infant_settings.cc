@@ -15,7 +15,7 @@ void InfantSettings::bind(core::Keys& k) {
             "the study's first stage (ours: 1, the paper's; a later one starts with empty "
             "memories at that stage's constraints)")
       .integer("study.last_stage", arms.last_stage, 1, 10,
-            "the study's last stage of paper 000's ten (a shorter study for tests)");
+               "the study's last stage of paper 000's ten (a shorter study for tests)");
   arms.bind_arms(k);
   k.number("study.object_s", object_s, 1.0, 3600.0,
            "learning time per toy per stage, s of robot time (Table III: 60)")

@@ -42,11 +42,11 @@ struct ExperimenterOptions {
 struct InfantSettings {
   InfantSettings();  // the study's defaults where they differ from `reaching`'s
 
-  reaching::ReachingSettings arms;  // seed, stages, body, toys, learners, hand regard
-  double object_s = 60.0;           // Table III: 60 s of learning per toy per stage
-  int trials_per_object = 5;        // Table III: 5 recognitions per toy per stage
-  double frame_period_s = 0.1;      // proto-object frames: 10 Hz of body time [O]
-  double still_deg = 0.05;          // a frame is valid when no eye or neck joint moved more [O]
+  reaching::ReachingSettings arms;    // seed, stages, body, toys, learners, hand regard
+  double object_s = 60.0;             // Table III: 60 s of learning per toy per stage
+  int trials_per_object = 5;          // Table III: 5 recognitions per toy per stage
+  double frame_period_s = 0.1;        // proto-object frames: 10 Hz of body time [O]
+  double still_deg = 0.05;            // a frame is valid when no eye or neck joint moved more [O]
   double request_refractory_s = 2.0;  // between reach requests [O]
   double retrigger_s = 1.0;  // a PO's trigger asks for a reach after this long without one [O]
   double label_px = 40.0;    // scoring: a graph is a thing's within this of its projection

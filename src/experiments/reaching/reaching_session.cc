@@ -58,12 +58,12 @@ ReachingSession::ReachingSession(const ReachingSettings& settings,
     : s_(settings), params_(platform), toys_(toys), lcas_(lcas), rng_(rng), out_(records) {
   for (const bool left : {true, false}) {
     const std::string group = left ? n::kLeftArm : n::kRightArm;
-    arms_.push_back(Arm{left, group,
-                        learning::reaching::ReachLearner(
-                            learning::reaching::ArmKinematics(
-                                arm_geometry(params_, left, s_.hand_point)),
-                            group, s_.reach),
-                        learning::reaching::GazeReach(s_.gaze)});
+    arms_.push_back(
+        Arm{left, group,
+            learning::reaching::ReachLearner(
+                learning::reaching::ArmKinematics(arm_geometry(params_, left, s_.hand_point)),
+                group, s_.reach),
+            learning::reaching::GazeReach(s_.gaze)});
   }
 }
 
@@ -88,12 +88,12 @@ bool ReachingSession::saturated(const Arm& a) const {
 std::string ReachingSession::stage_end_reason() const {
   const bool saturation = s_.advance == "saturation";
   std::string reason = saturation && all_saturated() ? "both arms' maps saturated"
-                       : saturation ? "hand regard cap (study.max_hand_regard_s)"
-                                    : "protocol complete (Table III)";
+                       : saturation                  ? "hand regard cap (study.max_hand_regard_s)"
+                                                     : "protocol complete (Table III)";
   for (const Arm& a : arms_) {
-    reason += fmt::format("; reach_{} K_pop {} V_pop {} ({})", a.left ? "left" : "right",
-                          a.reach.k_pop(), a.gaze.v_pop(),
-                          saturated(a) ? "saturated" : "not saturated");
+    reason +=
+        fmt::format("; reach_{} K_pop {} V_pop {} ({})", a.left ? "left" : "right", a.reach.k_pop(),
+                    a.gaze.v_pop(), saturated(a) ? "saturated" : "not saturated");
   }
   return reason;
 }

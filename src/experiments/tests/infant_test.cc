@@ -15,8 +15,8 @@ namespace {
 namespace kit = testing::detail;
 
 // Three short stages: the stop lands in the middle of them.
-const testing::Settings kShortStudy = {"study.first_stage=8",  "study.last_stage=10",
-                                       "study.hand_regard_s=6", "study.object_s=4",
+const testing::Settings kShortStudy = {"study.first_stage=8",       "study.last_stage=10",
+                                       "study.hand_regard_s=6",     "study.object_s=4",
                                        "study.trials_per_object=1", "reach.max_steps=10"};
 
 RunOutcome resume(const std::filesystem::path& folder) {
