@@ -9,6 +9,7 @@
 // writing. Add an experiment: derive from Experiment and Results, and add one line to
 // registry.cc. docs/extending.md has the recipe.
 
+#include <Eigen/Core>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -127,6 +128,9 @@ class Results {
   // overlay: short lines separated by '\n'; "" by default. Called between the protocol's steps
   // (from inside the body's advance), so it reads only what the protocol has filled so far.
   virtual std::string caption() const { return ""; }
+  // Where the learner is reaching now, world frame, for the viewer's marker; none by default.
+  // Read like caption(), from inside the body's advance.
+  virtual std::vector<Eigen::Vector3d> targets() const { return {}; }
 };
 
 class Experiment {

@@ -57,9 +57,20 @@ struct SceneView::Impl {
     }
   }
 
-  void render(mjvCamera* camera, mjvScene* s, const ViewRect& rect) {
+  void render(mjvCamera* camera, mjvScene* s, const ViewRect& rect,
+              const std::vector<SceneMarker>& markers = {}) {
     mjv_updateScene(m, body.mj_data(), &option, nullptr, camera, mjCAT_ALL, s);
+    for (const SceneMarker& marker : markers) add_marker(s, marker);
     mjr_render(to_mjr(rect), s, &context);
+  }
+
+  static void add_marker(mjvScene* s, const SceneMarker& marker) {
+    if (s->ngeom >= s->maxgeom) return;
+    const mjtNum size[3] = {marker.radius, marker.radius, marker.radius};
+    const mjtNum pos[3] = {marker.position.x(), marker.position.y(), marker.position.z()};
+    mjvGeom* g = s->geoms + s->ngeom++;
+    mjv_initGeom(g, mjGEOM_SPHERE, size, pos, nullptr, marker.rgba.data());
+    g->category = mjCAT_DECOR;
   }
 };
 
@@ -128,6 +139,10 @@ void SceneView::begin_frame() {
 
 void SceneView::draw_scene(const ViewRect& rect) {
   impl_->render(&impl_->free_camera, &impl_->scene, rect);
+}
+
+void SceneView::draw_scene(const ViewRect& rect, const std::vector<SceneMarker>& markers) {
+  impl_->render(&impl_->free_camera, &impl_->scene, rect, markers);
 }
 
 void SceneView::draw_camera(std::string_view camera, const ViewRect& rect) {

@@ -8,6 +8,8 @@
 // Rectangles are pixels of the frame, origin at the bottom left (OpenGL's). Draw a frame with
 // begin_frame(), then draw_* calls, then read_rgb(). Not thread-safe.
 
+#include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -33,6 +35,13 @@ struct SceneCameraPose {
   bool from_robot_camera = true;
 };
 
+// A sphere drawn into the free camera's scene at a world point: the learner's current target.
+struct SceneMarker {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double radius = 0.015;  // m
+  std::array<float, 4> rgba = {1.0f, 0.0f, 1.0f, 0.9f};  // magenta: no model uses it
+};
+
 class SceneView {
  public:
   // A width x height frame of `body`'s model, which must outlive the view. Throws
@@ -55,6 +64,8 @@ class SceneView {
   void begin_frame();
   // The scene from the free camera, with shadows (as MuJoCo's viewer shows it).
   void draw_scene(const ViewRect& rect);
+  // The same with `markers` added to the scene (as many as it has room for).
+  void draw_scene(const ViewRect& rect, const std::vector<SceneMarker>& markers);
   // What body camera `camera` sees, rendered as the body renders it for the robot (no shadows,
   // reflections, skybox, fog or haze). Throws body::UnknownNameError for another camera.
   void draw_camera(std::string_view camera, const ViewRect& rect);

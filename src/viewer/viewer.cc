@@ -126,12 +126,15 @@ class Controls {
 class Session {
  public:
   using Caption = std::function<std::string()>;
-  Session(const ViewRequest& r, const std::atomic<bool>& stop, std::string title, Caption caption)
+  using Targets = std::function<std::vector<Eigen::Vector3d>()>;
+  Session(const ViewRequest& r, const std::atomic<bool>& stop, std::string title, Caption caption,
+          Targets targets = nullptr)
       : request_(r),
         controls_(r, stop),
         window_(r.width, r.height, "ontogeny view: " + title, controls_.events()),
         title_(std::move(title)),
         caption_(std::move(caption)),
+        targets_(std::move(targets)),
         rgb_(static_cast<std::size_t>(r.width) * r.height * 3) {}
 
   sim::ObserverFactory observer_factory();
@@ -167,7 +170,11 @@ class Session {
     }
     const int w = request_.width, h = request_.height;
     view.begin_frame();
-    view.draw_scene({0, 0, w, h});
+    std::vector<sim::SceneMarker> markers;
+    if (targets_) {
+      for (const Eigen::Vector3d& p : targets_()) markers.push_back({.position = p});
+    }
+    view.draw_scene({0, 0, w, h}, markers);
     draw_cameras(view, w, h);
     const std::string caption = caption_ ? caption_() : "";
     view.draw_text({0, 0, w, h}, fmt::format("{}{}{}\nt = {:.2f} s", title_,
@@ -214,6 +221,7 @@ class Session {
   Window window_;
   std::string title_;
   Caption caption_;
+  Targets targets_;  // the learner's current targets, marked in the scene
   std::vector<std::uint8_t> rgb_;
   int frames_ = 0;
   bool screenshot_taken_ = false;
@@ -342,8 +350,11 @@ ViewOutcome view_experiment(const ViewRequest& r, const std::atomic<bool>& stop)
     return refused(e.what());
   }
   const std::unique_ptr<experiments::Results> results = experiment->make_results(*config);
-  Session session(r, stop, fmt::format("{}, seed {}", experiment->name(), config->get_int("seed")),
-                  [&results] { return results->caption(); });
+  const std::string title =
+      fmt::format("{}, seed {}", experiment->name(), config->get_int("seed"));
+  Session session(
+      r, stop, title, [&results] { return results->caption(); },
+      [&results] { return results->targets(); });
   const experiments::StopRequest stop_request(stop);
   std::string message = "the experiment ran to its end";
   try {

@@ -95,7 +95,7 @@ class Study {
         lcas_(core::paper000_stages()),
         rng_(static_cast<std::uint64_t>(s_.arms.seed)),
         world_rng_(static_cast<std::uint64_t>(s_.arms.seed) ^ kWorldStream),
-        session_(s_.arms, params_, toys_, lcas_, rng_, {out_.movements, out_.reaching_rows}),
+        session_(s_.arms, params_, toys_, lcas_, rng_, {out_.movements, out_.reaching_rows, out_.target}),
         maps_(s_.features),
         builder_(s_.po),
         postures_(8, s_.postures) {

@@ -96,6 +96,7 @@ class InfantResults final : public Results {
   std::vector<GraspRow> grasps;
   std::vector<TrialRecord> trials;
   std::vector<StageRecord> stages;
+  std::optional<Eigen::Vector3d> target;  // the arm's current target (the viewer marks it)
   std::vector<nlohmann::json> transitions;  // {from, to, time, reason}
   nlohmann::json memory;                    // the learned state at the end (memory.json)
 
@@ -108,6 +109,9 @@ class InfantResults final : public Results {
   std::vector<JsonFile> documents() const override;
   std::string report_title() const override;
   std::string caption() const override;
+  std::vector<Eigen::Vector3d> targets() const override {
+    return target ? std::vector<Eigen::Vector3d>{*target} : std::vector<Eigen::Vector3d>{};
+  }
   void draw_report(report::Report& report, const RunStatus& status) const override;
 
   // The record of stage `s`, if it completed.

@@ -4,6 +4,7 @@
 // fixated after a movement, and the reach requests carried out and succeeded (Fig. 8's
 // counterpart) with their final error.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -69,12 +70,16 @@ class ReachingResults final : public Results {
   std::vector<MovementRecord> movements;
   std::vector<RequestRecord> requests;
   std::vector<StageRecord> stages;
+  std::optional<Eigen::Vector3d> target;  // the arm's current target (the viewer marks it)
   std::vector<nlohmann::json> transitions;  // {from, to, time, reason}
 
   nlohmann::json summary() const override;
   std::vector<TableFile> tables() const override;
   std::string report_title() const override;
   std::string caption() const override;
+  std::vector<Eigen::Vector3d> targets() const override {
+    return target ? std::vector<Eigen::Vector3d>{*target} : std::vector<Eigen::Vector3d>{};
+  }
   void draw_report(report::Report& report, const RunStatus& status) const override;
 };
 

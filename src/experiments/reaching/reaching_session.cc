@@ -106,6 +106,7 @@ MovementRecord ReachingSession::move(int stage, Arm& arm, MovementKind kind) {
   m.kind = kind_index(kind);
   learning::reaching::ReachMove result;
   if (kind == MovementKind::kReflex) {
+    out_.target.reset();  // a reflex has no target
     reflex(arm);
     result = arm.reach.learn_here(*body_);
     m.target_error_m = std::nan("");
@@ -113,7 +114,9 @@ MovementRecord ReachingSession::move(int stage, Arm& arm, MovementKind kind) {
     const auto type = kind == MovementKind::kVisual
                           ? learning::reaching::MovementType::kVisual
                           : learning::reaching::MovementType::kElbowLocked;
-    result = arm.reach.move(*body_, arm.reach.random_target(rng_), type, rng_);
+    const Eigen::Vector3d target = arm.reach.random_target(rng_);
+    out_.target = to_world(target);
+    result = arm.reach.move(*body_, target, type, rng_);
     m.target_error_m = result.error;
   }
   fill(m, result);
@@ -294,6 +297,7 @@ double ReachingSession::off_axis_deg(const Eigen::Vector3d& k) const {
 // from the fixated part of its hand.
 void ReachingSession::reach_for(int stage, Arm& arm, Eigen::Vector3d target, RequestRecord& q) {
   for (int c = 0;; ++c) {
+    out_.target = to_world(target);
     const auto r = arm.reach.move(*body_, target, learning::reaching::MovementType::kVisual, rng_);
     MovementRecord m;
     m.stage = stage, m.left = arm.left, m.kind = kind_index(MovementKind::kVisual);

@@ -47,6 +47,7 @@ struct Arm {
 struct SessionRecords {
   std::vector<MovementRecord>& movements;
   std::vector<RequestRecord>& requests;
+  std::optional<Eigen::Vector3d>& target;  // the current movement's target, world frame
 };
 
 class ReachingSession {

@@ -127,5 +127,31 @@ TEST(SceneView, DrawsTheSceneAndTheRobotCamera) {
   EXPECT_DOUBLE_EQ(view.camera_aspect("top"), 64.0 / 48.0);
 }
 
+// Magenta pixels (no model here has that colour): where a marker is drawn.
+int magenta(const std::vector<std::uint8_t>& rgb) {
+  int n = 0;
+  for (std::size_t i = 0; i < rgb.size(); i += 3) {
+    n += rgb[i] > 150 && rgb[i + 1] < 90 && rgb[i + 2] > 150 ? 1 : 0;
+  }
+  return n;
+}
+
+TEST(SceneView, AMarkerIsDrawnWhereItIsAndOnlyThen) {
+  auto body = make_body();
+  SceneView view(*body, 160, 120);
+  std::vector<std::uint8_t> rgb(160 * 120 * 3);
+  auto frame = [&](const std::vector<SceneMarker>& markers) {
+    view.begin_frame();
+    view.draw_scene({0, 0, 160, 120}, markers);
+    view.read_rgb({0, 0, 160, 120}, rgb.data());
+    return magenta(rgb);
+  };
+  EXPECT_EQ(frame({}), 0);
+  const int near = frame({{.position = Eigen::Vector3d(0.0, 0.0, 0.1), .radius = 0.1}});
+  EXPECT_GT(near, 20) << "the free camera looks at the model's centre";
+  // Far behind the camera: nothing of it shows.
+  EXPECT_EQ(frame({{.position = Eigen::Vector3d(0.0, 0.0, 1e4), .radius = 0.1}}), 0);
+}
+
 }  // namespace
 }  // namespace ontogeny::sim
