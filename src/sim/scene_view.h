@@ -38,7 +38,7 @@ struct SceneCameraPose {
 // A sphere drawn into the free camera's scene at a world point: the learner's current target.
 struct SceneMarker {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  double radius = 0.015;  // m
+  double radius = 0.015;                                 // m
   std::array<float, 4> rgba = {1.0f, 0.0f, 1.0f, 0.9f};  // magenta: no model uses it
 };
 

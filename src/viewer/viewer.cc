@@ -350,8 +350,7 @@ ViewOutcome view_experiment(const ViewRequest& r, const std::atomic<bool>& stop)
     return refused(e.what());
   }
   const std::unique_ptr<experiments::Results> results = experiment->make_results(*config);
-  const std::string title =
-      fmt::format("{}, seed {}", experiment->name(), config->get_int("seed"));
+  const std::string title = fmt::format("{}, seed {}", experiment->name(), config->get_int("seed"));
   Session session(
       r, stop, title, [&results] { return results->caption(); },
       [&results] { return results->targets(); });
