@@ -266,7 +266,7 @@ void ReachingResults::draw_report(report::Report& r, const RunStatus& /*status*/
 }
 
 std::string ReachingResults::caption() const {
-  if (movements.empty()) return "stage 1: reflexes";
+  if (movements.empty()) return fmt::format("stage {}: the first movement", settings.first_stage);
   const MovementRecord& m = movements.back();
   static constexpr const char* kKinds[] = {"R (reflex)", "E (elbow locked)", "V"};
   return fmt::format("stage {}: movement {} {} of the {} arm, K {} fields\nreach requests {}",
