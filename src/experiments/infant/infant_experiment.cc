@@ -42,18 +42,6 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr const char* kCheckpointVersion = "infant-checkpoint-1";
 constexpr std::uint64_t kWorldStream = 0x9e3779b97f4a7c15ULL;  // the experimenter's own RNG
 
-sim::IcubPlatformParams platform(const InfantSettings& s, std::vector<sim::ObjectModel> toys) {
-  sim::IcubPlatformParams p = s.arms.robot;
-  p.objects = std::move(toys);
-  return p;
-}
-
-perception::DevelopingVisionOptions relative_scaling() {
-  perception::DevelopingVisionOptions o;
-  o.scaling = perception::VisionScaling::kRelativeToMature;  // as `saccades` and IcubEyes
-  return o;
-}
-
 // Calls `frame` every `period` control periods of the body it watches.
 class FrameTap final : public sim::ControlObserver {
  public:
@@ -74,7 +62,7 @@ struct StageWorld {
   explicit StageWorld(std::unique_ptr<sim::MujocoBody> b)
       : body(std::move(b)),
         vision(perception::VisionTable::infant(), body->camera_intrinsics(n::kLeftCamera),
-               relative_scaling()),
+               reaching::infant_vision_options()),
         home_left(body->joint_positions(n::kLeftArm)),
         home_right(body->joint_positions(n::kRightArm)) {}
   std::unique_ptr<sim::MujocoBody> body;
@@ -91,11 +79,12 @@ class Study {
         out_(out),
         s_(out.settings),
         toys_(std::move(toys)),
-        params_(platform(s_, toys_)),
+        params_(reaching::icub_platform(s_.arms, toys_)),
         lcas_(core::paper000_stages()),
         rng_(static_cast<std::uint64_t>(s_.arms.seed)),
         world_rng_(static_cast<std::uint64_t>(s_.arms.seed) ^ kWorldStream),
-        session_(s_.arms, params_, toys_, lcas_, rng_, {out_.movements, out_.reaching_rows, out_.target}),
+        session_(s_.arms, params_, toys_, lcas_, rng_,
+                 {out_.movements, out_.reaching_rows, out_.target}),
         maps_(s_.features),
         builder_(s_.po),
         postures_(8, s_.postures) {
@@ -179,16 +168,9 @@ class Study {
     phase_ = Phase::kHandRegard;
     session_toy_ = -1;
     learning_ = true;
-    sim::MujocoBody& body = *world_->body;
-    const double budget =
-        s_.arms.advance == "saturation" ? s_.arms.max_hand_regard_s : s_.arms.hand_regard_s;
-    auto& arms = session_.arms();
-    for (int turn = 0; body.time() < budget; ++turn) {
-      if (ctx_.stop_requested) return false;
-      if (s_.arms.advance == "saturation" && session_.all_saturated()) break;
-      session_.hand_regard(stage_, arms[static_cast<std::size_t>(turn % 2)]);
-    }
-    record.hand_regard_s = body.time();
+    const std::optional<double> seconds = session_.hand_regard_phase(stage_, ctx_.stop_requested);
+    if (!seconds) return false;
+    record.hand_regard_s = *seconds;
     rest_arms();
     return true;
   }
@@ -495,6 +477,19 @@ class Study {
 
   double uniform01() { return std::uniform_real_distribution<double>(0.0, 1.0)(world_rng_); }
 
+  // A point the experimenter might hold a toy at: off the left eye's line of sight by up to
+  // `spread` (a tangent) along each of the eye's other axes, depth_lo..depth_hi m out (world).
+  Eigen::Vector3d near_line_of_sight(const Eigen::Isometry3d& eye, double spread, double depth_lo,
+                                     double depth_hi) {
+    std::uniform_real_distribution<double> off(-spread, spread), depth(depth_lo, depth_hi);
+    const double up = off(world_rng_);  // drawn before `across`, as the studies so far drew them
+    const double across = off(world_rng_);
+    const Eigen::Vector3d dir =
+        (eye.linear().col(0) + across * eye.linear().col(1) + up * eye.linear().col(2))
+            .normalized();
+    return eye.translation() + depth(world_rng_) * dir;
+  }
+
   // Where the experimenter takes the toy next (spec §4.13): in the left eye's developed field as
   // the eyes are now, at a depth she picks, clear of both hands, and with `reachable` where
   // `arm` can reach; the best of 300 tries (the nearest the image's centre) if none is all that.
@@ -506,14 +501,10 @@ class Study {
     const double radius = o.field_share * std::min(world_->eyes->field_radius_px(), o.max_px);
     const Eigen::Vector3d hands[2] = {body.world().site_position(n::kLeftHandSite),
                                       body.world().site_position(n::kRightHandSite)};
-    std::uniform_real_distribution<double> off(-0.5, 0.5), depth(o.depth_min_m, o.depth_max_m);
     Eigen::Vector3d best = eye.translation() + 0.3 * eye.linear().col(0);
     double best_px = std::numeric_limits<double>::infinity();
     for (int tries = 0; tries < 300; ++tries) {
-      const Eigen::Vector3d dir = (eye.linear().col(0) + off(world_rng_) * eye.linear().col(1) +
-                                   off(world_rng_) * eye.linear().col(2))
-                                      .normalized();
-      const Eigen::Vector3d p = eye.translation() + depth(world_rng_) * dir;
+      const Eigen::Vector3d p = near_line_of_sight(eye, 0.5, o.depth_min_m, o.depth_max_m);
       const auto px = body.world().project_to_pixels(n::kLeftCamera, p);
       if (!px) continue;
       const double from_centre = (*px - Eigen::Vector2d(c.cx, c.cy)).norm();
@@ -533,14 +524,10 @@ class Study {
     const Eigen::Isometry3d eye = body.frame_pose(n::kLeftEyeSite);
     const Eigen::Vector3d hands[2] = {to_torso(body.world().site_position(n::kLeftHandSite)),
                                       to_torso(body.world().site_position(n::kRightHandSite))};
-    std::uniform_real_distribution<double> off(-0.25, 0.25), depth(0.35, 0.55);
     Eigen::Vector3d best = to_torso(eye.translation() + 0.45 * eye.linear().col(0));
     double best_gap = -1.0;
     for (int tries = 0; tries < 200; ++tries) {
-      const Eigen::Vector3d dir = (eye.linear().col(0) + off(world_rng_) * eye.linear().col(1) +
-                                   off(world_rng_) * eye.linear().col(2))
-                                      .normalized();
-      const Eigen::Vector3d k = to_torso(eye.translation() + depth(world_rng_) * dir);
+      const Eigen::Vector3d k = to_torso(near_line_of_sight(eye, 0.25, 0.35, 0.55));
       const double gap = std::min((k - hands[0]).norm(), (k - hands[1]).norm());
       if (!session_.in_view(k)) continue;
       if (gap >= s_.experimenter.far_m) return k;
@@ -645,6 +632,9 @@ void InfantExperiment::validate(const core::Config& c) const {
   core::require_valid(s.po, "po.");
   core::require_valid(s.recognition, "recognition.");
   core::require_valid(s.grasp, "grasp.");
+  core::require_valid(s.features, "po.");
+  core::require_valid(s.hand, "recognition.");
+  core::require_valid(s.experimenter, "experimenter.");
   if (s.arms.first_stage > s.arms.last_stage) {
     throw core::ConfigError(fmt::format(
         "config keys 'study.first_stage' and 'study.last_stage': the first stage ({}) is after "
@@ -652,7 +642,7 @@ void InfantExperiment::validate(const core::Config& c) const {
         s.arms.first_stage, s.arms.last_stage));
   }
   const std::vector<sim::ObjectModel> toys = load_icub_toys(s.arms.objects_dir);
-  require_model_builds([&] { sim::make_icub_platform(platform(s, toys)); });
+  require_model_builds([&] { sim::make_icub_platform(reaching::icub_platform(s.arms, toys)); });
 }
 
 std::unique_ptr<Results> InfantExperiment::make_results(const core::Config& c) const {

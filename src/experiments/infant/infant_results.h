@@ -96,7 +96,7 @@ class InfantResults final : public Results {
   std::vector<GraspRow> grasps;
   std::vector<TrialRecord> trials;
   std::vector<StageRecord> stages;
-  std::optional<Eigen::Vector3d> target;  // the arm's current target (the viewer marks it)
+  std::optional<Eigen::Vector3d> target;    // the arm's current target (the viewer marks it)
   std::vector<nlohmann::json> transitions;  // {from, to, time, reason}
   nlohmann::json memory;                    // the learned state at the end (memory.json)
 
@@ -122,10 +122,10 @@ class InfantResults final : public Results {
   RequestCounts request_counts(int s) const;           // the object sessions' reach requests
   std::optional<double> hand_recognised(int s) const;  // Fig. 7: of the frames with a hand in view
   std::vector<double> closures(int toy) const;         // of the held grasps, %
-  template <class Pred>
-  int count_trials(int s, Pred pred) const;
 
  private:
+  template <class Pred>
+  int count_trials(int s, Pred pred) const;  // stage s's trials for which pred holds
   void add_recognition(nlohmann::json& j) const;
   void add_proto_objects(nlohmann::json& j) const;
   void add_body(nlohmann::json& j) const;

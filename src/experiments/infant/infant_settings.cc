@@ -1,8 +1,22 @@
 #include "experiments/infant/infant_settings.h"
 
+#include <fmt/format.h>
+
 #include "experiments/experiment.h"
 
 namespace ontogeny::experiments::infant {
+
+std::string ExperimenterOptions::validate() const {
+  auto upside_down = [](const char* lo, const char* hi, double a, double b) {
+    return fmt::format("{} ({}) is above experimenter.{} ({}); the lower bound must not be", lo, a,
+                       hi, b);
+  };
+  if (leg_min_s > leg_max_s) return upside_down("leg_min_s", "leg_max_s", leg_min_s, leg_max_s);
+  if (turn_min_deg > turn_max_deg) {
+    return upside_down("turn_min_deg", "turn_max_deg", turn_min_deg, turn_max_deg);
+  }
+  return "";
+}
 
 InfantSettings::InfantSettings() {
   arms.advance = "protocol";  // Table III: 120 s of hand regard per stage

@@ -37,6 +37,7 @@ struct ExperimenterOptions {
   double depth_max_m = 0.50;
   double reach_share = 0.6;
   double hand_clearance_m = 0.06;
+  std::string validate() const;  // "" or a message naming the key whose range is upside down
 };
 
 struct InfantSettings {

@@ -18,12 +18,6 @@ constexpr int kTilt = 0, kVersion = 1, kVergence = 2;  // in the eye group
 constexpr int kNeckPitch = 0, kNeckYaw = 2;            // in the neck group
 constexpr int kWristPitch = 5;                         // in an arm group
 
-perception::DevelopingVisionOptions relative_scaling() {
-  perception::DevelopingVisionOptions o;
-  o.scaling = perception::VisionScaling::kRelativeToMature;  // as `saccades`
-  return o;
-}
-
 body::MoveOptions head_move() {
   body::MoveOptions m;
   m.tolerance = 0.002;
@@ -34,13 +28,19 @@ body::MoveOptions head_move() {
 
 }  // namespace
 
+perception::DevelopingVisionOptions infant_vision_options() {
+  perception::DevelopingVisionOptions o;
+  o.scaling = perception::VisionScaling::kRelativeToMature;  // as `saccades`
+  return o;
+}
+
 IcubEyes::IcubEyes(sim::MujocoBody& body, perception::FeatureOptions detectors, EyesOptions options)
     : body_(body),
       options_(options),
       left_vision_(perception::VisionTable::infant(), body.camera_intrinsics(n::kLeftCamera),
-                   relative_scaling()),
+                   infant_vision_options()),
       right_vision_(perception::VisionTable::infant(), body.camera_intrinsics(n::kRightCamera),
-                    relative_scaling()),
+                    infant_vision_options()),
       left_detectors_(detectors),
       right_detectors_(detectors),
       camera_(body.camera_intrinsics(n::kLeftCamera)) {}

@@ -24,6 +24,10 @@
 
 namespace ontogeny::experiments::reaching {
 
+// The infant eyes' developed vision: VisionTable::infant() scaled relative to the mature eye, as
+// `saccades` develops it. IcubEyes and the study's proto-object eye both use it.
+perception::DevelopingVisionOptions infant_vision_options();
+
 struct EyesOptions {
   double fovea_px = 4.0;        // a target this near the left image's centre is fixated
   int max_saccades = 4;         // movements before a fixation gives up

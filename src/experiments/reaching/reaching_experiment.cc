@@ -20,12 +20,6 @@ using reaching::ReachingSettings;
 
 namespace {
 
-sim::IcubPlatformParams platform(const ReachingSettings& s, std::vector<sim::ObjectModel> toys) {
-  sim::IcubPlatformParams p = s.robot;
-  p.objects = std::move(toys);
-  return p;
-}
-
 class Protocol {
  public:
   Protocol(const RunContext& ctx, ReachingResults& out, std::vector<sim::ObjectModel> toys)
@@ -33,7 +27,7 @@ class Protocol {
         out_(out),
         s_(out.settings),
         toys_(std::move(toys)),
-        params_(platform(s_, toys_)),
+        params_(reaching::icub_platform(s_, toys_)),
         body_(sim::make_icub_platform(params_)),
         eyes_(*body_, perception::FeatureOptions{}, s_.eyes),
         lcas_(core::paper000_stages()),
@@ -62,15 +56,11 @@ class Protocol {
     eyes_.set_stage(lcas_.constraints().vision_stage);
     reaching::StageRecord record;
     record.stage = stage;
-    const double start = body_->time();
-    const double budget = s_.advance == "saturation" ? s_.max_hand_regard_s : s_.hand_regard_s;
+    const std::optional<double> hand_regard =
+        session_.hand_regard_phase(stage, ctx_.stop_requested);
+    if (!hand_regard) return false;
+    record.hand_regard_s = *hand_regard;
     auto& arms = session_.arms();
-    for (int turn = 0; body_->time() - start < budget; ++turn) {
-      if (ctx_.stop_requested) return false;
-      if (s_.advance == "saturation" && session_.all_saturated()) break;
-      session_.hand_regard(stage, arms[static_cast<std::size_t>(turn % 2)]);
-    }
-    record.hand_regard_s = body_->time() - start;
     for (int t = 0; t < static_cast<int>(toys_.size()); ++t) {
       for (int r = 0; r < s_.requests_per_toy; ++r) {
         if (ctx_.stop_requested) return false;
@@ -124,7 +114,7 @@ void ReachingExperiment::validate(const core::Config& c) const {
         s.first_stage, s.last_stage));
   }
   const std::vector<sim::ObjectModel> toys = load_icub_toys(s.objects_dir);
-  require_model_builds([&] { sim::make_icub_platform(platform(s, toys)); });
+  require_model_builds([&] { sim::make_icub_platform(reaching::icub_platform(s, toys)); });
 }
 
 std::unique_ptr<Results> ReachingExperiment::make_results(const core::Config& c) const {

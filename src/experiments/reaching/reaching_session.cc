@@ -42,6 +42,13 @@ void fill(MovementRecord& m, const learning::reaching::ReachMove& result) {
 
 }  // namespace
 
+sim::IcubPlatformParams icub_platform(const ReachingSettings& settings,
+                                      std::vector<sim::ObjectModel> toys) {
+  sim::IcubPlatformParams p = settings.robot;
+  p.objects = std::move(toys);
+  return p;
+}
+
 Eigen::Vector3d to_torso(const Eigen::Vector3d& p_W) {
   return p_W - Eigen::Vector3d(0.0, 0.0, sim::kIcubWaistHeight);
 }
@@ -158,6 +165,18 @@ void ReachingSession::hand_regard(int stage, Arm& arm) {
   m.k_pop = arm.reach.k_pop();
   m.v_pop = arm.gaze.v_pop();
   out_.movements.push_back(m);
+}
+
+std::optional<double> ReachingSession::hand_regard_phase(int stage, const StopRequest& stop) {
+  const bool saturation = s_.advance == "saturation";
+  const double budget = saturation ? s_.max_hand_regard_s : s_.hand_regard_s;
+  const double start = body_->time();
+  for (int turn = 0; body_->time() - start < budget; ++turn) {
+    if (stop) return std::nullopt;
+    if (saturation && all_saturated()) break;
+    hand_regard(stage, arms_[static_cast<std::size_t>(turn % 2)]);
+  }
+  return body_->time() - start;
 }
 
 // The part of its hand the left eye's line of sight meets, from the arm's and the head's

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/stage_controller.h"
+#include "experiments/experiment.h"
 #include "experiments/reaching/icub_eyes.h"
 #include "experiments/reaching/reaching_results.h"
 #include "experiments/reaching/reaching_settings.h"
@@ -32,6 +33,10 @@ namespace ontogeny::experiments::reaching {
 // The torso frame (the learner's K) is the world frame moved down to the waist.
 Eigen::Vector3d to_torso(const Eigen::Vector3d& p_W);
 Eigen::Vector3d to_world(const Eigen::Vector3d& k);
+
+// The iCub platform of `settings` (its robot.* keys) with `toys` spliced in.
+sim::IcubPlatformParams icub_platform(const ReachingSettings& settings,
+                                      std::vector<sim::ObjectModel> toys);
 
 // One arm: its group, its reach learner (K, M and the samples) and its gaze links (V).
 struct Arm {
@@ -62,6 +67,10 @@ class ReachingSession {
 
   // One hand-regard movement of `arm` and the look at its hand.
   void hand_regard(int stage, Arm& arm);
+  // A stage's hand regard: the arms in turn until study.advance's budget is spent (Table III's
+  // study.hand_regard_s, or the saturation reading's cap) or, in the saturation reading, both
+  // arms are saturated. The body time it took; nullopt when `stop` asked to stop first.
+  std::optional<double> hand_regard_phase(int stage, const StopRequest& stop);
   // reaching's request: the experimenter shows toy `t` within reach of `arm`, the robot is asked
   // to reach for it, and the toy is parked again.
   void request(int stage, int t, Arm& arm);

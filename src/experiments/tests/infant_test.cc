@@ -77,6 +77,22 @@ TEST(InfantResume, ResumeIsRefusedWithKeysForAnExperimentWithoutCheckpointsOrWit
 
 // Hand-counted records: stage 3 with two trials (a confident success, a wrong guess), one
 // object-session request carried out and held, one PO of the cube made there.
+TEST(InfantSettings, AnUpsideDownRangeOfTheExperimentersIsRefusedByName) {
+  const std::atomic<bool> never{false};
+  const auto dir = kit::fresh_folder("infant", "upside-down");
+  for (const testing::Settings& sets :
+       {testing::Settings{"experimenter.leg_min_s=5", "experimenter.leg_max_s=1"},
+        testing::Settings{"experimenter.turn_min_deg=50", "experimenter.turn_max_deg=10"}}) {
+    const RunOutcome out = kit::run("infant", sets, dir, StopRequest(never));
+    EXPECT_EQ(out.exit_code, kExitBadInput);
+    EXPECT_NE(out.message.find(sets[0].substr(0, sets[0].find('='))), std::string::npos)
+        << out.message;
+    EXPECT_FALSE(std::filesystem::exists(dir)) << "nothing is written";
+  }
+  infant::ExperimenterOptions fine;
+  EXPECT_EQ(fine.validate(), "");
+}
+
 TEST(InfantSummary, PerStageFiguresAreTheRecordsCountedByStage) {
   infant::InfantResults r{infant::InfantSettings{}};
   r.toys = {"ball", "cube", "hammer"};
