@@ -5,7 +5,9 @@
 #include <numbers>
 
 #include "body/motion.h"
+#include "core/check.h"
 #include "learning/saccades/vergence.h"
+#include "perception/stereo_match.h"
 #include "sim/icub_platform.h"
 
 namespace ontogeny::experiments::reaching {
@@ -43,7 +45,11 @@ IcubEyes::IcubEyes(sim::MujocoBody& body, perception::FeatureOptions detectors, 
                     infant_vision_options()),
       left_detectors_(detectors),
       right_detectors_(detectors),
-      camera_(body.camera_intrinsics(n::kLeftCamera)) {}
+      camera_(body.camera_intrinsics(n::kLeftCamera)) {
+  ONTOGENY_CHECK(options_.vergence_match == "detector" || options_.vergence_match == "correlation",
+                 "EyesOptions: vergence_match must be detector or correlation, got '{}'",
+                 options_.vergence_match);
+}
 
 perception::DevelopedImage IcubEyes::developed(const char* camera) {
   ++frames_;
@@ -150,6 +156,16 @@ bool IcubEyes::head_follows() {
   return true;
 }
 
+// The right eye's finder: the left's, or the left's foveal patch found in the right image.
+Finder IcubEyes::right_finder(const Finder& find) {
+  if (options_.vergence_match == "detector") return find;
+  const perception::DevelopedImage left = developed(n::kLeftCamera);
+  return [this, left](const char* camera) {
+    return perception::match_on_row(left.image, developed(camera).image,
+                                    Eigen::Vector2d(camera_.cx, camera_.cy));
+  };
+}
+
 Look IcubEyes::fixate(const Finder& find) {
   Look look;
   look.fixated = centre(find, look.saccades);
@@ -157,11 +173,15 @@ Look IcubEyes::fixate(const Finder& find) {
     look.fixated = centre(find, look.saccades);
   }
   if (look.fixated) {
-    const auto verged = learning::saccades::converge_eyes(body_, [&]() -> std::optional<double> {
-      const auto p = find(n::kRightCamera);
-      if (!p) return std::nullopt;
-      return p->x() - body_.camera_intrinsics(n::kRightCamera).cx;
-    }, options_.vergence);
+    const Finder right = right_finder(find);
+    const auto verged = learning::saccades::converge_eyes(
+        body_,
+        [&]() -> std::optional<double> {
+          const auto p = right(n::kRightCamera);
+          if (!p) return std::nullopt;
+          return p->x() - body_.camera_intrinsics(n::kRightCamera).cx;
+        },
+        options_.vergence);
     look.converged = verged.converged;
   }
   look.gaze = gaze();

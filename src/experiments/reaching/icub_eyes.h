@@ -35,6 +35,10 @@ struct EyesOptions {
   double wiggle_deg = 8.0;      // the wrist pitch's wiggle that shows where the hand is
   double wiggle_seconds = 0.1;
   double row_tolerance_px = 10.0;  // the right eye's target lies within this of the left's row
+  // What the right eye converges on: "detector" (the left's detector kind: the hand's largest
+  // moving target, a toy's colour on the left's row) or "correlation" (the left eye's foveal
+  // patch found on its row in the right image, perception/stereo_match.h).
+  std::string vergence_match = "detector";
   // After a fixation the head turns to where the left eye looks and the eyes turn back by as
   // much (twice at most, re-centring the target each time), so that one place is fixated with
   // one head configuration wherever the gaze came from (ours, off by default: on held-out seeds
@@ -87,6 +91,7 @@ class IcubEyes {
   bool centre_once(const Eigen::Vector2d& pixel);  // false if the head cannot turn further
   // Saccades until the target is in the left fovea (true) or lost or the head is stuck.
   bool centre(const Finder& find, int& saccades);
+  Finder right_finder(const Finder& find);
   // The neck takes over the left eye's turn in the head; false if it moved (almost) nothing.
   bool head_follows();
 

@@ -315,6 +315,7 @@ double ReachingSession::off_axis_deg(const Eigen::Vector3d& k) const {
 // hand by the difference of the V links' estimates at the two gazes (their common bias cancels)
 // from the fixated part of its hand.
 void ReachingSession::reach_for(int stage, Arm& arm, Eigen::Vector3d target, RequestRecord& q) {
+  if (s_.first_move == "remembered_posture") move_to_remembered_posture(arm, target);
   for (int c = 0;; ++c) {
     out_.target = to_world(target);
     const auto r = arm.reach.move(*body_, target, learning::reaching::MovementType::kVisual, rng_);
@@ -331,6 +332,16 @@ void ReachingSession::reach_for(int stage, Arm& arm, Eigen::Vector3d target, Req
     target = *next;
     ++q.corrections;
   }
+}
+
+// The spec's first move of a reach: to the learned posture whose hand point lies nearest the
+// target (the wrist as it is), over a minimum-jerk second and a half (ours).
+void ReachingSession::move_to_remembered_posture(Arm& arm, const Eigen::Vector3d& target) {
+  Eigen::VectorXd q = body_->joint_positions(arm.group);
+  const auto posture = arm.reach.nearest_posture(target, q.segment<3>(4));
+  if (!posture) return;
+  q.head<4>() = posture->q;
+  learning::reaching::minimum_jerk_move(*body_, arm.group, q, 1.5);
 }
 
 // Where the toy is, from a look at the hand and one at the toy; nullopt where either look fails

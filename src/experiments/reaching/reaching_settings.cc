@@ -54,6 +54,13 @@ void ReachingSettings::bind_arms(core::Keys& k) {
       .number("reach.tolerance_m", reach.tolerance, 0.001, 0.1,
               "a movement ends this near its target, m (the paper's figure is lost; ours)")
       .number("reach.speed_m_s", reach.speed, 0.005, 1.0, "the hand's speed, m/s (ours)")
+      .choice("reach.velocity_rule", reach.velocity_rule, {"average", "local_jacobian"},
+              "a step's velocity from the samples near the hand: average (the paper's weighted "
+              "vector averaging) or local_jacobian (ours: their fitted Jacobian, inverted)")
+      .choice("reaching.first_move", first_move, {"none", "remembered_posture"},
+              "a reach to a seen toy starts with none (Alg. 1's loop from where the arm is) or "
+              "remembered_posture (the spec's: a position move to the learned posture whose hand "
+              "point lies nearest the estimate)")
       .choice("gaze.link_point", link_point, {"fixated", "hand_centre"},
               "what a V link records in K: fixated (ours: the point of the hand's axis nearest "
               "the left eye's line of sight) or hand_centre (the spec's: the hand point)")
@@ -70,6 +77,11 @@ void ReachingSettings::bind_arms(core::Keys& k) {
             "after a fixation the neck takes over the eyes' turn, so that a place is fixated "
             "with one head configuration (ours; false: the eyes stay where the saccade left "
             "them)")
+      .choice("eyes.vergence_match", eyes.vergence_match, {"detector", "correlation"},
+              "what the right eye converges on: detector (the left's detector kind: the largest "
+              "moving target for the hand, the left's colour on its row for a toy) or "
+              "correlation (ours: the left eye's foveal patch, found on its row in the right "
+              "image)")
       .number("eyes.wiggle_deg", eyes.wiggle_deg, 1.0, 30.0,
               "the wrist wiggle that shows the hand to the motion detector, deg (ours)");
 }

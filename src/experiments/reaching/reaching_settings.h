@@ -49,6 +49,10 @@ struct ReachingSettings {
   // Corrective reaches after a visually elicited reach that ends without a touch (ours; the
   // spec's form: 0, one open-loop reach).
   int corrections = 2;
+  // How a reach to a seen toy starts: "none" (Alg. 1's loop from where the arm is) or
+  // "remembered_posture" (the spec's: first a position move to the learned posture nearest the
+  // estimate).
+  std::string first_move = "none";
   learning::reaching::ReachOptions reach;
   learning::reaching::ReflexOptions reflexes;
   learning::reaching::GazeReachOptions gaze;

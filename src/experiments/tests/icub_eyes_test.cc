@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "sim/icub_platform.h"
 
@@ -34,7 +35,8 @@ struct Fixation {
 
 // The red ball at `ball` (world), the other toys parked, fixated at stage 10 from the head posture
 // `start` (neck pitch, roll, yaw; eyes centred).
-Fixation fixate_ball(const Eigen::Vector3d& ball, const Eigen::Vector3d& start, bool follows) {
+Fixation fixate_ball(const Eigen::Vector3d& ball, const Eigen::Vector3d& start, bool follows,
+                     const std::string& vergence_match = "detector") {
   auto body = sim::make_icub_platform();
   body->world().set_mocap_position(n::kToyBodies[0], ball);
   for (int t = 1; t < n::kToyCount; ++t) {  // the other toys out of sight
@@ -45,6 +47,7 @@ Fixation fixate_ball(const Eigen::Vector3d& ball, const Eigen::Vector3d& start, 
   body->advance(0.1);
   EyesOptions options;
   options.head_follows = follows;
+  options.vergence_match = vergence_match;
   IcubEyes eyes(*body, perception::FeatureOptions{}, options);
   eyes.set_stage(10);
   const Look look = eyes.fixate([&](const char* camera) { return eyes.find_toy(camera); });
@@ -84,6 +87,20 @@ TEST(IcubEyes, AFixatedBallIsWhereTheEyesMeetAndOnePlaceGivesOneGaze) {
     EXPECT_NEAR(a.look.gaze.yaw_deg, b.look.gaze.yaw_deg, 1.0) << ball.transpose();
     EXPECT_NEAR(a.look.gaze.pitch_deg, b.look.gaze.pitch_deg, 1.0) << ball.transpose();
     EXPECT_NEAR(a.look.gaze.vergence_deg, b.look.gaze.vergence_deg, 1.0) << ball.transpose();
+  }
+}
+
+// The right eye matched by the left's foveal patch (eyes.vergence_match = correlation) converges
+// on the same ball: the lines of sight meet within 2 cm of its centre, as with the colour match.
+TEST(IcubEyes, ARightEyeMatchedByAppearanceConvergesOnTheBallToo) {
+  const double waist = sim::kIcubWaistHeight;
+  for (const Eigen::Vector3d& ball :
+       {Eigen::Vector3d(0.25, 0.10, waist + 0.10), Eigen::Vector3d(0.32, 0.16, waist + 0.12)}) {
+    const double towards = std::atan2(ball.y(), ball.x());
+    const Fixation f =
+        fixate_ball(ball, Eigen::Vector3d(-30 * kDeg, 0.0, towards), false, "correlation");
+    ASSERT_TRUE(f.look.fixated && f.look.converged) << ball.transpose();
+    EXPECT_LT((f.met - ball).norm(), 0.02) << ball.transpose();
   }
 }
 

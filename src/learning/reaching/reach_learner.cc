@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -43,6 +44,13 @@ std::string ReachOptions::validate() const {
   if (!target_lo.allFinite() || !target_hi.allFinite() ||
       !(target_lo.array() <= target_hi.array()).all()) {
     return "ReachOptions: the target box needs finite corners with target_lo <= target_hi";
+  }
+  if (velocity_rule != "average" && velocity_rule != "local_jacobian") {
+    return fmt::format("ReachOptions: velocity_rule must be average or local_jacobian, got '{}'",
+                       velocity_rule);
+  }
+  if (jacobian_min_samples < 1 || !(jacobian_damping >= 0.0 && std::isfinite(jacobian_damping))) {
+    return "ReachOptions: jacobian_min_samples must be >= 1 and jacobian_damping >= 0";
   }
   if (!(stuck_distance >= 0.0) || !(min_sample_motion >= 0.0)) {
     return "ReachOptions: stuck_distance and min_sample_motion must be >= 0";
@@ -153,6 +161,60 @@ Eigen::Vector4d ReachLearner::babble_velocity(MovementType type, std::mt19937_64
   return d.normalized() * options_.babble_speed_deg * kDeg;
 }
 
+std::optional<ReachLearner::Posture> ReachLearner::nearest_posture(
+    const Eigen::Vector3d& target, const Eigen::Vector3d& wrist) const {
+  std::optional<Posture> best;
+  for (const core::Link& l : k_to_m_.links()) {
+    const Eigen::Vector4d q = Eigen::Vector4d(l.motor) * kDeg;
+    const double d = (fk_.hand_point(q, wrist) - target).norm();
+    if (!best || d < best->distance) best = Posture{q, d};
+  }
+  return best;
+}
+
+std::optional<Eigen::Matrix<double, 3, 4>> fit_local_jacobian(
+    const std::vector<WeightedSample>& samples, bool elbow_locked) {
+  // J = B A^-1 with A = sum w dq dq^T, B = sum w dh dq^T.
+  Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
+  Eigen::Matrix<double, 3, 4> B = Eigen::Matrix<double, 3, 4>::Zero();
+  for (const WeightedSample& s : samples) {
+    A += s.weight * s.dq * s.dq.transpose();
+    B += s.weight * s.dh * s.dq.transpose();
+  }
+  if (elbow_locked) {  // the elbow's column is zero: it cannot help
+    A.row(kElbow).setZero(), A.col(kElbow).setZero(), B.col(kElbow).setZero();
+    A(kElbow, kElbow) = A.trace() > 0.0 ? A.trace() : 1.0;
+  }
+  const Eigen::Vector4d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(A).eigenvalues();
+  if (!(eig[0] > 1e-6 * eig[3])) return std::nullopt;
+  return Eigen::Matrix<double, 3, 4>(B * A.inverse());
+}
+
+Eigen::Vector4d damped_inverse(const Eigen::Matrix<double, 3, 4>& J, const Eigen::Vector3d& d,
+                               double lambda) {
+  const Eigen::Matrix3d JJt = J * J.transpose() + lambda * lambda * Eigen::Matrix3d::Identity();
+  return J.transpose() * JJt.ldlt().solve(d);
+}
+
+std::optional<Eigen::Vector4d> ReachLearner::jacobian_velocity(const Eigen::Vector3d& h,
+                                                               const Eigen::Vector3d& T,
+                                                               double wanted,
+                                                               MovementType type) const {
+  std::vector<WeightedSample> near;
+  for (int f = 0; f < sample_fields_.size(); ++f) {
+    const double d = sample_fields_.distance(h, sample_fields_.field(f).centre);
+    if (d > options_.activation_radius) continue;
+    const double a = 1.0 - d / options_.activation_radius;
+    for (const Sample& s : samples_[static_cast<std::size_t>(f)]) {
+      if (s.dh.norm() > options_.min_sample_motion) near.push_back({a, s.dq, s.dh});
+    }
+  }
+  if (static_cast<int>(near.size()) < options_.jacobian_min_samples) return std::nullopt;
+  const auto J = fit_local_jacobian(near, type == MovementType::kElbowLocked);
+  if (!J) return std::nullopt;
+  return damped_inverse(*J, T.normalized() * wanted, options_.jacobian_damping);
+}
+
 Eigen::Vector4d ReachLearner::derive_velocity(const Eigen::Vector4d& q, const Eigen::Vector3d& h,
                                               const Eigen::Vector3d& target, MovementType type,
                                               const body::JointGroupInfo& info,
@@ -177,14 +239,20 @@ Eigen::Vector4d ReachLearner::derive_velocity(const Eigen::Vector4d& q, const Ei
     }
   }
   const bool chance = std::uniform_real_distribution<double>(0.0, 1.0)(rng) < options_.babble_share;
+  const double wanted = std::min(options_.speed, T.norm() / options_.slow_down_seconds);
+  std::optional<Eigen::Vector4d> fitted;
+  if (!chance && options_.velocity_rule == "local_jacobian") {
+    fitted = jacobian_velocity(h, T, wanted, type);
+  }
   Eigen::Vector4d v;
-  *babble = !(sum_w > 0.0) || chance;
-  if (*babble) {
+  *babble = !fitted && (!(sum_w > 0.0) || chance);
+  if (fitted) {
+    v = *fitted;
+  } else if (*babble) {
     v = babble_velocity(type, rng);
   } else {
     // Per step, the mean joint step moves the hand by the mean hand step: scale it to the speed.
     const double predicted = (sum_dh / sum_w).norm() / options_.step;
-    const double wanted = std::min(options_.speed, T.norm() / options_.slow_down_seconds);
     v = (sum_dq / sum_w) / options_.step * (predicted > 0.0 ? wanted / predicted : 0.0);
   }
   const double fastest = v.cwiseAbs().maxCoeff();

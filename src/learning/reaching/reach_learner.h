@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 #include <deque>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -51,6 +52,13 @@ struct ReachOptions {
   double max_joint_speed_deg = 30.0;
   double babble_share = 0.1;
   double babble_speed_deg = 15.0;
+  // How the samples near h give a velocity: "average" (the paper's weighted vector averaging,
+  // above) or "local_jacobian" (ours: the samples' joint-to-hand Jacobian, fitted by weighted
+  // least squares with weight a, inverted by damped least squares towards T; with fewer than
+  // jacobian_min_samples samples, or ones that do not span the joints, the average).
+  std::string velocity_rule = "average";
+  int jacobian_min_samples = 8;
+  double jacobian_damping = 0.02;  // m/rad, the damped inverse's lambda
   double step = 0.1;              // s, a velocity command held for a step
   double tolerance = 0.01;        // m: reached
   double stuck_distance = 0.003;  // m over the last stuck_steps steps: stuck
@@ -77,6 +85,25 @@ struct ReachMove {
   bool new_m_field = false;
 };
 
+// One movement sample with its weight, for the local Jacobian rule.
+struct WeightedSample {
+  double weight = 0.0;
+  Eigen::Vector4d dq;  // rad, the reach joints' step
+  Eigen::Vector3d dh;  // m, the hand's step
+};
+
+// The Jacobian of dh = J dq fitted to the samples by weighted least squares; with `elbow_locked`
+// the elbow's column is zero and only the three shoulder joints are fitted. nullopt where the
+// samples' dq do not span the joints fitted (the smallest eigenvalue of their weighted scatter
+// below 1e-6 of the largest).
+std::optional<Eigen::Matrix<double, 3, 4>> fit_local_jacobian(
+    const std::vector<WeightedSample>& samples, bool elbow_locked);
+
+// The joint velocity that moves the hand at `d` (m/s) by damped least squares, J^T (J J^T +
+// lambda^2 I)^-1 d: with lambda = 0 the least-norm exact inverse where J has rank 3.
+Eigen::Vector4d damped_inverse(const Eigen::Matrix<double, 3, 4>& J, const Eigen::Vector3d& d,
+                               double lambda);
+
 class ReachLearner {
  public:
   // `arm_group`: a 7-joint arm (shoulder pitch, roll, yaw, elbow, three wrist joints) whose first
@@ -93,6 +120,15 @@ class ReachLearner {
   // once saturated): a reflex's end point feeds Alg. 1's learning too. The move's target is the
   // hand itself.
   ReachMove learn_here(const body::Body& body);
+
+  // The remembered posture (the reach joints of a K->M link, rad) whose hand point, with the wrist
+  // at `wrist` (3 angles, rad), lies nearest `target`, and how far; nullopt with no link yet.
+  struct Posture {
+    Eigen::Vector4d q;
+    double distance = 0.0;  // m, |hand_point(q) - target|
+  };
+  std::optional<Posture> nearest_posture(const Eigen::Vector3d& target,
+                                         const Eigen::Vector3d& wrist) const;
 
   // A random target in the arm's target box (getRandomCoordsInK).
   Eigen::Vector3d random_target(std::mt19937_64& rng) const;
@@ -128,6 +164,11 @@ class ReachLearner {
                                   const body::JointGroupInfo& info, std::mt19937_64& rng,
                                   bool* babble) const;
   Eigen::Vector4d babble_velocity(MovementType type, std::mt19937_64& rng) const;
+  // The local Jacobian's velocity towards T at speed `wanted`; nullopt where the samples near h
+  // are too few or do not span the joints.
+  std::optional<Eigen::Vector4d> jacobian_velocity(const Eigen::Vector3d& h,
+                                                   const Eigen::Vector3d& T, double wanted,
+                                                   MovementType type) const;
   void record(const Eigen::Vector3d& h, const Sample& s);
   void learn_end(const Eigen::Vector3d& h, const Eigen::Vector4d& q, ReachMove& out);
 

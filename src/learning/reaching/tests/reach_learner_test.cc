@@ -89,10 +89,12 @@ struct Progress {
   double first_error, last_error;  // medians over the first and the last 50 movements
   int first_steps, last_steps;     // totals over them
 };
-Progress learn(double babble_share, ArmGeometry geometry = {}) {
+Progress learn(double babble_share, ArmGeometry geometry = {},
+               const std::string& velocity_rule = "average") {
   FakeArm arm;
   ReachOptions o;
   o.babble_share = babble_share;
+  o.velocity_rule = velocity_rule;
   const ArmKinematics kinematics = left_arm(geometry);
   ReachLearner learner(kinematics, "left_arm", o);
   std::mt19937_64 rng(4);
@@ -131,6 +133,64 @@ TEST(ReachLearner, ReachErrorFallsWithExperienceAndBeatsBabbling) {
   std::cout << "median final error: first 50 " << p.first_error << " m, last 50 " << p.last_error
             << " m (steps " << p.first_steps << " -> " << p.last_steps << "); babbling only "
             << babbling.last_error << " m\n";
+}
+
+// The local Jacobian rule (reach.velocity_rule) learns on the same arm as well: its error falls
+// to within 3 cm (its steps per movement do not fall: it moves straight from early on), and
+// babbling ends 20 times further away.
+TEST(ReachLearner, TheLocalJacobianRuleLearnsTooAndBeatsBabbling) {
+  const Progress jacobian = learn(0.1, {}, "local_jacobian");
+  EXPECT_LT(jacobian.last_error, jacobian.first_error);
+  EXPECT_LE(jacobian.last_error, 0.03);
+  EXPECT_GT(learn(1.0).last_error, 20.0 * jacobian.last_error);
+  std::cout << "local Jacobian: median final error of the last 50 " << jacobian.last_error
+            << " m (steps " << jacobian.first_steps << " -> " << jacobian.last_steps << ")\n";
+}
+
+// Closed forms: samples of a linear arm dh = J0 dq give back J0, and the damped inverse with no
+// damping moves the hand exactly at d with the least-norm velocity (one in J0's row space); with
+// the elbow locked its column is zero and the shoulder's three joints alone fit and move it.
+TEST(LocalJacobian, ALinearArmIsFittedExactlyAndInvertedExactly) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> normal;
+  Eigen::Matrix<double, 3, 4> J0;
+  for (int i = 0; i < 12; ++i) J0(i / 4, i % 4) = 0.3 * normal(rng);
+  std::vector<WeightedSample> samples;
+  for (int i = 0; i < 20; ++i) {
+    const Eigen::Vector4d dq(normal(rng), normal(rng), normal(rng), normal(rng));
+    samples.push_back({0.1 + 0.05 * i, 0.01 * dq, J0 * (0.01 * dq)});
+  }
+  const auto J = fit_local_jacobian(samples, false);
+  ASSERT_TRUE(J);
+  EXPECT_LT((*J - J0).norm(), 1e-9);
+  const Eigen::Vector3d d(0.03, -0.01, 0.02);
+  const Eigen::Vector4d v = damped_inverse(*J, d, 0.0);
+  EXPECT_LT((J0 * v - d).norm(), 1e-9);
+  const Eigen::Vector4d in_row_space = J0.transpose() * (J0 * J0.transpose()).ldlt().solve(J0 * v);
+  EXPECT_LT((v - in_row_space).norm(), 1e-9);
+  // Damping shortens the step, never turns it away from d.
+  const Eigen::Vector4d damped = damped_inverse(*J, d, 0.05);
+  EXPECT_LT((J0 * damped).norm(), d.norm());
+  EXPECT_GT((J0 * damped).dot(d), 0.0);
+
+  Eigen::Matrix<double, 3, 4> shoulder = J0;
+  shoulder.col(3).setZero();
+  for (WeightedSample& s : samples) s.dh = shoulder * s.dq;
+  const auto locked = fit_local_jacobian(samples, true);
+  ASSERT_TRUE(locked);
+  EXPECT_LT((*locked - shoulder).norm(), 1e-9);
+  EXPECT_EQ(damped_inverse(*locked, d, 0.0)[3], 0.0);
+}
+
+// Samples whose dq all lie along one direction do not span the joints: no Jacobian.
+TEST(LocalJacobian, SamplesThatDoNotSpanTheJointsFitNone) {
+  std::vector<WeightedSample> samples;
+  for (int i = 1; i <= 10; ++i) {
+    const Eigen::Vector4d dq = 0.001 * i * Eigen::Vector4d(1.0, 2.0, -1.0, 0.5);
+    samples.push_back({1.0, dq, Eigen::Vector3d(dq[0], dq[1], dq[2])});
+  }
+  EXPECT_FALSE(fit_local_jacobian(samples, false));
+  EXPECT_FALSE(fit_local_jacobian({}, true));
 }
 
 TEST(ReachLearner, OptionsAreChecked) {

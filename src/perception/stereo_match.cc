@@ -1,0 +1,53 @@
+#include "perception/stereo_match.h"
+
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/check.h"
+
+namespace ontogeny::perception {
+namespace {
+
+cv::Mat grey(const body::ImageRGB& image) {
+  const cv::Mat rgb(image.height, image.width, CV_8UC3,
+                    const_cast<std::uint8_t*>(image.pixels.data()));
+  cv::Mat out;
+  cv::cvtColor(rgb, out, cv::COLOR_RGB2GRAY);
+  return out;
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector2d> match_on_row(const body::ImageRGB& left, const body::ImageRGB& right,
+                                            const Eigen::Vector2d& left_px,
+                                            const StereoMatchOptions& o) {
+  ONTOGENY_CHECK(left.width == right.width && left.height == right.height && !left.empty(),
+                 "match_on_row: images of {}x{} and {}x{}", left.width, left.height, right.width,
+                 right.height);
+  ONTOGENY_CHECK(o.patch_px >= 3 && o.patch_px % 2 == 1 && o.row_tolerance_px >= 0,
+                 "match_on_row: patch_px must be odd and >= 3, row_tolerance_px >= 0");
+  const int half = o.patch_px / 2;
+  const int x = static_cast<int>(std::lround(left_px.x()));
+  const int y = static_cast<int>(std::lround(left_px.y()));
+  if (x - half < 0 || y - half < 0 || x + half >= left.width || y + half >= left.height) {
+    return std::nullopt;
+  }
+  const cv::Mat l = grey(left), r = grey(right);
+  const cv::Mat patch = l(cv::Rect(x - half, y - half, o.patch_px, o.patch_px));
+  cv::Scalar mean, sd;
+  cv::meanStdDev(patch, mean, sd);
+  if (!(sd[0] >= o.min_contrast)) return std::nullopt;
+  const int top = std::max(0, y - half - o.row_tolerance_px);
+  const int bottom = std::min(right.height, y + half + o.row_tolerance_px + 1);
+  cv::Mat scores;
+  cv::matchTemplate(r(cv::Range(top, bottom), cv::Range::all()), patch, scores,
+                    cv::TM_CCOEFF_NORMED);
+  double best = 0.0;
+  cv::Point at;
+  cv::minMaxLoc(scores, nullptr, &best, nullptr, &at);
+  if (!(best >= o.min_score)) return std::nullopt;
+  return Eigen::Vector2d(at.x + half, top + at.y + half);
+}
+
+}  // namespace ontogeny::perception
