@@ -415,7 +415,10 @@ class Study {
     const std::size_t side = world_side();
     infant::ToyPose pose;
     pose.turn = infant::random_turn(world_rng_);
-    pose.centre = to_world(r.close ? waypoint(session_.arms()[side], true) : far_place());
+    pose.centre = to_world(r.close ? close_place(session_.arms()[side]) : far_place());
+    r.hand_distance_m = std::min(
+        (pose.centre - world_->body->world().site_position(n::kLeftGraspSite)).norm(),
+        (pose.centre - world_->body->world().site_position(n::kRightGraspSite)).norm());
     show(t, pose);
     world_->body->advance(world_->body->control_period());
     const reaching::Look look = session_.look_at_toy(session_.arms()[side]);
@@ -515,6 +518,38 @@ class Study {
       if (ok && from_centre < best_px) best_px = from_centre, best = p;
     }
     return to_torso(best);
+  }
+
+  // A close test place: with experimenter.close_to = hand (spec §4.13) the toy's centre
+  // close_min_m..close_max_m from the grasp point of `arm`'s resting hand, where that arm can
+  // reach, clear of the other hand, in the developed field (the nearest the image's centre of
+  // 300 tries if none is in it); an in-reach waypoint where no try qualifies, or with "reach".
+  Eigen::Vector3d close_place(const reaching::Arm& arm) {
+    const infant::ExperimenterOptions& o = s_.experimenter;
+    if (o.close_to == "reach") return waypoint(arm, true);
+    sim::MujocoBody& body = *world_->body;
+    const body::CameraIntrinsics c = body.camera_intrinsics(n::kLeftCamera);
+    const double radius = o.field_share * std::min(world_->eyes->field_radius_px(), o.max_px);
+    const Eigen::Vector3d grasp =
+        body.world().site_position(arm.left ? n::kLeftGraspSite : n::kRightGraspSite);
+    const Eigen::Vector3d other =
+        body.world().site_position(arm.left ? n::kRightHandSite : n::kLeftHandSite);
+    std::normal_distribution<double> normal;
+    std::uniform_real_distribution<double> distance(o.close_min_m, o.close_max_m);
+    std::optional<Eigen::Vector3d> best;
+    double best_px = std::numeric_limits<double>::infinity();
+    for (int tries = 0; tries < 300; ++tries) {
+      const double x = normal(world_rng_), y = normal(world_rng_), z = normal(world_rng_);
+      const Eigen::Vector3d p =
+          grasp + distance(world_rng_) * Eigen::Vector3d(x, y, z).normalized();
+      const auto px = body.world().project_to_pixels(n::kLeftCamera, p);
+      if (!px || !session_.in_target_box(arm, to_torso(p))) continue;
+      if ((p - other).norm() < o.hand_clearance_m) continue;
+      const double from_centre = (*px - Eigen::Vector2d(c.cx, c.cy)).norm();
+      if (from_centre <= radius) return to_torso(p);
+      if (from_centre < best_px) best_px = from_centre, best = p;
+    }
+    return best ? to_torso(*best) : waypoint(arm, true);
   }
 
   // A test place far from both hands, in view: along the left eye's line of sight, turned a

@@ -58,6 +58,7 @@ struct TrialRecord {
   int toy = 0;
   int trial = 0;
   bool close = false;    // placed near a hand (trials 1, 3, 5), else far
+  double hand_distance_m = 0.0;  // from the toy's centre to the nearer hand's grasp point, placed
   bool fixated = false;  // the eyes found and fixated it
   int graphs = 0;        // observed graphs after the microsaccades
   int candidates = 0;

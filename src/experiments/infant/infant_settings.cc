@@ -15,6 +15,9 @@ std::string ExperimenterOptions::validate() const {
   if (turn_min_deg > turn_max_deg) {
     return upside_down("turn_min_deg", "turn_max_deg", turn_min_deg, turn_max_deg);
   }
+  if (close_min_m > close_max_m) {
+    return upside_down("close_min_m", "close_max_m", close_min_m, close_max_m);
+  }
   return "";
 }
 
@@ -84,7 +87,15 @@ void InfantSettings::bind(core::Keys& k) {
       .number("experimenter.reach_share", experimenter.reach_share, 0.0, 1.0,
               "share of the toy's waypoints where an arm can reach (spec: 0.6)")
       .number("experimenter.far_m", experimenter.far_m, 0.1, 1.0,
-              "a far test toy lies at least this far from both hands, m (ours)");
+              "a far test toy lies at least this far from both hands, m (ours)")
+      .choice("experimenter.close_to", experimenter.close_to, {"hand", "reach"},
+              "a close test toy (trials 1, 3, 5): reach (ours: anywhere that arm reaches) or "
+              "hand (spec: experimenter.close_min_m..close_max_m from the resting hand's grasp "
+              "point, where that arm reaches)")
+      .number("experimenter.close_min_m", experimenter.close_min_m, 0.0, 1.0,
+              "a close test toy's centre at least this far from the grasp point, m (spec: 0.06)")
+      .number("experimenter.close_max_m", experimenter.close_max_m, 0.0, 1.0,
+              "and at most this far, m (spec: 0.15)");
 }
 
 }  // namespace ontogeny::experiments::infant

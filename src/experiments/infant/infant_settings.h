@@ -28,6 +28,13 @@ struct ExperimenterOptions {
   double pause_min_s = 0.2;
   double pause_max_s = 0.8;
   double far_m = 0.25;  // a far test toy is at least this far from both hands
+  // A close test toy (trials 1, 3, 5): "reach" (ours) at a waypoint where the presented side's
+  // arm can reach; "hand" (spec §4.13) its centre close_min..close_max m from the grasp point of
+  // that side's resting hand, where the arm reaches, in the field. On held-out seeds 11-12 "hand"
+  // recognised less (0.21 / 0.20 against 0.28 / 0.31), so it is not the default.
+  std::string close_to = "reach";
+  double close_min_m = 0.06;
+  double close_max_m = 0.15;
   // Waypoints [O, spec §4.13]: a pixel within field_share of the developed field's radius (at
   // most max_px) of the left image's centre, at depth_min..depth_max m from the left eye, a
   // share reach_share of them where an arm can reach, none nearer a hand than hand_clearance_m.

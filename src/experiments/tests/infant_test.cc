@@ -3,7 +3,13 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <random>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "experiments/infant/experimenter.h"
 #include "experiments/infant/infant_results.h"
@@ -77,6 +83,51 @@ TEST(InfantResume, ResumeIsRefusedWithKeysForAnExperimentWithoutCheckpointsOrWit
 
 // Hand-counted records: stage 3 with two trials (a confident success, a wrong guess), one
 // object-session request carried out and held, one PO of the cube made there.
+// The rows of a run's recognition_trials.csv, each by its column names.
+std::vector<std::map<std::string, double>> trial_rows(const std::filesystem::path& folder) {
+  std::ifstream in(folder / "recognition_trials.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  for (std::stringstream header(line); std::getline(header, line, ',');) names.push_back(line);
+  std::vector<std::map<std::string, double>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    auto& row = rows.emplace_back();
+    for (const std::string& name : names) {
+      std::string cell;
+      std::getline(cells, cell, ',');
+      row[name] = cell.empty() ? std::nan("") : std::stod(cell);
+    }
+  }
+  return rows;
+}
+
+// Spec §4.13's test places (experimenter.close_to=hand): a close toy's centre 6-15 cm from a
+// hand's grasp point, a far one at least 20 cm from both (far_m is 25 cm from the hands'
+// centres, which lie 2-5 cm from their grasp points); two stages, two close trials and one far
+// per toy.
+TEST(InfantPlacement, CloseTestToysLieNearAHandAndFarOnesFarFromBoth) {
+  const std::atomic<bool> never{false};
+  const auto folder = kit::fresh_folder("infant", "placement");
+  const testing::Settings settings = {"study.first_stage=9",       "study.last_stage=10",
+                                      "study.hand_regard_s=4",     "study.object_s=2",
+                                      "study.trials_per_object=3", "reach.max_steps=10",
+                                      "experimenter.close_to=hand"};
+  ASSERT_EQ(kit::run("infant", settings, folder, StopRequest(never)).exit_code, kExitComplete);
+  const auto rows = trial_rows(folder);
+  ASSERT_EQ(rows.size(), 18u);
+  for (const auto& r : rows) {
+    if (r.at("close") == 1.0) {
+      EXPECT_GE(r.at("hand_distance_m"), 0.06 - 1e-9) << "stage " << r.at("stage");
+      EXPECT_LE(r.at("hand_distance_m"), 0.15 + 1e-9) << "stage " << r.at("stage");
+    } else {
+      EXPECT_GE(r.at("hand_distance_m"), 0.20) << "stage " << r.at("stage");
+    }
+  }
+  std::filesystem::remove_all(folder);
+}
+
 TEST(InfantSettings, AnUpsideDownRangeOfTheExperimentersIsRefusedByName) {
   const std::atomic<bool> never{false};
   const auto dir = kit::fresh_folder("infant", "upside-down");
