@@ -493,6 +493,12 @@ class Study {
     return eye.translation() + depth(world_rng_) * dir;
   }
 
+  // The experimenter's places lie within this of the left image's centre, px (spec §4.13).
+  double placement_radius_px() const {
+    const infant::ExperimenterOptions& o = s_.experimenter;
+    return o.field_share * std::min(world_->eyes->field_radius_px(), o.max_px);
+  }
+
   // Where the experimenter takes the toy next (spec §4.13): in the left eye's developed field as
   // the eyes are now, at a depth she picks, clear of both hands, and with `reachable` where
   // `arm` can reach; the best of 300 tries (the nearest the image's centre) if none is all that.
@@ -501,7 +507,7 @@ class Study {
     const infant::ExperimenterOptions& o = s_.experimenter;
     const Eigen::Isometry3d eye = body.frame_pose(n::kLeftEyeSite);
     const body::CameraIntrinsics c = body.camera_intrinsics(n::kLeftCamera);
-    const double radius = o.field_share * std::min(world_->eyes->field_radius_px(), o.max_px);
+    const double radius = placement_radius_px();
     const Eigen::Vector3d hands[2] = {body.world().site_position(n::kLeftHandSite),
                                       body.world().site_position(n::kRightHandSite)};
     Eigen::Vector3d best = eye.translation() + 0.3 * eye.linear().col(0);
@@ -529,7 +535,7 @@ class Study {
     if (o.close_to == "reach") return waypoint(arm, true);
     sim::MujocoBody& body = *world_->body;
     const body::CameraIntrinsics c = body.camera_intrinsics(n::kLeftCamera);
-    const double radius = o.field_share * std::min(world_->eyes->field_radius_px(), o.max_px);
+    const double radius = placement_radius_px();
     const Eigen::Vector3d grasp =
         body.world().site_position(arm.left ? n::kLeftGraspSite : n::kRightGraspSite);
     const Eigen::Vector3d other =
