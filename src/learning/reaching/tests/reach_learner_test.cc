@@ -193,6 +193,28 @@ TEST(LocalJacobian, SamplesThatDoNotSpanTheJointsFitNone) {
   EXPECT_FALSE(fit_local_jacobian({}, true));
 }
 
+// The remembered posture nearest a target (reaching.first_move) is, by brute force over every
+// K->M link's posture, the one whose hand point lies nearest it, at the distance reported; with
+// nothing learned there is none.
+TEST(ReachLearner, TheNearestRememberedPostureIsTheNearestOfAllLinks) {
+  FakeArm arm;
+  ReachLearner learner(left_arm(), "left_arm");
+  const Eigen::Vector3d wrist = Eigen::Vector3d::Zero();
+  EXPECT_FALSE(learner.nearest_posture(Eigen::Vector3d(0.2, 0.1, 0.0), wrist));
+  std::mt19937_64 rng(6);
+  for (int i = 0; i < 40; ++i) learner.move(arm, reachable_target(rng), MovementType::kVisual, rng);
+  for (int i = 0; i < 20; ++i) {
+    const Eigen::Vector3d target = reachable_target(rng);
+    const auto found = learner.nearest_posture(target, wrist);
+    ASSERT_TRUE(found);
+    EXPECT_NEAR((left_arm().hand_point(found->q, wrist) - target).norm(), found->distance, 1e-12);
+    for (const core::Link& l : learner.k_to_m().links()) {
+      const Eigen::Vector4d q = Eigen::Vector4d(l.motor) * kDeg;
+      EXPECT_GE((left_arm().hand_point(q, wrist) - target).norm(), found->distance - 1e-12);
+    }
+  }
+}
+
 TEST(ReachLearner, OptionsAreChecked) {
   ReachOptions o;
   o.k_radius = 0.0;
