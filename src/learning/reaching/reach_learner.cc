@@ -196,10 +196,7 @@ Eigen::Vector4d damped_inverse(const Eigen::Matrix<double, 3, 4>& J, const Eigen
   return J.transpose() * JJt.ldlt().solve(d);
 }
 
-std::optional<Eigen::Vector4d> ReachLearner::jacobian_velocity(const Eigen::Vector3d& h,
-                                                               const Eigen::Vector3d& T,
-                                                               double wanted,
-                                                               MovementType type) const {
+std::vector<WeightedSample> ReachLearner::samples_near(const Eigen::Vector3d& h) const {
   std::vector<WeightedSample> near;
   for (int f = 0; f < sample_fields_.size(); ++f) {
     const double d = sample_fields_.distance(h, sample_fields_.field(f).centre);
@@ -209,6 +206,32 @@ std::optional<Eigen::Vector4d> ReachLearner::jacobian_velocity(const Eigen::Vect
       if (s.dh.norm() > options_.min_sample_motion) near.push_back({a, s.dq, s.dh});
     }
   }
+  return near;
+}
+
+std::optional<Eigen::Vector4d> ReachLearner::averaged_velocity(
+    const std::vector<WeightedSample>& near, const Eigen::Vector3d& T, double wanted) const {
+  // The weighted average of the samples whose hand motion points along T.
+  Eigen::Vector4d sum_dq = Eigen::Vector4d::Zero();
+  Eigen::Vector3d sum_dh = Eigen::Vector3d::Zero();
+  double sum_w = 0.0;
+  for (const WeightedSample& s : near) {
+    const double c = std::max(0.0, s.dh.dot(T) / (s.dh.norm() * T.norm()));
+    const double w = s.weight * c * c * c * c;
+    sum_w += w;
+    sum_dq += w * s.dq;
+    sum_dh += w * s.dh;
+  }
+  if (!(sum_w > 0.0)) return std::nullopt;
+  // Per step, the mean joint step moves the hand by the mean hand step: scale it to the speed.
+  const double predicted = (sum_dh / sum_w).norm() / options_.step;
+  return Eigen::Vector4d((sum_dq / sum_w) / options_.step *
+                         (predicted > 0.0 ? wanted / predicted : 0.0));
+}
+
+std::optional<Eigen::Vector4d> ReachLearner::jacobian_velocity(
+    const std::vector<WeightedSample>& near, const Eigen::Vector3d& T, double wanted,
+    MovementType type) const {
   if (static_cast<int>(near.size()) < options_.jacobian_min_samples) return std::nullopt;
   const auto J = fit_local_jacobian(near, type == MovementType::kElbowLocked);
   if (!J) return std::nullopt;
@@ -220,41 +243,16 @@ Eigen::Vector4d ReachLearner::derive_velocity(const Eigen::Vector4d& q, const Ei
                                               const body::JointGroupInfo& info,
                                               std::mt19937_64& rng, bool* babble) const {
   const Eigen::Vector3d T = target - h;
-  // The weighted average of the samples filed near h whose hand motion points along T.
-  Eigen::Vector4d sum_dq = Eigen::Vector4d::Zero();
-  Eigen::Vector3d sum_dh = Eigen::Vector3d::Zero();
-  double sum_w = 0.0;
-  for (int f = 0; f < sample_fields_.size(); ++f) {
-    const double d = sample_fields_.distance(h, sample_fields_.field(f).centre);
-    if (d > options_.activation_radius) continue;
-    const double a = 1.0 - d / options_.activation_radius;
-    for (const Sample& s : samples_[static_cast<std::size_t>(f)]) {
-      const double norm = s.dh.norm();
-      if (norm <= options_.min_sample_motion) continue;
-      const double c = std::max(0.0, s.dh.dot(T) / (norm * T.norm()));
-      const double w = a * c * c * c * c;
-      sum_w += w;
-      sum_dq += w * s.dq;
-      sum_dh += w * s.dh;
-    }
-  }
-  const bool chance = std::uniform_real_distribution<double>(0.0, 1.0)(rng) < options_.babble_share;
+  const std::vector<WeightedSample> near = samples_near(h);
   const double wanted = std::min(options_.speed, T.norm() / options_.slow_down_seconds);
+  const std::optional<Eigen::Vector4d> averaged = averaged_velocity(near, T, wanted);
+  const bool chance = std::uniform_real_distribution<double>(0.0, 1.0)(rng) < options_.babble_share;
   std::optional<Eigen::Vector4d> fitted;
   if (!chance && options_.velocity_rule == "local_jacobian") {
-    fitted = jacobian_velocity(h, T, wanted, type);
+    fitted = jacobian_velocity(near, T, wanted, type);
   }
-  Eigen::Vector4d v;
-  *babble = !fitted && (!(sum_w > 0.0) || chance);
-  if (fitted) {
-    v = *fitted;
-  } else if (*babble) {
-    v = babble_velocity(type, rng);
-  } else {
-    // Per step, the mean joint step moves the hand by the mean hand step: scale it to the speed.
-    const double predicted = (sum_dh / sum_w).norm() / options_.step;
-    v = (sum_dq / sum_w) / options_.step * (predicted > 0.0 ? wanted / predicted : 0.0);
-  }
+  *babble = !fitted && (!averaged || chance);
+  Eigen::Vector4d v = fitted ? *fitted : *babble ? babble_velocity(type, rng) : *averaged;
   const double fastest = v.cwiseAbs().maxCoeff();
   const double limit = options_.max_joint_speed_deg * kDeg;
   if (fastest > limit) v *= limit / fastest;

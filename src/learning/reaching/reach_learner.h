@@ -164,9 +164,14 @@ class ReachLearner {
                                   const body::JointGroupInfo& info, std::mt19937_64& rng,
                                   bool* babble) const;
   Eigen::Vector4d babble_velocity(MovementType type, std::mt19937_64& rng) const;
-  // The local Jacobian's velocity towards T at speed `wanted`; nullopt where the samples near h
-  // are too few or do not span the joints.
-  std::optional<Eigen::Vector4d> jacobian_velocity(const Eigen::Vector3d& h,
+  // The samples filed within activation_radius of h that moved the hand, each weighted by its
+  // field's nearness a = 1 - d / radius.
+  std::vector<WeightedSample> samples_near(const Eigen::Vector3d& h) const;
+  // The paper's averaged velocity and the local Jacobian's, towards T at speed `wanted`; nullopt
+  // where the samples give none (none points along T; too few, or not spanning the joints).
+  std::optional<Eigen::Vector4d> averaged_velocity(const std::vector<WeightedSample>& near,
+                                                   const Eigen::Vector3d& T, double wanted) const;
+  std::optional<Eigen::Vector4d> jacobian_velocity(const std::vector<WeightedSample>& near,
                                                    const Eigen::Vector3d& T, double wanted,
                                                    MovementType type) const;
   void record(const Eigen::Vector3d& h, const Sample& s);
