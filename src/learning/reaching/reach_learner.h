@@ -59,6 +59,7 @@ struct ReachOptions {
   std::string velocity_rule = "average";
   int jacobian_min_samples = 8;
   double jacobian_damping = 0.02;  // m/rad, the damped inverse's lambda
+
   double step = 0.1;              // s, a velocity command held for a step
   double tolerance = 0.01;        // m: reached
   double stuck_distance = 0.003;  // m over the last stuck_steps steps: stuck
