@@ -13,11 +13,13 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "body/image.h"
 #include "core/check.h"
 #include "core/config.h"
 #include "core/keys.h"
@@ -113,6 +115,11 @@ class Results {
   virtual ~Results() = default;
   // Body time simulated so far, seconds.
   double sim_seconds = 0.0;
+  // The viewer's insets: the image each camera last gave the learner, developed as it sees at
+  // its stage. Filled only where keep_views is set before the run (a copy a frame, which a plain
+  // run need not pay), and only by experiments whose vision develops; read like caption().
+  bool keep_views = false;
+  std::map<std::string, body::ImageRGB> views;
 
   // The headline metrics: a flat JSON object. The runner adds experiment, seed, version,
   // complete, sim_seconds, wall_seconds, real_time_factor (and error, after a failure).

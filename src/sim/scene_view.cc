@@ -151,6 +151,22 @@ void SceneView::draw_camera(std::string_view camera, const ViewRect& rect) {
   impl_->render(&impl_->fixed_camera, &impl_->robot_scene, rect);
 }
 
+void SceneView::draw_image(const body::ImageRGB& image, const ViewRect& rect) {
+  if (image.empty() || rect.width <= 0 || rect.height <= 0) return;
+  const std::size_t row = static_cast<std::size_t>(rect.width) * 3;
+  impl_->scratch.resize(row * rect.height);
+  for (int y = 0; y < rect.height; ++y) {
+    const int from_y = y * image.height / rect.height;
+    // OpenGL rows go bottom first.
+    std::uint8_t* out = impl_->scratch.data() + row * (rect.height - 1 - y);
+    for (int x = 0; x < rect.width; ++x) {
+      const int from_x = x * image.width / rect.width;
+      std::memcpy(out + 3 * x, image.at(from_x, from_y), 3);
+    }
+  }
+  mjr_drawPixels(impl_->scratch.data(), nullptr, to_mjr(rect), &impl_->context);
+}
+
 void SceneView::draw_text(const ViewRect& rect, const std::string& left, const std::string& right,
                           Corner corner) {
   const int grid = corner == Corner::kTopLeft      ? mjGRID_TOPLEFT

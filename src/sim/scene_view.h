@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "body/image.h"
 #include "sim/mujoco_body.h"
 
 namespace ontogeny::sim {
@@ -69,6 +70,8 @@ class SceneView {
   // What body camera `camera` sees, rendered as the body renders it for the robot (no shadows,
   // reflections, skybox, fog or haze). Throws body::UnknownNameError for another camera.
   void draw_camera(std::string_view camera, const ViewRect& rect);
+  // An RGB image (top row first) scaled to fill the rect, nearest pixel: what the learner saw.
+  void draw_image(const body::ImageRGB& image, const ViewRect& rect);
   // Text in a corner of the rect (and a second column beside it) on a shaded box; lines split
   // at '\n'.
   enum class Corner { kTopLeft, kTopRight, kBottomLeft, kBottomRight };

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <regex>
 #include <thread>
@@ -127,14 +128,16 @@ class Session {
  public:
   using Caption = std::function<std::string()>;
   using Targets = std::function<std::vector<Eigen::Vector3d>()>;
+  using Views = const std::map<std::string, body::ImageRGB>*;  // what the learner saw, by camera
   Session(const ViewRequest& r, const std::atomic<bool>& stop, std::string title, Caption caption,
-          Targets targets = nullptr)
+          Targets targets = nullptr, Views views = nullptr)
       : request_(r),
         controls_(r, stop),
         window_(r.width, r.height, "ontogeny view: " + title, controls_.events()),
         title_(std::move(title)),
         caption_(std::move(caption)),
         targets_(std::move(targets)),
+        views_(views),
         rgb_(static_cast<std::size_t>(r.width) * r.height * 3) {}
 
   sim::ObserverFactory observer_factory();
@@ -193,8 +196,9 @@ class Session {
     }
   }
 
-  // The robot's cameras stacked down the top-right corner.
-  static void draw_cameras(sim::SceneView& view, int w, int h) {
+  // The robot's cameras stacked down the top-right corner: what the learner last saw through
+  // each, developed as it sees at its stage, where the experiment keeps it; else the render.
+  void draw_cameras(sim::SceneView& view, int w, int h) const {
     int top = h;
     for (const std::string& c : view.camera_names()) {
       const double aspect = view.camera_aspect(c);
@@ -202,10 +206,21 @@ class Session {
       const int ch = static_cast<int>(cw / aspect);
       if (top - ch < 0) break;
       const sim::ViewRect rect{w - cw, top - ch, cw, ch};
-      view.draw_camera(c, rect);
-      view.draw_text(rect, c);
+      if (const body::ImageRGB* seen = learner_view(c)) {
+        view.draw_image(*seen, rect);
+        view.draw_text(rect, c + " (developed)");
+      } else {
+        view.draw_camera(c, rect);
+        view.draw_text(rect, c);
+      }
       top -= ch;
     }
+  }
+
+  const body::ImageRGB* learner_view(const std::string& camera) const {
+    if (!views_) return nullptr;
+    const auto it = views_->find(camera);
+    return it == views_->end() || it->second.empty() ? nullptr : &it->second;
   }
 
   void save_screenshot() {
@@ -222,6 +237,7 @@ class Session {
   std::string title_;
   Caption caption_;
   Targets targets_;  // the learner's current targets, marked in the scene
+  Views views_;
   std::vector<std::uint8_t> rgb_;
   int frames_ = 0;
   bool screenshot_taken_ = false;
@@ -350,10 +366,11 @@ ViewOutcome view_experiment(const ViewRequest& r, const std::atomic<bool>& stop)
     return refused(e.what());
   }
   const std::unique_ptr<experiments::Results> results = experiment->make_results(*config);
+  results->keep_views = true;
   const std::string title = fmt::format("{}, seed {}", experiment->name(), config->get_int("seed"));
   Session session(
       r, stop, title, [&results] { return results->caption(); },
-      [&results] { return results->targets(); });
+      [&results] { return results->targets(); }, &results->views);
   const experiments::StopRequest stop_request(stop);
   std::string message = "the experiment ran to its end";
   try {

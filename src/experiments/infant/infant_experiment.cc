@@ -141,6 +141,7 @@ class Study {
     w->eyes =
         std::make_unique<reaching::IcubEyes>(*w->body, perception::FeatureOptions{}, s_.arms.eyes);
     w->eyes->set_stage(vision);
+    if (out_.keep_views) w->eyes->keep_views(&out_.views);
     vision_stage_ = vision;
     const int period =
         std::max(1, static_cast<int>(std::lround(s_.frame_period_s / w->body->control_period())));
@@ -200,6 +201,7 @@ class Study {
     if (phase_ == Phase::kHandRegard && hand_in_view()) ++record_->hand_in_view_frames;
     const perception::DevelopedImage image =
         world_->vision.apply(vision_stage_, body.capture_rgb(n::kLeftCamera));
+    if (out_.keep_views) out_.views[n::kLeftCamera] = image.image;
     if (!valid) {
       world_->detectors.reset();
       world_->detectors.detect(image);  // the next frame's motion is measured from this one

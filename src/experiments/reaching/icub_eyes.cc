@@ -54,7 +54,10 @@ IcubEyes::IcubEyes(sim::MujocoBody& body, perception::FeatureOptions detectors, 
 perception::DevelopedImage IcubEyes::developed(const char* camera) {
   ++frames_;
   const bool left = std::string(camera) == n::kLeftCamera;
-  return (left ? left_vision_ : right_vision_).apply(stage_, body_.capture_rgb(camera));
+  perception::DevelopedImage d =
+      (left ? left_vision_ : right_vision_).apply(stage_, body_.capture_rgb(camera));
+  if (views_) (*views_)[camera] = d.image;
+  return d;
 }
 
 std::optional<Eigen::Vector2d> IcubEyes::find_hand(const char* camera,
@@ -113,9 +116,23 @@ bool IcubEyes::centre_once(const Eigen::Vector2d& pixel) {
     neck[neck_joint] =
         std::clamp(neck[neck_joint] + (wanted - held), k.lower[neck_joint], k.upper[neck_joint]);
   };
+  // The neck's fixed share of the whole gaze, the eyes the rest (what their range leaves to the
+  // neck goes to it), so that one gaze is always one head configuration.
+  auto share = [&](int eye, int neck_joint, double delta) {
+    const double gaze = neck[neck_joint] + eyes[eye] + delta;
+    neck[neck_joint] =
+        std::clamp(options_.neck_share * gaze, k.lower[neck_joint], k.upper[neck_joint]);
+    eyes[eye] = gaze - neck[neck_joint];
+    split(eye, neck_joint, 0.0);
+  };
   const Eigen::VectorXd eyes_before = eyes, neck_before = neck;
-  split(kVersion, kNeckYaw, d_yaw);
-  split(kTilt, kNeckPitch, d_pitch);
+  if (options_.neck_share >= 0.0) {
+    share(kVersion, kNeckYaw, d_yaw);
+    share(kTilt, kNeckPitch, d_pitch);
+  } else {
+    split(kVersion, kNeckYaw, d_yaw);
+    split(kTilt, kNeckPitch, d_pitch);
+  }
   if ((eyes - eyes_before).norm() + (neck - neck_before).norm() < 1e-6) return false;
   body_.command_positions(n::kEyes, eyes);
   body::move_joints(body_, n::kNeck, neck, head_move());

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,9 @@ struct EyesOptions {
   // one head configuration wherever the gaze came from (ours, off by default: on held-out seeds
   // 11-12 it did not raise reach success and cost V fields; reaching.md has the figures).
   bool head_follows = false;
+  // A saccade's turn: the eyes first, the neck what their range cannot (negative, ours), or the
+  // neck this share of the whole gaze and the eyes the rest (0-1), one head per gaze.
+  double neck_share = -1.0;
   learning::saccades::VergenceOptions vergence;  // the right eye's convergence on the target
 };
 
@@ -83,6 +87,9 @@ class IcubEyes {
   std::vector<Eigen::VectorXd> search_postures(bool left_side) const;
 
   int frames() const { return frames_; }
+  // From now on each developed image is also copied into `views` by camera (the viewer's
+  // insets); nullptr stops it. `views` must outlive the eyes or the next call.
+  void keep_views(std::map<std::string, body::ImageRGB>* views) { views_ = views; }
   // The current stage's developed field radius, px (infinite when it covers the image).
   double field_radius_px() const { return left_vision_.filter(stage_).field_radius_px; }
 
@@ -103,6 +110,7 @@ class IcubEyes {
   int stage_ = 1;
   int frames_ = 0;
   std::optional<int> left_toy_colour_;  // the colour class of the left eye's last toy
+  std::map<std::string, body::ImageRGB>* views_ = nullptr;
 };
 
 }  // namespace ontogeny::experiments::reaching

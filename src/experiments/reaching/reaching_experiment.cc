@@ -34,6 +34,7 @@ class Protocol {
         rng_(static_cast<std::uint64_t>(s_.seed)),
         session_(s_, params_, toys_, lcas_, rng_, {out_.movements, out_.requests, out_.target}) {
     session_.attach(*body_, eyes_);
+    if (out_.keep_views) eyes_.keep_views(&out_.views);
     for (const auto& t : toys_) out_.toys.push_back(t.name);
     while (lcas_.stage() < s_.first_stage) lcas_.force_advance("lcas.first_stage", 0.0, 0);
   }

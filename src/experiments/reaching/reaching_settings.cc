@@ -77,6 +77,9 @@ void ReachingSettings::bind_arms(core::Keys& k) {
             "after a fixation the neck takes over the eyes' turn, so that a place is fixated "
             "with one head configuration (ours; false: the eyes stay where the saccade left "
             "them)")
+      .number("eyes.neck_share", eyes.neck_share, -1.0, 1.0,
+              "a saccade's turn: -1 the eyes first and the neck what their range cannot (ours), "
+              "or the neck this share of the whole gaze, the eyes the rest")
       .choice("eyes.vergence_match", eyes.vergence_match, {"detector", "correlation"},
               "what the right eye converges on: detector (the left's detector kind: the largest "
               "moving target for the hand, the left's colour on its row for a toy) or "

@@ -373,6 +373,7 @@ bool SaccadesExperiment::run(const RunContext& ctx, Results& results) const {
   const perception::DevelopingVision vision(settings.vision_table(), camera,
                                             settings.vision_options());
   SaccadeWorld world(*body, vision, settings.detectors, settings.world, seed ^ 0xd809'0000ULL);
+  if (out.keep_views) world.keep_views(&out.views);
   SaccadeLearner learner(*body, settings.learner);
   const std::vector<core::Constraints> schedule = schedule_of(settings);
   core::StageController lcas(schedule);

@@ -200,7 +200,9 @@ void SaccadeWorld::show_all_toys() {
 body::ImageRGB SaccadeWorld::capture_raw() { return body_.capture_rgb(kCamera); }
 
 perception::DevelopedImage SaccadeWorld::develop(const body::ImageRGB& raw) const {
-  return vision_.apply(stage_, raw);
+  perception::DevelopedImage d = vision_.apply(stage_, raw);
+  if (views_) (*views_)[kCamera] = d.image;
+  return d;
 }
 
 body::ImageRGB SaccadeWorld::frame() {

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <random>
 #include <string>
@@ -94,6 +95,9 @@ class SaccadeWorld {
   // The developed field's radius in image px (infinite when it covers the whole image).
   double field_radius_px() const;
   const WorldCounters& counters() const { return counters_; }
+  // From now on each developed image is also copied into `views` by camera (the viewer's
+  // insets); nullptr stops it. `views` must outlive the world or the next call.
+  void keep_views(std::map<std::string, body::ImageRGB>* views) { views_ = views; }
 
  private:
   std::optional<learning::saccades::RetinaTarget> look(StimulusKind kind);
@@ -119,6 +123,7 @@ class SaccadeWorld {
   bool cached_ = false;
   double cached_time_ = 0.0;
   std::optional<learning::saccades::RetinaTarget> cached_target_;
+  std::map<std::string, body::ImageRGB>* views_ = nullptr;
 };
 
 }  // namespace ontogeny::experiments::saccades

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <string>
 
 #include "sim/icub_platform.h"
@@ -117,6 +118,30 @@ TEST(IcubEyes, WithoutTheHeadFollowingOnePlaceGivesGazesThatDiffer) {
   const double apart = std::hypot(a.look.gaze.yaw_deg - b.look.gaze.yaw_deg,
                                   a.look.gaze.pitch_deg - b.look.gaze.pitch_deg);
   EXPECT_GT(apart + std::abs(a.look.gaze.vergence_deg - b.look.gaze.vergence_deg), 1.5);
+}
+
+// The viewer's insets: with views kept, each camera's entry is the image the detectors were
+// given, developed at the eyes' stage (equal to the infant vision's own development of the same
+// capture, and not the raw render at stage 1); without, nothing is kept.
+TEST(IcubEyes, KeptViewsAreTheDevelopedImagesTheLearnerSaw) {
+  auto body = sim::make_icub_platform();
+  body->advance(0.1);
+  IcubEyes eyes(*body, perception::FeatureOptions{}, EyesOptions{});
+  eyes.set_stage(1);
+  eyes.find_toy(n::kLeftCamera);
+  std::map<std::string, body::ImageRGB> views;
+  eyes.keep_views(&views);
+  eyes.find_toy(n::kLeftCamera);
+  ASSERT_EQ(views.size(), 1u);
+  const body::ImageRGB raw = body->capture_rgb(n::kLeftCamera);
+  const perception::DevelopingVision vision(perception::VisionTable::infant(),
+                                            body->camera_intrinsics(n::kLeftCamera),
+                                            infant_vision_options());
+  EXPECT_EQ(views.at(n::kLeftCamera).pixels, vision.apply(1, raw).image.pixels);
+  EXPECT_NE(views.at(n::kLeftCamera).pixels, raw.pixels);
+  eyes.keep_views(nullptr);
+  eyes.find_toy(n::kRightCamera);
+  EXPECT_EQ(views.count(n::kRightCamera), 0u);
 }
 
 }  // namespace

@@ -153,5 +153,32 @@ TEST(SceneView, AMarkerIsDrawnWhereItIsAndOnlyThen) {
   EXPECT_EQ(frame({{.position = Eigen::Vector3d(0.0, 0.0, 1e4), .radius = 0.1}}), 0);
 }
 
+// An image drawn into a rect fills it, scaled, the right way up: a 4 x 2 image, red on top and
+// blue below with a green top-left pixel, into a 40 x 40 rect at (100, 60) of the frame.
+TEST(SceneView, AnImageFillsItsRectTheRightWayUp) {
+  auto body = make_body();
+  SceneView view(*body, 160, 120);
+  body::ImageRGB image(4, 2);
+  for (int x = 0; x < 4; ++x) {
+    image.at(x, 0)[0] = 255;  // red
+    image.at(x, 1)[2] = 255;  // blue
+  }
+  image.at(0, 0)[0] = 0, image.at(0, 0)[1] = 255;  // green
+  view.begin_frame();
+  view.draw_image(image, {100, 60, 40, 40});
+  std::vector<std::uint8_t> rgb(160 * 120 * 3);
+  view.read_rgb({0, 0, 160, 120}, rgb.data());
+  // read_rgb's rows come top first; the rect's origin is its bottom-left (GL's).
+  auto pixel = [&](int x, int y_from_top) { return &rgb[3 * (y_from_top * 160 + x)]; };
+  const auto is = [](const std::uint8_t* p, int r, int g, int b) {
+    return p[0] == r && p[1] == g && p[2] == b;
+  };
+  EXPECT_TRUE(is(pixel(102, 22), 0, 255, 0)) << "the image's top-left pixel at the rect's";
+  EXPECT_TRUE(is(pixel(135, 25), 255, 0, 0)) << "its top row in the rect's top half";
+  EXPECT_TRUE(is(pixel(135, 55), 0, 0, 255)) << "its bottom row in the rect's bottom half";
+  EXPECT_TRUE(is(pixel(95, 40), 0, 0, 0)) << "nothing outside the rect";
+  EXPECT_TRUE(is(pixel(120, 62), 0, 0, 0)) << "nothing below it";
+}
+
 }  // namespace
 }  // namespace ontogeny::sim
