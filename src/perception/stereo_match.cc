@@ -9,11 +9,12 @@
 namespace ontogeny::perception {
 namespace {
 
-cv::Mat grey(const body::ImageRGB& image) {
+cv::Mat grey(const body::ImageRGB& image, double smoothing_px) {
   const cv::Mat rgb(image.height, image.width, CV_8UC3,
                     const_cast<std::uint8_t*>(image.pixels.data()));
   cv::Mat out;
   cv::cvtColor(rgb, out, cv::COLOR_RGB2GRAY);
+  if (smoothing_px > 0.0) cv::GaussianBlur(out, out, cv::Size(), smoothing_px);
   return out;
 }
 
@@ -25,15 +26,17 @@ std::optional<Eigen::Vector2d> match_on_row(const body::ImageRGB& left, const bo
   ONTOGENY_CHECK(left.width == right.width && left.height == right.height && !left.empty(),
                  "match_on_row: images of {}x{} and {}x{}", left.width, left.height, right.width,
                  right.height);
-  ONTOGENY_CHECK(o.patch_px >= 3 && o.patch_px % 2 == 1 && o.row_tolerance_px >= 0,
-                 "match_on_row: patch_px must be odd and >= 3, row_tolerance_px >= 0");
+  ONTOGENY_CHECK(
+      o.patch_px >= 3 && o.patch_px % 2 == 1 && o.row_tolerance_px >= 0 && o.smoothing_px >= 0.0,
+      "match_on_row: patch_px must be odd and >= 3, row_tolerance_px and "
+      "smoothing_px >= 0");
   const int half = o.patch_px / 2;
   const int x = static_cast<int>(std::lround(left_px.x()));
   const int y = static_cast<int>(std::lround(left_px.y()));
   if (x - half < 0 || y - half < 0 || x + half >= left.width || y + half >= left.height) {
     return std::nullopt;
   }
-  const cv::Mat l = grey(left), r = grey(right);
+  const cv::Mat l = grey(left, o.smoothing_px), r = grey(right, o.smoothing_px);
   const cv::Mat patch = l(cv::Rect(x - half, y - half, o.patch_px, o.patch_px));
   cv::Scalar mean, sd;
   cv::meanStdDev(patch, mean, sd);

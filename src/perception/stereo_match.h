@@ -16,6 +16,7 @@ struct StereoMatchOptions {
   int row_tolerance_px = 4;   // rows searched either side of the left pixel's row
   double min_score = 0.7;     // normalised cross-correlation below this is no match
   double min_contrast = 4.0;  // grey-level standard deviation a patch needs to be matched
+  double smoothing_px = 0.0;  // both images blurred first by a Gaussian of this sigma (0: none)
 };
 
 // The right image's pixel whose patch best matches, by zero-mean normalised cross-correlation of

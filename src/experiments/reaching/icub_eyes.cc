@@ -28,6 +28,18 @@ body::MoveOptions head_move() {
   return m;
 }
 
+// Per pixel and channel, how much the wiggle changed the image. Only the hand moves, so this
+// shows its moving parts alone, the same parts in both eyes; its appearance does not (a uniform
+// hand against backgrounds that differ between the eyes).
+body::ImageRGB change_image(const body::ImageRGB& before, const body::ImageRGB& after) {
+  body::ImageRGB out = after;
+  for (std::size_t i = 0; i < out.pixels.size(); ++i) {
+    out.pixels[i] =
+        static_cast<std::uint8_t>(std::abs(int(after.pixels[i]) - int(before.pixels[i])));
+  }
+  return out;
+}
+
 }  // namespace
 
 perception::DevelopingVisionOptions infant_vision_options() {
@@ -46,8 +58,11 @@ IcubEyes::IcubEyes(sim::MujocoBody& body, perception::FeatureOptions detectors, 
       left_detectors_(detectors),
       right_detectors_(detectors),
       camera_(body.camera_intrinsics(n::kLeftCamera)) {
-  ONTOGENY_CHECK(options_.vergence_match == "detector" || options_.vergence_match == "correlation",
-                 "EyesOptions: vergence_match must be detector or correlation, got '{}'",
+  ONTOGENY_CHECK(options_.vergence_match == "detector" ||
+                     options_.vergence_match == "correlation" ||
+                     options_.vergence_match == "motion_correlation",
+                 "EyesOptions: vergence_match must be detector, correlation or motion_correlation, "
+                 "got '{}'",
                  options_.vergence_match);
 }
 
@@ -75,6 +90,15 @@ std::optional<Eigen::Vector2d> IcubEyes::find_hand(const char* camera,
   body_.command_positions(arm_group, rest);
   body_.advance(options_.wiggle_seconds);
   const bool left = std::string(camera) == n::kLeftCamera;
+  if (options_.vergence_match == "motion_correlation") {
+    body::ImageRGB change = change_image(before.image, after.image);
+    if (!left) {
+      if (left_change_.empty()) return std::nullopt;
+      return perception::match_on_row(left_change_, change, Eigen::Vector2d(camera_.cx, camera_.cy),
+                                      options_.change_match);
+    }
+    left_change_ = std::move(change);
+  }
   auto& detectors = left ? left_detectors_ : right_detectors_;
   const auto moving = detectors.motion_targets(before.image, after.image, &after.field_mask);
   if (moving.empty()) return std::nullopt;
@@ -175,7 +199,7 @@ bool IcubEyes::head_follows() {
 
 // The right eye's finder: the left's, or the left's foveal patch found in the right image.
 Finder IcubEyes::right_finder(const Finder& find) {
-  if (options_.vergence_match == "detector") return find;
+  if (options_.vergence_match != "correlation") return find;
   const perception::DevelopedImage left = developed(n::kLeftCamera);
   return [this, left](const char* camera) {
     return perception::match_on_row(left.image, developed(camera).image,

@@ -21,6 +21,7 @@
 #include "learning/saccades/vergence.h"
 #include "perception/developing_vision.h"
 #include "perception/feature_detectors.h"
+#include "perception/stereo_match.h"
 #include "sim/mujoco_body.h"
 
 namespace ontogeny::experiments::reaching {
@@ -38,8 +39,12 @@ struct EyesOptions {
   double row_tolerance_px = 10.0;  // the right eye's target lies within this of the left's row
   // What the right eye converges on: "detector" (the left's detector kind: the hand's largest
   // moving target, a toy's colour on the left's row) or "correlation" (the left eye's foveal
-  // patch found on its row in the right image, perception/stereo_match.h).
+  // patch found on its row in the right image, perception/stereo_match.h) or
+  // "motion_correlation" (for the hand, the left eye's foveal patch of its wiggle's change found
+  // on its row in the right eye's change, as change_match says; a toy as "detector").
   std::string vergence_match = "detector";
+  perception::StereoMatchOptions change_match{
+      .patch_px = 61, .min_score = 0.5, .smoothing_px = 2.0};
   // After a fixation the head turns to where the left eye looks and the eyes turn back by as
   // much (twice at most, re-centring the target each time), so that one place is fixated with
   // one head configuration wherever the gaze came from (ours, off by default: on held-out seeds
@@ -69,7 +74,8 @@ class IcubEyes {
   void set_stage(int stage) { stage_ = stage; }
 
   // The hand of `arm_group` (a 7-joint iCub arm) in `camera`: the largest motion target while
-  // the wrist pitch wiggles and comes back.
+  // the wrist pitch wiggles and comes back; in the right eye under motion_correlation, where the
+  // left eye's last change is found in the right's.
   std::optional<Eigen::Vector2d> find_hand(const char* camera, const std::string& arm_group);
   // The largest colour target in `camera`; in the right eye, the largest of the colour the left
   // eye last found within the row tolerance of the left image's centre row (where the left
@@ -110,6 +116,7 @@ class IcubEyes {
   int stage_ = 1;
   int frames_ = 0;
   std::optional<int> left_toy_colour_;  // the colour class of the left eye's last toy
+  body::ImageRGB left_change_;          // the left eye's last wiggle's change (motion_correlation)
   std::map<std::string, body::ImageRGB>* views_ = nullptr;
 };
 

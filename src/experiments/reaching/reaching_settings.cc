@@ -80,11 +80,13 @@ void ReachingSettings::bind_arms(core::Keys& k) {
       .number("eyes.neck_share", eyes.neck_share, -1.0, 1.0,
               "a saccade's turn: -1 the eyes first and the neck what their range cannot (ours), "
               "or the neck this share of the whole gaze, the eyes the rest")
-      .choice("eyes.vergence_match", eyes.vergence_match, {"detector", "correlation"},
+      .choice("eyes.vergence_match", eyes.vergence_match,
+              {"detector", "correlation", "motion_correlation"},
               "what the right eye converges on: detector (the left's detector kind: the largest "
-              "moving target for the hand, the left's colour on its row for a toy) or "
+              "moving target for the hand, the left's colour on its row for a toy), "
               "correlation (ours: the left eye's foveal patch, found on its row in the right "
-              "image)")
+              "image) or motion_correlation (ours: for the hand, the left's foveal patch of the "
+              "wiggle's change found in the right's change; a toy as detector)")
       .number("eyes.wiggle_deg", eyes.wiggle_deg, 1.0, 30.0,
               "the wrist wiggle that shows the hand to the motion detector, deg (ours)");
 }

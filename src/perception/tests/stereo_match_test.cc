@@ -42,6 +42,21 @@ TEST(StereoMatch, AShiftedViewIsMatchedAtTheShift) {
 
 // A shift beyond the row band, a flat patch, a patch off the image, or an unrelated image: no
 // match.
+// Blurred first, the match is still at the shift (a blur of both images moves no feature).
+TEST(StereoMatch, ASmoothedMatchIsAtTheShiftToo) {
+  const body::ImageRGB left = texture(160, 120, 0, 0, 7);
+  StereoMatchOptions o;
+  o.smoothing_px = 2.0;
+  for (const int dx : {-20, 0, 11}) {
+    const auto m = match_on_row(left, texture(160, 120, dx, 2, 7), {80.0, 60.0}, o);
+    ASSERT_TRUE(m) << dx;
+    EXPECT_EQ(m->x(), 80 + dx);
+    EXPECT_EQ(m->y(), 62);
+  }
+  o.smoothing_px = -1.0;
+  EXPECT_THROW(match_on_row(left, left, {80.0, 60.0}, o), core::InternalError);
+}
+
 TEST(StereoMatch, NoMatchOffTheBandOnAFlatPatchOrInNoise) {
   const body::ImageRGB left = texture(160, 120, 0, 0, 7);
   EXPECT_FALSE(match_on_row(left, texture(160, 120, 0, 10, 7), {80.0, 60.0}));
