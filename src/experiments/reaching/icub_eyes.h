@@ -42,7 +42,7 @@ struct EyesOptions {
   // patch found on its row in the right image, perception/stereo_match.h) or
   // "motion_correlation" (for the hand, the left eye's foveal patch of its wiggle's change found
   // on its row in the right eye's change, as change_match says; a toy as "detector").
-  std::string vergence_match = "detector";
+  std::string vergence_match = "motion_correlation";
   perception::StereoMatchOptions change_match{
       .patch_px = 61, .min_score = 0.5, .smoothing_px = 2.0};
   // After a fixation the head turns to where the left eye looks and the eyes turn back by as
@@ -52,7 +52,7 @@ struct EyesOptions {
   bool head_follows = false;
   // A saccade's turn: the eyes first, the neck what their range cannot (negative, ours), or the
   // neck this share of the whole gaze and the eyes the rest (0-1), one head per gaze.
-  double neck_share = -1.0;
+  double neck_share = 0.5;
   learning::saccades::VergenceOptions vergence;  // the right eye's convergence on the target
 };
 

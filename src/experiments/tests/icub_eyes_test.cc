@@ -37,7 +37,7 @@ struct Fixation {
 // The red ball at `ball` (world), the other toys parked, fixated at stage 10 from the head posture
 // `start` (neck pitch, roll, yaw; eyes centred).
 Fixation fixate_ball(const Eigen::Vector3d& ball, const Eigen::Vector3d& start, bool follows,
-                     const std::string& vergence_match = "detector") {
+                     const std::string& vergence_match = "detector", double neck_share = -1.0) {
   auto body = sim::make_icub_platform();
   body->world().set_mocap_position(n::kToyBodies[0], ball);
   for (int t = 1; t < n::kToyCount; ++t) {  // the other toys out of sight
@@ -49,6 +49,7 @@ Fixation fixate_ball(const Eigen::Vector3d& ball, const Eigen::Vector3d& start, 
   EyesOptions options;
   options.head_follows = follows;
   options.vergence_match = vergence_match;
+  options.neck_share = neck_share;
   IcubEyes eyes(*body, perception::FeatureOptions{}, options);
   eyes.set_stage(10);
   const Look look = eyes.fixate([&](const char* camera) { return eyes.find_toy(camera); });
@@ -105,9 +106,9 @@ TEST(IcubEyes, ARightEyeMatchedByAppearanceConvergesOnTheBallToo) {
   }
 }
 
-// Without the head following, the same place gives gazes that differ by more than that from the
-// two starts: why eyes.head_follows is on.
-TEST(IcubEyes, WithoutTheHeadFollowingOnePlaceGivesGazesThatDiffer) {
+// With the eyes-first split and without the head following, the same place gives gazes that
+// differ by more than that from the two starts: why eyes.head_follows or eyes.neck_share.
+TEST(IcubEyes, WithTheEyesFirstSplitOnePlaceGivesGazesThatDiffer) {
   const Eigen::Vector3d ball(0.25, 0.10, sim::kIcubWaistHeight + 0.10);
   const double towards = std::atan2(ball.y(), ball.x());
   const Fixation a =
@@ -118,6 +119,27 @@ TEST(IcubEyes, WithoutTheHeadFollowingOnePlaceGivesGazesThatDiffer) {
   const double apart = std::hypot(a.look.gaze.yaw_deg - b.look.gaze.yaw_deg,
                                   a.look.gaze.pitch_deg - b.look.gaze.pitch_deg);
   EXPECT_GT(apart + std::abs(a.look.gaze.vergence_deg - b.look.gaze.vergence_deg), 1.5);
+}
+
+// With the neck's fixed share (eyes.neck_share = 0.5) the same place fixated from the two starts
+// gives one gaze and one head: neck yaw and pitch within 1 deg, gaze within 1 deg (with the
+// eyes-first split the necks differ by the starts' 24 deg).
+TEST(IcubEyes, WithTheNecksFixedShareOnePlaceGivesOneGazeAndOneHead) {
+  const double waist = sim::kIcubWaistHeight;
+  for (const Eigen::Vector3d& ball :
+       {Eigen::Vector3d(0.25, 0.10, waist + 0.10), Eigen::Vector3d(0.22, -0.08, waist + 0.05)}) {
+    const double towards = std::atan2(ball.y(), ball.x());
+    const Fixation a = fixate_ball(ball, Eigen::Vector3d(-35 * kDeg, 0.0, towards + 12 * kDeg),
+                                   false, "detector", 0.5);
+    const Fixation b = fixate_ball(ball, Eigen::Vector3d(-25 * kDeg, 0.0, towards - 12 * kDeg),
+                                   false, "detector", 0.5);
+    ASSERT_TRUE(a.look.converged && b.look.converged) << ball.transpose();
+    EXPECT_LT((a.met - ball).norm(), 0.02) << ball.transpose();
+    EXPECT_NEAR(a.look.head[0], b.look.head[0], 1.0 * kDeg) << ball.transpose();  // neck pitch
+    EXPECT_NEAR(a.look.head[2], b.look.head[2], 1.0 * kDeg) << ball.transpose();  // neck yaw
+    EXPECT_NEAR(a.look.gaze.yaw_deg, b.look.gaze.yaw_deg, 1.0) << ball.transpose();
+    EXPECT_NEAR(a.look.gaze.pitch_deg, b.look.gaze.pitch_deg, 1.0) << ball.transpose();
+  }
 }
 
 // The viewer's insets: with views kept, each camera's entry is the image the detectors were

@@ -56,7 +56,7 @@ struct ReachOptions {
   // above) or "local_jacobian" (ours: the samples' joint-to-hand Jacobian, fitted by weighted
   // least squares with weight a, inverted by damped least squares towards T; with fewer than
   // jacobian_min_samples samples, or ones that do not span the joints, the average).
-  std::string velocity_rule = "average";
+  std::string velocity_rule = "local_jacobian";
   int jacobian_min_samples = 8;
   double jacobian_damping = 0.02;  // m/rad, the damped inverse's lambda
 
