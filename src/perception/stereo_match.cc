@@ -9,9 +9,13 @@
 namespace ontogeny::perception {
 namespace {
 
+cv::Mat wrap(const body::ImageRGB& image) {
+  return cv::Mat(image.height, image.width, CV_8UC3,
+                 const_cast<std::uint8_t*>(image.pixels.data()));
+}
+
 cv::Mat grey(const body::ImageRGB& image, double smoothing_px) {
-  const cv::Mat rgb(image.height, image.width, CV_8UC3,
-                    const_cast<std::uint8_t*>(image.pixels.data()));
+  const cv::Mat rgb = wrap(image);
   cv::Mat out;
   cv::cvtColor(rgb, out, cv::COLOR_RGB2GRAY);
   if (smoothing_px > 0.0) cv::GaussianBlur(out, out, cv::Size(), smoothing_px);
@@ -19,6 +23,16 @@ cv::Mat grey(const body::ImageRGB& image, double smoothing_px) {
 }
 
 }  // namespace
+
+body::ImageRGB change_image(const body::ImageRGB& before, const body::ImageRGB& after) {
+  ONTOGENY_CHECK(before.width == after.width && before.height == after.height,
+                 "change_image: frames of {}x{} and {}x{}", before.width, before.height,
+                 after.width, after.height);
+  body::ImageRGB out(after.width, after.height);
+  cv::Mat into = wrap(out);
+  cv::absdiff(wrap(before), wrap(after), into);
+  return out;
+}
 
 std::optional<Eigen::Vector2d> match_on_row(const body::ImageRGB& left, const body::ImageRGB& right,
                                             const Eigen::Vector2d& left_px,

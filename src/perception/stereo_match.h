@@ -19,6 +19,10 @@ struct StereoMatchOptions {
   double smoothing_px = 0.0;  // both images blurred first by a Gaussian of this sigma (0: none)
 };
 
+// Per pixel and channel, |after - before|: what changed between two frames of one size (the
+// wiggle's change that motion_correlation matches between the eyes).
+body::ImageRGB change_image(const body::ImageRGB& before, const body::ImageRGB& after);
+
 // The right image's pixel whose patch best matches, by zero-mean normalised cross-correlation of
 // grey levels, the left image's patch around `left_px`, searched over the whole row band; nullopt
 // where the left patch leaves the image or has too little contrast to match, or no score reaches

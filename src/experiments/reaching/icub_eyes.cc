@@ -28,18 +28,6 @@ body::MoveOptions head_move() {
   return m;
 }
 
-// Per pixel and channel, how much the wiggle changed the image. Only the hand moves, so this
-// shows its moving parts alone, the same parts in both eyes; its appearance does not (a uniform
-// hand against backgrounds that differ between the eyes).
-body::ImageRGB change_image(const body::ImageRGB& before, const body::ImageRGB& after) {
-  body::ImageRGB out = after;
-  for (std::size_t i = 0; i < out.pixels.size(); ++i) {
-    out.pixels[i] =
-        static_cast<std::uint8_t>(std::abs(int(after.pixels[i]) - int(before.pixels[i])));
-  }
-  return out;
-}
-
 }  // namespace
 
 perception::DevelopingVisionOptions infant_vision_options() {
@@ -91,7 +79,8 @@ std::optional<Eigen::Vector2d> IcubEyes::find_hand(const char* camera,
   body_.advance(options_.wiggle_seconds);
   const bool left = std::string(camera) == n::kLeftCamera;
   if (options_.vergence_match == "motion_correlation") {
-    body::ImageRGB change = change_image(before.image, after.image);
+    // Only the hand moves, so the change shows its moving parts alone, the same in both eyes.
+    body::ImageRGB change = perception::change_image(before.image, after.image);
     if (!left) {
       if (left_change_.empty()) return std::nullopt;
       return perception::match_on_row(left_change_, change, Eigen::Vector2d(camera_.cx, camera_.cy),

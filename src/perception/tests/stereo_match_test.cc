@@ -57,6 +57,18 @@ TEST(StereoMatch, ASmoothedMatchIsAtTheShiftToo) {
   EXPECT_THROW(match_on_row(left, left, {80.0, 60.0}, o), core::InternalError);
 }
 
+// The change of two frames is |after - before| per pixel and channel, by brute force.
+TEST(StereoMatch, TheChangeImageIsTheAbsoluteDifference) {
+  const body::ImageRGB a = texture(40, 30, 0, 0, 3), b = texture(40, 30, 2, 1, 4);
+  const body::ImageRGB c = change_image(a, b);
+  ASSERT_EQ(c.width, 40);
+  ASSERT_EQ(c.height, 30);
+  for (std::size_t i = 0; i < c.pixels.size(); ++i) {
+    ASSERT_EQ(int(c.pixels[i]), std::abs(int(b.pixels[i]) - int(a.pixels[i]))) << i;
+  }
+  EXPECT_THROW(change_image(a, body::ImageRGB(20, 30)), core::InternalError);
+}
+
 TEST(StereoMatch, NoMatchOffTheBandOnAFlatPatchOrInNoise) {
   const body::ImageRGB left = texture(160, 120, 0, 0, 7);
   EXPECT_FALSE(match_on_row(left, texture(160, 120, 0, 10, 7), {80.0, 60.0}));
