@@ -37,6 +37,8 @@ std::optional<double> quantile(std::vector<double> values, double q) {
   const std::size_t below = static_cast<std::size_t>(std::floor(position));
   const std::size_t above = std::min(below + 1, values.size() - 1);
   const double t = position - static_cast<double>(below);
+  // Equal neighbours (two infinities too, whose difference is NaN) need no interpolation.
+  if (t == 0.0 || values[above] == values[below]) return values[below];
   return values[below] + t * (values[above] - values[below]);
 }
 

@@ -12,7 +12,7 @@ std::vector<Headline> headlines(const std::string& experiment) {
     return {{"reach_success_at_80", "~0.70"},
             {"reach_success_final", ""},
             {"reach_error_mm_final", ""},
-            {"maturity_movement", "~110-125"},
+            {"maturity_movement", "~110-125", true},
             {"last_repeated_movement", "110-125"},
             {"repeated_fraction_first_60", "> 0.90 (before ~80)"},
             {"links_new", "77"},
@@ -40,6 +40,10 @@ std::vector<Headline> headlines(const std::string& experiment) {
             {"saccades_to_fixate_final", ""},
             {"detection_rate_final", ""}};
   }
+  // Paper 000, Fig. 8: "every request successful after stage 6".
+  if (experiment == "reaching") {
+    return {{"reach_success_stages_7_to_10", "1"}, {"reaches_carried_out_stages_7_to_10", ""}};
+  }
   // Paper 000, Table IV (kTableIV, which the grasping report also draws from); the whole study
   // adds its recognition ("recognising objects in most of the cases") before the closures.
   if (experiment == "grasping" || experiment == "infant") {
@@ -47,6 +51,7 @@ std::vector<Headline> headlines(const std::string& experiment) {
     if (experiment == "infant") {
       out.push_back({"recognition_success_total", "most cases"});
       out.push_back({"proto_objects_total", ""});
+      out.push_back({"reach_success_stages_7_to_10", "1"});
     }
     for (const char* toy : {"hammer", "ball", "cube"}) {
       for (const grasping::PaperClosure& p : grasping::kTableIV) {

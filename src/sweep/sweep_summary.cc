@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -19,9 +21,49 @@
 namespace ontogeny::sweep {
 namespace {
 
-// The numeric keys of a complete run's summary (wall-clock keys included: they are measured
-// too), or nothing for an incomplete run.
-std::optional<std::map<std::string, double>> numbers(const SweepRun& run) {
+// A null of a `null_means_never` key (headlines.h): it ranks after every number.
+constexpr double kNever = std::numeric_limits<double>::infinity();
+
+// The keys whose null is an event that never came, for the experiment.
+std::set<std::string> never_keys(const std::string& experiment) {
+  std::set<std::string> out;
+  for (const experiments::Headline& h : experiments::headlines(experiment)) {
+    if (h.null_means_never) out.insert(h.key);
+  }
+  return out;
+}
+
+std::optional<double> value_of(const nlohmann::json& v, const std::string& key,
+                               const std::set<std::string>& never) {
+  if (v.is_number()) return v.get<double>();
+  if (v.is_null() && never.count(key) > 0) return kNever;
+  return std::nullopt;
+}
+
+// Where the run names its arms (`arm_names`, as handeye does), each key that every arm has as
+// `<arm>_<key>`: the arms' values together, as `<key>[arms]`.
+void pool_arms(const nlohmann::json& s, const std::set<std::string>& never, RunValues& out) {
+  const auto names = s.find("arm_names");
+  if (names == s.end() || !names->is_array() || names->empty()) return;
+  const std::string first = names->front().is_string() ? names->front().get<std::string>() : "";
+  for (const auto& [k, v] : s.items()) {
+    if (first.empty() || k.rfind(first + "_", 0) != 0) continue;
+    const std::string base = k.substr(first.size() + 1);
+    std::vector<double> values;
+    bool every_arm = true;
+    for (const auto& arm : *names) {
+      const auto it = arm.is_string() ? s.find(arm.get<std::string>() + "_" + base) : s.end();
+      every_arm = every_arm && it != s.end();
+      if (it == s.end()) continue;
+      if (const auto x = value_of(*it, base, never)) values.push_back(*x);
+    }
+    if (every_arm && !values.empty()) out.pooled[base + "[arms]"] = values;
+  }
+}
+
+// A complete run's values (wall-clock keys included: they are measured too), or nothing for an
+// incomplete run.
+std::optional<RunValues> run_values(const SweepRun& run, const std::set<std::string>& never) {
   std::ifstream in(run.folder / "summary.json");
   if (!in) return std::nullopt;
   nlohmann::json s;
@@ -30,11 +72,17 @@ std::optional<std::map<std::string, double>> numbers(const SweepRun& run) {
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;
   }
-  if (!s.value("complete", false)) return std::nullopt;
-  std::map<std::string, double> out;
+  if (!s.is_object() || !s.value("complete", false)) return std::nullopt;
+  RunValues out;
   for (const auto& [k, v] : s.items()) {
-    if (v.is_number() && k != "seed") out[k] = v.get<double>();
+    if (k == "seed") continue;
+    if (const auto x = value_of(v, k, never)) out.columns[k] = *x;
+    if (!v.is_array()) continue;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (v[i].is_number()) out.columns[fmt::format("{}[{}]", k, i + 1)] = v[i].get<double>();
+    }
   }
+  pool_arms(s, never, out);
   return out;
 }
 
@@ -45,7 +93,7 @@ std::string csv_field(const std::string& text) {
   return out + "\"";
 }
 
-std::string number(double v) { return fmt::format("{:.6g}", v); }
+std::string number(double v) { return v == kNever ? "never" : fmt::format("{:.6g}", v); }
 
 }  // namespace
 
@@ -65,19 +113,20 @@ std::pair<double, double> bootstrap_median_interval(const std::vector<double>& v
 
 namespace {
 
-using RunNumbers = std::vector<std::optional<std::map<std::string, double>>>;
+using RunNumbers = std::vector<std::optional<RunValues>>;
 
-RunNumbers read_numbers(const std::vector<SweepRun>& runs) {
+RunNumbers read_numbers(const std::vector<SweepRun>& runs, const std::string& experiment) {
+  const std::set<std::string> never = never_keys(experiment);
   RunNumbers out;
-  for (const SweepRun& run : runs) out.push_back(numbers(run));
+  for (const SweepRun& run : runs) out.push_back(run_values(run, never));
   return out;
 }
 
-// The summaries of `runs`, whose numbers (read_numbers) are `per_run`.
+// The summaries of `runs`, whose values (read_numbers) are `per_run`.
 std::vector<ConditionSummary> summarise(const std::vector<SweepRun>& runs,
                                         const RunNumbers& per_run) {
   std::map<int, ConditionSummary> by;
-  std::map<int, std::map<std::string, std::vector<double>>> values;
+  std::map<int, std::map<std::string, std::vector<double>, NaturalLess>> values;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const SweepRun& run = runs[i];
     ConditionSummary& c = by[run.condition];
@@ -87,7 +136,9 @@ std::vector<ConditionSummary> summarise(const std::vector<SweepRun>& runs,
     const auto& n = per_run[i];
     if (!n) continue;
     ++c.complete;
-    for (const auto& [k, v] : *n) values[run.condition][k].push_back(v);
+    auto& into = values[run.condition];
+    for (const auto& [k, v] : n->columns) into[k].push_back(v);
+    for (const auto& [k, v] : n->pooled) into[k].insert(into[k].end(), v.begin(), v.end());
   }
   std::vector<ConditionSummary> out;
   for (auto& [index, c] : by) {
@@ -108,18 +159,40 @@ std::vector<ConditionSummary> summarise(const std::vector<SweepRun>& runs,
 
 }  // namespace
 
-std::vector<ConditionSummary> summarise(const std::vector<SweepRun>& runs) {
-  return summarise(runs, read_numbers(runs));
+bool NaturalLess::operator()(const std::string& a, const std::string& b) const {
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    const bool da = std::isdigit(static_cast<unsigned char>(a[i])) != 0;
+    const bool db = std::isdigit(static_cast<unsigned char>(b[j])) != 0;
+    if (da && db) {  // whole digit runs compare as numbers: shorter (no leading zeros) is less
+      std::size_t ei = i, ej = j;
+      while (ei < a.size() && std::isdigit(static_cast<unsigned char>(a[ei])) != 0) ++ei;
+      while (ej < b.size() && std::isdigit(static_cast<unsigned char>(b[ej])) != 0) ++ej;
+      const std::string x = a.substr(i, ei - i), y = b.substr(j, ej - j);
+      if (x.size() != y.size()) return x.size() < y.size();
+      if (x != y) return x < y;
+      i = ei, j = ej;
+      continue;
+    }
+    if (a[i] != b[j]) return a[i] < b[j];
+    ++i, ++j;
+  }
+  return a.size() - i < b.size() - j;
+}
+
+std::vector<ConditionSummary> summarise(const std::vector<SweepRun>& runs,
+                                        const std::string& experiment) {
+  return summarise(runs, read_numbers(runs, experiment));
 }
 
 void write_sweep_outputs(const SweepPlan& plan, const std::vector<SweepRun>& runs) {
   const core::RunFolder folder = core::RunFolder::open(plan.out);
   // sweep.csv: the union of the runs' numeric keys, sorted.
-  const RunNumbers per_run = read_numbers(runs);  // each summary.json read once
-  std::set<std::string> keys;
+  const RunNumbers per_run = read_numbers(runs, plan.experiment);  // each summary.json once
+  std::set<std::string, NaturalLess> keys;
   for (const auto& n : per_run) {
     if (n) {
-      for (const auto& [k, v] : *n) keys.insert(k);
+      for (const auto& [k, v] : n->columns) keys.insert(k);
     }
   }
   std::string csv = "run,condition,seed,complete";
@@ -133,7 +206,7 @@ void write_sweep_outputs(const SweepPlan& plan, const std::vector<SweepRun>& run
     for (const auto& [k, v] : r.values) csv.append(",").append(csv_field(v));
     for (const std::string& k : keys) {
       csv += ",";
-      if (per_run[i] && per_run[i]->count(k)) csv += number(per_run[i]->at(k));
+      if (per_run[i] && per_run[i]->columns.count(k)) csv += number(per_run[i]->columns.at(k));
     }
     csv += "\n";
   }

@@ -2,6 +2,7 @@
 // The aggregate of a sweep's run folders (sweep.h): per condition and numeric headline key, the
 // median, the quartiles and a bootstrap 95 % interval of the median.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,25 @@ struct ConditionSummary {
 std::pair<double, double> bootstrap_median_interval(const std::vector<double>& values,
                                                     int resamples = 2000, std::uint64_t seed = 1);
 
-// Reads every run's summary.json (complete runs only; numbers only, booleans and lists left out)
-// and summarises each condition.
-std::vector<ConditionSummary> summarise(const std::vector<SweepRun>& runs);
+// A run's values: `columns` one per key (sweep.csv's): each number of its summary.json, and each
+// number in a list as `key[i]`, counting from 1 (a per-stage list's stage i; strings, booleans
+// and nulls left out). `pooled` several per key: where the run names its arms (`arm_names`),
+// each key every arm has as `<arm>_<key>`, the arms' values together as `<key>[arms]`. A null
+// of a headline whose null means never (headlines.h) is +infinity, "never" in the outputs.
+struct RunValues {
+  std::map<std::string, double> columns;
+  std::map<std::string, std::vector<double>> pooled;
+};
+
+// Key order with digit runs compared as numbers: `x[2]` before `x[10]`.
+struct NaturalLess {
+  bool operator()(const std::string& a, const std::string& b) const;
+};
+
+// Reads every complete run's summary.json (RunValues) and summarises each condition, keys in
+// NaturalLess order; `experiment` names the headlines whose null means never.
+std::vector<ConditionSummary> summarise(const std::vector<SweepRun>& runs,
+                                        const std::string& experiment = "");
 
 // DIR/sweep.csv (one row per run: its condition, seed, completeness, grid values and every
 // numeric key), DIR/summary.csv (one row per condition and key) and DIR/report.html. Throws

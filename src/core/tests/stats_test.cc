@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/check.h"
 
@@ -37,6 +38,12 @@ TEST(Stats, QuantileInterpolatesBetweenOrderStatistics) {
   EXPECT_DOUBLE_EQ(*quantile(v, 0.5), *median(v));  // two implementations agree
   EXPECT_DOUBLE_EQ(*quantile(v, 0.25), 7.5);        // position 0.75 between 0 and 10
   EXPECT_THROW(quantile(v, 1.5), InternalError);
+  // An infinity (a sweep's "never") ranks last and interpolates to itself, never to NaN.
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(*quantile({1.0, inf, inf}, 0.75), inf);
+  EXPECT_EQ(*quantile({1.0, 2.0, inf}, 0.5), 2.0);
+  EXPECT_EQ(*quantile({1.0, 2.0, inf}, 0.75), inf);
+  EXPECT_EQ(*median({1.0, 2.0, inf, inf}), inf);
 }
 
 }  // namespace

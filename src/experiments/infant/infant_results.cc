@@ -142,6 +142,14 @@ nlohmann::json InfantResults::summary() const {
     const RequestCounts c = request_counts(s);
     return share(c.held, c.carried_out);
   });
+  // Fig. 8's target pools the later stages (>= 0.9 of the reaches at 7-10 succeed).
+  RequestCounts late;
+  for (int s = 7; s <= 10; ++s) {
+    late.carried_out += request_counts(s).carried_out;
+    late.held += request_counts(s).held;
+  }
+  j["reaches_carried_out_stages_7_to_10"] = late.carried_out;
+  j["reach_success_stages_7_to_10"] = number_or_null(share(late.held, late.carried_out));
   j["features_per_graph_per_stage"] = per_stage([&](int s) -> std::optional<double> {
     const StageRecord* r = stage(s);
     if (r == nullptr || r->features_graphs == 0) return std::nullopt;

@@ -155,6 +155,15 @@ nlohmann::json ReachingResults::summary() const {
     const RequestCounts c = request_counts(*this, s);
     return share(c.succeeded, c.carried_out);
   });
+  // Fig. 8's target pools the later stages (issue 16: >= 0.9 of the reaches at 7-10 succeed).
+  RequestCounts late;
+  for (int s = 7; s <= 10; ++s) {
+    const RequestCounts c = request_counts(*this, s);
+    late.carried_out += c.carried_out;
+    late.succeeded += c.succeeded;
+  }
+  j["reaches_carried_out_stages_7_to_10"] = late.carried_out;
+  j["reach_success_stages_7_to_10"] = number_or_null(share(late.succeeded, late.carried_out));
   j["reach_error_m_per_stage"] =
       per_stage([&](int s) { return core::median(request_counts(*this, s).errors); });
   j["reach_hand_error_m_per_stage"] =

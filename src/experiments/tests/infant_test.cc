@@ -181,6 +181,22 @@ TEST(InfantSummary, PerStageFiguresAreTheRecordsCountedByStage) {
   EXPECT_EQ(s["recognition_success_total"], 0.5);
 }
 
+// The later stages' reach success pools their reaches: held ones of those carried out at 7-10
+// (stage 3's held reach and a request not carried out do not count).
+TEST(InfantSummary, TheLaterStagesReachSuccessPoolsTheirReaches) {
+  infant::InfantResults r{infant::InfantSettings{}};
+  auto request = [](int stage, bool carried_out, bool held) {
+    infant::StudyRequest q;
+    q.reach.stage = stage, q.reach.carried_out = carried_out, q.held = held;
+    return q;
+  };
+  r.requests = {request(3, true, true), request(7, true, false), request(8, true, true),
+                request(10, true, true), request(10, false, false)};
+  const nlohmann::json s = r.summary();
+  EXPECT_EQ(s["reaches_carried_out_stages_7_to_10"], 3);
+  EXPECT_DOUBLE_EQ(s["reach_success_stages_7_to_10"].get<double>(), 2.0 / 3.0);
+}
+
 TEST(InfantSummary, ResultsRoundTripThroughTheCheckpointExactly) {
   infant::InfantResults r{infant::InfantSettings{}};
   infant::TrialRecord t;

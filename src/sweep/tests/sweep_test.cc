@@ -4,6 +4,8 @@
 
 #include <fstream>
 #include <iterator>
+#include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "core/check.h"
@@ -74,7 +76,8 @@ TEST(Sweep, SummariesComeFromTheCompleteRunsNumbers) {
         {"complete", i != 3},
         {"x", x[i]},
         {"flag", true},
-        {"list", {1, 2}}}.dump();
+        {"list", {x[i], nullptr, "a"}},
+        {"never", nullptr}}.dump();
   }
   EXPECT_TRUE(run_complete(runs[0]));
   EXPECT_FALSE(run_complete(runs[3]));
@@ -82,18 +85,22 @@ TEST(Sweep, SummariesComeFromTheCompleteRunsNumbers) {
   ASSERT_EQ(s.size(), 1u);
   EXPECT_EQ(s[0].runs, 4);
   EXPECT_EQ(s[0].complete, 3);
-  ASSERT_EQ(s[0].metrics.size(), 1u);  // x only: no booleans, lists or incomplete runs
-  EXPECT_EQ(s[0].metrics[0].key, "x");
-  EXPECT_EQ(s[0].metrics[0].n, 3);
-  EXPECT_DOUBLE_EQ(s[0].metrics[0].median, 0.5);
-  EXPECT_DOUBLE_EQ(s[0].metrics[0].q1, *core::quantile({0.5, 0.25, 1.0}, 0.25));
+  // x and the list's one number: no booleans, strings, nulls or incomplete runs.
+  ASSERT_EQ(s[0].metrics.size(), 2u);
+  EXPECT_EQ(s[0].metrics[0].key, "list[1]");
+  EXPECT_EQ(s[0].metrics[1].key, "x");
+  for (const MetricSummary& m : s[0].metrics) {
+    EXPECT_EQ(m.n, 3);
+    EXPECT_DOUBLE_EQ(m.median, 0.5);
+    EXPECT_DOUBLE_EQ(m.q1, *core::quantile({0.5, 0.25, 1.0}, 0.25));
+  }
   write_sweep_outputs(plan, runs);
   std::ifstream csv(dir / "sweep.csv");
   std::string header, first;
   std::getline(csv, header);
   std::getline(csv, first);
-  EXPECT_EQ(header, "run,condition,seed,complete,k,x");
-  EXPECT_EQ(first, "c0-seed1,0,1,1,a,0.5");
+  EXPECT_EQ(header, "run,condition,seed,complete,k,list[1],x");
+  EXPECT_EQ(first, "c0-seed1,0,1,1,a,0.5,0.5");
   EXPECT_TRUE(fs::exists(dir / "summary.csv"));
   EXPECT_TRUE(fs::exists(dir / "report.html"));
   fs::remove_all(dir);
@@ -129,6 +136,60 @@ TEST(Sweep, SummaryShowsThePapersValueBesideEachHeadline) {
   std::ifstream report(dir / "report.html");
   const std::string html((std::istreambuf_iterator<char>(report)), {});
   EXPECT_NE(html.find("<td>~0.70</td>"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// Digit runs order as numbers, so a per-stage list's rows run 1, 2, ..., 10.
+TEST(Sweep, KeysOrderWithTheirNumbersAsNumbers) {
+  const NaturalLess less;
+  EXPECT_TRUE(less("x[2]", "x[10]"));
+  EXPECT_FALSE(less("x[10]", "x[2]"));
+  EXPECT_TRUE(less("x[10]", "x[10]a"));
+  EXPECT_TRUE(less("a", "b"));
+  EXPECT_FALSE(less("x[3]", "x[3]"));
+  EXPECT_TRUE(less("stage9_b", "stage10_a"));
+}
+
+// Where a run names its arms, each `<arm>_<key>` pools into `<key>[arms]`, all arms of all runs
+// in one median (oracle: core::median of the values listed); handeye's maturity, a headline
+// whose null means never, ranks a null last, and a median that falls on one is "never".
+TEST(Sweep, ArmsPoolIntoOneMedianAndANeverMaturityRanksLast) {
+  const fs::path dir = fs::temp_directory_path() / "ontogeny-sweep-arms-test";
+  fs::remove_all(dir);
+  SweepPlan plan{"handeye", {1, 2}, {}, {}, dir, 1};
+  const auto runs = expand(plan);
+  const nlohmann::json left[] = {100, 120}, right[] = {nullptr, nullptr};
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    fs::create_directories(runs[i].folder);
+    std::ofstream(runs[i].folder / "summary.json") << nlohmann::json{
+        {"complete", true},
+        {"arm_names", {"left", "right"}},
+        {"maturity_movement", nullptr},
+        {"left_maturity_movement", left[i]},
+        {"right_maturity_movement", right[i]},
+        {"left_links_new", 70 + 2 * static_cast<int>(i)},
+        {"right_links_new", 80},
+        {"left_only", 1}}.dump();
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto s = summarise(runs, "handeye");
+  ASSERT_EQ(s.size(), 1u);
+  std::map<std::string, MetricSummary> by;
+  for (const MetricSummary& m : s[0].metrics) by[m.key] = m;
+  EXPECT_EQ(by.count("only[arms]"), 0u);  // not every arm has it
+  ASSERT_EQ(by.count("links_new[arms]"), 1u);
+  EXPECT_EQ(by["links_new[arms]"].n, 4);
+  EXPECT_DOUBLE_EQ(by["links_new[arms]"].median, *core::median({70, 80, 72, 80}));
+  EXPECT_EQ(by["maturity_movement[arms]"].n, 4);
+  EXPECT_EQ(by["maturity_movement[arms]"].median, *core::median({100, inf, 120, inf}));
+  EXPECT_DOUBLE_EQ(by["maturity_movement[arms]"].q1, *core::quantile({100, 120, inf, inf}, 0.25));
+  EXPECT_EQ(by["maturity_movement"].median, inf);  // the runs' own: null in both
+  write_sweep_outputs(plan, runs);
+  std::ifstream csv(dir / "summary.csv");
+  const std::string text((std::istreambuf_iterator<char>(csv)), {});
+  EXPECT_NE(text.find("maturity_movement,2,never,never,never,never,never,1,~110-125"),
+            std::string::npos);
+  EXPECT_NE(text.find("maturity_movement[arms],4,never,"), std::string::npos);
   fs::remove_all(dir);
 }
 
