@@ -215,9 +215,13 @@ void write_sweep_outputs(const SweepPlan& plan, const std::vector<SweepRun>& run
   const std::vector<ConditionSummary> summary = summarise(runs, per_run);
   // The experiment's headline keys first, in their order, each with the paper's value.
   const std::vector<experiments::Headline> headlines = experiments::headlines(plan.experiment);
+  // A headline's pooled arms (`key[arms]`) rank with it: per arm is how paper 001 reports it.
   auto headline_rank = [&](const std::string& key) {
+    const std::string arms = "[arms]";
+    const bool pooled = key.size() > arms.size() && key.ends_with(arms);
+    const std::string base = pooled ? key.substr(0, key.size() - arms.size()) : key;
     const auto it = std::find_if(headlines.begin(), headlines.end(),
-                                 [&](const experiments::Headline& h) { return h.key == key; });
+                                 [&](const experiments::Headline& h) { return h.key == base; });
     return static_cast<std::size_t>(it - headlines.begin());  // headlines.size(): not one
   };
   std::string table =

@@ -189,7 +189,10 @@ TEST(Sweep, ArmsPoolIntoOneMedianAndANeverMaturityRanksLast) {
   const std::string text((std::istreambuf_iterator<char>(csv)), {});
   EXPECT_NE(text.find("maturity_movement,2,never,never,never,never,never,1,~110-125"),
             std::string::npos);
-  EXPECT_NE(text.find("maturity_movement[arms],4,never,"), std::string::npos);
+  // The pooled arms are a headline too, beside the run's own, with the paper's value.
+  EXPECT_NE(text.find("maturity_movement[arms],4,never,115,never,"), std::string::npos);
+  EXPECT_NE(text.find(",1,~110-125\n0,defaults,2,2,maturity_movement[arms],"), std::string::npos);
+  EXPECT_NE(text.find("links_new[arms],4,76,71.5,80,70,80,1,77"), std::string::npos);
   fs::remove_all(dir);
 }
 
