@@ -128,6 +128,15 @@ nlohmann::json ReachingResults::summary() const {
     }
     return core::median(px);
   });
+  // Spec O2's reading of issue 16's "final reach error": hand regard's visually elicited
+  // movements, from the hand (by the arm's kinematics) to their target in K at the end.
+  j["hand_regard_reach_error_m_per_stage"] = per_stage([&](int s) {
+    std::vector<double> e;
+    for (const MovementRecord& m : movements) {
+      if (m.stage == s && !m.request && m.kind == 2) e.push_back(m.target_error_m);
+    }
+    return core::median(e);
+  });
   j["reach_estimate_error_m_per_stage"] = per_stage([&](int s) {
     std::vector<double> e;
     for (const RequestRecord& q : requests) {

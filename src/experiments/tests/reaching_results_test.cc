@@ -33,5 +33,22 @@ TEST(ReachingSummary, TheLaterStagesSuccessPoolsTheirReaches) {
   EXPECT_TRUE(none.summary()["reach_success_stages_7_to_10"].is_null());  // nothing carried out
 }
 
+// Spec O2's hand-regard reach error is the median over the stage's visually elicited movements
+// of hand regard only: a reach request's movement and an elbow-locked one do not count.
+TEST(ReachingSummary, TheHandRegardReachErrorIsTheStagesVisualMovementsMedian) {
+  ReachingResults r{ReachingSettings{}};
+  r.stages.push_back({.stage = 6});
+  auto movement = [](int kind, bool request, double error) {
+    MovementRecord m;
+    m.stage = 6, m.kind = kind, m.request = request, m.target_error_m = error;
+    return m;
+  };
+  r.movements = {movement(2, false, 0.01), movement(2, false, 0.03), movement(2, false, 0.02),
+                 movement(2, true, 0.5), movement(1, false, 0.4)};
+  const nlohmann::json s = r.summary();
+  EXPECT_DOUBLE_EQ(s["hand_regard_reach_error_m_per_stage"][5].get<double>(), 0.02);
+  EXPECT_TRUE(s["hand_regard_reach_error_m_per_stage"][4].is_null());
+}
+
 }  // namespace
 }  // namespace ontogeny::experiments::reaching
