@@ -313,8 +313,10 @@ double ReachingSession::off_axis_deg(const Eigen::Vector3d& k) const {
 // A visually elicited reach to `target` (K), then up to reaching.corrections corrective reaches
 // while the hand feels no touch: the robot looks at its hand and at the toy again, and moves its
 // hand by the difference of the V links' estimates at the two gazes (their common bias cancels)
-// from the fixated part of its hand.
-void ReachingSession::reach_for(int stage, Arm& arm, Eigen::Vector3d target, RequestRecord& q) {
+// from the fixated part of its hand. With reaching.score_at=reach_end each movement's end scores
+// the reach, so the last one's stands.
+void ReachingSession::reach_for(int stage, Arm& arm, Eigen::Vector3d target,
+                                const Eigen::Vector3d& toy, RequestRecord& q) {
   if (s_.first_move == "remembered_posture") move_to_remembered_posture(arm, target);
   for (int c = 0;; ++c) {
     out_.target = to_world(target);
@@ -326,6 +328,7 @@ void ReachingSession::reach_for(int stage, Arm& arm, Eigen::Vector3d target, Req
     fill(m, r);
     m.k_pop = arm.reach.k_pop(), m.v_pop = arm.gaze.v_pop();
     out_.movements.push_back(m);
+    if (s_.score_at == "reach_end") score_reach(arm, toy, q);
     if (c >= s_.corrections || feels_touch(arm)) return;
     const auto next = corrected_target(arm);
     if (!next) return;
@@ -410,15 +413,22 @@ RequestRecord ReachingSession::request_at(int stage, int t, Arm& arm, const Eige
     m.k_pop = arm.reach.k_pop(), m.v_pop = arm.gaze.v_pop();
     out_.movements.push_back(m);
   } else if (q.within_reach) {
-    reach_for(stage, arm, estimate->k, q);
+    reach_for(stage, arm, estimate->k, toy, q);
     q.carried_out = true;
-    const char* site = arm.left ? n::kLeftHandSite : n::kRightHandSite;
-    q.error_m = (to_torso(body_->world().site_position(site)) - toy).norm();
-    q.hand_error_m = nearest_hand_part(arm, toy);
-    q.touched = touches(arm, toys_[static_cast<std::size_t>(t)].name);
+    if (s_.score_at == "after_looks") score_reach(arm, toy, q);
     q.success = q.touched || q.error_m <= s_.success_m;
   }
   return q;
+}
+
+// The reach's end state, by the simulator's poses: the hand's distance from the toy and whether
+// the arm touches it.
+void ReachingSession::score_reach(const Arm& arm, const Eigen::Vector3d& toy,
+                                  RequestRecord& q) const {
+  const char* site = arm.left ? n::kLeftHandSite : n::kRightHandSite;
+  q.error_m = (to_torso(body_->world().site_position(site)) - toy).norm();
+  q.hand_error_m = nearest_hand_part(arm, toy);
+  q.touched = touches(arm, toys_[static_cast<std::size_t>(q.toy)].name);
 }
 
 }  // namespace ontogeny::experiments::reaching

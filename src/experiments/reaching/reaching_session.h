@@ -118,7 +118,9 @@ class ReachingSession {
                          const std::function<bool(const Look&)>& done);
   double nearest_hand_part(const Arm& arm, const Eigen::Vector3d& toy) const;
   double off_axis_deg(const Eigen::Vector3d& k) const;
-  void reach_for(int stage, Arm& arm, Eigen::Vector3d target, RequestRecord& q);
+  void reach_for(int stage, Arm& arm, Eigen::Vector3d target, const Eigen::Vector3d& toy,
+                 RequestRecord& q);
+  void score_reach(const Arm& arm, const Eigen::Vector3d& toy, RequestRecord& q) const;
   void move_to_remembered_posture(Arm& arm, const Eigen::Vector3d& target);
   std::optional<Eigen::Vector3d> corrected_target(Arm& arm);
 

@@ -37,6 +37,9 @@ void ReachingSettings::bind_arms(core::Keys& k) {
                "the hand and at the toy (ours: 2; 0 for the spec's single open-loop reach)")
       .number("reaching.success_m", success_m, 0.005, 0.5,
               "a reach succeeds when the hand ends this near the toy's centre, m (ours)")
+      .choice("reaching.score_at", score_at, {"reach_end", "after_looks"},
+              "when a reach's touch and error are read: reach_end (ours: as its last movement "
+              "stops) or after_looks (before: after the looks that follow it)")
       .number("reflexes.atnr_probability", atnr_probability, 0.0, 1.0,
               "share of reflexes that are the ATNR while the head is turned > 10 deg (ours)")
       .choice("reflexes.draw", movement_draw, {"deck", "independent"},

@@ -31,6 +31,10 @@ struct ReachingSettings {
   int saturation_window = 30;     // hand-regard movements of an arm with no new K field (ours)
   int requests_per_toy = 5;       // reach requests per toy per stage (Table III: 5 tests)
   double success_m = 0.05;        // a reach succeeds with the hand this near the toy (ours)
+  // When a reach is scored: "reach_end" (ours), when its last movement stops; "after_looks" (the
+  // form before), after the looks at the hand and the toy that follow it, whose wiggle can move a
+  // touching hand off the toy.
+  std::string score_at = "reach_end";
   double atnr_probability = 0.3;  // a reflex is the ATNR when the head is turned (ours)
   // How each movement's kind is drawn from Table II's row: "deck" (ours: the shares exact over
   // every 20 movements) or "independent" (a draw per movement, the literal reading).
