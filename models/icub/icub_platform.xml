@@ -289,6 +289,7 @@
                          angles. -->
                     <geom name="l_palm" class="hand" type="box" pos="0 0 -0.03"
                           size="0.025 0.009 0.03"/>
+                    ${l_hand_cover}
                     <site name="left_palm" type="box" pos="0 -0.009 -0.03"
                           size="0.0255 0.004 0.0305"
                           group="3"/>
@@ -430,6 +431,7 @@
                          zero angles. -->
                     <geom name="r_palm" class="hand" type="box" pos="0 0 -0.03"
                           size="0.025 0.009 0.03"/>
+                    ${r_hand_cover}
                     <site name="right_palm" type="box" pos="0 0.009 -0.03"
                           size="0.0255 0.004 0.0305"
                           group="3"/>

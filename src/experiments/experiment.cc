@@ -43,7 +43,10 @@ void bind_icub_body(core::Keys& keys, sim::IcubPlatformParams& robot) {
       .number("robot.timestep", robot.timestep, 0.0001, 0.01,
               "physics step, s; the control period must be a multiple of it")
       .flag("robot.contacts", robot.contacts,
-            "collision detection (false only where nothing touches: it changes nothing there)");
+            "collision detection (false only where nothing touches: it changes nothing there)")
+      .choice("robot.hand_cover", robot.hand_cover, {"plain", "bright"},
+              "the hands' look: plain (skin grey) or bright (spec 4.1: a white emissive cover on "
+              "the back of each hand and its thumb-side edge, visual only)");
 }
 
 SimTimeKeeper::SimTimeKeeper(double& total, const body::Body& body)

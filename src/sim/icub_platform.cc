@@ -1,5 +1,7 @@
 #include "sim/icub_platform.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <map>
 #include <numbers>
@@ -51,6 +53,18 @@ std::string parked_objects(const std::vector<ObjectModel>& objects) {
   return out;
 }
 
+// The cover of one hand (IcubPlatformParams::hand_cover): nothing for "plain"; for "bright", a
+// white emissive shell, visual only and massless, 1.5 mm proud of the hand's block on its back,
+// its edges and its ends, leaving the palm face (`back` is the sign along the hand frame's y of
+// the back's normal) its skin.
+std::string hand_cover_geoms(const std::string& cover, const std::string& side, double back) {
+  if (cover != "bright") return "";
+  return fmt::format(
+      R"(<geom name="{}_hand_cover" type="box" pos="0 {} -0.03" size="0.0265 0.0095 0.0315" )"
+      R"(material="bright" contype="0" conaffinity="0" density="0"/>)",
+      side, template_number(back * 0.001));
+}
+
 }  // namespace
 
 std::string IcubPlatformParams::validate() const {
@@ -75,6 +89,9 @@ std::string IcubPlatformParams::validate() const {
              joint_list();
     }
     if (!seen.insert(name).second) return "locked_joints: '" + name + "' is listed twice";
+  }
+  if (hand_cover != "plain" && hand_cover != "bright") {
+    return "hand_cover: '" + hand_cover + "' is not one of plain, bright";
   }
   std::set<std::string> names;
   for (const ObjectModel& o : objects) {
@@ -106,6 +123,8 @@ std::unique_ptr<MujocoBody> make_icub_platform(const IcubPlatformParams& p) {
     values[name + "_stiffness"] = template_number(locked ? kp : 0.0);
   }
   values["objects"] = parked_objects(p.objects);
+  values["l_hand_cover"] = hand_cover_geoms(p.hand_cover, "l", +1.0);
+  values["r_hand_cover"] = hand_cover_geoms(p.hand_cover, "r", -1.0);
   const std::string xml =
       render_model_template(models_dir() / "icub" / "icub_platform.xml", values);
 

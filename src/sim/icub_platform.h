@@ -164,6 +164,10 @@ struct IcubPlatformParams {
   // toys), where it changes nothing and costs a third of each step: the table's box is tested
   // against every finger under it at every step.
   bool contacts = true;
+  // The hands' look: "plain" (the skin-grey hand) or "bright" (spec 4.1: a white, emissive cover,
+  // visual only, over the back of each hand and its thumb-side edge, as the real iCub's white
+  // plastic covers; what a brightness detector catches).
+  std::string hand_cover = "plain";
   // Object files (sim/object_file.h) spliced in as mocap bodies named like their files, parked
   // at x = kParkedObjectX a metre apart in y: things an experimenter holds (paper 000's toys).
   std::vector<ObjectModel> objects;

@@ -24,6 +24,7 @@ std::string ExperimenterOptions::validate() const {
 InfantSettings::InfantSettings() {
   arms.advance = "protocol";  // Table III: 120 s of hand regard per stage
   arms.requests_per_toy = 0;  // reach requests come from the proto-objects (spec §4.14)
+  arms.robot.hand_cover = "bright";  // spec §4.1: hand POs need a hand vision can pick out
 }
 
 void InfantSettings::bind(core::Keys& k) {
