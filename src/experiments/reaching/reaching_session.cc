@@ -174,7 +174,7 @@ std::optional<double> ReachingSession::hand_regard_phase(int stage, const StopRe
   for (int turn = 0; body_->time() - start < budget; ++turn) {
     if (stop) return std::nullopt;
     if (saturation && all_saturated()) break;
-    hand_regard(stage, arms_[static_cast<std::size_t>(turn % 2)]);
+    hand_regard(stage, arms_[static_cast<std::size_t>((turn / s_.arm_turns) % 2)]);
   }
   return body_->time() - start;
 }

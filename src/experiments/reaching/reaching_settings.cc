@@ -26,6 +26,8 @@ void ReachingSettings::bind_arms(core::Keys& k) {
               "hand regard per stage, s of robot time (Table III: 120)")
       .number("study.max_hand_regard_s", max_hand_regard_s, 1.0, 36000.0,
               "saturation mode: the most hand regard per stage, s (ours)")
+      .integer("study.arm_turns", arm_turns, 1, 100000,
+               "hand regard: movements of one arm before the other's turn (1: they alternate)")
       .integer("study.saturation_window", saturation_window, 1, 1000,
                "an arm's reach map is saturated after this many of its movements without a new "
                "K field, or at reach.k_stop (ours)")

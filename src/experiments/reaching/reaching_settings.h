@@ -30,6 +30,8 @@ struct ReachingSettings {
   std::string saturation_maps = "k_and_v";
   int saturation_window = 30;     // hand-regard movements of an arm with no new K field (ours)
   int requests_per_toy = 5;       // reach requests per toy per stage (Table III: 5 tests)
+  // Hand regard's movements of one arm before the other's turn (ours: 1, the arms alternate).
+  int arm_turns = 1;
   double success_m = 0.05;        // a reach succeeds with the hand this near the toy (ours)
   // When a reach is scored: "reach_end" (ours), when its last movement stops; "after_looks" (the
   // form before), after the looks at the hand and the toy that follow it, whose wiggle can move a
