@@ -25,6 +25,9 @@ InfantSettings::InfantSettings() {
   arms.advance = "protocol";  // Table III: 120 s of hand regard per stage
   arms.requests_per_toy = 0;  // reach requests come from the proto-objects (spec §4.14)
   arms.robot.hand_cover = "bright";  // spec §4.1: hand POs need a hand vision can pick out
+  // Ten movements of one arm, then ten of the other (ours): alternating, the eyes watched the
+  // still hand just looked at while the other moved out of view, and no hand PO formed.
+  arms.arm_turns = 10;
 }
 
 void InfantSettings::bind(core::Keys& k) {
