@@ -73,10 +73,18 @@ std::optional<RunValues> run_values(const SweepRun& run, const std::set<std::str
     return std::nullopt;
   }
   if (!s.is_object() || !s.value("complete", false)) return std::nullopt;
+  // An arm's own key (`<arm>_<key>`) reads a null as its key does.
+  std::set<std::string> never_here = never;
+  if (const auto names = s.find("arm_names"); names != s.end() && names->is_array()) {
+    for (const auto& arm : *names) {
+      if (!arm.is_string()) continue;
+      for (const std::string& k : never) never_here.insert(arm.get<std::string>() + "_" + k);
+    }
+  }
   RunValues out;
   for (const auto& [k, v] : s.items()) {
     if (k == "seed") continue;
-    if (const auto x = value_of(v, k, never)) out.columns[k] = *x;
+    if (const auto x = value_of(v, k, never_here)) out.columns[k] = *x;
     if (!v.is_array()) continue;
     for (std::size_t i = 0; i < v.size(); ++i) {
       if (v[i].is_number()) out.columns[fmt::format("{}[{}]", k, i + 1)] = v[i].get<double>();

@@ -185,6 +185,15 @@ TEST(Sweep, ArmsPoolIntoOneMedianAndANeverMaturityRanksLast) {
   EXPECT_DOUBLE_EQ(by["maturity_movement[arms]"].q1, *core::quantile({100, 120, inf, inf}, 0.25));
   EXPECT_EQ(by["maturity_movement"].median, inf);  // the runs' own: null in both
   write_sweep_outputs(plan, runs);
+  std::ifstream runs_csv(dir / "sweep.csv");
+  std::string header, first;
+  std::getline(runs_csv, header);
+  std::getline(runs_csv, first);
+  // Per run: the arm that never matured reads "never" as the run's own maturity does.
+  EXPECT_EQ(header,
+            "run,condition,seed,complete,left_links_new,left_maturity_movement,left_only,"
+            "maturity_movement,right_links_new,right_maturity_movement");
+  EXPECT_EQ(first, "c0-seed1,0,1,1,70,100,1,never,80,never");
   std::ifstream csv(dir / "summary.csv");
   const std::string text((std::istreambuf_iterator<char>(csv)), {});
   EXPECT_NE(text.find("maturity_movement,2,never,never,never,never,never,1,~110-125"),
