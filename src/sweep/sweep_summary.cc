@@ -40,19 +40,28 @@ std::optional<double> value_of(const nlohmann::json& v, const std::string& key,
   return std::nullopt;
 }
 
-// Where the run names its arms (`arm_names`, as handeye does), each key that every arm has as
-// `<arm>_<key>`: the arms' values together, as `<key>[arms]`.
-void pool_arms(const nlohmann::json& s, const std::set<std::string>& never, RunValues& out) {
+// The arms a run names (`arm_names`, as handeye does), or none.
+std::vector<std::string> arm_names(const nlohmann::json& s) {
+  std::vector<std::string> out;
   const auto names = s.find("arm_names");
-  if (names == s.end() || !names->is_array() || names->empty()) return;
-  const std::string first = names->front().is_string() ? names->front().get<std::string>() : "";
+  if (names == s.end() || !names->is_array()) return out;
+  for (const auto& arm : *names) {
+    if (arm.is_string()) out.push_back(arm.get<std::string>());
+  }
+  return out;
+}
+
+// Each key that every arm has as `<arm>_<key>`: the arms' values together, as `<key>[arms]`.
+void pool_arms(const nlohmann::json& s, const std::vector<std::string>& arms,
+               const std::set<std::string>& never, RunValues& out) {
+  if (arms.empty()) return;
   for (const auto& [k, v] : s.items()) {
-    if (first.empty() || k.rfind(first + "_", 0) != 0) continue;
-    const std::string base = k.substr(first.size() + 1);
+    if (k.rfind(arms.front() + "_", 0) != 0) continue;
+    const std::string base = k.substr(arms.front().size() + 1);
     std::vector<double> values;
     bool every_arm = true;
-    for (const auto& arm : *names) {
-      const auto it = arm.is_string() ? s.find(arm.get<std::string>() + "_" + base) : s.end();
+    for (const std::string& arm : arms) {
+      const auto it = s.find(arm + "_" + base);
       every_arm = every_arm && it != s.end();
       if (it == s.end()) continue;
       if (const auto x = value_of(*it, base, never)) values.push_back(*x);
@@ -74,12 +83,10 @@ std::optional<RunValues> run_values(const SweepRun& run, const std::set<std::str
   }
   if (!s.is_object() || !s.value("complete", false)) return std::nullopt;
   // An arm's own key (`<arm>_<key>`) reads a null as its key does.
+  const std::vector<std::string> arms = arm_names(s);
   std::set<std::string> never_here = never;
-  if (const auto names = s.find("arm_names"); names != s.end() && names->is_array()) {
-    for (const auto& arm : *names) {
-      if (!arm.is_string()) continue;
-      for (const std::string& k : never) never_here.insert(arm.get<std::string>() + "_" + k);
-    }
+  for (const std::string& arm : arms) {
+    for (const std::string& k : never) never_here.insert(arm + "_" + k);
   }
   RunValues out;
   for (const auto& [k, v] : s.items()) {
@@ -90,7 +97,7 @@ std::optional<RunValues> run_values(const SweepRun& run, const std::set<std::str
       if (v[i].is_number()) out.columns[fmt::format("{}[{}]", k, i + 1)] = v[i].get<double>();
     }
   }
-  pool_arms(s, never, out);
+  pool_arms(s, arms, never, out);
   return out;
 }
 

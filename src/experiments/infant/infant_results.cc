@@ -145,8 +145,9 @@ nlohmann::json InfantResults::summary() const {
   // Fig. 8's target pools the later stages (>= 0.9 of the reaches at 7-10 succeed).
   RequestCounts late;
   for (int s = 7; s <= 10; ++s) {
-    late.carried_out += request_counts(s).carried_out;
-    late.held += request_counts(s).held;
+    const RequestCounts c = request_counts(s);
+    late.carried_out += c.carried_out;
+    late.held += c.held;
   }
   j["reaches_carried_out_stages_7_to_10"] = late.carried_out;
   j["reach_success_stages_7_to_10"] = number_or_null(share(late.held, late.carried_out));
