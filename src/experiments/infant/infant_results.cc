@@ -19,7 +19,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(MovementRecord, stage, left, kind, request, t
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RequestRecord, stage, toy, left, kind, toy_centred, toy_fixated,
                                    within_reach, carried_out, corrections, touched, success,
                                    error_m, hand_error_m, estimate_error_m, links_near,
-                                   nearest_link_deg)
+                                   nearest_link_deg, correction_stop)
 }  // namespace ontogeny::experiments::reaching
 
 namespace ontogeny::experiments::infant {
@@ -258,13 +258,14 @@ std::vector<TableFile> InfantResults::tables() const {
                 double(e.hand_associated)});
   }
   core::SeriesTable rq({"stage", "phase", "po", "toy", "left", "kind", "within_reach",
-                        "carried_out", "corrections", "touched", "grasped", "held",
-                        "closure_percent", "error_m"});
+                        "carried_out", "corrections", "correction_stop", "touched", "grasped",
+                        "held", "closure_percent", "error_m"});
   for (const StudyRequest& q : requests) {
     rq.add_row({double(q.reach.stage), double(q.phase), double(q.po), double(q.reach.toy),
                 double(q.reach.left), double(q.reach.kind), double(q.reach.within_reach),
-                double(q.reach.carried_out), double(q.reach.corrections), double(q.reach.touched),
-                double(q.grasped), double(q.held), q.closure_percent, q.reach.error_m});
+                double(q.reach.carried_out), double(q.reach.corrections),
+                double(q.reach.correction_stop), double(q.reach.touched), double(q.grasped),
+                double(q.held), q.closure_percent, q.reach.error_m});
   }
   core::SeriesTable gr({"stage", "phase", "toy", "po", "held", "closure_percent"});
   for (const GraspRow& g : grasps) {

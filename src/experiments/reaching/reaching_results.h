@@ -34,6 +34,18 @@ struct MovementRecord {
   int k_pop = 0, v_pop = 0;  // of this arm, after the movement
 };
 
+// Why a carried-out reach made no further correction (requests.csv's correction_stop).
+enum class CorrectionStop {
+  kNone = 0,              // not carried out
+  kTouch = 1,             // the hand felt the toy
+  kLimit = 2,             // reaching.corrections used up
+  kHandNotFixated = 3,    // the look at the hand failed
+  kSightMiss = 4,         // the line of sight missed the hand by more than gaze.sight_miss_m
+  kNoEstimateAtHand = 5,  // no V link near the hand's gaze
+  kToyNotFixated = 6,     // the look back at the toy failed
+  kNoEstimateAtToy = 7,   // no V link near the toy's gaze
+};
+
 struct RequestRecord {
   int stage = 0;
   int toy = 0;  // index into ReachingResults::toys
@@ -44,6 +56,7 @@ struct RequestRecord {
   bool within_reach = false;  // the V links gave an estimate near a learned K field
   bool carried_out = false;   // V drawn and within reach: the arm reached
   int corrections = 0;        // corrective reaches after the first
+  CorrectionStop correction_stop = CorrectionStop::kNone;
   bool touched = false;       // carried out and the hand touches the toy at the end
   bool success = false;       // touched, or the hand's centre ended within success_m of it
   double error_m = 0.0;       // carried out: |hand - toy centre| at the end (ground truth); NaN

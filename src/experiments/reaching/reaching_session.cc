@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <variant>
 
 #include "core/check.h"
 #include "experiments/icub_toys.h"
@@ -329,10 +330,20 @@ void ReachingSession::reach_for(int stage, Arm& arm, Eigen::Vector3d target,
     m.k_pop = arm.reach.k_pop(), m.v_pop = arm.gaze.v_pop();
     out_.movements.push_back(m);
     if (s_.score_at == "reach_end") score_reach(arm, toy, q);
-    if (c >= s_.corrections || feels_touch(arm)) return;
+    if (feels_touch(arm)) {
+      q.correction_stop = CorrectionStop::kTouch;
+      return;
+    }
+    if (c >= s_.corrections) {
+      q.correction_stop = CorrectionStop::kLimit;
+      return;
+    }
     const auto next = corrected_target(arm);
-    if (!next) return;
-    target = *next;
+    if (const auto* why = std::get_if<CorrectionStop>(&next)) {
+      q.correction_stop = *why;
+      return;
+    }
+    target = std::get<Eigen::Vector3d>(next);
     ++q.corrections;
   }
 }
@@ -347,18 +358,19 @@ void ReachingSession::move_to_remembered_posture(Arm& arm, const Eigen::Vector3d
   learning::reaching::minimum_jerk_move(*body_, arm.group, q, 1.5);
 }
 
-// Where the toy is, from a look at the hand and one at the toy; nullopt where either look fails
-// or the links give no estimate at one of the gazes.
-std::optional<Eigen::Vector3d> ReachingSession::corrected_target(Arm& arm) {
+// Where the toy is, from a look at the hand and one at the toy; where either look fails or the
+// links give no estimate at one of the gazes, why.
+std::variant<Eigen::Vector3d, CorrectionStop> ReachingSession::corrected_target(Arm& arm) {
   const Look hand = look_at_hand(arm);
-  if (!hand.fixated || !hand.converged) return std::nullopt;
+  if (!hand.fixated || !hand.converged) return CorrectionStop::kHandNotFixated;
   const learning::reaching::FixatedHandPoint seen = fixated_hand_point(arm);
-  if (seen.miss_m > s_.sight_miss_m) return std::nullopt;
+  if (seen.miss_m > s_.sight_miss_m) return CorrectionStop::kSightMiss;
   const auto at_hand = arm.gaze.estimate(hand.gaze);
-  const Look toy = look_at_toy(arm);
-  if (!at_hand || !toy.fixated || !toy.converged) return std::nullopt;
+  const Look toy = look_at_toy(arm);  // the eyes go back to the toy either way
+  if (!at_hand) return CorrectionStop::kNoEstimateAtHand;
+  if (!toy.fixated || !toy.converged) return CorrectionStop::kToyNotFixated;
   const auto at_toy = arm.gaze.estimate(toy.gaze);
-  if (!at_toy) return std::nullopt;
+  if (!at_toy) return CorrectionStop::kNoEstimateAtToy;
   return Eigen::Vector3d(seen.point + (at_toy->k - at_hand->k));
 }
 

@@ -16,6 +16,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/stage_controller.h"
@@ -122,7 +123,7 @@ class ReachingSession {
                  RequestRecord& q);
   void score_reach(const Arm& arm, const Eigen::Vector3d& toy, RequestRecord& q) const;
   void move_to_remembered_posture(Arm& arm, const Eigen::Vector3d& target);
-  std::optional<Eigen::Vector3d> corrected_target(Arm& arm);
+  std::variant<Eigen::Vector3d, CorrectionStop> corrected_target(Arm& arm);
 
   const ReachingSettings& s_;
   const sim::IcubPlatformParams& params_;
