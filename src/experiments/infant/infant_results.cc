@@ -19,7 +19,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(MovementRecord, stage, left, kind, request, t
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RequestRecord, stage, toy, left, kind, toy_centred, toy_fixated,
                                    within_reach, carried_out, corrections, touched, success,
                                    error_m, hand_error_m, estimate_error_m, links_near,
-                                   nearest_link_deg, correction_stop)
+                                   nearest_link_deg, correction_stop, toy_x_m, toy_y_m, toy_z_m)
 }  // namespace ontogeny::experiments::reaching
 
 namespace ontogeny::experiments::infant {

@@ -207,16 +207,47 @@ std::vector<TableFile> ReachingResults::tables() const {
                r.new_v ? 1.0 : 0.0, r.sight_miss_m, r.fixation_truth_px, double(r.k_pop),
                double(r.v_pop)});
   }
-  core::SeriesTable q({"stage", "toy", "left", "kind", "toy_centred", "toy_fixated", "within_reach",
-                       "carried_out", "touched", "success", "error_m", "hand_error_m",
-                       "estimate_error_m", "links_near", "nearest_link_deg", "corrections",
-                       "correction_stop"});
+  core::SeriesTable q({"stage",
+                       "toy",
+                       "left",
+                       "kind",
+                       "toy_centred",
+                       "toy_fixated",
+                       "within_reach",
+                       "carried_out",
+                       "touched",
+                       "success",
+                       "error_m",
+                       "hand_error_m",
+                       "estimate_error_m",
+                       "links_near",
+                       "nearest_link_deg",
+                       "corrections",
+                       "correction_stop",
+                       "toy_x_m",
+                       "toy_y_m",
+                       "toy_z_m"});
   for (const RequestRecord& r : requests) {
-    q.add_row({double(r.stage), double(r.toy), r.left ? 1.0 : 0.0, double(r.kind),
-               r.toy_centred ? 1.0 : 0.0, r.toy_fixated ? 1.0 : 0.0, r.within_reach ? 1.0 : 0.0,
-               r.carried_out ? 1.0 : 0.0, r.touched ? 1.0 : 0.0, r.success ? 1.0 : 0.0, r.error_m,
-               r.hand_error_m, r.estimate_error_m, double(r.links_near), r.nearest_link_deg,
-               double(r.corrections), double(r.correction_stop)});
+    q.add_row({double(r.stage),
+               double(r.toy),
+               r.left ? 1.0 : 0.0,
+               double(r.kind),
+               r.toy_centred ? 1.0 : 0.0,
+               r.toy_fixated ? 1.0 : 0.0,
+               r.within_reach ? 1.0 : 0.0,
+               r.carried_out ? 1.0 : 0.0,
+               r.touched ? 1.0 : 0.0,
+               r.success ? 1.0 : 0.0,
+               r.error_m,
+               r.hand_error_m,
+               r.estimate_error_m,
+               double(r.links_near),
+               r.nearest_link_deg,
+               double(r.corrections),
+               double(r.correction_stop),
+               r.toy_x_m,
+               r.toy_y_m,
+               r.toy_z_m});
   }
   return {{"movements.csv", std::move(m)}, {"requests.csv", std::move(q)}};
 }

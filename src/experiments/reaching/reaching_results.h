@@ -64,6 +64,9 @@ struct RequestRecord {
   // fingertips (the part of the hand the reach brought nearest); NaN otherwise
   double hand_error_m = 0.0;
   double estimate_error_m = 0.0;  // within reach: |K estimate - toy centre|; NaN otherwise
+  // Ground truth: where the experimenter held the toy's centre, m (torso frame: x forward, y left,
+  // z up; the table top at z = -0.05).
+  double toy_x_m = 0.0, toy_y_m = 0.0, toy_z_m = 0.0;
   int links_near = 0;             // fixated: the arm's V links that took part
   double nearest_link_deg = 0.0;  // fixated: gaze distance to the arm's nearest V link
 };

@@ -399,6 +399,7 @@ RequestRecord ReachingSession::request_at(int stage, int t, Arm& arm, const Eige
   q.toy = t;
   q.left = arm.left;
   q.error_m = q.hand_error_m = q.estimate_error_m = std::nan("");
+  q.toy_x_m = toy.x(), q.toy_y_m = toy.y(), q.toy_z_m = toy.z();
   const Look look = look_at_toy(arm);
   q.toy_centred = look.fixated;
   q.toy_fixated = look.fixated && look.converged;
