@@ -59,6 +59,10 @@ void ReachingSettings::bind_arms(core::Keys& k) {
       .number("reach.tolerance_m", reach.tolerance, 0.001, 0.1,
               "a movement ends this near its target, m (the paper's figure is lost; ours)")
       .number("reach.speed_m_s", reach.speed, 0.005, 1.0, "the hand's speed, m/s (ours)")
+      .choice("reach.limit_rule", reach.limit_rule, {"zero", "resolve"},
+              "a local_jacobian step that pushes a joint at its limit: zero that joint's velocity "
+              "(zero, before) or solve again without it, so the other joints make up the motion "
+              "(resolve, ours)")
       .choice("reach.velocity_rule", reach.velocity_rule, {"average", "local_jacobian"},
               "a step's velocity from the samples near the hand: average (the paper's weighted "
               "vector averaging) or local_jacobian (ours: their fitted Jacobian, inverted)")

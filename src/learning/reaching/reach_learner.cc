@@ -45,6 +45,12 @@ std::string ReachOptions::validate() const {
       !(target_lo.array() <= target_hi.array()).all()) {
     return "ReachOptions: the target box needs finite corners with target_lo <= target_hi";
   }
+  if (limit_rule != "zero" && limit_rule != "resolve") {
+    return fmt::format("ReachOptions: limit_rule must be zero or resolve, got '{}'", limit_rule);
+  }
+  if (!(limit_margin_deg >= 0.0 && std::isfinite(limit_margin_deg))) {
+    return "ReachOptions: limit_margin_deg must be >= 0";
+  }
   if (velocity_rule != "average" && velocity_rule != "local_jacobian") {
     return fmt::format("ReachOptions: velocity_rule must be average or local_jacobian, got '{}'",
                        velocity_rule);
@@ -196,6 +202,25 @@ Eigen::Vector4d damped_inverse(const Eigen::Matrix<double, 3, 4>& J, const Eigen
   return J.transpose() * JJt.ldlt().solve(d);
 }
 
+Eigen::Vector4d limited_inverse(Eigen::Matrix<double, 3, 4> J, const Eigen::Vector3d& d,
+                                double lambda, const Eigen::Vector4d& q,
+                                const body::JointGroupInfo& info, double margin) {
+  Eigen::Vector4d v = damped_inverse(J, d, lambda);
+  for (int round = 0; round < 4; ++round) {  // each round leaves out one joint or more, or ends
+    bool left_out = false;
+    for (int j = 0; j < 4; ++j) {
+      const bool pushed_up = q[j] >= info.upper[j] - margin && v[j] > 0.0;
+      const bool pushed_down = q[j] <= info.lower[j] + margin && v[j] < 0.0;
+      if (J.col(j).isZero() || !(pushed_up || pushed_down)) continue;
+      J.col(j).setZero();
+      left_out = true;
+    }
+    if (!left_out) break;
+    v = damped_inverse(J, d, lambda);
+  }
+  return v;
+}
+
 std::vector<WeightedSample> ReachLearner::samples_near(const Eigen::Vector3d& h) const {
   std::vector<WeightedSample> near;
   for (int f = 0; f < sample_fields_.size(); ++f) {
@@ -231,11 +256,16 @@ std::optional<Eigen::Vector4d> ReachLearner::averaged_velocity(
 
 std::optional<Eigen::Vector4d> ReachLearner::jacobian_velocity(
     const std::vector<WeightedSample>& near, const Eigen::Vector3d& T, double wanted,
-    MovementType type) const {
+    MovementType type, const Eigen::Vector4d& q, const body::JointGroupInfo& info) const {
   if (static_cast<int>(near.size()) < options_.jacobian_min_samples) return std::nullopt;
-  const auto J = fit_local_jacobian(near, type == MovementType::kElbowLocked);
+  auto J = fit_local_jacobian(near, type == MovementType::kElbowLocked);
   if (!J) return std::nullopt;
-  return damped_inverse(*J, T.normalized() * wanted, options_.jacobian_damping);
+  const Eigen::Vector3d d = T.normalized() * wanted;
+  if (options_.limit_rule == "resolve") {
+    return limited_inverse(*J, d, options_.jacobian_damping, q, info,
+                           options_.limit_margin_deg * kDeg);
+  }
+  return damped_inverse(*J, d, options_.jacobian_damping);
 }
 
 Eigen::Vector4d ReachLearner::derive_velocity(const Eigen::Vector4d& q, const Eigen::Vector3d& h,
@@ -249,7 +279,7 @@ Eigen::Vector4d ReachLearner::derive_velocity(const Eigen::Vector4d& q, const Ei
   const bool chance = std::uniform_real_distribution<double>(0.0, 1.0)(rng) < options_.babble_share;
   std::optional<Eigen::Vector4d> fitted;
   if (!chance && options_.velocity_rule == "local_jacobian") {
-    fitted = jacobian_velocity(near, T, wanted, type);
+    fitted = jacobian_velocity(near, T, wanted, type, q, info);
   }
   *babble = !fitted && (!averaged || chance);
   Eigen::Vector4d v = fitted ? *fitted : *babble ? babble_velocity(type, rng) : *averaged;

@@ -58,6 +58,12 @@ struct ReachOptions {
   // jacobian_min_samples samples, or ones that do not span the joints, the average).
   std::string velocity_rule = "local_jacobian";
   int jacobian_min_samples = 8;
+  // A local_jacobian step whose velocity pushes a joint that is at its limit outwards: "zero" that
+  // joint's velocity (the other joints' stay as solved for all four; before), or "resolve" (ours):
+  // solve again without the joints within limit_margin_deg of a limit they are pushed against, so
+  // the others make up the hand's motion.
+  std::string limit_rule = "resolve";
+  double limit_margin_deg = 0.5;
   double jacobian_damping = 0.02;  // m/rad, the damped inverse's lambda
 
   double step = 0.1;              // s, a velocity command held for a step
@@ -104,6 +110,13 @@ std::optional<Eigen::Matrix<double, 3, 4>> fit_local_jacobian(
 // lambda^2 I)^-1 d: with lambda = 0 the least-norm exact inverse where J has rank 3.
 Eigen::Vector4d damped_inverse(const Eigen::Matrix<double, 3, 4>& J, const Eigen::Vector3d& d,
                                double lambda);
+
+// The damped inverse with joints at their limits left out: a joint within `margin` (rad) of a
+// limit of `info` at `q` that the solution would push outwards gets a zero column, and the rest
+// are solved again, until no joint is pushed outwards at a limit.
+Eigen::Vector4d limited_inverse(Eigen::Matrix<double, 3, 4> J, const Eigen::Vector3d& d,
+                                double lambda, const Eigen::Vector4d& q,
+                                const body::JointGroupInfo& info, double margin);
 
 class ReachLearner {
  public:
@@ -169,12 +182,14 @@ class ReachLearner {
   // field's nearness a = 1 - d / radius.
   std::vector<WeightedSample> samples_near(const Eigen::Vector3d& h) const;
   // The paper's averaged velocity and the local Jacobian's, towards T at speed `wanted`; nullopt
-  // where the samples give none (none points along T; too few, or not spanning the joints).
+  // where the samples give none (none points along T; too few, or not spanning the joints). The
+  // Jacobian's honours limit_rule at the joints `q` of limits `info`.
   std::optional<Eigen::Vector4d> averaged_velocity(const std::vector<WeightedSample>& near,
                                                    const Eigen::Vector3d& T, double wanted) const;
   std::optional<Eigen::Vector4d> jacobian_velocity(const std::vector<WeightedSample>& near,
                                                    const Eigen::Vector3d& T, double wanted,
-                                                   MovementType type) const;
+                                                   MovementType type, const Eigen::Vector4d& q,
+                                                   const body::JointGroupInfo& info) const;
   void record(const Eigen::Vector3d& h, const Sample& s);
   void learn_end(const Eigen::Vector3d& h, const Eigen::Vector4d& q, ReachMove& out);
 

@@ -90,11 +90,13 @@ struct Progress {
   int first_steps, last_steps;     // totals over them
 };
 Progress learn(double babble_share, ArmGeometry geometry = {},
-               const std::string& velocity_rule = "average") {
+               const std::string& velocity_rule = "average",
+               const std::string& limit_rule = "resolve") {
   FakeArm arm;
   ReachOptions o;
   o.babble_share = babble_share;
   o.velocity_rule = velocity_rule;
+  o.limit_rule = limit_rule;
   const ArmKinematics kinematics = left_arm(geometry);
   ReachLearner learner(kinematics, "left_arm", o);
   std::mt19937_64 rng(4);
@@ -136,15 +138,21 @@ TEST(ReachLearner, ReachErrorFallsWithExperienceAndBeatsBabbling) {
 }
 
 // The local Jacobian rule (reach.velocity_rule) learns on the same arm as well: its error falls
-// to within 3 cm (its steps per movement do not fall: it moves straight from early on), and
-// babbling ends 20 times further away.
+// to within 3 cm, and babbling ends 20 times further away. With joints at their limits left out
+// (reach.limit_rule=resolve) the Jacobian fitted from the first movement's own samples already
+// brings the hand within the 1 cm tolerance (the median of the first 50 is 0.9 cm), so there the
+// fall is not measurable over movements and the babbler is the comparison; with the limited
+// joints zeroed (limit_rule=zero) the error falls too.
 TEST(ReachLearner, TheLocalJacobianRuleLearnsTooAndBeatsBabbling) {
   const Progress jacobian = learn(0.1, {}, "local_jacobian");
-  EXPECT_LT(jacobian.last_error, jacobian.first_error);
   EXPECT_LE(jacobian.last_error, 0.03);
   EXPECT_GT(learn(1.0).last_error, 20.0 * jacobian.last_error);
-  std::cout << "local Jacobian: median final error of the last 50 " << jacobian.last_error
-            << " m (steps " << jacobian.first_steps << " -> " << jacobian.last_steps << ")\n";
+  const Progress zeroed = learn(0.1, {}, "local_jacobian", "zero");
+  EXPECT_LT(zeroed.last_error, zeroed.first_error);
+  EXPECT_LE(zeroed.last_error, 0.03);
+  std::cout << "local Jacobian: median final error of the first and last 50 "
+            << jacobian.first_error << ", " << jacobian.last_error << " m (steps "
+            << jacobian.first_steps << " -> " << jacobian.last_steps << ")\n";
 }
 
 // Closed forms: samples of a linear arm dh = J0 dq give back J0, and the damped inverse with no
@@ -180,6 +188,40 @@ TEST(LocalJacobian, ALinearArmIsFittedExactlyAndInvertedExactly) {
   ASSERT_TRUE(locked);
   EXPECT_LT((*locked - shoulder).norm(), 1e-9);
   EXPECT_EQ(damped_inverse(*locked, d, 0.0)[3], 0.0);
+}
+
+// Closed form: on a linear arm dh = J0 dq with the shoulder roll at its lower limit, a d that the
+// plain inverse reaches by pushing the roll down is reached exactly (no damping) by the other three
+// joints alone, with the roll still; one that pulls the roll off its limit leaves the plain
+// inverse's answer; and the zeroing of the plain rule falls short of d.
+TEST(LocalJacobian, AJointAtItsLimitIsLeftOutAndTheOthersMakeUpTheMotion) {
+  std::mt19937_64 rng(6);
+  std::normal_distribution<double> normal;
+  Eigen::Matrix<double, 3, 4> J0;
+  for (int i = 0; i < 12; ++i) J0(i / 4, i % 4) = 0.3 * normal(rng);
+  const FakeArm arm;
+  const body::JointGroupInfo& info = arm.joint_group("left_arm");
+  Eigen::Vector4d q(-30 * kDeg, info.lower[1], 0.0, 60 * kDeg);  // roll at its lower limit
+  const double margin = 0.5 * kDeg;
+  int pushed = 0, pulled = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Eigen::Vector3d d(0.03 * normal(rng), 0.03 * normal(rng), 0.03 * normal(rng));
+    const Eigen::Vector4d plain = damped_inverse(J0, d, 0.0);
+    const Eigen::Vector4d v = limited_inverse(J0, d, 0.0, q, info, margin);
+    if (plain[1] < 0.0) {  // the plain inverse pushes the roll further down
+      ++pushed;
+      EXPECT_EQ(v[1], 0.0);
+      EXPECT_LT((J0 * v - d).norm(), 1e-9);
+      Eigen::Vector4d zeroed = plain;
+      zeroed[1] = 0.0;
+      EXPECT_GT((J0 * zeroed - d).norm(), 1e-6);
+    } else {
+      ++pulled;
+      EXPECT_LT((v - plain).norm(), 1e-12);
+    }
+  }
+  EXPECT_GT(pushed, 5);
+  EXPECT_GT(pulled, 5);
 }
 
 // Samples whose dq all lie along one direction do not span the joints: no Jacobian.
