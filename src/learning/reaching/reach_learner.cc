@@ -202,23 +202,31 @@ Eigen::Vector4d damped_inverse(const Eigen::Matrix<double, 3, 4>& J, const Eigen
   return J.transpose() * JJt.ldlt().solve(d);
 }
 
-Eigen::Vector4d limited_inverse(Eigen::Matrix<double, 3, 4> J, const Eigen::Vector3d& d,
+Eigen::Vector4d limited_inverse(const Eigen::Matrix<double, 3, 4>& J, const Eigen::Vector3d& d,
                                 double lambda, const Eigen::Vector4d& q,
                                 const body::JointGroupInfo& info, double margin) {
-  Eigen::Vector4d v = damped_inverse(J, d, lambda);
+  auto pushed_out = [&](const Eigen::Vector4d& v, int j) {
+    return (q[j] >= info.upper[j] - margin && v[j] > 0.0) ||
+           (q[j] <= info.lower[j] + margin && v[j] < 0.0);
+  };
+  const Eigen::Vector4d plain = damped_inverse(J, d, lambda);
+  Eigen::Vector4d zeroed = plain;
+  for (int j = 0; j < 4; ++j) zeroed[j] = pushed_out(plain, j) ? 0.0 : plain[j];
+  Eigen::Matrix<double, 3, 4> free = J;
+  Eigen::Vector4d v = plain;
   for (int round = 0; round < 4; ++round) {  // each round leaves out one joint or more, or ends
     bool left_out = false;
     for (int j = 0; j < 4; ++j) {
-      const bool pushed_up = q[j] >= info.upper[j] - margin && v[j] > 0.0;
-      const bool pushed_down = q[j] <= info.lower[j] + margin && v[j] < 0.0;
-      if (J.col(j).isZero() || !(pushed_up || pushed_down)) continue;
-      J.col(j).setZero();
+      if (free.col(j).isZero() || !pushed_out(v, j)) continue;
+      free.col(j).setZero();
       left_out = true;
     }
     if (!left_out) break;
-    v = damped_inverse(J, d, lambda);
+    v = damped_inverse(free, d, lambda);
   }
-  return v;
+  // In a corner every joint may be left out; the plain rule's zeroing then still moves the arm, and
+  // can take it out of the corner.
+  return free.isZero() ? zeroed : v;
 }
 
 std::vector<WeightedSample> ReachLearner::samples_near(const Eigen::Vector3d& h) const {

@@ -113,8 +113,9 @@ Eigen::Vector4d damped_inverse(const Eigen::Matrix<double, 3, 4>& J, const Eigen
 
 // The damped inverse with joints at their limits left out: a joint within `margin` (rad) of a
 // limit of `info` at `q` that the solution would push outwards gets a zero column, and the rest
-// are solved again, until no joint is pushed outwards at a limit.
-Eigen::Vector4d limited_inverse(Eigen::Matrix<double, 3, 4> J, const Eigen::Vector3d& d,
+// are solved again, until no joint is pushed outwards at a limit. Where every joint is left out (a
+// corner of the ranges), the damped inverse with the outward velocities zeroed instead.
+Eigen::Vector4d limited_inverse(const Eigen::Matrix<double, 3, 4>& J, const Eigen::Vector3d& d,
                                 double lambda, const Eigen::Vector4d& q,
                                 const body::JointGroupInfo& info, double margin);
 

@@ -224,6 +224,42 @@ TEST(LocalJacobian, AJointAtItsLimitIsLeftOutAndTheOthersMakeUpTheMotion) {
   EXPECT_GT(pulled, 5);
 }
 
+// In a corner of the ranges (all four reach joints at a limit, as an arm folded behind the body)
+// the re-solve can leave every joint out and would stop the arm for good; there the step is the
+// plain inverse with its outward velocities zeroed (limit_rule=zero's), which moves it. Elsewhere
+// in the corner no joint of the step pushes outwards.
+TEST(LocalJacobian, InACornerWhereEveryJointIsLeftOutTheStepIsTheZeroedOne) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> normal;
+  const FakeArm arm;
+  const body::JointGroupInfo& info = arm.joint_group("left_arm");
+  const Eigen::Vector4d corner(info.lower[0], info.upper[1], info.upper[2], info.upper[3]);
+  const double margin = 0.5 * kDeg;
+  auto out = [&](const Eigen::Vector4d& v, int j) {
+    return (corner[j] >= info.upper[j] - margin && v[j] > 0.0) ||
+           (corner[j] <= info.lower[j] + margin && v[j] < 0.0);
+  };
+  int fell_back = 0, resolved = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::Matrix<double, 3, 4> J;
+    for (int i = 0; i < 12; ++i) J(i / 4, i % 4) = 0.3 * normal(rng);
+    const Eigen::Vector3d d(0.03 * normal(rng), 0.03 * normal(rng), 0.03 * normal(rng));
+    const Eigen::Vector4d plain = damped_inverse(J, d, 0.02);
+    Eigen::Vector4d zeroed = plain;
+    for (int j = 0; j < 4; ++j) zeroed[j] = out(plain, j) ? 0.0 : plain[j];
+    const Eigen::Vector4d v = limited_inverse(J, d, 0.02, corner, info, margin);
+    if (v == zeroed && !zeroed.isZero() && v != plain) {
+      ++fell_back;
+    } else if (v != plain) {
+      ++resolved;
+      for (int j = 0; j < 4; ++j) EXPECT_FALSE(out(v, j)) << trial << " joint " << j;
+    }
+    EXPECT_FALSE(v.isZero() && !zeroed.isZero()) << trial;  // never stopped where zeroing moves
+  }
+  EXPECT_GT(fell_back, 10);
+  EXPECT_GT(resolved, 10);
+}
+
 // Samples whose dq all lie along one direction do not span the joints: no Jacobian.
 TEST(LocalJacobian, SamplesThatDoNotSpanTheJointsFitNone) {
   std::vector<WeightedSample> samples;
