@@ -37,7 +37,7 @@ struct MovementRecord {
 // Why a carried-out reach made no further correction (requests.csv's correction_stop).
 enum class CorrectionStop {
   kNone = 0,              // not carried out
-  kTouch = 1,             // the hand felt the toy
+  kTouch = 1,             // a touch sensor of the hand felt something: the toy or the table
   kLimit = 2,             // reaching.corrections used up
   kHandNotFixated = 3,    // the look at the hand failed
   kSightMiss = 4,         // the line of sight missed the hand by more than gaze.sight_miss_m

@@ -266,7 +266,7 @@ std::optional<Eigen::Vector4d> ReachLearner::jacobian_velocity(
     const std::vector<WeightedSample>& near, const Eigen::Vector3d& T, double wanted,
     MovementType type, const Eigen::Vector4d& q, const body::JointGroupInfo& info) const {
   if (static_cast<int>(near.size()) < options_.jacobian_min_samples) return std::nullopt;
-  auto J = fit_local_jacobian(near, type == MovementType::kElbowLocked);
+  const auto J = fit_local_jacobian(near, type == MovementType::kElbowLocked);
   if (!J) return std::nullopt;
   const Eigen::Vector3d d = T.normalized() * wanted;
   if (options_.limit_rule == "resolve") {
