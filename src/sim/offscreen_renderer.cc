@@ -86,6 +86,11 @@ struct OffscreenGl::Impl {
   EGLContext egl_context = EGL_NO_CONTEXT;
 
   void make_osmesa() {
+    // llvmpipe's rasteriser threads cost more than they give at 320x240 (a frame is ~20 of its
+    // 64 px tiles): rasterising in the calling thread took the study's frame from 1.93 to
+    // 1.69 ms, and a sweep's one run per core no longer fights its own helper threads. Read
+    // when the first context is made; a user's LP_NUM_THREADS wins (docs/performance.md).
+    ::setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
     osmesa = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
     if (!osmesa) throw std::runtime_error("OSMesa: cannot create a GL context");
     osmesa_buffer.assign(static_cast<std::size_t>(buffer_width) * buffer_height * 4, 0);

@@ -520,6 +520,37 @@ TEST(IcubPlatform, HeadMovesConvergeInTheTimestep) {
   EXPECT_LT((at_5ms.back() - reference.back()).cwiseAbs().maxCoeff(), 0.01 * kDeg);
 }
 
+// The same check for an arm: the right arm from its home pose to a reach across the body
+// (shoulder pitch, roll and yaw, elbow; the wrist held), sampled every control period, nothing
+// touching. This and the grasp's check (IcubPowerGrasp.TheGraspOfABallConvergesInTheTimestep) are
+// what the study's 5 ms step rests on.
+std::vector<Eigen::VectorXd> arm_move(double timestep) {
+  IcubPlatformParams p;
+  p.timestep = timestep;
+  auto body = make_icub_platform(p);
+  Eigen::VectorXd target = body->joint_positions(n::kRightArm);
+  target.head(4) += Eigen::Vector4d(-20, 15, 20, -25) * kDeg;
+  body->command_positions(n::kRightArm, target);
+  std::vector<Eigen::VectorXd> path;
+  for (int i = 0; i < 80; ++i) {
+    body->advance(body->control_period());
+    path.push_back(body->joint_positions(n::kRightArm));
+  }
+  return path;
+}
+
+TEST(IcubPlatform, ArmMovesConvergeInTheTimestep) {
+  const auto reference = arm_move(0.0005);
+  const auto at_2ms = arm_move(0.002);
+  const auto at_5ms = arm_move(0.005);
+  const double gap2 = largest_gap_deg(at_2ms, reference), gap5 = largest_gap_deg(at_5ms, reference);
+  std::cout << "arm: largest gap to the 0.5 ms path: 2 ms " << gap2 << " deg, 5 ms " << gap5
+            << " deg\n";
+  EXPECT_LT(gap5, 0.6);
+  EXPECT_LT(gap2, gap5);
+  EXPECT_LT((at_5ms.back() - reference.back()).cwiseAbs().maxCoeff(), 0.05 * kDeg);
+}
+
 // With the arms hung and no toy near, nothing touches: turning collision detection off leaves
 // every joint where it would have been, to the bit.
 TEST(IcubPlatform, ContactsOffChangesNothingWhereNothingTouches) {
