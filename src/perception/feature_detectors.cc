@@ -7,6 +7,7 @@
 #include "core/check.h"
 #include "core/profile.h"
 #include "perception/hsv_classes.h"
+#include "perception/masked_block_match.h"
 
 namespace ontogeny::perception {
 
@@ -328,15 +329,16 @@ Eigen::Vector2d masked_shift(const cv::Mat& previous, const cv::Mat& current, co
                box.height + 2 * kMotionSearchPx) &
       image;
   if (search.width <= box.width || search.height <= box.height) return Eigen::Vector2d::Zero();
-  cv::Mat cost;
-  cv::matchTemplate(previous(search), current(box), cost, cv::TM_SQDIFF, mask);
-  cv::Point best;
-  cv::minMaxLoc(cost, nullptr, nullptr, &best, nullptr);
+  ONTOGENY_CHECK(previous.isContinuous() && current.isContinuous() && mask.isContinuous(),
+                 "motion: block matching needs continuous images");
+  const Eigen::Vector2i best = masked_ssd_argmin(previous.data, current.data, previous.cols,
+                                                 {search.x, search.y, search.width, search.height},
+                                                 {box.x, box.y, box.width, box.height}, mask.data);
   // The template at `best` in the search area: previous(search.tl + best + p) ~ current(box.tl +
   // p), so s = box.tl - search.tl - best. Whole pixels: a parabola through the neighbouring costs
   // is biased by their asymmetry (up to half a pixel on a thing moved by whole pixels), and the
   // thing's place needs only half the shift.
-  return {box.x - search.x - best.x, box.y - search.y - best.y};
+  return {box.x - search.x - best.x(), box.y - search.y - best.y()};
 }
 
 std::vector<MotionTarget> motion_from(const FeatureOptions& o, const cv::Mat& previous,
