@@ -28,6 +28,10 @@ InfantSettings::InfantSettings() {
   // Ten movements of one arm, then ten of the other (ours): alternating, the eyes watched the
   // still hand just looked at while the other moved out of view, and no hand PO formed.
   arms.arm_turns = 10;
+  // Physics at 5 ms, not 2 (ours, for speed: the study was 13.7x real time): arm and head moves
+  // and a grasp follow a 0.5-1 ms reference within 0.3 deg there (the ConvergeInTheTimestep
+  // tests); docs/experiments/infant.md gives what it moved.
+  arms.robot.timestep = 0.005;
 }
 
 void InfantSettings::bind(core::Keys& k) {
