@@ -45,7 +45,7 @@ struct Case {
   std::vector<std::string> says;  // each must appear in the output
   Folder after = Folder::kAbsent;
   std::function<void(const fs::path& dir)> setup = nullptr;
-  std::string shell_prefix = "";  // e.g. "ulimit -v 430000; "
+  std::string shell_prefix = "";  // e.g. "ulimit -v 390000; "
 };
 
 std::string replace_all(std::string text, const std::string& from, const std::string& to) {
@@ -295,14 +295,16 @@ std::vector<Case> folder_cases() {
 }
 
 std::vector<Case> low_memory_cases() {
-  // OSMesa's rasteriser crashes when the address space runs out: one line and exit 1, never a
-  // bare segfault. (A little more memory fails in MuJoCo's framebuffer instead, also one line;
-  // where that boundary lies varies from run to run, so it is not a case here.)
+  // The address space runs out during the run: one line and exit 1, never a bare segfault.
+  // (With llvmpipe's rasteriser threads, 430 MB crashed inside the rasteriser; rasterising in
+  // the calling thread needs less, and at 390-400 MB an allocation fails. 410 MB fails in
+  // pthread_create, also one line; 420 MB runs. Near a boundary the place varies from run to
+  // run, so only 390 MB is a case here.)
   const std::string short_run =
       kHandeye + "--set handeye.movements=2 --set vm.babble_movements=10 --set vm.refinements=2";
   return {
-      {"AddressSpace430MB", short_run, 1, {"ontogeny: ", "ulimit -v"}, Folder::kNoSummary,
-       nullptr, "ulimit -v 430000; "},
+      {"AddressSpace390MB", short_run, 1, {"ontogeny: ", "ulimit -v"}, Folder::kNoSummary,
+       nullptr, "ulimit -v 390000; "},
   };
 }
 
