@@ -165,10 +165,7 @@
            specular="0 0 0" castshadow="false"/>
 
     <!-- A neutral grey room: floor, four walls 3 m away and a ceiling. -->
-    <!-- The plane's third size is its render grid: 3 m draws it as one square, not the 60 x 60
-         of a 0.1 m grid (7200 triangles under llvmpipe, a fifth of a stereo frame). Its lights
-         are directional and nothing is specular, so the pixels are the same (docs/performance.md). -->
-    <geom name="floor" type="plane" size="3 3 3" material="floor"/>
+    <geom name="floor" type="plane" size="3 3 0.1" material="floor"/>
     <geom name="wall_front" type="box" pos="3 0 1.5" size="0.01 3 1.5" material="wall"/>
     <geom name="wall_back" type="box" pos="-3 0 1.5" size="0.01 3 1.5" material="wall"/>
     <geom name="wall_left" type="box" pos="0 3 1.5" size="3 0.01 1.5" material="wall"/>

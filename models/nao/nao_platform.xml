@@ -87,8 +87,9 @@
 
     <!-- A neutral grey room: floor and four walls 3 m away. -->
     <!-- The plane's third size is its render grid: 3 m draws it as one square, not the 60 x 60
-         of a 0.1 m grid (7200 triangles under llvmpipe, a fifth of a stereo frame). Its lights
-         are directional and nothing is specular, so the pixels are the same (docs/performance.md). -->
+         of a 0.1 m grid (7200 triangles under llvmpipe). Seeds 1-5 summaries are the same with it;
+         in the iCub's room it moved saccades and reaching, so the iCub keeps its grid
+         (docs/performance.md). -->
     <geom name="floor" type="plane" size="3 3 3" material="floor"/>
     <geom name="wall_front" type="box" pos="3 0 1.5" size="0.01 3 1.5" material="wall"/>
     <geom name="wall_back" type="box" pos="-3 0 1.5" size="0.01 3 1.5" material="wall"/>

@@ -131,8 +131,9 @@
     <light name="top" directional="true" pos="0.5 0 3" dir="0 0 -1" diffuse="0.5 0.5 0.5"
            specular="0 0 0" castshadow="false"/>
     <!-- The plane's third size is its render grid: 3 m draws it as one square, not the 60 x 60
-         of a 0.1 m grid (7200 triangles under llvmpipe, a fifth of a stereo frame). Its lights
-         are directional and nothing is specular, so the pixels are the same (docs/performance.md). -->
+         of a 0.1 m grid (7200 triangles under llvmpipe). Seeds 1-5 summaries are the same with it;
+         in the iCub's room it moved saccades and reaching, so the iCub keeps its grid
+         (docs/performance.md). -->
     <geom name="floor" type="plane" size="3 3 3" material="floor" conaffinity="1"/>
     <geom name="table" type="box" pos="0.6 0 0.725" size="0.35 0.45 0.025" material="table"
           contype="0" conaffinity="1" condim="3" friction="1 0.005 0.0001"/>
