@@ -7,6 +7,7 @@
 
 #include "core/check.h"
 #include "core/profile.h"
+#include "perception/opencv_threads.h"
 
 namespace ontogeny::perception {
 
@@ -134,6 +135,7 @@ std::string DevelopingVisionOptions::validate() const {
 DevelopingVision::DevelopingVision(VisionTable table, const body::CameraIntrinsics& camera,
                                    DevelopingVisionOptions options)
     : table_(std::move(table)), camera_(camera), options_(options) {
+  opencv_in_calling_thread();
   const std::string problem = options_.validate();
   ONTOGENY_CHECK(problem.empty(), "{}", problem);
   ONTOGENY_CHECK(camera.width > 0 && camera.height > 0 && camera.fx > 0 && camera.fy > 0,

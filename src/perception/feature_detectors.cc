@@ -8,6 +8,7 @@
 #include "core/profile.h"
 #include "perception/hsv_classes.h"
 #include "perception/masked_block_match.h"
+#include "perception/opencv_threads.h"
 
 namespace ontogeny::perception {
 
@@ -179,6 +180,7 @@ FeatureDetectors::FeatureDetectors(FeatureOptions options)
   const std::string problem = options_.validate();
   ONTOGENY_CHECK(problem.empty(), "{}", problem);
   impl_->colour_tables = hsv_class_tables(options_.colours);
+  opencv_in_calling_thread();
 }
 
 FeatureDetectors::~FeatureDetectors() = default;
