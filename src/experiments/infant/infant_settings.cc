@@ -29,7 +29,7 @@ InfantSettings::InfantSettings() {
   // still hand just looked at while the other moved out of view, and no hand PO formed.
   arms.arm_turns = 10;
   // Physics at 5 ms, not 2 (ours, for speed: the study was 13.7x real time): arm and head moves
-  // and a grasp follow a 0.5-1 ms reference within 0.3 deg there (the ConvergeInTheTimestep
+  // and a grasp follow a 0.5-1 ms reference within 0.33 deg there (the ConvergeInTheTimestep
   // tests); docs/experiments/infant.md gives what it moved.
   arms.robot.timestep = 0.005;
 }
