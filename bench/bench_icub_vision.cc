@@ -122,6 +122,32 @@ BENCHMARK(BM_StereoDevelopAndDetect)
     ->Args({1, 1})
     ->Unit(benchmark::kMillisecond);
 
+// Development alone (both eyes), per stage and scaling: the blur and the field.
+void BM_StereoDevelopOnly(benchmark::State& state) {
+  const int stage = static_cast<int>(state.range(0));
+  auto body = sim::make_icub_platform();
+  perception::DevelopingVisionOptions options;
+  options.scaling = scaling_of(state);
+  const perception::DevelopingVision vision(perception::VisionTable::infant(),
+                                            body->camera_intrinsics(n::kLeftCamera), options);
+  body::ImageRGB frames[2];
+  for (int c = 0; c < 2; ++c) frames[c] = body->capture_rgb(kCameras[c]);
+  perception::DevelopedImage developed[2];
+  for (auto _ : state) {
+    for (int c = 0; c < 2; ++c) vision.apply(stage, frames[c], &developed[c]);
+    benchmark::DoNotOptimize(developed[1].image.pixels.data());
+  }
+}
+BENCHMARK(BM_StereoDevelopOnly)
+    ->ArgNames({"stage", "relative"})
+    ->Args({1, 0})
+    ->Args({5, 0})
+    ->Args({10, 0})
+    ->Args({1, 1})
+    ->Args({5, 1})
+    ->Args({10, 1})
+    ->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

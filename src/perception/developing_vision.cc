@@ -28,6 +28,27 @@ std::string number(double x) {
   return s.str();
 }
 
+// The bounding box of a mask's set pixels (width 0 if none).
+PixelBox bounding_box(const std::vector<std::uint8_t>& mask, int width, int height) {
+  const cv::Rect r =
+      cv::boundingRect(cv::Mat(height, width, CV_8UC1, const_cast<std::uint8_t*>(mask.data())));
+  return {r.x, r.y, r.width, r.height};
+}
+
+// The half-width of the kernel cv::GaussianBlur makes for 8-bit images and `sigma` (its size is
+// 2 round(3 sigma) + 1, made odd).
+int blur_kernel_radius(double sigma) { return (cvRound(sigma * 3 * 2 + 1) | 1) / 2; }
+
+// Sets every pixel of `image` outside `box` to `v` (a row at a time).
+void fill_outside(cv::Mat& image, const cv::Rect& box, std::uint8_t v) {
+  const cv::Scalar value(v, v, v);
+  image(cv::Rect(0, 0, image.cols, box.y)).setTo(value);
+  image(cv::Rect(0, box.y + box.height, image.cols, image.rows - box.y - box.height)).setTo(value);
+  image(cv::Rect(0, box.y, box.x, box.height)).setTo(value);
+  image(cv::Rect(box.x + box.width, box.y, image.cols - box.x - box.width, box.height))
+      .setTo(value);
+}
+
 }  // namespace
 
 // The default table. Stage ages follow paper 000: its Table II dates stages 1-7 (1-7 weeks, 8-9,
@@ -184,6 +205,7 @@ DevelopingVision::DevelopingVision(VisionTable table, const body::CameraIntrinsi
         }
       }
     }
+    boxes_.push_back(bounding_box(mask, camera.width, camera.height));
     masks_.push_back(std::move(mask));
   }
 }
@@ -199,6 +221,16 @@ const std::vector<std::uint8_t>& DevelopingVision::field_mask(int stage) const {
 }
 
 void DevelopingVision::apply(int stage, const body::ImageRGB& in, DevelopedImage* out) const {
+  develop(stage, in, false, out);
+}
+
+void DevelopingVision::apply_to_whole_image(int stage, const body::ImageRGB& in,
+                                            DevelopedImage* out) const {
+  develop(stage, in, true, out);
+}
+
+void DevelopingVision::develop(int stage, const body::ImageRGB& in, bool whole_image,
+                               DevelopedImage* out) const {
   const core::ProfileScope scope(core::ProfileSection::kImageConversion);
   check_vision_stage(stage);
   out->stage = stage;
@@ -218,7 +250,13 @@ void DevelopingVision::apply(int stage, const body::ImageRGB& in, DevelopedImage
   // The const_cast is safe: OpenCV only reads through `src`.
   const cv::Mat src(in.height, in.width, CV_8UC3, const_cast<std::uint8_t*>(in.pixels.data()));
   cv::Mat dst(in.height, in.width, CV_8UC3, out->image.pixels.data());
-  // Acuity: remove detail finer than the stage's cutoff.
+  const PixelBox& b = boxes_[stage - 1];
+  const cv::Rect box =
+      whole_image ? cv::Rect(0, 0, in.width, in.height) : cv::Rect(b.x, b.y, b.width, b.height);
+  out->field_box = b;
+  // Acuity: remove detail finer than the stage's cutoff. Only the field's box is filtered where
+  // the filter allows it: OpenCV reads the neighbours of a sub-image's edge from the whole image,
+  // so the pixels inside are those of the whole image filtered (a test checks it).
   if (fl.blur_sigma_px > kDownsampledBlurSigma) {
     // A wide blur is cheaper on a smaller image: area-downsample by k (a box of width k), blur
     // there, upsample bilinearly (a triangle of width 2k); the two add about k^2 / 4 to the
@@ -230,19 +268,37 @@ void DevelopingVision::apply(int stage, const body::ImageRGB& in, DevelopedImage
                cv::INTER_AREA);
     cv::GaussianBlur(small, small, cv::Size(0, 0), sigma_small, sigma_small, cv::BORDER_REFLECT);
     cv::resize(small, dst, dst.size(), 0, 0, cv::INTER_LINEAR);
+  } else if (box.empty()) {
+    // Nothing is inside the field; the blanking below covers the image.
   } else if (fl.blur_sigma_px > 0) {
-    cv::GaussianBlur(src, dst, cv::Size(0, 0), fl.blur_sigma_px, fl.blur_sigma_px,
-                     cv::BORDER_REFLECT);
+    // The box and the kernel's reach, blurred on its own (BORDER_ISOLATED: OpenCV's bit-exact
+    // fixed-point blur takes no sub-image otherwise); within the box the pixels are those of the
+    // whole image blurred, and the reach beyond it is blanked below.
+    const int reach = blur_kernel_radius(fl.blur_sigma_px) + 1;
+    const cv::Rect region =
+        cv::Rect(box.x - reach, box.y - reach, box.width + 2 * reach, box.height + 2 * reach) &
+        cv::Rect(0, 0, in.width, in.height);
+    cv::Mat blurred = dst(region);
+    cv::GaussianBlur(src(region), blurred, cv::Size(0, 0), fl.blur_sigma_px, fl.blur_sigma_px,
+                     cv::BORDER_REFLECT | cv::BORDER_ISOLATED);
   } else {
-    src.copyTo(dst);
+    src(box).copyTo(dst(box));
   }
   // Field: blank what lies outside.
   if (!std::isinf(fl.field_radius_px)) {
     const std::uint8_t v = options_.outside_value;
+    if (box.empty()) {
+      dst.setTo(cv::Scalar(v, v, v));
+      return;
+    }
+    fill_outside(dst, box, v);
     const std::vector<std::uint8_t>& mask = masks_[stage - 1];
-    std::uint8_t* px = out->image.pixels.data();
-    for (std::size_t i = 0; i < mask.size(); ++i) {
-      if (!mask[i]) px[3 * i] = px[3 * i + 1] = px[3 * i + 2] = v;
+    for (int y = box.y; y < box.y + box.height; ++y) {
+      const std::uint8_t* m = mask.data() + static_cast<std::size_t>(y) * in.width;
+      std::uint8_t* px = dst.ptr<std::uint8_t>(y);
+      for (int x = box.x; x < box.x + box.width; ++x) {
+        if (!m[x]) px[3 * x] = px[3 * x + 1] = px[3 * x + 2] = v;
+      }
     }
   }
 }

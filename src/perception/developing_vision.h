@@ -8,10 +8,12 @@
 // at most field_deg / 2, i.e. within f tan(field_deg / 2) pixels of the principal point.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "body/image.h"
+#include "perception/pixel_box.h"
 
 namespace ontogeny::perception {
 
@@ -89,6 +91,10 @@ struct DevelopedImage {
   // 255 inside the field, 0 outside; width * height bytes, row-major (detectors use it to ignore
   // the field's rim).
   std::vector<std::uint8_t> field_mask;
+  // The field mask's bounding box (width 0: the field holds no pixel). Set by apply(), which
+  // leaves every pixel outside the field at one value, so that the detectors need look only
+  // within this box and a margin; unset (an image made by hand), they look at the whole image.
+  std::optional<PixelBox> field_box;
 };
 
 // Applies the stages of a table to images of one camera (fixed intrinsics). The field masks for
@@ -111,6 +117,9 @@ class DevelopingVision {
   // camera's; an empty image (a dropped frame) gives an empty out->image.
   void apply(int stage, const body::ImageRGB& in, DevelopedImage* out) const;
   DevelopedImage apply(int stage, const body::ImageRGB& in) const;
+  // The reference for tests: the whole image filtered, then blanked outside the field (apply()
+  // filters only the field's box, and must give the same pixels).
+  void apply_to_whole_image(int stage, const body::ImageRGB& in, DevelopedImage* out) const;
 
  private:
   VisionTable table_;
@@ -118,6 +127,9 @@ class DevelopingVision {
   DevelopingVisionOptions options_;
   std::vector<StageFilter> filters_;
   std::vector<std::vector<std::uint8_t>> masks_;
+  std::vector<PixelBox> boxes_;  // each mask's bounding box
+
+  void develop(int stage, const body::ImageRGB& in, bool whole_image, DevelopedImage* out) const;
 };
 
 }  // namespace ontogeny::perception

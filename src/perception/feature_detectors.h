@@ -114,9 +114,9 @@ class FeatureDetectors {
   // mask of the wrong size is a failed check (core::InternalError).
   Features detect(const body::ImageRGB& image,
                   const std::vector<std::uint8_t>* field_mask = nullptr);
-  Features detect(const DevelopedImage& developed) {
-    return detect(developed.image, &developed.field_mask);
-  }
+  // The same on a developed image, with its field mask; where its field box is set, only the
+  // box and a margin are looked at (the same targets, less work).
+  Features detect(const DevelopedImage& developed);
   // Forget the previous frame (call after the eyes moved: ego-motion is not target motion).
   void reset();
 
@@ -134,6 +134,11 @@ class FeatureDetectors {
   const FeatureOptions& options() const { return options_; }
 
  private:
+  Features detect_in(const body::ImageRGB& image, const std::vector<std::uint8_t>* field_mask,
+                     const PixelBox* field_box);
+  // How far beyond the field's box the detectors must look to find what they find on the whole.
+  int field_margin_px() const;
+
   struct Impl;
   FeatureOptions options_;
   std::unique_ptr<Impl> impl_;

@@ -14,11 +14,9 @@
 #include <Eigen/Core>
 #include <cstdint>
 
-namespace ontogeny::perception {
+#include "perception/pixel_box.h"
 
-struct PixelBox {
-  int x = 0, y = 0, width = 0, height = 0;
-};
+namespace ontogeny::perception {
 
 // `previous`, `current`: packed 3-byte pixels, `width` pixels a row, the same size. `mask`:
 // box.width x box.height bytes, nonzero where a pixel of `box` (in `current`) counts. `search`

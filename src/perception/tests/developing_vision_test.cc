@@ -142,6 +142,49 @@ TEST(DevelopingVision, OutsideTheFieldIsBlankedInsideIsKept) {
   EXPECT_THROW(v.apply(1, body::ImageRGB(160, 120)), core::InternalError);
 }
 
+// apply() filters only the field's box; the pixels must be those of the whole image filtered and
+// then blanked outside the field (the literal reading), at every stage and both scalings.
+TEST(DevelopingVision, FilteringTheFieldsBoxEqualsFilteringTheWholeImage) {
+  const auto k = icub_camera();
+  body::ImageRGB noise(k.width, k.height);
+  std::uint32_t state = 12345;
+  for (auto& p : noise.pixels) {
+    state = state * 1664525u + 1013904223u;
+    p = static_cast<std::uint8_t>(state >> 24);
+  }
+  int boxed = 0;
+  for (const VisionScaling scaling : {VisionScaling::kPhysical, VisionScaling::kRelativeToMature}) {
+    DevelopingVisionOptions o;
+    o.scaling = scaling;
+    o.outside_value = 9;
+    const DevelopingVision v(VisionTable::infant(), k, o);
+    for (int stage = 1; stage <= kVisionStageCount; ++stage) {
+      SCOPED_TRACE("stage " + std::to_string(stage));
+      const StageFilter& fl = v.filter(stage);
+      const DevelopedImage d = v.apply(stage, noise);
+      ASSERT_TRUE(d.field_box.has_value());
+      DevelopedImage whole;
+      v.apply_to_whole_image(stage, noise, &whole);
+      EXPECT_TRUE(d.image.pixels == whole.image.pixels);
+      // The box bounds the mask exactly.
+      const auto& mask = v.field_mask(stage);
+      int x0 = k.width, y0 = k.height, x1 = -1, y1 = -1;
+      for (int y = 0; y < k.height; ++y) {
+        for (int x = 0; x < k.width; ++x) {
+          if (!mask[static_cast<std::size_t>(y) * k.width + x]) continue;
+          x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+        }
+      }
+      EXPECT_EQ(d.field_box->x, x0);
+      EXPECT_EQ(d.field_box->y, y0);
+      EXPECT_EQ(d.field_box->width, x1 - x0 + 1);
+      EXPECT_EQ(d.field_box->height, y1 - y0 + 1);
+      if (x1 - x0 + 1 < k.width && fl.blur_sigma_px > 0 && fl.blur_sigma_px <= 3.0) ++boxed;
+    }
+  }
+  EXPECT_GE(boxed, 5);  // stages blurred in their box only, a box smaller than the image
+}
+
 // A vertical sinusoidal grating of `cycles_per_px`, amplitude 100 around 128, on every channel.
 body::ImageRGB grating(const body::CameraIntrinsics& k, double cycles_per_px) {
   body::ImageRGB img(k.width, k.height);

@@ -313,6 +313,112 @@ TEST(FeatureDetectors, EqualSizesInReadingOrderAndTargetsMoveWithTheScene) {
   }
 }
 
+// A cluttered scene for comparing two ways of detecting: a textured background (8x8 blocks of
+// random grey), toys of the four colour classes, bright squares and outlined boxes at random
+// places, all shifted by `step` pixels per frame.
+body::ImageRGB clutter(std::uint32_t seed, int step) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> grey(40, 170), px(0, 319), py(0, 239), size(5, 24);
+  body::ImageRGB img = flat(320, 240, 0);
+  for (int by = 0; by < 240; by += 8) {
+    for (int bx = 0; bx < 320; bx += 8)
+      rect(img, bx, by, 8, 8, static_cast<std::uint8_t>(grey(rng)));
+  }
+  const std::uint8_t colours[4][3] = {{230, 20, 20}, {230, 220, 30}, {30, 210, 40}, {30, 60, 230}};
+  for (int i = 0; i < 14; ++i) {
+    const auto& c = colours[i % 4];
+    disc(img, px(rng) + step, py(rng), size(rng), c[0], c[1], c[2]);
+  }
+  for (int i = 0; i < 5; ++i) {
+    const int x = std::clamp(px(rng) + 2 * step, 0, 290), y = std::clamp(py(rng), 0, 210);
+    const int s = size(rng);
+    rect(img, x, y, s + 6, s + 6, 20);  // a dark frame around a bright square
+    rect(img, x + 3, y + 3, s, s, 255);
+  }
+  return img;
+}
+
+void expect_same(const Features& a, const Features& b, const std::string& where) {
+  SCOPED_TRACE(where);
+  auto same_vec = [](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return x == y; };
+  ASSERT_EQ(a.colour.size(), b.colour.size());
+  for (std::size_t i = 0; i < a.colour.size(); ++i) {
+    EXPECT_EQ(a.colour[i].colour, b.colour[i].colour);
+    EXPECT_TRUE(same_vec(a.colour[i].retina_px, b.colour[i].retina_px));
+    EXPECT_TRUE(same_vec(a.colour[i].retina, b.colour[i].retina));
+    EXPECT_TRUE(same_vec(a.colour[i].mean_rgb, b.colour[i].mean_rgb));
+    EXPECT_EQ(a.colour[i].area_px, b.colour[i].area_px);
+    EXPECT_EQ(a.colour[i].mean_hue_deg, b.colour[i].mean_hue_deg);
+  }
+  ASSERT_EQ(a.bright.size(), b.bright.size());
+  for (std::size_t i = 0; i < a.bright.size(); ++i) {
+    EXPECT_TRUE(same_vec(a.bright[i].retina_px, b.bright[i].retina_px));
+    EXPECT_EQ(a.bright[i].area_px, b.bright[i].area_px);
+    EXPECT_EQ(a.bright[i].mean_value, b.bright[i].mean_value);
+  }
+  ASSERT_EQ(a.edges.size(), b.edges.size());
+  for (std::size_t i = 0; i < a.edges.size(); ++i) {
+    EXPECT_TRUE(same_vec(a.edges[i].retina_px, b.edges[i].retina_px));
+    EXPECT_TRUE(same_vec(a.edges[i].retina, b.edges[i].retina));
+    EXPECT_EQ(a.edges[i].area_px, b.edges[i].area_px);
+    EXPECT_EQ(a.edges[i].perimeter_px, b.edges[i].perimeter_px);
+    EXPECT_EQ(a.edges[i].horizontal_px, b.edges[i].horizontal_px);
+    EXPECT_EQ(a.edges[i].vertical_px, b.edges[i].vertical_px);
+  }
+  ASSERT_EQ(a.motion.size(), b.motion.size());
+  for (std::size_t i = 0; i < a.motion.size(); ++i) {
+    EXPECT_TRUE(same_vec(a.motion[i].retina_px, b.motion[i].retina_px));
+    EXPECT_TRUE(same_vec(a.motion[i].shift_px, b.motion[i].shift_px));
+    EXPECT_EQ(a.motion[i].area_px, b.motion[i].area_px);
+  }
+}
+
+// A developed image carries its field's box, and the detectors then look only there (and a
+// margin): the targets must be those found on the whole image, to the bit, at every stage, both
+// scalings, both edge modes, for a field that changes between frames, and for a blank not black.
+TEST(FeatureDetectors, LookingInTheFieldsBoxFindsWhatTheWholeImageGives) {
+  body::CameraIntrinsics k;
+  k.width = 320;
+  k.height = 240;
+  k.fx = k.fy = 120.0 / std::tan(25.0 * 3.14159265358979323846 / 180.0);
+  k.cx = 160;
+  k.cy = 120;
+  FeatureOptions regions;
+  regions.edge_prune_px = 2;
+  regions.edge_gap_px = 2;
+  FeatureOptions wide_gaps;
+  wide_gaps.edge_prune_px = 4;
+  wide_gaps.edge_gap_px = 3;
+  std::size_t targets = 0, motion = 0, boxed = 0;
+  for (const VisionScaling scaling : {VisionScaling::kPhysical, VisionScaling::kRelativeToMature}) {
+    DevelopingVisionOptions vo;
+    vo.scaling = scaling;
+    vo.outside_value = scaling == VisionScaling::kPhysical ? 0 : 60;
+    const DevelopingVision vision(VisionTable::infant(), k, vo);
+    for (const FeatureOptions& o : {FeatureOptions(), regions, wide_gaps}) {
+      FeatureDetectors in_box(o), in_whole(o);
+      for (int frame = 0; frame < 12; ++frame) {
+        // The stage changes every other frame, so motion also compares fields of two stages.
+        const int stage = 1 + (frame / 2) % 10 + (frame % 2 && frame < 10 ? 1 : 0);
+        const DevelopedImage d =
+            vision.apply(std::min(stage, 10), clutter(7 + frame / 3, frame % 3 * 3));
+        ASSERT_TRUE(d.field_box.has_value());
+        if (d.field_box->width < 320 || d.field_box->height < 240) ++boxed;
+        const Features a = in_box.detect(d);
+        const Features b = in_whole.detect(d.image, &d.field_mask);
+        expect_same(a, b, "stage " + std::to_string(stage) + " frame " + std::to_string(frame));
+        targets += b.colour.size() + b.bright.size() + b.edges.size();
+        motion += b.motion.size();
+      }
+    }
+  }
+  // The comparison means something only if there was much to find, and boxes smaller than the
+  // image.
+  EXPECT_GT(targets, 300u);
+  EXPECT_GT(motion, 30u);
+  EXPECT_GT(boxed, 20u);
+}
+
 TEST(FeatureDetectors, BadInputIsAClearError) {
   FeatureOptions o;
   o.bright_value = 2;
