@@ -525,6 +525,27 @@ TEST(Cli, GraspingClosesTheHandFurthestOnTheHammerAndLeastOnTheCube) {
   EXPECT_FALSE(fs::exists(empty / "out" / "summary.json"));
 }
 
+// A handle held obliquely across the palm (a power grip's hold) lets the thumb close over it: the
+// hammer closes further than held straight across, where the thumb meets the handle's end; toys
+// without a handle are held the same either way.
+TEST(Cli, AnObliqueHandleClosesTheHandFurtherAndLeavesOtherToysAsTheyWere) {
+  nlohmann::json s[2];
+  const char* angles[2] = {"0", "22.5"};
+  for (int i = 0; i < 2; ++i) {
+    const fs::path out = scratch(std::string("grasping_angle_") + angles[i]);
+    const Result r =
+        run("run grasping --quiet --seed 12 --set grasping.grasps_per_toy=4 "
+            "--set grasping.handle_angle_deg=" +
+            std::string(angles[i]) + " --out " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    s[i] = read_json(out / "summary.json");
+  }
+  EXPECT_GT(s[1]["closure_percent_hammer"].get<double>(),
+            s[0]["closure_percent_hammer"].get<double>() + 8.0);
+  EXPECT_EQ(s[0]["closure_percent_ball"], s[1]["closure_percent_ball"]);
+  EXPECT_EQ(s[0]["closure_percent_cube"], s[1]["closure_percent_cube"]);
+}
+
 // Two late stages of hand regard: every movement visually elicited (Table II's rows 6+), K fields
 // grow from empty, the robot looks at its hand after most movements and what it fixates is its
 // hand (ground truth, which the learner never sees); with a wrist that barely wiggles (1 deg) the

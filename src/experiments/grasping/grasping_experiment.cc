@@ -121,14 +121,19 @@ class Protocol {
 
   // The toy's graspable part centred on the palm, across it (its x along the hand's x, the
   // fingers' joint axes, turned half a turn about the palm normal so that a hammer's head lies
-  // on the little finger's side, away from the thumb), its surface pressed `press` into the palm.
+  // on the little finger's side, away from the thumb; a handle turned handle_angle_deg more, its
+  // thumb-side end towards the fingers), its surface pressed `press` into the palm.
   void hold_against_palm(int t, const Hold& hold) {
     const sim::ObjectModel& toy = toys_[static_cast<std::size_t>(t)];
     const char* site = right_ ? n::kRightPalmSite : n::kLeftPalmSite;
     const Eigen::Matrix3d R_WH = body_->world().site_rotation(site);
     const Eigen::Vector3d normal_H(0.0, right_ ? 1.0 : -1.0, 0.0);  // palm normal, hand frame
+    // The hands are mirror images: the same turn of the handle is the opposite one about the
+    // normal.
+    const double oblique_deg = toy.has_handle() ? (right_ ? 1 : -1) * s_.handle_angle_deg : 0.0;
     const Eigen::Matrix3d R_HT =
-        (Eigen::AngleAxisd(std::numbers::pi + hold.turn_deg * kDeg, normal_H)).toRotationMatrix();
+        Eigen::AngleAxisd(std::numbers::pi + (hold.turn_deg + oblique_deg) * kDeg, normal_H)
+            .toRotationMatrix();
     const Eigen::Matrix3d R_WT = R_WH * R_HT;
     const Eigen::Vector3d centre_T = 0.5 * (toy.handle_lo + toy.handle_hi);
     const double half_across =

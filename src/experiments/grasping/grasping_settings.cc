@@ -22,6 +22,10 @@ void GraspingSettings::bind(core::Keys& k) {
       .number("grasping.along_fingers", along_fingers, -0.03, 0.05,
               "the toy's centre is held this far from the palm's centre towards the fingers, m "
               "(ours; 0.03 is the fingers' base line)")
+      .number("grasping.handle_angle_deg", handle_angle_deg, -90.0, 90.0,
+              "a toy with a handle is held with it oblique across the palm, its thumb-side end "
+              "turned this far towards the fingers, deg (ours; 0: straight across, as toys "
+              "without a handle)")
       .number("grasping.press", press, 0.0, 0.01,
               "the experimenter presses the toy this far into the palm, so that the palm feels "
               "it and the reflex starts, m (ours)")

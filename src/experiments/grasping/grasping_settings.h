@@ -26,6 +26,10 @@ struct GraspingSettings {
   // centre; 0.03: the fingers' base line). Ours: "centred in the palm" does not say.
   double along_fingers = 0.02;
   double press = 0.002;  // m the toy's surface is pressed into the palm as it is held out
+  // A toy with a handle is held with the handle oblique across the palm, its thumb-side end
+  // turned this far towards the fingers, deg, as a power grip holds a tool (Napier 1956); toys
+  // without one, and 0, straight across. Ours: the paper says only "centred in the palm".
+  double handle_angle_deg = 22.5;
   learning::grasping::PowerGraspOptions grasp;
   sim::IcubPlatformParams robot;
 
