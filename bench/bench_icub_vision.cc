@@ -23,6 +23,14 @@ perception::VisionScaling scaling_of(const benchmark::State& state) {
                         : perception::VisionScaling::kPhysical;
 }
 
+// The infant's vision for the left eye's camera (both eyes' are the same), scaled as `state` says.
+perception::DevelopingVision vision_of(const sim::MujocoBody& body, const benchmark::State& state) {
+  perception::DevelopingVisionOptions options;
+  options.scaling = scaling_of(state);
+  return perception::DevelopingVision(perception::VisionTable::infant(),
+                                      body.camera_intrinsics(n::kLeftCamera), options);
+}
+
 // The red ball drifts across the table so that the motion detector has something to find.
 void move_toy(sim::MujocoBody& body, std::int64_t frame) {
   const double t = static_cast<double>(frame % 120) / 120.0;
@@ -41,10 +49,7 @@ void BM_StereoVisionFrame(benchmark::State& state) {
     detector_options.edge_gap_px = 2;
   }
   auto body = sim::make_icub_platform();
-  perception::DevelopingVisionOptions options;
-  options.scaling = scaling_of(state);
-  const perception::DevelopingVision vision(perception::VisionTable::infant(),
-                                            body->camera_intrinsics(n::kLeftCamera), options);
+  const perception::DevelopingVision vision = vision_of(*body, state);
   perception::FeatureDetectors detectors[2] = {perception::FeatureDetectors(detector_options),
                                                perception::FeatureDetectors(detector_options)};
   perception::DevelopedImage developed[2];
@@ -93,10 +98,7 @@ BENCHMARK(BM_StereoRenderOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_StereoDevelopAndDetect(benchmark::State& state) {
   const int stage = static_cast<int>(state.range(0));
   auto body = sim::make_icub_platform();
-  perception::DevelopingVisionOptions options;
-  options.scaling = scaling_of(state);
-  const perception::DevelopingVision vision(perception::VisionTable::infant(),
-                                            body->camera_intrinsics(n::kLeftCamera), options);
+  const perception::DevelopingVision vision = vision_of(*body, state);
   body::ImageRGB frames[2][2];
   for (int k = 0; k < 2; ++k) {
     move_toy(*body, 10 * k);
@@ -126,10 +128,7 @@ BENCHMARK(BM_StereoDevelopAndDetect)
 void BM_StereoDevelopOnly(benchmark::State& state) {
   const int stage = static_cast<int>(state.range(0));
   auto body = sim::make_icub_platform();
-  perception::DevelopingVisionOptions options;
-  options.scaling = scaling_of(state);
-  const perception::DevelopingVision vision(perception::VisionTable::infant(),
-                                            body->camera_intrinsics(n::kLeftCamera), options);
+  const perception::DevelopingVision vision = vision_of(*body, state);
   body::ImageRGB frames[2];
   for (int c = 0; c < 2; ++c) frames[c] = body->capture_rgb(kCameras[c]);
   perception::DevelopedImage developed[2];
