@@ -254,9 +254,9 @@ void DevelopingVision::develop(int stage, const body::ImageRGB& in, bool whole_i
   const cv::Rect box =
       whole_image ? cv::Rect(0, 0, in.width, in.height) : cv::Rect(b.x, b.y, b.width, b.height);
   out->field_box = b;
-  // Acuity: remove detail finer than the stage's cutoff. Only the field's box is filtered where
-  // the filter allows it: OpenCV reads the neighbours of a sub-image's edge from the whole image,
-  // so the pixels inside are those of the whole image filtered (a test checks it).
+  // Acuity: remove detail finer than the stage's cutoff. Where the blur is not downsampled, only
+  // the field's box and the kernel's reach are filtered, and the box's pixels are those of the
+  // whole image filtered (a test checks it against apply_to_whole_image).
   if (fl.blur_sigma_px > kDownsampledBlurSigma) {
     // A wide blur is cheaper on a smaller image: area-downsample by k (a box of width k), blur
     // there, upsample bilinearly (a triangle of width 2k); the two add about k^2 / 4 to the
