@@ -493,10 +493,9 @@ TEST(Cli, PasArmWithAMarkerThatIsNeverSeenDegradesAndSaysSo) {
 
 namespace {
 
-// Table IV's order comes out of the grasp physics on the default toys (20 grasps each; medians
-// 77 > 71 > 54 on seeds 1-5, the same order on 11-18: with fewer grasps the ball's thumb, which
-// catches the ball or misses it, can put it above the hammer), and the run folder holds one row
-// per grasp.
+// Table IV's order comes out of the grasp physics on the default toys and placement (20 grasps
+// each; medians 90 > 70 > 63 on seeds 1-5, the same order on 11-14), and the run folder holds one
+// row per grasp.
 TEST(Cli, GraspingClosesTheHandFurthestOnTheHammerAndLeastOnTheCube) {
   const fs::path out = scratch("grasping");
   const Result r = run("run grasping --quiet --seed 3 --out " + out.string());
@@ -544,6 +543,31 @@ TEST(Cli, AnObliqueHandleClosesTheHandFurtherAndLeavesOtherToysAsTheyWere) {
             s[0]["closure_percent_hammer"].get<double>() + 8.0);
   EXPECT_EQ(s[0]["closure_percent_ball"], s[1]["closure_percent_ball"]);
   EXPECT_EQ(s[0]["closure_percent_cube"], s[1]["closure_percent_cube"]);
+}
+
+// Grasps are independent when the experimenter takes the toy away and the arm settles before
+// each hold: the same hold, four times over, closes the hand the same each time. Held again at
+// once, the hand starts from where the last squeeze pushed the arm, and the closures spread.
+TEST(Cli, TheSameHoldClosesTheSameWhenTheArmSettlesBetweenGrasps) {
+  nlohmann::json s[2];
+  const char* settle[2] = {"1", "0"};
+  for (int i = 0; i < 2; ++i) {
+    const fs::path out = scratch(std::string("grasping_settle_") + settle[i]);
+    const Result r =
+        run("run grasping --quiet --seed 12 --set grasping.grasps_per_toy=4 "
+            "--set grasping.position_jitter=0 --set grasping.rotation_jitter_deg=0 "
+            "--set grasping.settle_seconds=" +
+            std::string(settle[i]) + " --out " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    s[i] = read_json(out / "summary.json");
+  }
+  double spread_unsettled = 0.0;
+  for (const char* toy : {"ball", "cube", "hammer"}) {
+    const std::string key = std::string("closure_sd_") + toy;
+    EXPECT_LT(s[0][key].get<double>(), 0.1) << toy;
+    spread_unsettled = std::max(spread_unsettled, s[1][key].get<double>());
+  }
+  EXPECT_GT(spread_unsettled, 2.0);  // measured: 7.2 (ball), 14.8 (cube), 2.4 (hammer)
 }
 
 // Two late stages of hand regard: every movement visually elicited (Table II's rows 6+), K fields

@@ -73,6 +73,7 @@ class Protocol {
  private:
   // One grasp of toy `t`: the hand opened, the toy held against the palm, the reflex.
   void grasp(int t, int g) {
+    settle(t);
     open_hand();
     const Hold hold = draw_hold();
     hold_against_palm(t, hold);
@@ -102,6 +103,14 @@ class Protocol {
       r.closure_percent = std::nan("");  // no reflex: nothing to measure
     }
     out_.grasps.push_back(r);
+  }
+
+  // The toy taken away and the hand opened while the arm, pushed by the last squeeze, returns.
+  void settle(int t) {
+    if (s_.settle_seconds <= 0.0) return;
+    park(t);
+    open_hand();
+    body_->advance(s_.settle_seconds);
   }
 
   void open_hand() {

@@ -26,6 +26,9 @@ void GraspingSettings::bind(core::Keys& k) {
               "a toy with a handle is held with it oblique across the palm, its thumb-side end "
               "turned this far towards the fingers, deg (ours; 0: straight across, as toys "
               "without a handle)")
+      .number("grasping.settle_seconds", settle_seconds, 0.0, 10.0,
+              "before each hold the toy is taken away and the arm settles this long, s (ours; "
+              "0: the next hold starts where the last grasp left the arm)")
       .number("grasping.press", press, 0.0, 0.01,
               "the experimenter presses the toy this far into the palm, so that the palm feels "
               "it and the reflex starts, m (ours)")

@@ -24,12 +24,16 @@ struct GraspingSettings {
   double rotation_jitter_deg = 5.0;
   // m from the palm's centre towards the fingers where the toy's centre is held (0: the palm's
   // centre; 0.03: the fingers' base line). Ours: "centred in the palm" does not say.
-  double along_fingers = 0.02;
+  double along_fingers = 0.031;
   double press = 0.002;  // m the toy's surface is pressed into the palm as it is held out
   // A toy with a handle is held with the handle oblique across the palm, its thumb-side end
   // turned this far towards the fingers, deg, as a power grip holds a tool (Napier 1956); toys
   // without one, and 0, straight across. Ours: the paper says only "centred in the palm".
   double handle_angle_deg = 22.5;
+  // Before each hold the experimenter takes the toy away and waits this long, s, while the free
+  // arm settles back from the last squeeze; 0 holds the next toy where the last grasp left the
+  // hand. Ours: the paper does not say how its grasps followed each other.
+  double settle_seconds = 1.0;
   learning::grasping::PowerGraspOptions grasp;
   sim::IcubPlatformParams robot;
 
