@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -568,6 +569,53 @@ TEST(Cli, TheSameHoldClosesTheSameWhenTheArmSettlesBetweenGrasps) {
     spread_unsettled = std::max(spread_unsettled, s[1][key].get<double>());
   }
   EXPECT_GT(spread_unsettled, 2.0);  // measured: 7.2 (ball), 14.8 (cube), 2.4 (hammer)
+}
+
+// Table II's hand posture: at stage 3 ("open/closed/open") every reflex and elbow-locked movement
+// closes the hand to 50-100 % and the visually elicited ones keep it open; at stage 6 ("open") no
+// movement does, and with reflexes.hand_posture=open none at all.
+TEST(Cli, ReachingClosesTheHandDuringReflexesInTheOpenClosedOpenStages) {
+  const auto fists = [&](const std::string& sets, const std::string& name) {
+    const fs::path out = scratch(name);
+    const Result r =
+        run("run reaching --quiet --seed 4 --set study.max_hand_regard_s=15"
+            " --set reaching.requests_per_toy=1 " +
+            sets + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const auto rows = read_csv(out / "movements.csv");
+    const auto col = [&](const std::string& c) {
+      return std::find(rows[0].begin(), rows[0].end(), c) - rows[0].begin();
+    };
+    std::map<int, std::pair<int, int>> by_kind;  // kind -> (movements, with a fist)
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      const auto at = static_cast<std::size_t>(col("fist_percent"));  // last: an empty one is cut
+      const std::string f = at < rows[i].size() ? rows[i][at] : "";
+      const bool fist = !f.empty() && f != "nan";
+      auto& [n, with] = by_kind[std::stoi(rows[i][static_cast<std::size_t>(col("kind"))])];
+      ++n;
+      with += fist ? 1 : 0;
+      if (fist) {
+        EXPECT_GE(std::stod(f), 50.0);
+        EXPECT_LE(std::stod(f), 100.0);
+      }
+    }
+    return by_kind;
+  };
+  const std::string stage3 = "--set lcas.first_stage=3 --set lcas.last_stage=3";
+  auto table = fists(stage3, "reaching_fists_3");
+  for (const int kind : {0, 1}) {  // R and E: every one
+    EXPECT_GT(table[kind].first, 0) << kind;
+    EXPECT_EQ(table[kind].second, table[kind].first) << kind;
+  }
+  EXPECT_EQ(table[2].second, 0);  // V
+  for (const auto& [kind, counts] :
+       fists(stage3 + " --set reflexes.hand_posture=open", "reaching_fists_open")) {
+    EXPECT_EQ(counts.second, 0) << kind;
+  }
+  for (const auto& [kind, counts] :
+       fists("--set lcas.first_stage=6 --set lcas.last_stage=6", "reaching_fists_6")) {
+    EXPECT_EQ(counts.second, 0) << kind;
+  }
 }
 
 // Two late stages of hand regard: every movement visually elicited (Table II's rows 6+), K fields

@@ -672,6 +672,7 @@ void InfantExperiment::validate(const core::Config& c) const {
   core::require_valid(s.arms.robot, "robot.");
   core::require_valid(s.arms.reach, "reach.");
   core::require_valid(s.arms.gaze, "gaze.");
+  core::require_valid(s.arms.reflexes, "reflexes.");
   core::require_valid(s.po, "po.");
   core::require_valid(s.recognition, "recognition.");
   core::require_valid(s.grasp, "grasp.");

@@ -108,6 +108,7 @@ void ReachingExperiment::validate(const core::Config& c) const {
   core::require_valid(s.robot, "robot.");
   core::require_valid(s.reach, "reach.");
   core::require_valid(s.gaze, "gaze.");
+  core::require_valid(s.reflexes, "reflexes.");
   if (s.first_stage > s.last_stage) {
     throw core::ConfigError(fmt::format(
         "config keys 'lcas.first_stage' and 'lcas.last_stage': the first stage ({}) is after the "

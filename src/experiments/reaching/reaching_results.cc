@@ -119,6 +119,16 @@ nlohmann::json ReachingResults::summary() const {
     for (const MovementRecord& m : movements) n += m.stage == s ? 1 : 0;
     return n;
   });
+  // Table II's hand posture: the share of the stage's movements made with the hand closing.
+  j["fist_share_per_stage"] = per_stage([&](int s) -> std::optional<double> {
+    int n = 0, of = 0;
+    for (const MovementRecord& m : movements) {
+      if (m.stage != s) continue;
+      ++of;
+      n += std::isnan(m.fist_percent) ? 0 : 1;
+    }
+    return share(n, of);
+  });
   j["hand_fixated_per_stage"] = per_stage([&](int s) { return hand_fixated_share(*this, s); });
   j["hand_fixation_on_hand_per_stage"] = per_stage([&](int s) { return on_hand_share(*this, s); });
   j["hand_fixation_offset_px_per_stage"] = per_stage([&](int s) {
@@ -200,12 +210,12 @@ nlohmann::json ReachingResults::summary() const {
 std::vector<TableFile> ReachingResults::tables() const {
   core::SeriesTable m({"stage", "left", "kind", "request", "target_error_m", "steps", "new_k",
                        "hand_fixated", "new_v", "sight_miss_m", "fixation_truth_px", "k_pop",
-                       "v_pop"});
+                       "v_pop", "fist_percent"});
   for (const MovementRecord& r : movements) {
     m.add_row({double(r.stage), r.left ? 1.0 : 0.0, double(r.kind), r.request ? 1.0 : 0.0,
                r.target_error_m, double(r.steps), r.new_k ? 1.0 : 0.0, r.hand_fixated ? 1.0 : 0.0,
                r.new_v ? 1.0 : 0.0, r.sight_miss_m, r.fixation_truth_px, double(r.k_pop),
-               double(r.v_pop)});
+               double(r.v_pop), r.fist_percent});
   }
   core::SeriesTable q({"stage",
                        "toy",

@@ -32,6 +32,8 @@ struct MovementRecord {
   // projects from the left image's centre, px (NaN when not fixated).
   double fixation_truth_px = 0.0;
   int k_pop = 0, v_pop = 0;  // of this arm, after the movement
+  // Table II's "open/closed/open": how far the hand closed during the movement, % (NaN: open).
+  double fist_percent = std::nan("");
 };
 
 // Why a carried-out reach made no further correction (requests.csv's correction_stop).

@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "core/check.h"
+#include "experiments/grasping/icub_hand.h"
 #include "experiments/icub_toys.h"
 
 namespace ontogeny::experiments::reaching {
@@ -115,7 +116,7 @@ MovementRecord ReachingSession::move(int stage, Arm& arm, MovementKind kind) {
   learning::reaching::ReachMove result;
   if (kind == MovementKind::kReflex) {
     out_.target.reset();  // a reflex has no target
-    reflex(arm);
+    m.fist_percent = reflex(arm, fists(kind));
     result = arm.reach.learn_here(*body_);
     m.target_error_m = std::nan("");
   } else {
@@ -124,7 +125,14 @@ MovementRecord ReachingSession::move(int stage, Arm& arm, MovementKind kind) {
                           : learning::reaching::MovementType::kElbowLocked;
     const Eigen::Vector3d target = arm.reach.random_target(rng_);
     out_.target = to_world(target);
-    result = arm.reach.move(*body_, target, type, rng_);
+    const auto fist = fists(kind) ? fist_cycle(arm, uniform_reflex_seconds()) : std::nullopt;
+    std::function<void(double)> hand;
+    if (fist) hand = [&](double t) { body_->command_positions(fist->group(), fist->posture(t)); };
+    result = arm.reach.move(*body_, target, type, rng_, hand);
+    if (fist) {
+      finish_cycle(*fist, result.steps * s_.reach.step);
+      m.fist_percent = 100.0 * fist->closure();
+    }
     m.target_error_m = result.error;
   }
   fill(m, result);
@@ -132,7 +140,9 @@ MovementRecord ReachingSession::move(int stage, Arm& arm, MovementKind kind) {
   return m;
 }
 
-void ReachingSession::reflex(Arm& arm) {
+// A reflex movement; with `fist`, the hand's cycle lasts as long. Returns the fist's closure, %
+// (NaN without one).
+double ReachingSession::reflex(Arm& arm, bool fist) {
   const Eigen::VectorXd q = body_->joint_positions(arm.group);
   const auto& info = body_->joint_group(arm.group);
   const double neck_yaw = body_->joint_positions(n::kNeck)[2];
@@ -144,9 +154,41 @@ void ReachingSession::reflex(Arm& arm) {
   } else {
     target = learning::reaching::extension_reflex_target(info, q, s_.reflexes, rng_);
   }
-  const double seconds = std::uniform_real_distribution<double>(s_.reflexes.min_seconds,
-                                                                s_.reflexes.max_seconds)(rng_);
-  learning::reaching::minimum_jerk_move(*body_, arm.group, target, seconds);
+  const double seconds = uniform_reflex_seconds();
+  const auto cycle = fist ? fist_cycle(arm, seconds) : std::nullopt;
+  learning::reaching::minimum_jerk_move(*body_, arm.group, target, seconds,
+                                        cycle ? &*cycle : nullptr);
+  if (!cycle) return std::nan("");
+  finish_cycle(*cycle, seconds);
+  return 100.0 * cycle->closure();
+}
+
+double ReachingSession::uniform_reflex_seconds() {
+  return std::uniform_real_distribution<double>(s_.reflexes.min_seconds,
+                                                s_.reflexes.max_seconds)(rng_);
+}
+
+bool ReachingSession::fists(MovementKind kind) const {
+  return s_.hand_posture == "table" && kind != MovementKind::kVisual &&
+         lcas_.arm_movement().hand_posture == "open/closed/open";
+}
+
+std::optional<learning::reaching::HandCycle> ReachingSession::fist_cycle(const Arm& arm,
+                                                                         double seconds) {
+  const learning::grasping::HandLayout hand = grasping::icub_hand_layout(!arm.left);
+  const double closure =
+      std::uniform_real_distribution<double>(s_.reflexes.fist_lo, s_.reflexes.fist_hi)(rng_);
+  return learning::reaching::HandCycle(body_->joint_group(hand.group), hand.grasp_joints, closure,
+                                       seconds);
+}
+
+void ReachingSession::finish_cycle(const learning::reaching::HandCycle& cycle, double t) {
+  const double dt = body_->control_period();
+  for (; t < cycle.seconds(); t += dt) {
+    body_->command_positions(cycle.group(), cycle.posture(t));
+    body_->advance(dt);
+  }
+  body_->command_positions(cycle.group(), cycle.posture(cycle.seconds()));  // open
 }
 
 // Hand regard: a movement of Table II's kind, then a look at the hand; the fixated hand teaches a

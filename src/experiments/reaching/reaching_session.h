@@ -111,7 +111,15 @@ class ReachingSession {
  private:
   learning::reaching::MovementKind draw_kind(learning::reaching::MovementDeck& deck);
   MovementRecord move(int stage, Arm& arm, learning::reaching::MovementKind kind);
-  void reflex(Arm& arm);
+  double reflex(Arm& arm, bool fist);
+  double uniform_reflex_seconds();
+  // Table II's fisting hand for a movement of `kind` at this stage's row, lasting `seconds`: a
+  // cycle in stages whose hand posture is "open/closed/open" (reflexes.hand_posture = table) for
+  // R and E movements, else none.
+  std::optional<learning::reaching::HandCycle> fist_cycle(const Arm& arm, double seconds);
+  bool fists(learning::reaching::MovementKind kind) const;
+  // The rest of a cycle that outlasted its movement, `t` s in, the arm held; the hand then open.
+  void finish_cycle(const learning::reaching::HandCycle& cycle, double t);
   learning::reaching::FixatedHandPoint fixated_hand_point(const Arm& arm) const;
   double truth_px(const Arm& arm) const;
   Look look_at_hand(const Arm& arm);

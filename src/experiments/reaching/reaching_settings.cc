@@ -47,6 +47,14 @@ void ReachingSettings::bind_arms(core::Keys& k) {
       .choice("reflexes.draw", movement_draw, {"deck", "independent"},
               "each movement's kind from Table II's row: deck (ours: the shares exact over every "
               "20 movements) or independent (a draw per movement)")
+      .choice("reflexes.hand_posture", hand_posture, {"table", "open"},
+              "Table II's hand posture: table (its open/closed/open stages 2-5 close the hand to "
+              "reflexes.fist_* and open it again during R and E movements; spec reading) or open "
+              "(the hand open at every stage)")
+      .number("reflexes.fist_lo", reflexes.fist_lo, 0.0, 1.0,
+              "an open/closed/open movement's fist closes at least this share of the range")
+      .number("reflexes.fist_hi", reflexes.fist_hi, 0.0, 1.0,
+              "and at most this share (the spec: U(50, 100) %)")
       .number("reach.hand_point_m", hand_point, 0.0, 0.12,
               "the learner's hand point, m from the wrist along the hand (0.03: the hand's "
               "centre, as the spec)")

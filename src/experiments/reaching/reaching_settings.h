@@ -41,6 +41,10 @@ struct ReachingSettings {
   // How each movement's kind is drawn from Table II's row: "deck" (ours: the shares exact over
   // every 20 movements) or "independent" (a draw per movement, the literal reading).
   std::string movement_draw = "deck";
+  // Table II's hand posture column: "table" (the spec's reading [R]: in the "open/closed/open"
+  // stages 2-5 the hand closes and opens again during each reflex and elbow-locked movement) or
+  // "open" (the hand held open at every stage, as before it was built).
+  std::string hand_posture = "table";
   // The learner's hand point, m from the wrist along the hand: where its K, its reaches and its
   // V links put "the hand". The spec's: the hand's centre, 0.03. The wiggle's fixation falls
   // further out, on the fingers; 0.06 (the hand's middle) did better on held-out seeds 11-12 and

@@ -7,6 +7,7 @@
 
 #include "experiments/grasping/icub_hand.h"
 #include "learning/grasping/power_grasp.h"
+#include "learning/reaching/reflexes.h"
 #include "sim/icub_platform.h"
 #include "sim/model_template.h"
 #include "sim/object_file.h"
@@ -86,6 +87,33 @@ TEST(IcubPowerGrasp, TheGraspOfABallConvergesInTheTimestep) {
     EXPECT_NEAR(r.closure_percent, reference.closure_percent, 1.0) << timestep;
     EXPECT_LT(gap_deg, 3.0) << timestep;
     EXPECT_EQ(r.digit_touched, reference.digit_touched) << timestep;
+  }
+}
+
+// Table II's fisting hand on the platform's right hand: half a 2 s cycle to 80 % closes the grasp
+// joints to within 5 points of it (the servos lag their set-points), and a whole cycle leaves
+// the hand open (after half a second for the servos to catch up).
+TEST(IcubHandCycle, TheHandClosesToTheFistAndOpensAgain) {
+  const learning::grasping::HandLayout hand = icub_hand_layout(true);
+  for (const double seconds : {1.0, 2.0}) {
+    auto body = sim::make_icub_platform();
+    const body::JointGroupInfo& info = body->joint_group(hand.group);
+    const learning::reaching::HandCycle cycle(info, hand.grasp_joints, 0.8, 2.0);
+    const Eigen::VectorXd arm = body->joint_positions(n::kRightArm);
+    learning::reaching::minimum_jerk_move(*body, n::kRightArm, arm, seconds, &cycle);
+    if (seconds == 2.0) learning::reaching::minimum_jerk_move(*body, n::kRightArm, arm, 0.5);
+    const Eigen::VectorXd q = body->joint_positions(hand.group);
+    Eigen::VectorXd enc(8), lo(8), hi(8);
+    for (int k = 0; k < 8; ++k) {
+      const int j = hand.grasp_joints[static_cast<std::size_t>(k)];
+      enc[k] = q[j], lo[k] = info.lower[j], hi[k] = info.upper[j];
+    }
+    const double closure = learning::grasping::closure_percent(enc, lo, hi);
+    if (seconds == 1.0) {
+      EXPECT_NEAR(closure, 80.0, 5.0);
+    } else {
+      EXPECT_LT(closure, 2.0);
+    }
   }
 }
 

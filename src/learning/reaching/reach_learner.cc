@@ -331,7 +331,7 @@ ReachMove ReachLearner::learn_here(const body::Body& body) {
 }
 
 ReachMove ReachLearner::move(body::Body& body, const Eigen::Vector3d& target, MovementType type,
-                             std::mt19937_64& rng) {
+                             std::mt19937_64& rng, const std::function<void(double)>& each_step) {
   const body::JointGroupInfo& info = body.joint_group(group_);
   ONTOGENY_CHECK(info.size() == 7, "ReachLearner: arm group '{}' has {} joints, expected 7", group_,
                  info.size());
@@ -360,6 +360,7 @@ ReachMove ReachLearner::move(body::Body& body, const Eigen::Vector3d& target, Mo
     Eigen::VectorXd command = Eigen::VectorXd::Zero(7);
     command.head<4>() = v;
     body.command_velocities(group_, command);
+    if (each_step) each_step(out.steps * options_.step);
     body.advance(options_.step);
     const Eigen::VectorXd q_after = body.joint_positions(group_);
     const Eigen::Vector3d h_after = fk_.hand_point(q_after);

@@ -22,6 +22,7 @@
 
 #include <Eigen/Core>
 #include <deque>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
@@ -127,9 +128,11 @@ class ReachLearner {
   ReachLearner(ArmKinematics kinematics, std::string arm_group, ReachOptions options = {});
 
   // Moves the hand towards `target` (K, torso frame) and learns from it (unless saturated).
-  // Throws body::PhysicsError as Body::advance does.
+  // `each_step`, if given, is called before each step with the seconds since the move began (what
+  // else the body does meanwhile: Table II's fisting hand). Throws body::PhysicsError as
+  // Body::advance does.
   ReachMove move(body::Body& body, const Eigen::Vector3d& target, MovementType type,
-                 std::mt19937_64& rng);
+                 std::mt19937_64& rng, const std::function<void(double)>& each_step = {});
 
   // Learns where the hand is now, as at the end of a movement (a K and an M field, linked; nothing
   // once saturated): a reflex's end point feeds Alg. 1's learning too. The move's target is the

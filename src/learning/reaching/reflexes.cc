@@ -1,5 +1,7 @@
 #include "learning/reaching/reflexes.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -18,6 +20,18 @@ double uniform(double lo, double hi, std::mt19937_64& rng) {
 }
 
 }  // namespace
+
+std::string ReflexOptions::validate() const {
+  if (!(min_seconds > 0.0 && min_seconds <= max_seconds)) {
+    return fmt::format("min_seconds and max_seconds: need 0 < min <= max, found {} and {}",
+                       min_seconds, max_seconds);
+  }
+  if (!(fist_lo >= 0.0 && fist_lo <= fist_hi && fist_hi <= 1.0)) {
+    return fmt::format("fist_lo and fist_hi: need 0 <= lo <= hi <= 1, found {} and {}", fist_lo,
+                       fist_hi);
+  }
+  return "";
+}
 
 MovementKind draw_movement(const core::ArmMovementMix& row, std::mt19937_64& rng) {
   const double total = row.reflex + row.elbow_locked + row.visual;
@@ -128,14 +142,38 @@ Eigen::VectorXd minimum_jerk(const Eigen::VectorXd& from, const Eigen::VectorXd&
 }
 
 void minimum_jerk_move(body::Body& body, const std::string& group, const Eigen::VectorXd& target,
-                       double seconds) {
+                       double seconds, const HandCycle* hand) {
   const Eigen::VectorXd from = body.joint_positions(group);
   const double dt = body.control_period();
   const int steps = std::max(1, static_cast<int>(std::lround(seconds / dt)));
   for (int k = 1; k <= steps; ++k) {
     body.command_positions(group, minimum_jerk(from, target, static_cast<double>(k) / steps));
+    if (hand) body.command_positions(hand->group(), hand->posture((k - 1) * dt));
     body.advance(dt);
   }
+}
+
+HandCycle::HandCycle(const body::JointGroupInfo& hand, std::vector<int> grasp_joints,
+                     double closure, double seconds)
+    : group_(hand.name),
+      open_(hand.lower),
+      closed_(hand.lower),
+      closure_(closure),
+      seconds_(seconds) {
+  ONTOGENY_CHECK(closure >= 0.0 && closure <= 1.0 && seconds > 0.0,
+                 "HandCycle: closure {} (0-1) and seconds {} (> 0)", closure, seconds);
+  for (const int j : grasp_joints) {
+    ONTOGENY_CHECK(j >= 0 && j < hand.size(), "HandCycle: joint {} of a {}-joint hand", j,
+                   hand.size());
+    closed_[j] = hand.lower[j] + closure * (hand.upper[j] - hand.lower[j]);
+  }
+}
+
+Eigen::VectorXd HandCycle::posture(double t) const {
+  const double tau = t / seconds_;
+  if (tau <= 0.0 || tau >= 1.0) return open_;
+  return tau <= 0.5 ? minimum_jerk(open_, closed_, 2.0 * tau)
+                    : minimum_jerk(closed_, open_, 2.0 * tau - 1.0);
 }
 
 }  // namespace ontogeny::learning::reaching

@@ -60,6 +60,35 @@ struct ReflexOptions {
   double extended_elbow_lo = 5.5, extended_elbow_hi = 20.0;
   double extended_pitch_lo = -80.0, extended_pitch_hi = -50.0;
   double flexed_elbow_lo = 80.0, flexed_elbow_hi = 106.0;
+  // Table II's "open/closed/open" hand: a fist of U(fist_lo, fist_hi) of the grasp joints' range
+  // during a reflex or elbow-locked movement (spec §4.5 [R]: 50-100 %).
+  double fist_lo = 0.5, fist_hi = 1.0;
+
+  // "" when the options can be used, else one sentence naming the first bad field.
+  std::string validate() const;
+};
+
+// Table II's hand posture "open/closed/open" in action (spec §4.5 [R]): the spontaneous fisting
+// of young infants. The hand's grasp joints close to `closure` of their range and open again:
+// their set-points go from open (the lower limits) to closed over the first half of `seconds`
+// and back over the second, minimum jerk each way; the other hand joints stay open.
+class HandCycle {
+ public:
+  // `closure` in [0, 1]; `seconds` > 0; `grasp_joints` index the group. Otherwise a failed check
+  // (core::InternalError).
+  HandCycle(const body::JointGroupInfo& hand, std::vector<int> grasp_joints, double closure,
+            double seconds);
+
+  // The hand's set-points `t` s into the cycle: open at 0 and from `seconds` on, closed at half.
+  Eigen::VectorXd posture(double t) const;
+  const std::string& group() const { return group_; }
+  double closure() const { return closure_; }
+  double seconds() const { return seconds_; }
+
+ private:
+  std::string group_;
+  Eigen::VectorXd open_, closed_;
+  double closure_, seconds_;
 };
 
 // The extension reflex's posture for a 7-joint arm now at `q` (the wrist, joints 4-6, stays).
@@ -75,8 +104,9 @@ Eigen::VectorXd atnr_target(const body::JointGroupInfo& arm, const Eigen::Vector
 Eigen::VectorXd minimum_jerk(const Eigen::VectorXd& from, const Eigen::VectorXd& to, double tau);
 
 // Moves `group` to `target` along minimum-jerk set-points over `seconds`, one per control
-// period. Throws body::PhysicsError as Body::advance does.
+// period; with a `hand` cycle, its hand follows the cycle from the movement's start. Throws
+// body::PhysicsError as Body::advance does.
 void minimum_jerk_move(body::Body& body, const std::string& group, const Eigen::VectorXd& target,
-                       double seconds);
+                       double seconds, const HandCycle* hand = nullptr);
 
 }  // namespace ontogeny::learning::reaching

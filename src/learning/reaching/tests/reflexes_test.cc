@@ -124,5 +124,37 @@ TEST(Reflexes, MinimumJerkMoveFollowsTheClosedForm) {
   EXPECT_TRUE(arm.joint_positions("left_arm").isApprox(to, 1e-12));
 }
 
+// Table II's fisting hand: open at the cycle's ends, its grasp joints at `closure` of their range
+// at half time (the other joints open), the way back the mirror of the way there; a reflex move
+// with the cycle drives the hand with it, set-point by set-point.
+TEST(Reflexes, AFistCycleClosesToItsShareAtHalfTimeAndOpensByTheEnd) {
+  body::JointGroupInfo hand;
+  hand.name = "hand";
+  hand.joints = {"abduction", "a", "b"};
+  hand.lower = Eigen::Vector3d(0.0, 0.1, -0.5);
+  hand.upper = Eigen::Vector3d(1.0, 1.1, 1.5);
+  const HandCycle cycle(hand, {1, 2}, 0.75, 2.0);
+  EXPECT_EQ(cycle.posture(0.0), hand.lower);
+  EXPECT_EQ(cycle.posture(2.0), hand.lower);
+  EXPECT_EQ(cycle.posture(3.0), hand.lower);
+  EXPECT_TRUE(cycle.posture(1.0).isApprox(Eigen::Vector3d(0.0, 0.85, 1.0), 1e-12));
+  for (const double t : {0.1, 0.4, 0.7}) {
+    EXPECT_TRUE(cycle.posture(t).isApprox(cycle.posture(2.0 - t), 1e-12)) << t;
+    EXPECT_LT(cycle.posture(t)[1], cycle.posture(t + 0.2)[1]) << t;  // closing
+    EXPECT_EQ(cycle.posture(t)[0], 0.0);
+  }
+  EXPECT_THROW(HandCycle(hand, {1}, 1.5, 2.0), core::InternalError);
+  EXPECT_THROW(HandCycle(hand, {3}, 0.5, 2.0), core::InternalError);
+
+  FakeArm arm;
+  arm.add_group(hand, 1e9, hand.lower);
+  const Eigen::VectorXd to = arm.joint_positions("left_arm");
+  minimum_jerk_move(arm, "left_arm", to, 1.0, &cycle);  // the cycle's first half
+  EXPECT_TRUE(arm.joint_positions("hand").isApprox(cycle.posture(1.0), 1e-3));
+  minimum_jerk_move(arm, "left_arm", to, 2.0, &cycle);  // a whole cycle: the last set-point
+  EXPECT_TRUE(arm.joint_positions("hand").isApprox(cycle.posture(1.99), 1e-9));  // one tick early
+  EXPECT_LT((arm.joint_positions("hand") - hand.lower).norm(), 1e-4);
+}
+
 }  // namespace
 }  // namespace ontogeny::learning::reaching
