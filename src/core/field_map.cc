@@ -319,4 +319,49 @@ std::optional<Eigen::VectorXd> SampledFieldMap::motor_near(
   return merge_motor_local_linear(values, at);
 }
 
+nlohmann::json FieldMap::learned_to_json() const {
+  nlohmann::json fields = nlohmann::json::array();
+  for (const Field& f : fields_) {
+    fields.push_back({{"motor", exact_vector(f.motor)}, {"learned", f.learned}, {"uses", f.uses}});
+  }
+  return {{"name", name_}, {"fields", fields}};
+}
+
+void FieldMap::restore_learned(const nlohmann::json& j) {
+  constexpr const char* kWhat = "FieldMap::restore_learned";
+  const nlohmann::json& fields = json_member(j, "fields", kWhat);
+  ONTOGENY_CHECK(fields.is_array() && fields.size() == fields_.size(),
+                 "{}: map '{}' holds {} fields, the document {}", kWhat, name_, fields_.size(),
+                 fields.is_array() ? fields.size() : 0);
+  for (std::size_t i = 0; i < fields_.size(); ++i) {
+    const nlohmann::json& f = fields[i];
+    const nlohmann::json& learned = json_member(f, "learned", kWhat);
+    ONTOGENY_CHECK(learned.is_boolean(), "{}: 'learned' is not a boolean", kWhat);
+    fields_[i].motor = exact_vector_from_json(json_member(f, "motor", kWhat));
+    fields_[i].learned = learned.get<bool>();
+    fields_[i].uses = json_int(json_member(f, "uses", kWhat), kWhat);
+  }
+}
+
+nlohmann::json SampledFieldMap::to_json() const {
+  nlohmann::json errors = nlohmann::json::array(), samples = nlohmann::json::array();
+  for (const double e : error_) errors.push_back(exact_number(e));
+  for (const Eigen::VectorXd& a : sample_at_) samples.push_back(exact_vector(a));
+  return {{"map", map_.learned_to_json()}, {"errors", errors}, {"samples", samples}};
+}
+
+void SampledFieldMap::restore(const nlohmann::json& j) {
+  constexpr const char* kWhat = "SampledFieldMap::restore";
+  map_.restore_learned(json_member(j, "map", kWhat));
+  const nlohmann::json& errors = json_member(j, "errors", kWhat);
+  const nlohmann::json& samples = json_member(j, "samples", kWhat);
+  ONTOGENY_CHECK(errors.is_array() && samples.is_array() && errors.size() == error_.size() &&
+                     samples.size() == sample_at_.size(),
+                 "{}: {} fields, the document another number", kWhat, error_.size());
+  for (std::size_t i = 0; i < error_.size(); ++i) {
+    error_[i] = exact_double(errors[i]);
+    sample_at_[i] = exact_vector_from_json(samples[i]);
+  }
+}
+
 }  // namespace ontogeny::core

@@ -74,6 +74,12 @@ class FieldMap {
   // Fields whose centres lie inside the axis-aligned box [lower, upper] (raw units).
   std::vector<int> centres_in_box(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) const;
 
+  // What learning wrote into the fields (motor, learned, uses; exact, core/exact_json.h), and
+  // back onto a map of the same layout: the layout is the map's options, not its state. A
+  // document of another shape, or of another capacity, is a failed check (core::InternalError).
+  nlohmann::json learned_to_json() const;
+  void restore_learned(const nlohmann::json& j);
+
  private:
   FieldMap(std::string name, Eigen::VectorXd lower, Eigen::VectorXd unit);
   void check_dims(const Eigen::VectorXd& v, const char* what) const;
@@ -185,6 +191,10 @@ class SampledFieldMap {
   // 13); `use`, if given, picks which fields may take part. nullopt if none does.
   std::optional<Eigen::VectorXd> motor_near(const Eigen::VectorXd& at, double reach,
                                             const std::function<bool(int)>& use = {}) const;
+
+  // The fields' learning, errors and samples (exact), and back onto a map of the same layout.
+  nlohmann::json to_json() const;
+  void restore(const nlohmann::json& j);
 
  private:
   FieldMap map_;

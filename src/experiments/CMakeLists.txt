@@ -15,6 +15,7 @@ ontogeny_library(ontogeny_experiments
     infant/infant_report.cc
     infant/infant_results.cc
     infant/infant_settings.cc
+    infant/saccade_phase.cc
     handeye/handeye_experiment.cc
     handeye/handeye_report.cc
     handeye/handeye_results.cc

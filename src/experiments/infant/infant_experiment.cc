@@ -19,6 +19,7 @@
 #include "experiments/icub_toys.h"
 #include "experiments/infant/experimenter.h"
 #include "experiments/infant/infant_results.h"
+#include "experiments/infant/saccade_phase.h"
 #include "experiments/reaching/reaching_session.h"
 #include "learning/reaching/reflexes.h"
 #include "perception/developing_vision.h"
@@ -39,7 +40,7 @@ using reaching::to_world;
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr const char* kCheckpointVersion = "infant-checkpoint-1";
+constexpr const char* kCheckpointVersion = "infant-checkpoint-2";  // 2: the saccade maps
 constexpr std::uint64_t kWorldStream = 0x9e3779b97f4a7c15ULL;  // the experimenter's own RNG
 
 // Calls `frame` every `period` control periods of the body it watches.
@@ -87,7 +88,8 @@ class Study {
                  {out_.movements, out_.reaching_rows, out_.target}),
         maps_(s_.features),
         builder_(s_.po),
-        postures_(8, s_.postures) {
+        postures_(8, s_.postures),
+        saccades_(static_cast<std::uint64_t>(s_.arms.seed), s_.saccade_targets) {
     for (const auto& t : toys_) out_.toys.push_back(t.name);
     toy_at_.assign(toys_.size(), Eigen::Vector3d::Zero());
     shown_.assign(toys_.size(), false);
@@ -116,10 +118,11 @@ class Study {
   // --- the stage --------------------------------------------------------------------------------
   bool run_stage(int stage) {
     const int vision = lcas_.constraints().vision_stage;
-    world_ = make_world(vision);
-    const SimTimeKeeper time(out_.sim_seconds, *world_->body);
     infant::StageRecord record;
     record.stage = stage;
+    if (s_.saccade_phase && !saccade_phase(stage, record)) return false;
+    world_ = make_world(vision);
+    const SimTimeKeeper time(out_.sim_seconds, *world_->body);
     record_ = &record;
     stage_ = stage;
     bool whole = hand_regard(record);
@@ -134,6 +137,19 @@ class Study {
     study_time_ += world_->body->time();
     if (whole) out_.stages.push_back(record);
     return whole;
+  }
+
+  // Spec §4.14 step 1, in its own world; false when stopped.
+  bool saccade_phase(int stage, infant::StageRecord& record) {
+    const infant::SaccadePhaseResult r =
+        saccades_.run(stage, lcas_.constraints(), ctx_.stop_requested.as_callback());
+    if (ctx_.stop_requested) return false;
+    out_.sim_seconds += r.sim_seconds;
+    record.saccade_fixations = r.fixations;
+    record.saccade_saturated = r.saturated ? 1 : 0;
+    record.saccade_targets = r.targets;
+    record.saccade_within_two = r.fixated_within_two;
+    return true;
   }
 
   std::unique_ptr<StageWorld> make_world(int vision) {
@@ -584,7 +600,8 @@ class Study {
     return {{"arms", session_.state_json()},
             {"feature_maps", maps_.state_json()},
             {"proto_objects", builder_.state_json()},
-            {"postures", postures_.to_json()}};
+            {"postures", postures_.to_json()},
+            {"saccades", saccades_.maps()}};
   }
 
   void write_checkpoint(int stage) const {
@@ -624,6 +641,7 @@ class Study {
     maps_.restore_state(learned.at("feature_maps"));
     builder_.restore_state(learned.at("proto_objects"));
     postures_ = rec::PostureMemory::from_json(learned.at("postures"));
+    saccades_.restore(learned.at("saccades"));
     out_.restore(j.at("results"));
     out_.memory = learned;
     lcas_ = core::StageController(core::paper000_stages());
@@ -646,6 +664,7 @@ class Study {
   po::FeatureMaps maps_;
   po::ProtoObjectBuilder builder_;
   rec::PostureMemory postures_;
+  infant::SaccadePhase saccades_;
 
   std::unique_ptr<StageWorld> world_;
   infant::StageRecord* record_ = nullptr;

@@ -160,6 +160,15 @@ void InfantResults::draw_report(report::Report& page, const RunStatus&) const {
                 {.label = "grasp information", .y = values(f["grasp"])}},
                "The paper: most failures at stage 5 are due to the underdeveloped vision.", true);
   table_iv(*this, page);
+  if (s["saccade_fixation_rate_final"].is_number()) {
+    page.add_line_chart("The saccade phase: test targets fixated within two saccades",
+                        {.label = "stage", .min = 1, .max = 10},
+                        {.label = "share of targets", .min = 0.0, .max = 1.0},
+                        {{.label = "fixated within two (by ground truth, at the fovea)",
+                          .x = stage_x(),
+                          .y = values(s["saccade_fixation_rate_per_stage"])}},
+                        "Issue 17's target: at least 0.9 at stage 10.");
+  }
   bars_or_none(page, "K fields per hand", "K fields",
                {{.label = "left", .y = values(s["left_k_fields_per_stage"])},
                 {.label = "right", .y = values(s["right_k_fields_per_stage"])}},

@@ -32,7 +32,9 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrialRecord, stage, toy, trial, close, hand_d
                                    closure_percent, answer, answer_label, how, success)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StageRecord, stage, hand_regard_s, learning_frames, valid_frames,
                                    hand_in_view_frames, hand_recognised_frames, k_left, k_right,
-                                   v_left, v_right, features_sum, features_graphs, seconds)
+                                   v_left, v_right, features_sum, features_graphs, seconds,
+                                   saccade_fixations, saccade_saturated, saccade_targets,
+                                   saccade_within_two)
 
 const char* phase_name(Phase p) {
   return p == Phase::kHandRegard ? "hand_regard" : p == Phase::kObjects ? "objects" : "tests";
@@ -159,7 +161,21 @@ nlohmann::json InfantResults::summary() const {
   add_recognition(j);
   add_proto_objects(j);
   add_body(j);
-  j["saccade_fixation_rate_final"] = nullptr;  // the study has no saccade phase yet
+  // The saccade phase's test: the share of its targets fixated within two saccades.
+  const auto saccade_rate = [&](int s) -> std::optional<double> {
+    const StageRecord* r = stage(s);
+    if (!r || r->saccade_targets == 0) return std::nullopt;
+    return static_cast<double>(r->saccade_within_two) / r->saccade_targets;
+  };
+  j["saccade_fixation_rate_per_stage"] = per_stage(saccade_rate);
+  j["saccade_fixations_per_stage"] = per_stage([&](int s) -> std::optional<double> {
+    const StageRecord* r = stage(s);
+    if (!r || r->saccade_targets == 0) return std::nullopt;
+    return r->saccade_fixations;
+  });
+  const std::optional<double> final_rate =
+      stages.empty() ? std::nullopt : saccade_rate(stages.back().stage);
+  j["saccade_fixation_rate_final"] = final_rate ? nlohmann::json(*final_rate) : nullptr;
   j["stage_transitions"] = transitions;
   return j;
 }

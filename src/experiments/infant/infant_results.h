@@ -83,6 +83,9 @@ struct StageRecord {
   int k_left = 0, k_right = 0, v_left = 0, v_right = 0;
   int features_sum = 0, features_graphs = 0;  // Fig. 10: N^o over graphs that made or hit a PO
   double seconds = 0.0;                       // body time of the stage
+  // The saccade phase (0 when skipped): learning fixations, whether the learner saturated, and
+  // its test's targets seen and fixated within two saccades.
+  int saccade_fixations = 0, saccade_saturated = 0, saccade_targets = 0, saccade_within_two = 0;
 };
 
 class InfantResults final : public Results {

@@ -46,6 +46,11 @@ void InfantSettings::bind(core::Keys& k) {
            "learning time per toy per stage, s of robot time (Table III: 60)")
       .integer("study.trials_per_object", trials_per_object, 0, 100,
                "recognition trials per toy per stage (Table III: 5)")
+      .flag("study.saccade_phase", saccade_phase,
+            "each stage begins with the saccades loop at its vision, until the saccade learner "
+            "saturates or 300 fixations, and a test (spec 4.14 step 1); false skips it")
+      .integer("study.saccade_targets", saccade_targets, 1, 1000,
+               "held-out targets of each stage's saccade test (ours; saccades' stage tests: 20)")
       .number("po.frame_period_s", frame_period_s, 0.02, 1.0,
               "body time between proto-object frames, s (ours: 10 Hz)")
       .number("po.still_deg", still_deg, 0.0, 10.0,

@@ -58,6 +58,10 @@ struct InfantSettings {
   double request_refractory_s = 2.0;  // between reach requests [O]
   double retrigger_s = 1.0;  // a PO's trigger asks for a reach after this long without one [O]
   double label_px = 40.0;    // scoring: a graph is a thing's within this of its projection
+  // Spec §4.14 step 1: each stage begins with `saccades`' loop (experiments/infant/
+  // saccade_phase.h) and its test of saccade_targets held-out targets; false skips it.
+  bool saccade_phase = true;
+  int saccade_targets = 20;
   learning::proto_objects::FeatureMapOptions features;
   learning::proto_objects::ProtoObjectBuilderOptions po;
   learning::recognition::RecognitionOptions recognition;

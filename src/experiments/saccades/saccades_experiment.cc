@@ -23,6 +23,9 @@ namespace ontogeny::experiments {
 using learning::saccades::Fixation;
 using learning::saccades::SaccadeLearner;
 using learning::saccades::SaccadeOptions;
+using saccades::learner_field_of_view;
+using saccades::look_around;
+using saccades::Posture;
 using saccades::SaccadesResults;
 using saccades::SaccadesSettings;
 using saccades::SaccadeTest;
@@ -67,59 +70,6 @@ std::unique_ptr<Results> SaccadesExperiment::make_results(const core::Config& c)
 namespace {
 
 const std::vector<std::string> kNeckJoints = {"neck_pitch", "neck_yaw"};
-
-// The infant looks elsewhere: the eyes anywhere in their range, the neck (if free) within a
-// range that keeps the gaze about the table.
-void look_around(sim::MujocoBody& body, bool neck_free, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  constexpr double kDeg = std::numbers::pi / 180.0;
-  const body::JointGroupInfo& eyes = body.joint_group(names::kEyes);
-  Eigen::VectorXd e = body.joint_positions(names::kEyes);
-  e[0] = eyes.lower[0] + u(rng) * (eyes.upper[0] - eyes.lower[0]);  // tilt
-  e[1] = eyes.lower[1] + u(rng) * (eyes.upper[1] - eyes.lower[1]);  // version
-  e[2] = 0.0;                                                       // vergence
-  body::MoveOptions move;
-  move.tolerance = 0.002;
-  move.settle_speed = 0.02;
-  move.timeout = 2.0;
-  if (neck_free) {
-    Eigen::VectorXd n = body.joint_positions(names::kNeck);
-    n[0] = (-20.0 + 30.0 * u(rng)) * kDeg;  // pitch -20..10 deg
-    n[1] = 0.0;                             // roll
-    n[2] = (-25.0 + 50.0 * u(rng)) * kDeg;  // yaw -25..25 deg
-    body.command_positions(names::kEyes, e);
-    body::move_joints(body, names::kNeck, n, move);
-  }
-  body::move_joints(body, names::kEyes, e, move);
-}
-
-struct Posture {
-  Eigen::VectorXd eyes, neck;
-};
-Posture posture(const sim::MujocoBody& body) {
-  return {body.joint_positions(names::kEyes), body.joint_positions(names::kNeck)};
-}
-void restore(sim::MujocoBody& body, const Posture& p) {
-  body::MoveOptions move;
-  move.tolerance = 0.002;
-  move.settle_speed = 0.02;
-  move.timeout = 2.0;
-  body.command_positions(names::kEyes, p.eyes);
-  body::move_joints(body, names::kNeck, p.neck, move);
-  body::move_joints(body, names::kEyes, p.eyes, move);
-}
-
-// The learner's field of view for a stage: the developed field's bounding box within the image,
-// in retina px.
-Eigen::Vector2d learner_field_of_view(const perception::StageFilter& f, int width, int height,
-                                      const SaccadeOptions& o) {
-  const Eigen::Vector2d scale(static_cast<double>(o.retina_width) / width,
-                              static_cast<double>(o.retina_height) / height);
-  const double r = f.field_radius_px;
-  const double w = std::isinf(r) ? width : std::min<double>(width, 2.0 * r);
-  const double h = std::isinf(r) ? height : std::min<double>(height, 2.0 * r);
-  return {w * scale.x(), h * scale.y()};
-}
 
 std::vector<saccades::MapField> retina_fields(const SaccadeLearner& learner) {
   std::vector<saccades::MapField> out;
@@ -292,7 +242,7 @@ struct Protocol {
     const double fovea = learner.options().fovea_radius_px;
     for (int k = 0; k < targets && !ctx.stop_requested; ++k) {
       look_around(body, neck_free, rng);
-      const Posture start = posture(body);
+      const Posture start = saccades::posture(body);
       const StimulusKind kind = kinds[static_cast<std::size_t>(k) % kinds.size()];
       if (!world.present(kind, radius, rng)) continue;
       ++t.presented;
@@ -310,7 +260,7 @@ struct Protocol {
       if (truth) t.one_saccade_error_px.push_back(error);
       // From the same posture, a full fixation: fixated when the learner's fovea holds the
       // target and, by ground truth, it is there.
-      restore(body, start);
+      saccades::restore(body, start);
       std::mt19937_64 babble(static_cast<std::uint64_t>(k));
       const Fixation f = learner.fixate(locate, babble);
       const auto end = world.true_retina();

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "body/motion.h"
 #include "sim/icub_platform.h"
 
 namespace ontogeny::experiments::saccades {
@@ -294,6 +295,52 @@ std::optional<Eigen::Vector2d> SaccadeWorld::true_retina() const {
   if (!px) return std::nullopt;
   const Eigen::Vector2d size(width_, height_);
   return (*px - 0.5 * size).cwiseProduct(Eigen::Vector2d(320.0 / width_, 240.0 / height_));
+}
+
+void look_around(sim::MujocoBody& body, bool neck_free, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  const body::JointGroupInfo& eyes = body.joint_group(names::kEyes);
+  Eigen::VectorXd e = body.joint_positions(names::kEyes);
+  e[0] = eyes.lower[0] + u(rng) * (eyes.upper[0] - eyes.lower[0]);  // tilt
+  e[1] = eyes.lower[1] + u(rng) * (eyes.upper[1] - eyes.lower[1]);  // version
+  e[2] = 0.0;                                                       // vergence
+  body::MoveOptions move;
+  move.tolerance = 0.002;
+  move.settle_speed = 0.02;
+  move.timeout = 2.0;
+  if (neck_free) {
+    Eigen::VectorXd n = body.joint_positions(names::kNeck);
+    n[0] = (-20.0 + 30.0 * u(rng)) * kDeg;  // pitch -20..10 deg
+    n[1] = 0.0;                             // roll
+    n[2] = (-25.0 + 50.0 * u(rng)) * kDeg;  // yaw -25..25 deg
+    body.command_positions(names::kEyes, e);
+    body::move_joints(body, names::kNeck, n, move);
+  }
+  body::move_joints(body, names::kEyes, e, move);
+}
+
+Posture posture(const sim::MujocoBody& body) {
+  return {body.joint_positions(names::kEyes), body.joint_positions(names::kNeck)};
+}
+void restore(sim::MujocoBody& body, const Posture& p) {
+  body::MoveOptions move;
+  move.tolerance = 0.002;
+  move.settle_speed = 0.02;
+  move.timeout = 2.0;
+  body.command_positions(names::kEyes, p.eyes);
+  body::move_joints(body, names::kNeck, p.neck, move);
+  body::move_joints(body, names::kEyes, p.eyes, move);
+}
+
+Eigen::Vector2d learner_field_of_view(const perception::StageFilter& f, int width, int height,
+                                      const learning::saccades::SaccadeOptions& o) {
+  const Eigen::Vector2d scale(static_cast<double>(o.retina_width) / width,
+                              static_cast<double>(o.retina_height) / height);
+  const double r = f.field_radius_px;
+  const double w = std::isinf(r) ? width : std::min<double>(width, 2.0 * r);
+  const double h = std::isinf(r) ? height : std::min<double>(height, 2.0 * r);
+  return {w * scale.x(), h * scale.y()};
 }
 
 }  // namespace ontogeny::experiments::saccades

@@ -126,4 +126,20 @@ class SaccadeWorld {
   std::map<std::string, body::ImageRGB>* views_ = nullptr;
 };
 
+// The infant looks elsewhere: the eyes anywhere in their range, the neck (if free) within a
+// range that keeps the gaze about the table.
+void look_around(sim::MujocoBody& body, bool neck_free, std::mt19937_64& rng);
+
+// The eyes' and the neck's joints, to come back to.
+struct Posture {
+  Eigen::VectorXd eyes, neck;
+};
+Posture posture(const sim::MujocoBody& body);
+void restore(sim::MujocoBody& body, const Posture& p);
+
+// The learner's field of view for a stage: the developed field's bounding box within the image,
+// in retina px.
+Eigen::Vector2d learner_field_of_view(const perception::StageFilter& f, int width, int height,
+                                      const learning::saccades::SaccadeOptions& o);
+
 }  // namespace ontogeny::experiments::saccades

@@ -48,8 +48,42 @@ TEST(InfantResume, AStudyStoppedMidStageAndResumedEndsWithTheUninterruptedSummar
   const RunOutcome resumed = resume(cut);
   ASSERT_EQ(resumed.exit_code, kExitComplete) << resumed.message;
   EXPECT_EQ(kit::summary_without_wall_clock(cut), kit::summary_without_wall_clock(whole));
+  // All that was learned, the saccade maps included, ends the same too.
+  EXPECT_EQ(kit::read_file(cut / "memory.json"), kit::read_file(whole / "memory.json"));
   std::filesystem::remove_all(whole);
   std::filesystem::remove_all(cut);
+}
+
+// The saccade phase runs in its own world on its own random numbers: with it or without it the
+// rest of the study is the same computation, and only the saccade keys (and the body time) tell
+// them apart; with it, each stage's test scored some targets.
+TEST(InfantSaccadePhase, LeavesTheRestOfTheStudyAsItWasAndScoresEachStage) {
+  const std::atomic<bool> never{false};
+  const testing::Settings two = {"study.first_stage=9",       "study.last_stage=10",
+                                 "study.hand_regard_s=6",     "study.object_s=4",
+                                 "study.trials_per_object=1", "reach.max_steps=10"};
+  testing::Settings without = two;
+  without.push_back("study.saccade_phase=false");
+  const auto on = kit::fresh_folder("infant", "saccades_on");
+  const auto off = kit::fresh_folder("infant", "saccades_off");
+  ASSERT_EQ(kit::run("infant", two, on, StopRequest(never)).exit_code, kExitComplete);
+  ASSERT_EQ(kit::run("infant", without, off, StopRequest(never)).exit_code, kExitComplete);
+  nlohmann::json a = kit::summary_without_wall_clock(on), b = kit::summary_without_wall_clock(off);
+  for (const int stage : {8, 9}) {
+    EXPECT_GT(a["saccade_fixations_per_stage"][stage].get<double>(), 30.0) << stage + 1;
+    EXPECT_GE(a["saccade_fixation_rate_per_stage"][stage].get<double>(), 0.0);
+    EXPECT_LE(a["saccade_fixation_rate_per_stage"][stage].get<double>(), 1.0);
+  }
+  EXPECT_EQ(a["saccade_fixation_rate_final"], a["saccade_fixation_rate_per_stage"][9]);
+  EXPECT_TRUE(b["saccade_fixation_rate_final"].is_null());
+  EXPECT_GT(a["sim_seconds"].get<double>(), b["sim_seconds"].get<double>());
+  for (const char* key : {"saccade_fixation_rate_final", "saccade_fixation_rate_per_stage",
+                          "saccade_fixations_per_stage", "sim_seconds"}) {
+    a.erase(key), b.erase(key);
+  }
+  EXPECT_EQ(a, b);
+  std::filesystem::remove_all(on);
+  std::filesystem::remove_all(off);
 }
 
 TEST(InfantResume, AFreshRunInTheFolderForgetsTheOldCheckpoint) {
@@ -150,6 +184,7 @@ TEST(InfantSummary, PerStageFiguresAreTheRecordsCountedByStage) {
   infant::StageRecord st;
   st.stage = 3, st.hand_in_view_frames = 8, st.hand_recognised_frames = 2;
   st.features_sum = 9, st.features_graphs = 3;
+  st.saccade_fixations = 120, st.saccade_targets = 20, st.saccade_within_two = 19;
   r.stages.push_back(st);
   infant::TrialRecord good, bad;
   good.stage = bad.stage = 3;
@@ -179,6 +214,9 @@ TEST(InfantSummary, PerStageFiguresAreTheRecordsCountedByStage) {
   EXPECT_EQ(s["closure_percent_cube"], 50.0);
   EXPECT_NEAR(s["closure_sd_cube"].get<double>(), std::sqrt(200.0), 1e-12);
   EXPECT_EQ(s["recognition_success_total"], 0.5);
+  EXPECT_EQ(s["saccade_fixation_rate_per_stage"][2], 0.95);
+  EXPECT_EQ(s["saccade_fixations_per_stage"][2], 120.0);
+  EXPECT_EQ(s["saccade_fixation_rate_final"], 0.95);  // the last stage run's
 }
 
 // The later stages' reach success pools their reaches: held ones of those carried out at 7-10

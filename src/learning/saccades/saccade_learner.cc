@@ -11,6 +11,7 @@
 
 #include "body/motion.h"
 #include "core/check.h"
+#include "core/exact_json.h"
 #include "core/profile.h"
 #include "core/stats.h"
 
@@ -537,6 +538,22 @@ SaccadeMeasures SaccadeLearner::measures() const {
       fixated_ > 0 ? static_cast<double>(saccades_to_fixate_) / fixated_ : 0.0;
   m.median_first_error_px = core::median(first_errors_).value_or(0.0);
   return m;
+}
+
+nlohmann::json SaccadeLearner::maps_to_json() const {
+  return {{"retina_eye", retina_eye_.to_json()}, {"retina_neck", retina_neck_.to_json()},
+          {"eye", eye_map_.learned_to_json()},   {"neck", neck_map_.learned_to_json()},
+          {"eye_links", eye_links_.to_json()},   {"neck_links", neck_links_.to_json()}};
+}
+
+void SaccadeLearner::restore_maps(const nlohmann::json& j) {
+  constexpr const char* kWhat = "SaccadeLearner::restore_maps";
+  retina_eye_.restore(core::json_member(j, "retina_eye", kWhat));
+  retina_neck_.restore(core::json_member(j, "retina_neck", kWhat));
+  eye_map_.restore_learned(core::json_member(j, "eye", kWhat));
+  neck_map_.restore_learned(core::json_member(j, "neck", kWhat));
+  eye_links_ = core::LinkSet::from_json(core::json_member(j, "eye_links", kWhat));
+  neck_links_ = core::LinkSet::from_json(core::json_member(j, "neck_links", kWhat));
 }
 
 void SaccadeLearner::reset_measures() {

@@ -34,6 +34,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
 #include <string>
@@ -185,6 +186,12 @@ class SaccadeLearner {
   int retina_field_count() const;
   // Retina fields inside the current field of view: the map's present extent.
   int retina_fields_in_view() const;
+
+  // The learned maps and links (exact, core/exact_json.h), and back onto a learner made with the
+  // same options: what a study carries from stage to stage (measures start afresh with
+  // reset_measures()). A document of another shape is a failed check (core::InternalError).
+  nlohmann::json maps_to_json() const;
+  void restore_maps(const nlohmann::json& j);
 
   SaccadeMeasures measures() const;
   // Starts counting afresh (a new stage), the progress window included.

@@ -364,5 +364,39 @@ TEST(SaccadeLearner, StageControllerAdvancesWhenSaccadesSaturate) {
   EXPECT_GT(fields_at_transition[1], fields_at_transition[0]);
 }
 
+// A learner restored from another's maps continues exactly as it would have: after 150 learning
+// fixations on one head, a fresh learner on a copy of the head, given the maps, makes the same 60
+// further fixations as the first, to the bit, and ends with the same maps. A fresh learner given
+// no maps (the check that the test can fail) does not.
+TEST(SaccadeLearnerCheckpoint, ARestoredLearnerFixatesAsTheSavedOne) {
+  FakeHead head;
+  SaccadeLearner saved(head, {});
+  std::mt19937_64 rng(23);
+  learn(head, saved, 150, rng);
+  const nlohmann::json maps = nlohmann::json::parse(saved.maps_to_json().dump());
+  FakeHead head_restored = head, head_fresh = head;
+  std::mt19937_64 rng_restored = rng, rng_fresh = rng;
+  SaccadeLearner restored(head_restored, {}), fresh(head_fresh, {});
+  restored.restore_maps(maps);
+  const auto trace = [](FakeHead& h, SaccadeLearner& l, std::mt19937_64& r) {
+    std::vector<double> out;
+    for (int t = 0; t < 60; ++t) {
+      if (t % 5 == 0) random_posture(h, r);
+      present(h, l, r);
+      const Fixation f = l.fixate(locator(h), r);
+      out.push_back(f.saccades);
+      out.push_back(f.first_error_px);
+    }
+    return out;
+  };
+  const std::vector<double> expected = trace(head, saved, rng);
+  EXPECT_EQ(trace(head_restored, restored, rng_restored), expected);
+  EXPECT_EQ(restored.maps_to_json(), saved.maps_to_json());
+  EXPECT_NE(trace(head_fresh, fresh, rng_fresh), expected);
+  nlohmann::json bad = maps;
+  bad["eye"]["fields"].erase(0);
+  EXPECT_THROW(fresh.restore_maps(bad), core::InternalError);
+}
+
 }  // namespace
 }  // namespace ontogeny::learning::saccades
