@@ -329,6 +329,8 @@ nlohmann::json FieldMap::learned_to_json() const {
 
 void FieldMap::restore_learned(const nlohmann::json& j) {
   constexpr const char* kWhat = "FieldMap::restore_learned";
+  const nlohmann::json& name = json_member(j, "name", kWhat);
+  ONTOGENY_CHECK(name == name_, "{}: a document of map {} for map '{}'", kWhat, name.dump(), name_);
   const nlohmann::json& fields = json_member(j, "fields", kWhat);
   ONTOGENY_CHECK(fields.is_array() && fields.size() == fields_.size(),
                  "{}: map '{}' holds {} fields, the document {}", kWhat, name_, fields_.size(),

@@ -525,21 +525,22 @@ TEST(Cli, GraspingClosesTheHandFurthestOnTheHammerAndLeastOnTheCube) {
   EXPECT_FALSE(fs::exists(empty / "out" / "summary.json"));
 }
 
+// The summary of a short grasping run (seed 12, 4 grasps per toy) with `sets` added; an empty
+// object, and a failure, if it does not complete.
+nlohmann::json short_grasping(const std::string& name, const std::string& sets) {
+  const fs::path out = scratch("grasping_" + name);
+  const Result r = run("run grasping --quiet --seed 12 --set grasping.grasps_per_toy=4 " + sets +
+                       " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return r.exit_code == 0 ? read_json(out / "summary.json") : nlohmann::json::object();
+}
+
 // A handle held obliquely across the palm (a power grip's hold) lets the thumb close over it: the
 // hammer closes further than held straight across, where the thumb meets the handle's end; toys
 // without a handle are held the same either way.
 TEST(Cli, AnObliqueHandleClosesTheHandFurtherAndLeavesOtherToysAsTheyWere) {
-  nlohmann::json s[2];
-  const char* angles[2] = {"0", "22.5"};
-  for (int i = 0; i < 2; ++i) {
-    const fs::path out = scratch(std::string("grasping_angle_") + angles[i]);
-    const Result r =
-        run("run grasping --quiet --seed 12 --set grasping.grasps_per_toy=4 "
-            "--set grasping.handle_angle_deg=" +
-            std::string(angles[i]) + " --out " + out.string());
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    s[i] = read_json(out / "summary.json");
-  }
+  nlohmann::json s[2] = {short_grasping("angle_0", "--set grasping.handle_angle_deg=0"),
+                         short_grasping("angle_22", "--set grasping.handle_angle_deg=22.5")};
   EXPECT_GT(s[1]["closure_percent_hammer"].get<double>(),
             s[0]["closure_percent_hammer"].get<double>() + 8.0);
   EXPECT_EQ(s[0]["closure_percent_ball"], s[1]["closure_percent_ball"]);
@@ -550,18 +551,10 @@ TEST(Cli, AnObliqueHandleClosesTheHandFurtherAndLeavesOtherToysAsTheyWere) {
 // each hold: the same hold, four times over, closes the hand the same each time. Held again at
 // once, the hand starts from where the last squeeze pushed the arm, and the closures spread.
 TEST(Cli, TheSameHoldClosesTheSameWhenTheArmSettlesBetweenGrasps) {
-  nlohmann::json s[2];
-  const char* settle[2] = {"1", "0"};
-  for (int i = 0; i < 2; ++i) {
-    const fs::path out = scratch(std::string("grasping_settle_") + settle[i]);
-    const Result r =
-        run("run grasping --quiet --seed 12 --set grasping.grasps_per_toy=4 "
-            "--set grasping.position_jitter=0 --set grasping.rotation_jitter_deg=0 "
-            "--set grasping.settle_seconds=" +
-            std::string(settle[i]) + " --out " + out.string());
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    s[i] = read_json(out / "summary.json");
-  }
+  const std::string same_hold =
+      "--set grasping.position_jitter=0 --set grasping.rotation_jitter_deg=0 ";
+  nlohmann::json s[2] = {short_grasping("settle_1", same_hold + "--set grasping.settle_seconds=1"),
+                         short_grasping("settle_0", same_hold + "--set grasping.settle_seconds=0")};
   double spread_unsettled = 0.0;
   for (const char* toy : {"ball", "cube", "hammer"}) {
     const std::string key = std::string("closure_sd_") + toy;

@@ -102,13 +102,7 @@ TEST(IcubHandCycle, TheHandClosesToTheFistAndOpensAgain) {
     const Eigen::VectorXd arm = body->joint_positions(n::kRightArm);
     learning::reaching::minimum_jerk_move(*body, n::kRightArm, arm, seconds, &cycle);
     if (seconds == 2.0) learning::reaching::minimum_jerk_move(*body, n::kRightArm, arm, 0.5);
-    const Eigen::VectorXd q = body->joint_positions(hand.group);
-    Eigen::VectorXd enc(8), lo(8), hi(8);
-    for (int k = 0; k < 8; ++k) {
-      const int j = hand.grasp_joints[static_cast<std::size_t>(k)];
-      enc[k] = q[j], lo[k] = info.lower[j], hi[k] = info.upper[j];
-    }
-    const double closure = learning::grasping::closure_percent(enc, lo, hi);
+    const double closure = learning::grasping::hand_closure_percent(*body, hand);
     if (seconds == 1.0) {
       EXPECT_NEAR(closure, 80.0, 5.0);
     } else {

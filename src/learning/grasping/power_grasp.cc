@@ -63,6 +63,29 @@ bool hand_touched(const body::Body& body, const HandLayout& hand, double thresho
                      [&](const auto& d) { return any_above(body, d, threshold); });
 }
 
+namespace {
+
+// The grasp joints' entries of `v`, one of the hand group's vectors.
+Eigen::VectorXd grasp_entries(const Eigen::VectorXd& v, const HandLayout& hand) {
+  Eigen::VectorXd out(static_cast<Eigen::Index>(hand.grasp_joints.size()));
+  for (std::size_t k = 0; k < hand.grasp_joints.size(); ++k) {
+    out[static_cast<Eigen::Index>(k)] = v[hand.grasp_joints[k]];
+  }
+  return out;
+}
+
+}  // namespace
+
+Eigen::VectorXd grasp_encoders(const body::Body& body, const HandLayout& hand) {
+  return grasp_entries(body.joint_positions(hand.group), hand);
+}
+
+double hand_closure_percent(const body::Body& body, const HandLayout& hand) {
+  const body::JointGroupInfo& group = body.joint_group(hand.group);
+  return closure_percent(grasp_encoders(body, hand), grasp_entries(group.lower, hand),
+                         grasp_entries(group.upper, hand));
+}
+
 PowerGraspResult power_grasp(body::Body& body, const HandLayout& hand, const PowerGraspOptions& o,
                              const std::function<bool()>& stop_requested) {
   const std::string problem = o.validate();
@@ -110,16 +133,8 @@ PowerGraspResult power_grasp(body::Body& body, const HandLayout& hand, const Pow
   body.command_velocities(hand.group, Eigen::VectorXd::Zero(group.size()));
   out.timed_out = n > 0 && !(stop_requested && stop_requested());
   out.seconds = body.time() - start;
-  const Eigen::VectorXd enc = body.joint_positions(hand.group);
-  Eigen::VectorXd lower(J), upper(J);
-  out.encoders.resize(static_cast<Eigen::Index>(J));
-  for (std::size_t k = 0; k < J; ++k) {
-    const int j = hand.grasp_joints[k];
-    out.encoders[k] = enc[j];
-    lower[k] = group.lower[j];
-    upper[k] = group.upper[j];
-  }
-  out.closure_percent = closure_percent(out.encoders, lower, upper);
+  out.encoders = grasp_encoders(body, hand);
+  out.closure_percent = hand_closure_percent(body, hand);
   out.palm_touched = any_above(body, hand.palm_sensors, o.touch_threshold);
   out.object_held = hand_touched(body, hand, o.touch_threshold);
   return out;

@@ -63,6 +63,10 @@ struct PowerGraspResult {
 double closure_percent(const Eigen::VectorXd& encoders, const Eigen::VectorXd& lower,
                        const Eigen::VectorXd& upper);
 
+// The hand's grasp joints as they are now (rad, in layout order), and their c.
+Eigen::VectorXd grasp_encoders(const body::Body& body, const HandLayout& hand);
+double hand_closure_percent(const body::Body& body, const HandLayout& hand);
+
 // Runs Alg. 2 on `body` from the hand's current posture. `stop_requested` (may be empty) is
 // polled each iteration and ends the loop. Invalid options, or a layout that does not fit the
 // group (an index out of range, digit sensors not one list per grasp joint), are a failed check
