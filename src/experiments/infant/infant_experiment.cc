@@ -367,7 +367,7 @@ class Study {
   }
 
   // A reach request for toy `t` (where the experimenter holds it) on behalf of PO `p`: the arm on
-  // the side the eyes look to; a visually elicited reach that touches it sets off Alg. 2.
+  // the side the eyes look to; a visually elicited reach sets off Alg. 2 (grasp.after).
   infant::StudyRequest reach_request(int t, int p, Phase phase) {
     const bool was_learning = learning_;
     reaching::Arm& arm = session_.arms()[world_->eyes->gaze().yaw_deg >= 0.0 ? 0 : 1];
@@ -376,7 +376,7 @@ class Study {
     q.po = p;
     q.reach = session_.request_at(stage_, t, arm, toy_at_[static_cast<std::size_t>(t)]);
     q.closure_percent = std::nan("");
-    if (q.reach.carried_out && session_.feels_touch(arm)) {
+    if (s_.grasps_after(q.reach.carried_out, session_.feels_touch(arm))) {
       learning_ = false;  // the grasp's frames would show a hand closing on the toy
       const auto hand = grasping::icub_hand_layout(!arm.left);
       const auto g = learning::grasping::power_grasp(*world_->body, hand, s_.grasp,

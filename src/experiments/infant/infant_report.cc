@@ -60,11 +60,12 @@ void bars_or_none(report::Report& page, const std::string& title, const std::str
                      series, caption, stacked);
 }
 
-// Fig. 8's third bar: the object sessions' requests whose grasp held, per stage.
-std::vector<double> held_per_stage(const InfantResults& r) {
+// Fig. 8's later bars: the object sessions' requests that reached the toy, or whose grasp held.
+std::vector<double> per_stage_count(const InfantResults& r,
+                                    int InfantResults::RequestCounts::*count) {
   std::vector<double> out;
   for (int s = 1; s <= kStages; ++s) {
-    out.push_back(r.stage(s) ? r.request_counts(s).held : std::nan(""));
+    out.push_back(r.stage(s) ? r.request_counts(s).*count : std::nan(""));
   }
   return out;
 }
@@ -106,10 +107,12 @@ void InfantResults::draw_report(report::Report& page, const RunStatus&) const {
                         .y = values(s["hand_in_view_share_per_stage"]),
                         .dashed = true}},
                       "The paper: the hand is recognised from stage 1 on, with a dip at stage 7.");
-  bars_or_none(page, "Fig. 8: reach requests, carried out and held", "requests",
+  bars_or_none(page, "Fig. 8: reach requests, carried out, succeeded and held", "requests",
                {{.label = "requested", .y = values(s["reach_requests_per_stage"])},
                 {.label = "carried out", .y = values(s["reaches_carried_out_per_stage"])},
-                {.label = "held (a grasp)", .y = held_per_stage(*this)}},
+                {.label = "succeeded (reached the toy)",
+                 .y = per_stage_count(*this, &RequestCounts::reached)},
+                {.label = "held (a grasp)", .y = per_stage_count(*this, &RequestCounts::held)}},
                "The paper: no reach at stage 1; every request succeeds after stage 6; "
                "requests drop as the toys become habitual.");
   std::vector<report::Series> created;

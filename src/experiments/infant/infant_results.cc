@@ -103,6 +103,7 @@ InfantResults::RequestCounts InfantResults::request_counts(int s) const {
     if (q.reach.stage != s) continue;
     ++c.requests;
     c.carried_out += q.reach.carried_out ? 1 : 0;
+    c.reached += q.reach.success ? 1 : 0;
     c.held += q.held ? 1 : 0;
   }
   return c;
@@ -140,7 +141,15 @@ nlohmann::json InfantResults::summary() const {
   j["reaches_carried_out_per_stage"] = per_stage([&](int s) -> std::optional<double> {
     return stage(s) ? std::optional<double>(request_counts(s).carried_out) : std::nullopt;
   });
+  // Fig. 8's successes are reaches that got to the toy, as `reaching` scores them (touched, or
+  // the hand within reach.success_m): "the success of each request does not depend only on the
+  // precision to reach towards a target, but also on whether the request is ignored". Whether
+  // the grasp that followed held is its own measure.
   j["reach_success_per_stage"] = per_stage([&](int s) {
+    const RequestCounts c = request_counts(s);
+    return share(c.reached, c.carried_out);
+  });
+  j["reach_held_per_stage"] = per_stage([&](int s) {
     const RequestCounts c = request_counts(s);
     return share(c.held, c.carried_out);
   });
@@ -148,11 +157,17 @@ nlohmann::json InfantResults::summary() const {
   RequestCounts late;
   for (int s = 7; s <= 10; ++s) {
     const RequestCounts c = request_counts(s);
+    late.requests += c.requests;
     late.carried_out += c.carried_out;
+    late.reached += c.reached;
     late.held += c.held;
   }
   j["reaches_carried_out_stages_7_to_10"] = late.carried_out;
-  j["reach_success_stages_7_to_10"] = number_or_null(share(late.held, late.carried_out));
+  j["reach_success_stages_7_to_10"] = number_or_null(share(late.reached, late.carried_out));
+  j["reach_held_stages_7_to_10"] = number_or_null(share(late.held, late.carried_out));
+  // The paper's "every time iCub requests a reach ... it is found to be successful": per request.
+  j["reach_success_per_request_stages_7_to_10"] =
+      number_or_null(share(late.reached, late.requests));
   j["features_per_graph_per_stage"] = per_stage([&](int s) -> std::optional<double> {
     const StageRecord* r = stage(s);
     if (r == nullptr || r->features_graphs == 0) return std::nullopt;
@@ -273,15 +288,49 @@ std::vector<TableFile> InfantResults::tables() const {
                 double(e.created), double(e.features), label_code(e.label),
                 double(e.hand_associated)});
   }
-  core::SeriesTable rq({"stage", "phase", "po", "toy", "left", "kind", "within_reach",
-                        "carried_out", "corrections", "correction_stop", "touched", "grasped",
-                        "held", "closure_percent", "error_m"});
+  core::SeriesTable rq({"stage",
+                        "phase",
+                        "po",
+                        "toy",
+                        "left",
+                        "kind",
+                        "toy_fixated",
+                        "links_near",
+                        "nearest_link_deg",
+                        "within_reach",
+                        "carried_out",
+                        "corrections",
+                        "correction_stop",
+                        "touched",
+                        "grasped",
+                        "held",
+                        "closure_percent",
+                        "error_m",
+                        "toy_x_m",
+                        "toy_y_m",
+                        "toy_z_m"});
   for (const StudyRequest& q : requests) {
-    rq.add_row({double(q.reach.stage), double(q.phase), double(q.po), double(q.reach.toy),
-                double(q.reach.left), double(q.reach.kind), double(q.reach.within_reach),
-                double(q.reach.carried_out), double(q.reach.corrections),
-                double(q.reach.correction_stop), double(q.reach.touched), double(q.grasped),
-                double(q.held), q.closure_percent, q.reach.error_m});
+    rq.add_row({double(q.reach.stage),
+                double(q.phase),
+                double(q.po),
+                double(q.reach.toy),
+                double(q.reach.left),
+                double(q.reach.kind),
+                double(q.reach.toy_fixated),
+                double(q.reach.links_near),
+                q.reach.nearest_link_deg,
+                double(q.reach.within_reach),
+                double(q.reach.carried_out),
+                double(q.reach.corrections),
+                double(q.reach.correction_stop),
+                double(q.reach.touched),
+                double(q.grasped),
+                double(q.held),
+                q.closure_percent,
+                q.reach.error_m,
+                q.reach.toy_x_m,
+                q.reach.toy_y_m,
+                q.reach.toy_z_m});
   }
   core::SeriesTable gr({"stage", "phase", "toy", "po", "held", "closure_percent"});
   for (const GraspRow& g : grasps) {

@@ -121,7 +121,7 @@ class InfantResults final : public Results {
   // The record of stage `s`, if it completed.
   const StageRecord* stage(int s) const;
   struct RequestCounts {
-    int requests = 0, carried_out = 0, held = 0;
+    int requests = 0, carried_out = 0, reached = 0, held = 0;
   };
   RequestCounts request_counts(int s) const;           // the object sessions' reach requests
   std::optional<double> hand_recognised(int s) const;  // Fig. 7: of the frames with a hand in view

@@ -34,6 +34,10 @@ InfantSettings::InfantSettings() {
   arms.robot.timestep = 0.005;
 }
 
+bool InfantSettings::grasps_after(bool carried_out, bool hand_feels_toy) const {
+  return carried_out && (grasp_after == "reach" || hand_feels_toy);
+}
+
 void InfantSettings::bind(core::Keys& k) {
   bind_seed(k, arms.seed);
   k.integer("study.first_stage", arms.first_stage, 1, 10,
@@ -79,6 +83,10 @@ void InfantSettings::bind(core::Keys& k) {
               "eq. 5: ambiguous when cPO_2 / cPO_1 is at least this (paper: 0.8)")
       .number("recognition.hand_match_deg", hand.match_deg, 0.1, 45.0,
               "a thing seen this near the hand's predicted gaze is the hand, deg (ours)")
+      .choice("grasp.after", grasp_after, {"reach", "touch"},
+              "which carried-out reaches a power grasp follows: reach (paper: every visually "
+              "elicited reach and grasp) or touch (ours before: those that end with the hand "
+              "feeling the toy)")
       .integer("grasp.habituation", postures.habituation_grasps, 1, 100,
                "grasps of a proto-object after which it is no longer reached for (paper: 5)")
       .number("reach.request_refractory_s", request_refractory_s, 0.0, 60.0,

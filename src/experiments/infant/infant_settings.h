@@ -62,6 +62,10 @@ struct InfantSettings {
   // saccade_phase.h) and its test of saccade_targets held-out targets; false skips it.
   bool saccade_phase = true;
   int saccade_targets = 20;
+  // Which carried-out reaches Alg. 2 follows: "reach", every one (paper: a power grasp "is
+  // performed on any touch (reflex) or when a visually elicited reach and grasp is required"),
+  // or "touch", only those that end with the hand feeling the toy (before).
+  std::string grasp_after = "reach";
   learning::proto_objects::FeatureMapOptions features;
   learning::proto_objects::ProtoObjectBuilderOptions po;
   learning::recognition::RecognitionOptions recognition;
@@ -71,6 +75,8 @@ struct InfantSettings {
   ExperimenterOptions experimenter;
 
   void bind(core::Keys& keys);
+  // Whether Alg. 2 follows a reach request, by grasp_after: never when it was not carried out.
+  bool grasps_after(bool carried_out, bool hand_feels_toy) const;
 };
 
 }  // namespace ontogeny::experiments::infant

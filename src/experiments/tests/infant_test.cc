@@ -115,8 +115,6 @@ TEST(InfantResume, ResumeIsRefusedWithKeysForAnExperimentWithoutCheckpointsOrWit
   std::filesystem::remove_all(dir);
 }
 
-// Hand-counted records: stage 3 with two trials (a confident success, a wrong guess), one
-// object-session request carried out and held, one PO of the cube made there.
 // The rows of a run's recognition_trials.csv, each by its column names.
 std::vector<std::map<std::string, double>> trial_rows(const std::filesystem::path& folder) {
   std::ifstream in(folder / "recognition_trials.csv");
@@ -178,6 +176,23 @@ TEST(InfantSettings, AnUpsideDownRangeOfTheExperimentersIsRefusedByName) {
   EXPECT_EQ(fine.validate(), "");
 }
 
+// Which reaches a power grasp follows (grasp.after): the paper's every visually elicited reach
+// carried out, or only those that end with the hand feeling the toy; never one not carried out.
+TEST(InfantSettings, APowerGraspFollowsEveryReachCarriedOutOrOnlyThoseThatTouch) {
+  infant::InfantSettings s;
+  EXPECT_EQ(s.grasp_after, "reach");
+  EXPECT_TRUE(s.grasps_after(true, false));
+  EXPECT_TRUE(s.grasps_after(true, true));
+  EXPECT_FALSE(s.grasps_after(false, true));
+  s.grasp_after = "touch";
+  EXPECT_FALSE(s.grasps_after(true, false));
+  EXPECT_TRUE(s.grasps_after(true, true));
+  EXPECT_FALSE(s.grasps_after(false, true));
+}
+
+// Hand-counted records: stage 3 with two trials (a confident success, a wrong guess), one
+// object-session request carried out that reached the toy and whose grasp did not hold, one PO
+// of the cube made there.
 TEST(InfantSummary, PerStageFiguresAreTheRecordsCountedByStage) {
   infant::InfantResults r{infant::InfantSettings{}};
   r.toys = {"ball", "cube", "hammer"};
@@ -192,7 +207,7 @@ TEST(InfantSummary, PerStageFiguresAreTheRecordsCountedByStage) {
   bad.how = "guess", bad.ambiguous = true, bad.answer = 2, bad.answer_label = "ball";
   r.trials = {good, bad};
   infant::StudyRequest q;
-  q.reach.stage = 3, q.reach.carried_out = true, q.held = true;
+  q.reach.stage = 3, q.reach.carried_out = true, q.reach.success = true, q.held = false;
   r.requests = {q, infant::StudyRequest{.reach = {.stage = 3}}};
   r.po_events.push_back({.stage = 3, .po = 0, .created = true, .features = 3, .label = "cube"});
   r.grasps.push_back({.stage = 3, .toy = 1, .po = 0, .held = true, .closure_percent = 40.0});
@@ -208,7 +223,8 @@ TEST(InfantSummary, PerStageFiguresAreTheRecordsCountedByStage) {
   EXPECT_EQ(s["recognition_failures_per_stage"]["vision"][2], 0.0);
   EXPECT_EQ(s["reach_requests_per_stage"][2], 2.0);
   EXPECT_EQ(s["reaches_carried_out_per_stage"][2], 1.0);
-  EXPECT_EQ(s["reach_success_per_stage"][2], 1.0);
+  EXPECT_EQ(s["reach_success_per_stage"][2], 1.0);  // it reached the toy
+  EXPECT_EQ(s["reach_held_per_stage"][2], 0.0);     // and its grasp did not hold
   EXPECT_EQ(s["new_proto_objects_per_stage"]["cube"][2], 1.0);
   EXPECT_EQ(s["new_proto_objects_per_stage"]["ball"][2], 0.0);
   EXPECT_EQ(s["closure_percent_cube"], 50.0);
@@ -219,20 +235,25 @@ TEST(InfantSummary, PerStageFiguresAreTheRecordsCountedByStage) {
   EXPECT_EQ(s["saccade_fixation_rate_final"], 0.95);  // the last stage run's
 }
 
-// The later stages' reach success pools their reaches: held ones of those carried out at 7-10
-// (stage 3's held reach and a request not carried out do not count).
+// The later stages' reach success pools their reaches: of those carried out at 7-10, the ones
+// that reached the toy (stage 3's reach and a request not carried out do not count), the ones
+// whose grasp held, and the reached ones of every request.
 TEST(InfantSummary, TheLaterStagesReachSuccessPoolsTheirReaches) {
   infant::InfantResults r{infant::InfantSettings{}};
-  auto request = [](int stage, bool carried_out, bool held) {
+  auto request = [](int stage, bool carried_out, bool reached, bool held) {
     infant::StudyRequest q;
-    q.reach.stage = stage, q.reach.carried_out = carried_out, q.held = held;
+    q.reach.stage = stage, q.reach.carried_out = carried_out, q.reach.success = reached;
+    q.held = held;
     return q;
   };
-  r.requests = {request(3, true, true), request(7, true, false), request(8, true, true),
-                request(10, true, true), request(10, false, false)};
+  r.requests = {request(3, true, true, true), request(7, true, false, false),
+                request(8, true, true, false), request(10, true, true, true),
+                request(10, false, false, false)};
   const nlohmann::json s = r.summary();
   EXPECT_EQ(s["reaches_carried_out_stages_7_to_10"], 3);
   EXPECT_DOUBLE_EQ(s["reach_success_stages_7_to_10"].get<double>(), 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(s["reach_held_stages_7_to_10"].get<double>(), 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(s["reach_success_per_request_stages_7_to_10"].get<double>(), 2.0 / 4.0);
 }
 
 TEST(InfantSummary, ResultsRoundTripThroughTheCheckpointExactly) {
