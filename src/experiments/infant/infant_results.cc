@@ -267,12 +267,16 @@ void InfantResults::add_body(nlohmann::json& j) const {
 std::vector<TableFile> InfantResults::tables() const {
   core::SeriesTable st({"stage", "hand_regard_s", "learning_frames", "valid_frames",
                         "hand_in_view_frames", "hand_recognised_frames", "k_left", "k_right",
-                        "v_left", "v_right", "features_sum", "features_graphs", "seconds"});
+                        "v_left", "v_right", "features_sum", "features_graphs", "seconds",
+                        "saccade_fixations", "saccade_saturated", "saccade_targets",
+                        "saccade_within_two"});
   for (const StageRecord& r : stages) {
     st.add_row({double(r.stage), r.hand_regard_s, double(r.learning_frames), double(r.valid_frames),
                 double(r.hand_in_view_frames), double(r.hand_recognised_frames), double(r.k_left),
                 double(r.k_right), double(r.v_left), double(r.v_right), double(r.features_sum),
-                double(r.features_graphs), r.seconds});
+                double(r.features_graphs), r.seconds, double(r.saccade_fixations),
+                double(r.saccade_saturated), double(r.saccade_targets),
+                double(r.saccade_within_two)});
   }
   // Labels as numbers: a toy's index, -1 the hand, -2 the background.
   auto label_code = [&](const std::string& label) {

@@ -1,6 +1,5 @@
 #include "experiments/infant/saccade_phase.h"
 
-#include <cmath>
 #include <random>
 
 #include "experiments/saccades/saccades_world.h"
@@ -30,10 +29,6 @@ void constrain(SaccadeLearner& learner, const perception::DevelopingVision& visi
 }
 
 }  // namespace
-
-double SaccadePhaseResult::rate() const {
-  return targets > 0 ? static_cast<double>(fixated_within_two) / targets : std::nan("");
-}
 
 SaccadePhase::SaccadePhase(std::uint64_t seed, int test_targets)
     : seed_(seed), test_targets_(test_targets) {}

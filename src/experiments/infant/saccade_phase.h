@@ -22,8 +22,6 @@ struct SaccadePhaseResult {
   int targets = 0;  // test targets presented and seen
   int fixated_within_two = 0;
   double sim_seconds = 0.0;  // body time of the phase's own world
-  // Share of the test's targets fixated within two saccades; NaN with none seen.
-  double rate() const;
 };
 
 class SaccadePhase {
