@@ -29,4 +29,13 @@ void park_toy(sim::MujocoBody& body, const std::vector<sim::ObjectModel>& toys, 
   body.world().set_mocap_pose(toys.at(static_cast<std::size_t>(t)).name, X);
 }
 
+void clear_platform_toys(sim::MujocoBody& body) {
+  namespace names = sim::icub_names;
+  for (int i = 0; i < names::kToyCount; ++i) {
+    // Behind the robot and below the parked object files (x = kParkedObjectX, z = 0.5).
+    body.world().set_mocap_position(names::kToyBodies[i],
+                                    {names::kParkedObjectX, static_cast<double>(i), -0.5});
+  }
+}
+
 }  // namespace ontogeny::experiments

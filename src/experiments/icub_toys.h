@@ -18,4 +18,9 @@ std::vector<sim::ObjectModel> load_icub_toys(const std::string& objects_dir);
 // is parked, out of sight (sim::parked_object_position).
 void park_toy(sim::MujocoBody& body, const std::vector<sim::ObjectModel>& toys, int t);
 
+// The platform's own four toys (sim::icub_names::kToyBodies, the saccades' targets) stand on the
+// table in view. This takes them off it, behind the robot, for a world whose only toys are the
+// ones an experimenter shows.
+void clear_platform_toys(sim::MujocoBody& body);
+
 }  // namespace ontogeny::experiments

@@ -154,6 +154,7 @@ class Study {
 
   std::unique_ptr<StageWorld> make_world(int vision) {
     auto w = std::make_unique<StageWorld>(sim::make_icub_platform(params_));
+    if (s_.arms.platform_toys == "away") clear_platform_toys(*w->body);
     w->eyes =
         std::make_unique<reaching::IcubEyes>(*w->body, perception::FeatureOptions{}, s_.arms.eyes);
     w->eyes->set_stage(vision);
@@ -464,6 +465,10 @@ class Study {
     const perception::Features features = world_->detectors.detect(image);
     const auto detections = maps_.recognise_all(
         po::to_observations(features, image.image.width, image.image.height, s_.features));
+    r.features_seen = static_cast<int>(features.motion.size() + features.bright.size() +
+                                       features.colour.size() + features.edges.size());
+    r.features_known = static_cast<int>(detections.size());
+    r.strongest_pair = strongest_pair(detections);
     const auto graphs = builder_.observe_still(detections, rng_);
     r.graphs = static_cast<int>(graphs.size());
     const body::CameraIntrinsics c = body.camera_intrinsics(n::kLeftCamera);
@@ -471,6 +476,19 @@ class Study {
     std::optional<po::ObservedGraph> best;
     for (const auto& g : graphs) {
       if (!best || (g.centroid_px - centre).norm() < (best->centroid_px - centre).norm()) best = g;
+    }
+    return best;
+  }
+
+  // The largest S^p among pairs of two different features of `detections` (0 for none).
+  double strongest_pair(const std::vector<po::DetectedFeature>& detections) const {
+    double best = 0.0;
+    for (std::size_t i = 0; i < detections.size(); ++i) {
+      for (std::size_t j = i + 1; j < detections.size(); ++j) {
+        if (detections[i].feature == detections[j].feature) continue;
+        best = std::max(best, builder_.pair_memory().strength(
+                                  po::pair_key(detections[i].feature, detections[j].feature)));
+      }
     }
     return best;
   }

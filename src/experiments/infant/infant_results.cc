@@ -28,7 +28,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PoEvent, stage, phase, time_s, session_toy, p
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyRequest, phase, po, reach, grasped, held, closure_percent)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GraspRow, stage, phase, toy, po, held, closure_percent)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrialRecord, stage, toy, trial, close, hand_distance_m, fixated,
-                                   graphs, candidates, guess, ambiguous, certainty, reached, held,
+                                   features_seen, features_known, strongest_pair, graphs,
+                                   candidates, guess, ambiguous, certainty, reached, held,
                                    closure_percent, answer, answer_label, how, success)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StageRecord, stage, hand_regard_s, learning_frames, valid_frames,
                                    hand_in_view_frames, hand_recognised_frames, k_left, k_right,
@@ -345,15 +346,33 @@ std::vector<TableFile> InfantResults::tables() const {
   auto how_code = [](const std::string& h) {
     return h == "visual" ? 1.0 : h == "guess" ? 2.0 : h == "grasp" ? 3.0 : 0.0;
   };
-  core::SeriesTable tr({"stage", "toy", "trial", "close", "hand_distance_m", "fixated", "graphs",
-                        "candidates", "guess", "ambiguous", "certainty", "reached", "held",
-                        "closure_percent", "answer", "answer_label", "how", "success"});
+  core::SeriesTable tr({"stage",           "toy",       "trial",         "close",
+                        "hand_distance_m", "fixated",   "features_seen", "features_known",
+                        "strongest_pair",  "graphs",    "candidates",    "guess",
+                        "ambiguous",       "certainty", "reached",       "held",
+                        "closure_percent", "answer",    "answer_label",  "how",
+                        "success"});
   for (const TrialRecord& t : trials) {
-    tr.add_row({double(t.stage), double(t.toy), double(t.trial), double(t.close), t.hand_distance_m,
-                double(t.fixated), double(t.graphs), double(t.candidates), double(t.guess),
-                double(t.ambiguous), t.certainty, double(t.reached), double(t.held),
-                t.closure_percent, double(t.answer),
-                t.answer_label.empty() ? std::nan("") : label_code(t.answer_label), how_code(t.how),
+    tr.add_row({double(t.stage),
+                double(t.toy),
+                double(t.trial),
+                double(t.close),
+                t.hand_distance_m,
+                double(t.fixated),
+                double(t.features_seen),
+                double(t.features_known),
+                t.strongest_pair,
+                double(t.graphs),
+                double(t.candidates),
+                double(t.guess),
+                double(t.ambiguous),
+                t.certainty,
+                double(t.reached),
+                double(t.held),
+                t.closure_percent,
+                double(t.answer),
+                t.answer_label.empty() ? std::nan("") : label_code(t.answer_label),
+                how_code(t.how),
                 double(t.success)});
   }
   return {{"stages.csv", st},

@@ -60,6 +60,10 @@ struct TrialRecord {
   bool close = false;    // placed near a hand (trials 1, 3, 5), else far
   double hand_distance_m = 0.0;  // from the toy's centre to the nearer hand's grasp point, placed
   bool fixated = false;  // the eyes found and fixated it
+  int features_seen = 0;   // detections in the test image
+  int features_known = 0;  // those that fall in a learned field
+  double strongest_pair =
+      0.0;               // the largest S^p among the known features' pairs (0.5 makes a graph)
   int graphs = 0;        // observed graphs after the microsaccades
   int candidates = 0;
   int guess = -1;  // p1; -1 when nothing was recognised

@@ -33,6 +33,7 @@ class Protocol {
         lcas_(core::paper000_stages()),
         rng_(static_cast<std::uint64_t>(s_.seed)),
         session_(s_, params_, toys_, lcas_, rng_, {out_.movements, out_.requests, out_.target}) {
+    if (s_.platform_toys == "away") clear_platform_toys(*body_);
     session_.attach(*body_, eyes_);
     if (out_.keep_views) eyes_.keep_views(&out_.views);
     for (const auto& t : toys_) out_.toys.push_back(t.name);

@@ -18,6 +18,9 @@ void ReachingSettings::bind_arms(core::Keys& k) {
   k.choice("objects.dir", objects_dir, {},
            "folder of toy object files (sim/object_file.h format) the experimenter shows; "
            "empty: models/icub/toys (ball, cube, hammer)")
+      .choice("objects.platform_toys", platform_toys, {"away", "table"},
+              "the platform's four saccade toys: away (off the table; the only toys are those "
+              "the experimenter shows) or table (ours before: standing in view on the table)")
       .choice("study.advance", advance, {"saturation", "protocol"},
               "saturation: hand regard until both reach maps saturate or study.max_hand_regard_s "
               "(LCAS, Alg. 1's K_stop); protocol: study.hand_regard_s of it (Table III); the reach "

@@ -16,6 +16,10 @@ namespace ontogeny::experiments::reaching {
 struct ReachingSettings {
   std::int64_t seed = 1;
   std::string objects_dir;  // "" is models/icub/toys: the paper's ball, cube and hammer
+  // The platform's own four toys (the saccades' red ball, two-coloured cube, bright cylinder and
+  // banded box): "away", off the table, so that the only toys in the world are those the
+  // experimenter shows (paper: she presents them one by one), or "table", left in view on it.
+  std::string platform_toys = "away";
   int first_stage = 1;      // lcas.first_stage .. lcas.last_stage of paper 000's ten
   int last_stage = 10;
   // How a stage ends. "saturation" (LCAS's rule, Alg. 1's "until K_pop = K_stop"; the default,

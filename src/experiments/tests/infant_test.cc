@@ -11,9 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "experiments/icub_toys.h"
 #include "experiments/infant/experimenter.h"
 #include "experiments/infant/infant_results.h"
 #include "experiments/testing/conformance.h"
+#include "sim/icub_platform.h"
 
 namespace ontogeny::experiments {
 namespace {
@@ -158,6 +160,25 @@ TEST(InfantPlacement, CloseTestToysLieNearAHandAndFarOnesFarFromBoth) {
     }
   }
   std::filesystem::remove_all(folder);
+}
+
+// The platform's four saccade toys stand on the table in view of the home pose; the study's world
+// takes them off it, so that no eye sees them.
+TEST(InfantWorld, ThePlatformsOwnToysLeaveBothEyesView) {
+  namespace names = sim::icub_names;
+  auto body = sim::make_icub_platform();
+  auto in_view = [&](const char* camera) {
+    int n = 0;
+    for (const char* toy : names::kToyBodies) {
+      const auto px = body->world().project_to_pixels(camera, body->world().body_position(toy));
+      n += px && px->x() >= 0.0 && px->x() < 320.0 && px->y() >= 0.0 && px->y() < 240.0;
+    }
+    return n;
+  };
+  ASSERT_GE(in_view(names::kLeftCamera) + in_view(names::kRightCamera), 1);
+  clear_platform_toys(*body);
+  EXPECT_EQ(in_view(names::kLeftCamera), 0);
+  EXPECT_EQ(in_view(names::kRightCamera), 0);
 }
 
 TEST(InfantSettings, AnUpsideDownRangeOfTheExperimentersIsRefusedByName) {
