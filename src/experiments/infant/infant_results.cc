@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <set>
 
 #include "core/stats.h"
 #include "experiments/grasping/grasping_results.h"
@@ -100,13 +101,16 @@ std::optional<double> InfantResults::hand_recognised(int s) const {
 
 InfantResults::RequestCounts InfantResults::request_counts(int s) const {
   RequestCounts c;
+  std::set<int> asking;
   for (const StudyRequest& q : requests) {
     if (q.reach.stage != s) continue;
+    asking.insert(q.po);
     ++c.requests;
     c.carried_out += q.reach.carried_out ? 1 : 0;
     c.reached += q.reach.success ? 1 : 0;
     c.held += q.held ? 1 : 0;
   }
+  c.asking = static_cast<int>(asking.size());
   return c;
 }
 
@@ -174,6 +178,7 @@ nlohmann::json InfantResults::summary() const {
     if (r == nullptr || r->features_graphs == 0) return std::nullopt;
     return static_cast<double>(r->features_sum) / r->features_graphs;
   });
+  add_requests_per_proto_object(j);
   add_recognition(j);
   add_proto_objects(j);
   add_body(j);
@@ -230,6 +235,29 @@ void InfantResults::add_recognition(nlohmann::json& j) const {
   j["recognition_trials"] = static_cast<int>(trials.size());
   j["recognition_success_total"] =
       number_or_null(share(successes, static_cast<int>(trials.size())));
+}
+
+// Spec §7 (O4d): more proto-objects later ask for more reaches, so requests may rise while each
+// proto-object asks less; the requests per proto-object that asked tell the two apart.
+void InfantResults::add_requests_per_proto_object(nlohmann::json& j) const {
+  j["reach_asking_proto_objects_per_stage"] = per_stage([&](int s) -> std::optional<double> {
+    return stage(s) ? std::optional<double>(request_counts(s).asking) : std::nullopt;
+  });
+  j["reach_requests_per_asking_proto_object_per_stage"] = per_stage([&](int s) {
+    const RequestCounts c = request_counts(s);
+    return share(c.requests, c.asking);
+  });
+  auto pooled = [&](int first, int last) {
+    RequestCounts sum;
+    for (int s = first; s <= last; ++s) {
+      if (stage(s) == nullptr) return std::optional<double>();
+      sum.requests += request_counts(s).requests;
+      sum.asking += request_counts(s).asking;
+    }
+    return share(sum.requests, sum.asking);
+  };
+  j["reach_requests_per_asking_proto_object_stages_2_to_4"] = number_or_null(pooled(2, 4));
+  j["reach_requests_per_asking_proto_object_stages_8_to_10"] = number_or_null(pooled(8, 10));
 }
 
 void InfantResults::add_proto_objects(nlohmann::json& j) const {

@@ -126,6 +126,7 @@ class InfantResults final : public Results {
   const StageRecord* stage(int s) const;
   struct RequestCounts {
     int requests = 0, carried_out = 0, reached = 0, held = 0;
+    int asking = 0;  // the proto-objects that asked for them
   };
   RequestCounts request_counts(int s) const;           // the object sessions' reach requests
   std::optional<double> hand_recognised(int s) const;  // Fig. 7: of the frames with a hand in view
@@ -137,6 +138,7 @@ class InfantResults final : public Results {
   void add_recognition(nlohmann::json& j) const;
   void add_proto_objects(nlohmann::json& j) const;
   void add_body(nlohmann::json& j) const;
+  void add_requests_per_proto_object(nlohmann::json& j) const;
 };
 
 // Fig. 12's cause of a failed trial: "vision", "guess" or "grasp"; "" for a success.

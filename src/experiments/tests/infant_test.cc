@@ -256,6 +256,40 @@ TEST(InfantSummary, PerStageFiguresAreTheRecordsCountedByStage) {
   EXPECT_EQ(s["saccade_fixation_rate_final"], 0.95);  // the last stage run's
 }
 
+// Hand-counted requests by the proto-object that asked: stage 2, POs 0, 0 and 1 (3 requests, 2
+// asking); stage 3, PO 1; stage 4, none; stage 8, POs 2, 2, 2 and 3; stage 9, PO 4; stage 10,
+// none. A stage without requests has no ratio; a pool with a stage that did not run has none.
+TEST(InfantSummary, RequestsPerAskingProtoObjectCountEachAskerOncePerStage) {
+  infant::InfantResults r{infant::InfantSettings{}};
+  for (int s : {2, 3, 4, 8, 9, 10}) r.stages.push_back({.stage = s});
+  auto ask = [&](int stage, int po) {
+    r.requests.push_back(infant::StudyRequest{.po = po, .reach = {.stage = stage}});
+  };
+  for (const auto& [stage, po] : std::vector<std::pair<int, int>>{
+           {2, 0}, {2, 0}, {2, 1}, {3, 1}, {8, 2}, {8, 2}, {8, 2}, {8, 3}, {9, 4}}) {
+    ask(stage, po);
+  }
+  nlohmann::json s = r.summary();
+  const nlohmann::json& asking = s["reach_asking_proto_objects_per_stage"];
+  const nlohmann::json& per = s["reach_requests_per_asking_proto_object_per_stage"];
+  EXPECT_TRUE(asking[0].is_null());  // stage 1 did not run
+  EXPECT_EQ(asking[1], 2.0);
+  EXPECT_EQ(asking[3], 0.0);
+  EXPECT_EQ(asking[7], 2.0);
+  EXPECT_EQ(per[1], 1.5);
+  EXPECT_EQ(per[2], 1.0);
+  EXPECT_TRUE(per[3].is_null());  // no request at stage 4
+  EXPECT_EQ(per[7], 2.0);
+  EXPECT_EQ(per[8], 1.0);
+  EXPECT_DOUBLE_EQ(s["reach_requests_per_asking_proto_object_stages_2_to_4"].get<double>(),
+                   4.0 / 3);
+  EXPECT_DOUBLE_EQ(s["reach_requests_per_asking_proto_object_stages_8_to_10"].get<double>(),
+                   5.0 / 3);
+  r.stages.pop_back();  // stage 10 did not run
+  s = r.summary();
+  EXPECT_TRUE(s["reach_requests_per_asking_proto_object_stages_8_to_10"].is_null());
+}
+
 // The later stages' reach success pools their reaches: of those carried out at 7-10, the ones
 // that reached the toy (stage 3's reach and a request not carried out do not count), the ones
 // whose grasp held, and the reached ones of every request.
