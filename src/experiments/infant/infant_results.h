@@ -62,8 +62,8 @@ struct TrialRecord {
   bool fixated = false;  // the eyes found and fixated it
   int features_seen = 0;   // detections in the test image
   int features_known = 0;  // those that fall in a learned field
-  double strongest_pair =
-      0.0;               // the largest S^p among the known features' pairs (0.5 makes a graph)
+  // The largest S^p among the known features' pairs (a graph needs 0.5).
+  double strongest_pair = 0.0;
   int graphs = 0;        // observed graphs after the microsaccades
   int candidates = 0;
   int guess = -1;  // p1; -1 when nothing was recognised
