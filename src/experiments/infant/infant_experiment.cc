@@ -496,6 +496,8 @@ class Study {
   // Eq. 5's guess, and under ambiguity a reach and grasp to resolve it (Alg. 3).
   void answer(int t, const rec::VisualGuess& guess, infant::TrialRecord& r) {
     r.guess = guess.po;
+    r.runner_up = guess.runner_up;
+    if (guess.runner_up >= 0) r.runner_up_label = builder_.memory().at(guess.runner_up).label;
     r.ambiguous = guess.ambiguous;
     r.certainty = guess.certainty;
     rec::Recognition answer = rec::recognise_by_sight(guess);

@@ -30,8 +30,9 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyRequest, phase, po, reach, grasped, held
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GraspRow, stage, phase, toy, po, held, closure_percent)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrialRecord, stage, toy, trial, close, hand_distance_m, fixated,
                                    features_seen, features_known, strongest_pair, graphs,
-                                   candidates, guess, ambiguous, certainty, reached, held,
-                                   closure_percent, answer, answer_label, how, success)
+                                   candidates, guess, runner_up, runner_up_label, ambiguous,
+                                   certainty, reached, held, closure_percent, answer, answer_label,
+                                   how, success)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StageRecord, stage, hand_regard_s, learning_frames, valid_frames,
                                    hand_in_view_frames, hand_recognised_frames, k_left, k_right,
                                    v_left, v_right, features_sum, features_graphs, seconds,
@@ -374,12 +375,12 @@ std::vector<TableFile> InfantResults::tables() const {
   auto how_code = [](const std::string& h) {
     return h == "visual" ? 1.0 : h == "guess" ? 2.0 : h == "grasp" ? 3.0 : 0.0;
   };
-  core::SeriesTable tr({"stage",           "toy",       "trial",         "close",
-                        "hand_distance_m", "fixated",   "features_seen", "features_known",
-                        "strongest_pair",  "graphs",    "candidates",    "guess",
-                        "ambiguous",       "certainty", "reached",       "held",
-                        "closure_percent", "answer",    "answer_label",  "how",
-                        "success"});
+  core::SeriesTable tr(
+      {"stage",        "toy",           "trial",          "close",           "hand_distance_m",
+       "fixated",      "features_seen", "features_known", "strongest_pair",  "graphs",
+       "candidates",   "guess",         "runner_up",      "runner_up_label", "ambiguous",
+       "certainty",    "reached",       "held",           "closure_percent", "answer",
+       "answer_label", "how",           "success"});
   for (const TrialRecord& t : trials) {
     tr.add_row({double(t.stage),
                 double(t.toy),
@@ -393,6 +394,8 @@ std::vector<TableFile> InfantResults::tables() const {
                 double(t.graphs),
                 double(t.candidates),
                 double(t.guess),
+                double(t.runner_up),
+                t.runner_up_label.empty() ? std::nan("") : label_code(t.runner_up_label),
                 double(t.ambiguous),
                 t.certainty,
                 double(t.reached),

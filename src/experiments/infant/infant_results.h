@@ -67,6 +67,8 @@ struct TrialRecord {
   int graphs = 0;        // observed graphs after the microsaccades
   int candidates = 0;
   int guess = -1;  // p1; -1 when nothing was recognised
+  int runner_up = -1;           // p2; -1 with one candidate or none
+  std::string runner_up_label;  // its ground truth, "" for none
   bool ambiguous = false;
   double certainty = 0.0;  // 1 - cPO_2 / cPO_1; NaN when nothing was recognised
   bool reached = false;    // a reach was carried out to resolve the ambiguity
