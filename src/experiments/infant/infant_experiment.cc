@@ -248,7 +248,7 @@ class Study {
     bool hand_recognised = false;
     for (std::size_t i = 0; i < r.outcomes.size(); ++i) {
       const po::GraphOutcome& o = r.outcomes[i];
-      if (o.po < 0 || !(o.created || o.triggered)) continue;
+      if (o.po < 0 || !(o.created || o.triggered || o.grown)) continue;  // grown: seen too
       const po::ObservedGraph& g = r.graphs[i];
       const std::string label = truth_label(g.centroid_px);
       if (o.created) builder_.memory().set_label(o.po, label);

@@ -77,6 +77,10 @@ void InfantSettings::bind(core::Keys& k) {
               "M at or above which an observed graph triggers a stored PO (ours)")
       .integer("po.stable_frames", po.proto_objects.stable_frames, 1, 100,
                "consecutive frames of a feature set before a new PO (ours)")
+      .flag("po.grow_on_supergraph", po.proto_objects.grow_on_supergraph,
+            "a graph with every feature of the best PO and more extends that PO instead of making "
+            "a new one (spec 4.9.8's option; false: a PO's graph never changes, the spec's "
+            "default)")
       .integer("po.microsaccade_frames", po.microsaccades.frames, 1, 100,
                "simulated frames of a still object's recognition (ours)")
       .number("recognition.ambiguity", recognition.ambiguity, 0.0, 1.0,
