@@ -50,6 +50,7 @@ class Protocol {
         hand_(grasping::icub_hand_layout(right_)),
         body_(sim::make_icub_platform(platform(s_, toys_))),
         rng_(static_cast<std::uint64_t>(s_.seed)) {
+    if (s_.platform_toys == "away") clear_platform_toys(*body_);
     for (const auto& t : toys_) out_.toys.push_back(t.name);
   }
 

@@ -10,6 +10,9 @@ void GraspingSettings::bind(core::Keys& k) {
   k.choice("objects.dir", objects_dir, {},
            "folder of toy object files (sim/object_file.h format), each grasped in turn; "
            "empty: models/icub/toys (ball, cube, hammer)")
+      .choice("objects.platform_toys", platform_toys, {"away", "table"},
+              "the platform's four saccade toys: away (off the table; the only toys are those "
+              "the experimenter gives) or table (ours before: standing in view on the table)")
       .choice("grasping.hand", hand, {"right", "left"}, "the hand the experimenter fills")
       .integer("grasping.grasps_per_toy", grasps_per_toy, 1, 1000,
                "grasps of each toy (ours; Table IV does not say how many)")

@@ -15,6 +15,9 @@ struct GraspingSettings {
   // The toys: every object file (sim/object_file.h) in this folder; "" is models/icub/toys
   // (paper 000's ball, cube and hammer).
   std::string objects_dir;
+  // The platform's own four toys (`saccades`' stimuli): "away", off the table, or "table", left
+  // standing in view on it (before; the hand at home is clear of them either way).
+  std::string platform_toys = "away";
   std::string hand = "right";  // or "left"
   int grasps_per_toy = 20;     // Table IV's protocol (the paper does not say how many; ours)
   // The experimenter's hand is not a robot's: each placement is off by a uniform draw of up to
