@@ -252,8 +252,9 @@ void InfantResults::add_requests_per_proto_object(nlohmann::json& j) const {
     RequestCounts sum;
     for (int s = first; s <= last; ++s) {
       if (stage(s) == nullptr) return std::optional<double>();
-      sum.requests += request_counts(s).requests;
-      sum.asking += request_counts(s).asking;
+      const RequestCounts c = request_counts(s);
+      sum.requests += c.requests;
+      sum.asking += c.asking;
     }
     return share(sum.requests, sum.asking);
   };
